@@ -1,0 +1,171 @@
+//! [`Bounds`]: the box of admissible configurations (per-coordinate lower and upper limits).
+
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// Why a box cannot be built.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum BoundsError {
+    /// Lower and upper limits have different lengths.
+    #[error("lower bounds have {lower} entries, upper bounds {upper}")]
+    LengthMismatch {
+        /// Entries in `lower`.
+        lower: usize,
+        /// Entries in `upper`.
+        upper: usize,
+    },
+    /// A limit is NaN or infinite, or lower > upper.
+    #[error("coordinate {index}: bounds [{lower}, {upper}] are not a finite interval")]
+    BadInterval {
+        /// The coordinate.
+        index: usize,
+        /// Its lower limit.
+        lower: f64,
+        /// Its upper limit.
+        upper: f64,
+    },
+}
+
+/// An axis-aligned box [lower, upper] in R^n with finite limits.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "RawBounds", into = "RawBounds")]
+pub struct Bounds {
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBounds {
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+}
+
+impl TryFrom<RawBounds> for Bounds {
+    type Error = BoundsError;
+    fn try_from(r: RawBounds) -> Result<Self, BoundsError> {
+        Bounds::new(r.lower, r.upper)
+    }
+}
+
+impl From<Bounds> for RawBounds {
+    fn from(b: Bounds) -> Self {
+        RawBounds {
+            lower: b.lower,
+            upper: b.upper,
+        }
+    }
+}
+
+impl Bounds {
+    /// The box [lower, upper]; every interval must be finite with lower <= upper.
+    pub fn new(lower: Vec<f64>, upper: Vec<f64>) -> Result<Self, BoundsError> {
+        if lower.len() != upper.len() {
+            return Err(BoundsError::LengthMismatch {
+                lower: lower.len(),
+                upper: upper.len(),
+            });
+        }
+        for (index, (&l, &u)) in lower.iter().zip(&upper).enumerate() {
+            if !(l.is_finite() && u.is_finite() && l <= u) {
+                return Err(BoundsError::BadInterval {
+                    index,
+                    lower: l,
+                    upper: u,
+                });
+            }
+        }
+        Ok(Self { lower, upper })
+    }
+
+    /// The cube [lo, hi]^n.
+    pub fn cube(n: usize, lo: f64, hi: f64) -> Result<Self, BoundsError> {
+        Self::new(vec![lo; n], vec![hi; n])
+    }
+
+    /// Number of coordinates.
+    pub fn dim(&self) -> usize {
+        self.lower.len()
+    }
+
+    /// Lower limits.
+    pub fn lower(&self) -> &[f64] {
+        &self.lower
+    }
+
+    /// Upper limits.
+    pub fn upper(&self) -> &[f64] {
+        &self.upper
+    }
+
+    /// Whether q has the right length and lies in the box (limits included).
+    pub fn contains(&self, q: &[f64]) -> bool {
+        q.len() == self.dim()
+            && q.iter()
+                .zip(self.lower.iter().zip(&self.upper))
+                .all(|(x, (l, u))| *x >= *l && *x <= *u)
+    }
+
+    /// Writes a uniform sample of the box into `out` (length n).
+    pub fn sample_uniform<R: Rng + ?Sized>(&self, rng: &mut R, out: &mut [f64]) {
+        for ((o, l), u) in out.iter_mut().zip(&self.lower).zip(&self.upper) {
+            *o = if l < u { rng.random_range(*l..=*u) } else { *l };
+        }
+    }
+
+    /// Writes a uniform sample of the box of half-width `radius` around `center`, clipped
+    /// to these bounds, into `out`.
+    pub fn sample_near<R: Rng + ?Sized>(
+        &self,
+        rng: &mut R,
+        center: &[f64],
+        radius: f64,
+        out: &mut [f64],
+    ) {
+        for (i, o) in out.iter_mut().enumerate() {
+            let l = (center[i] - radius).max(self.lower[i]);
+            let u = (center[i] + radius).min(self.upper[i]);
+            *o = if l < u {
+                rng.random_range(l..=u)
+            } else {
+                center[i].clamp(self.lower[i], self.upper[i])
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn rejects_bad_boxes() {
+        assert!(Bounds::new(vec![0.0], vec![1.0, 2.0]).is_err());
+        assert!(Bounds::new(vec![1.0], vec![0.0]).is_err());
+        assert!(Bounds::new(vec![f64::NAN], vec![0.0]).is_err());
+        assert!(Bounds::cube(3, -1.0, f64::INFINITY).is_err());
+    }
+
+    #[test]
+    fn samples_stay_inside() {
+        let b = Bounds::new(vec![-1.0, 0.0, 2.0], vec![1.0, 0.0, 3.0]).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let mut q = [0.0; 3];
+        for _ in 0..1000 {
+            b.sample_uniform(&mut rng, &mut q);
+            assert!(b.contains(&q));
+            b.sample_near(&mut rng, &[0.9, 0.0, 2.1], 0.5, &mut q);
+            assert!(b.contains(&q));
+            assert!((q[0] - 0.9).abs() <= 0.5);
+        }
+        assert!(!b.contains(&[0.0, 0.0]));
+    }
+
+    #[test]
+    fn serde_validates() {
+        let b: Result<Bounds, _> = serde_json::from_str(r#"{"lower":[1.0],"upper":[0.0]}"#);
+        assert!(b.is_err());
+    }
+}

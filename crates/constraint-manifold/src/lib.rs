@@ -1,0 +1,31 @@
+//! Manifold constraints for sampling-based motion planning.
+//!
+//! This crate owns the numerics of constrained configuration spaces and nothing else: the
+//! [`Constraint`] trait (F: R^n -> R^k and its Jacobian), stacking constraints into
+//! intersections ([`Stacked`], [`Intersection`]), Newton projection with the minimum-norm
+//! step J^+ F ([`Projector`]), tangent-space bases ([`tangent_basis`]), sampling on a
+//! manifold ([`sample_on_manifold`]), the configuration box ([`Bounds`]) and a Jacobian
+//! checker ([`check_jacobian`]). It knows no geometry, collision or planning policy.
+//!
+#![doc = include_str!("../README.md")]
+
+mod bounds;
+mod constraint;
+pub mod example_constraints;
+mod intersection;
+mod jacobian_check;
+mod min_norm;
+mod projection;
+mod sampling;
+mod tangent;
+
+pub use bounds::{Bounds, BoundsError};
+pub use constraint::{Constraint, finite_difference_jacobian, norm};
+pub use intersection::{Intersection, StackError, Stacked};
+pub use jacobian_check::{JacobianReport, check_jacobian};
+pub use min_norm::{SMALL_CODIM, StepMethod, minimum_norm_step};
+pub use projection::{
+    Projected, ProjectionConfig, ProjectionConfigError, ProjectionError, ProjectionStats, Projector,
+};
+pub use sampling::{SamplingError, sample_near_on_manifold, sample_on_manifold};
+pub use tangent::{TangentBasis, TangentError, tangent_basis};

@@ -1,0 +1,379 @@
+//! Newton projection onto a constraint manifold: the [`Projector`] with its configuration,
+//! reusable scratch buffers, work counters and typed failures.
+
+use crate::constraint::{Constraint, norm};
+use crate::min_norm::minimum_norm_step;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// Settings of Newton projection.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProjectionConfig {
+    /// q satisfies the constraint when ||F(q)|| <= tolerance. Default 1e-4 (as OMPL).
+    pub tolerance: f64,
+    /// Newton iterations before giving up. Default 50.
+    pub max_iterations: usize,
+    /// Projection fails as diverged when ||F|| exceeds this multiple of
+    /// max(1, ||F(q0)||). Default 1e6.
+    pub divergence_factor: f64,
+}
+
+impl Default for ProjectionConfig {
+    fn default() -> Self {
+        Self {
+            tolerance: 1e-4,
+            max_iterations: 50,
+            divergence_factor: 1e6,
+        }
+    }
+}
+
+/// A [`ProjectionConfig`] value that cannot be used.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ProjectionConfigError {
+    /// The tolerance must be finite and strictly positive.
+    #[error("projection tolerance must be finite and > 0, got {0}")]
+    Tolerance(f64),
+    /// At least one Newton iteration is needed.
+    #[error("projection max_iterations must be at least 1")]
+    MaxIterations,
+    /// The divergence factor must be finite and > 1.
+    #[error("projection divergence_factor must be finite and > 1, got {0}")]
+    DivergenceFactor(f64),
+}
+
+impl ProjectionConfig {
+    /// Checks every field; see [`ProjectionConfigError`].
+    pub fn validate(&self) -> Result<(), ProjectionConfigError> {
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
+            return Err(ProjectionConfigError::Tolerance(self.tolerance));
+        }
+        if self.max_iterations == 0 {
+            return Err(ProjectionConfigError::MaxIterations);
+        }
+        if !(self.divergence_factor.is_finite() && self.divergence_factor > 1.0) {
+            return Err(ProjectionConfigError::DivergenceFactor(
+                self.divergence_factor,
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Why a projection failed. The configuration passed in is then left at an unspecified
+/// (possibly non-finite) value: project a copy when the original matters.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ProjectionError {
+    /// `q` does not have the constraint's ambient dimension.
+    #[error("configuration has {found} coordinates, the constraint expects {expected}")]
+    DimensionMismatch {
+        /// The constraint's ambient dimension.
+        expected: usize,
+        /// Length of the slice passed in.
+        found: usize,
+    },
+    /// The starting configuration contains NaN or infinity.
+    #[error("starting configuration is not finite")]
+    NonFiniteInput,
+    /// F, J or the Newton step became NaN or infinite.
+    #[error("F, its Jacobian or the Newton step became non-finite at iteration {iteration}")]
+    NonFinite {
+        /// Iteration at which it happened (0 = at the start).
+        iteration: usize,
+    },
+    /// J has no rank in the direction of F (e.g. the sphere's centre): no step reduces ||F||.
+    #[error("Jacobian is singular at iteration {iteration} (residual {residual:.3e})")]
+    Singular {
+        /// Iteration at which the step vanished.
+        iteration: usize,
+        /// ||F|| there.
+        residual: f64,
+    },
+    /// ||F|| grew beyond the divergence bound.
+    #[error("projection diverged at iteration {iteration} (residual {residual:.3e})")]
+    Diverged {
+        /// Iteration at which the bound was crossed.
+        iteration: usize,
+        /// ||F|| there.
+        residual: f64,
+    },
+    /// The iteration budget ran out with ||F|| still above tolerance.
+    #[error("projection did not converge in {iterations} iterations (residual {residual:.3e})")]
+    NotConverged {
+        /// Iterations performed.
+        iterations: usize,
+        /// Final ||F||.
+        residual: f64,
+    },
+}
+
+/// What a successful projection did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Projected {
+    /// Newton steps taken (0 when q already satisfied the constraint).
+    pub iterations: usize,
+    /// Final ||F(q)||, at most the tolerance.
+    pub residual: f64,
+}
+
+/// Work counters of a [`Projector`], for planner statistics.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ProjectionStats {
+    /// Calls to [`Projector::project`].
+    pub projections: u64,
+    /// Calls that failed.
+    pub failures: u64,
+    /// Newton steps over all calls.
+    pub newton_steps: u64,
+}
+
+/// Newton-Raphson projection q <- q - J(q)^+ F(q) with reusable scratch buffers.
+///
+/// One projector serves constraints of any size; its buffers grow to the largest seen and
+/// are then reused, so projection does not allocate in steady state (except on the SVD
+/// fallback for rank-deficient or large systems).
+#[derive(Debug, Clone)]
+pub struct Projector {
+    config: ProjectionConfig,
+    residual: Vec<f64>,
+    jacobian: Vec<f64>,
+    step: Vec<f64>,
+    stats: ProjectionStats,
+}
+
+impl Default for Projector {
+    fn default() -> Self {
+        Self::with_valid_config(ProjectionConfig::default())
+    }
+}
+
+impl Projector {
+    /// A projector with the given settings, after validating them.
+    pub fn new(config: ProjectionConfig) -> Result<Self, ProjectionConfigError> {
+        config.validate()?;
+        Ok(Self::with_valid_config(config))
+    }
+
+    fn with_valid_config(config: ProjectionConfig) -> Self {
+        Self {
+            config,
+            residual: Vec::new(),
+            jacobian: Vec::new(),
+            step: Vec::new(),
+            stats: ProjectionStats::default(),
+        }
+    }
+
+    /// The settings in use.
+    pub fn config(&self) -> &ProjectionConfig {
+        &self.config
+    }
+
+    /// Work done so far.
+    pub fn stats(&self) -> ProjectionStats {
+        self.stats
+    }
+
+    /// Resets the work counters to zero.
+    pub fn reset_stats(&mut self) {
+        self.stats = ProjectionStats::default();
+    }
+
+    /// ||F(q)|| for `c`, using the projector's buffers. Returns NaN when q has the wrong
+    /// dimension.
+    pub fn residual_norm<C: Constraint + ?Sized>(&mut self, c: &C, q: &[f64]) -> f64 {
+        if q.len() != c.ambient_dim() {
+            return f64::NAN;
+        }
+        self.residual.resize(c.codim(), 0.0);
+        c.function(q, &mut self.residual);
+        norm(&self.residual)
+    }
+
+    /// Whether ||F(q)|| <= tolerance.
+    pub fn satisfies<C: Constraint + ?Sized>(&mut self, c: &C, q: &[f64]) -> bool {
+        self.residual_norm(c, q) <= self.config.tolerance
+    }
+
+    /// Projects `q` in place onto the zero set of `c`.
+    ///
+    /// Success means ||F(q)|| <= tolerance and every coordinate of q finite; bounds and
+    /// validity are the caller's business.
+    pub fn project<C: Constraint + ?Sized>(
+        &mut self,
+        c: &C,
+        q: &mut [f64],
+    ) -> Result<Projected, ProjectionError> {
+        self.stats.projections += 1;
+        let out = self.project_inner(c, q);
+        if out.is_err() {
+            self.stats.failures += 1;
+        }
+        out
+    }
+
+    fn project_inner<C: Constraint + ?Sized>(
+        &mut self,
+        c: &C,
+        q: &mut [f64],
+    ) -> Result<Projected, ProjectionError> {
+        let n = c.ambient_dim();
+        let k = c.codim();
+        if q.len() != n {
+            return Err(ProjectionError::DimensionMismatch {
+                expected: n,
+                found: q.len(),
+            });
+        }
+        if q.iter().any(|x| !x.is_finite()) {
+            return Err(ProjectionError::NonFiniteInput);
+        }
+        self.residual.resize(k, 0.0);
+        self.jacobian.resize(k * n, 0.0);
+        self.step.resize(n, 0.0);
+        let tol = self.config.tolerance;
+        c.function(q, &mut self.residual);
+        let mut r = norm(&self.residual);
+        let bound = self.config.divergence_factor * r.max(1.0);
+        for iteration in 0..self.config.max_iterations {
+            if !r.is_finite() {
+                return Err(ProjectionError::NonFinite { iteration });
+            }
+            if r <= tol {
+                return Ok(Projected {
+                    iterations: iteration,
+                    residual: r,
+                });
+            }
+            if r > bound {
+                return Err(ProjectionError::Diverged {
+                    iteration,
+                    residual: r,
+                });
+            }
+            c.jacobian(q, &mut self.jacobian);
+            if self.jacobian.iter().any(|x| !x.is_finite()) {
+                return Err(ProjectionError::NonFinite { iteration });
+            }
+            minimum_norm_step(k, n, &self.jacobian, &self.residual, &mut self.step);
+            let mut moved = 0.0;
+            for (qi, si) in q.iter_mut().zip(&self.step) {
+                *qi -= si;
+                moved += si * si;
+            }
+            if !moved.is_finite() {
+                return Err(ProjectionError::NonFinite { iteration });
+            }
+            if moved == 0.0 {
+                return Err(ProjectionError::Singular {
+                    iteration,
+                    residual: r,
+                });
+            }
+            self.stats.newton_steps += 1;
+            c.function(q, &mut self.residual);
+            r = norm(&self.residual);
+        }
+        let iterations = self.config.max_iterations;
+        if r.is_finite() && r <= tol {
+            Ok(Projected {
+                iterations,
+                residual: r,
+            })
+        } else if !r.is_finite() {
+            Err(ProjectionError::NonFinite {
+                iteration: iterations,
+            })
+        } else {
+            Err(ProjectionError::NotConverged {
+                iterations,
+                residual: r,
+            })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::example_constraints::Sphere;
+
+    #[test]
+    fn projects_onto_sphere_and_counts_work() {
+        let mut p = Projector::default();
+        let mut q = [0.3, 2.0, -0.4];
+        let out = p.project(&Sphere::unit(3), &mut q).unwrap();
+        assert!(out.residual <= 1e-4);
+        assert!((norm(&q) - 1.0).abs() <= 1e-4);
+        assert!(out.iterations >= 1);
+        assert_eq!(p.stats().projections, 1);
+        assert_eq!(p.stats().newton_steps, out.iterations as u64);
+    }
+
+    #[test]
+    fn centre_of_sphere_is_singular_not_nan() {
+        let mut p = Projector::default();
+        let mut q = [0.0; 3];
+        let e = p.project(&Sphere::unit(3), &mut q).unwrap_err();
+        assert!(
+            matches!(e, ProjectionError::Singular { iteration: 0, .. }),
+            "{e:?}"
+        );
+        assert_eq!(p.stats().failures, 1);
+    }
+
+    #[test]
+    fn bad_inputs_are_typed_failures() {
+        let mut p = Projector::default();
+        let mut q = [f64::NAN, 0.0, 1.0];
+        assert_eq!(
+            p.project(&Sphere::unit(3), &mut q),
+            Err(ProjectionError::NonFiniteInput)
+        );
+        let mut q2 = [1.0, 0.0];
+        assert!(matches!(
+            p.project(&Sphere::unit(3), &mut q2),
+            Err(ProjectionError::DimensionMismatch {
+                expected: 3,
+                found: 2
+            })
+        ));
+    }
+
+    #[test]
+    fn iteration_budget_is_respected() {
+        let mut p = Projector::new(ProjectionConfig {
+            tolerance: 1e-14,
+            max_iterations: 1,
+            ..ProjectionConfig::default()
+        })
+        .unwrap();
+        let mut q = [5.0, 5.0, 5.0];
+        assert!(matches!(
+            p.project(&Sphere::unit(3), &mut q),
+            Err(ProjectionError::NotConverged { iterations: 1, .. })
+        ));
+    }
+
+    #[test]
+    fn config_validation() {
+        let bad = |f: fn(&mut ProjectionConfig)| {
+            let mut c = ProjectionConfig::default();
+            f(&mut c);
+            c.validate().is_err()
+        };
+        assert!(bad(|c| c.tolerance = 0.0));
+        assert!(bad(|c| c.tolerance = f64::NAN));
+        assert!(bad(|c| c.max_iterations = 0));
+        assert!(bad(|c| c.divergence_factor = 1.0));
+        assert!(ProjectionConfig::default().validate().is_ok());
+        assert!(
+            Projector::new(ProjectionConfig {
+                tolerance: -1.0,
+                ..Default::default()
+            })
+            .is_err()
+        );
+    }
+}
