@@ -10,6 +10,9 @@
 
 use crate::{CellGrid, CellIndex, GridError, WeightConfig};
 
+/// Largest squared distance whose shares are memoised per call.
+const MEMO_LIMIT: u64 = 1 << 16;
+
 /// Adds `penalty * config.drop_off(r)` to every entry of `table` (row-major,
 /// `from.cell_count()` rows by `to.cell_count()` columns) at cell-grid
 /// distance `r` from `(from_cell, to_cell)`.
@@ -54,6 +57,19 @@ pub(crate) fn spread_penalty(
             hi[axis] = last;
         }
     }
+    // The squared distance is an integer: memoise the share per value.
+    let max_r2: u64 = (0..axes)
+        .filter(|&a| counted(a))
+        .map(|a| {
+            let d = u64::from((centre[a] - lo[a]).max(hi[a] - centre[a]));
+            d * d
+        })
+        .sum();
+    let mut memo = if max_r2 <= MEMO_LIMIT {
+        vec![f64::NAN; max_r2 as usize + 1]
+    } else {
+        Vec::new()
+    };
     let cols = to.cell_count() as usize;
     let mut at = lo.clone();
     loop {
@@ -62,7 +78,14 @@ pub(crate) fn spread_penalty(
             let d = u64::from(at[axis].abs_diff(centre[axis]));
             r2 += d * d;
         }
-        let factor = config.drop_off((r2 as f64).sqrt());
+        let factor = match memo.get_mut(r2 as usize) {
+            Some(slot) if !slot.is_nan() => *slot,
+            Some(slot) => {
+                *slot = config.drop_off((r2 as f64).sqrt());
+                *slot
+            }
+            None => config.drop_off((r2 as f64).sqrt()),
+        };
         if factor > 0.0 {
             let row = at[..da].iter().fold(0usize, |acc, &k| {
                 acc * from.cells_per_dim() as usize + k as usize

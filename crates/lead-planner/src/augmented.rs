@@ -1,0 +1,155 @@
+//! The Augmented strategy: Dijkstra over (family, co-parameter cell)
+//! vertices with the learnt per-cell weights (DESIGN.md §3.5).
+
+use rand::RngCore;
+use transition_graph::{
+    CellIndex, CellLayout, FamilyId, Outcome, TransitionGraph, TransitionWeights, WeightConfig,
+};
+
+use crate::lead::resolve_target;
+use crate::weighted::{Goal, WeightedLeads};
+use crate::{Lead, LeadError, LeadStrategy, StrategyKind, Target};
+
+/// Cheapest (family, cell) sequence over per-cell weight tables; every step has its cell.
+#[derive(Debug, Clone)]
+pub struct Augmented {
+    inner: WeightedLeads,
+}
+
+impl Augmented {
+    /// Augmented leads for `graph`, weights at the base weight of `config`.
+    ///
+    /// # Errors
+    /// [`LeadError::Weights`] for an invalid config or oversized tables.
+    pub fn new(graph: &TransitionGraph, config: WeightConfig) -> Result<Self, LeadError> {
+        Ok(Self {
+            inner: WeightedLeads::new(graph, config, CellLayout::PerCell)?,
+        })
+    }
+
+    /// Augmented leads with given (e.g. loaded) weights of layout [`CellLayout::PerCell`].
+    ///
+    /// # Errors
+    /// [`LeadError::WrongLayout`], [`LeadError::GraphMismatch`].
+    pub fn with_weights(
+        graph: &TransitionGraph,
+        weights: TransitionWeights,
+    ) -> Result<Self, LeadError> {
+        Ok(Self {
+            inner: WeightedLeads::from_weights(graph, weights, CellLayout::PerCell)?,
+        })
+    }
+}
+
+impl LeadStrategy for Augmented {
+    fn kind(&self) -> StrategyKind {
+        StrategyKind::Augmented
+    }
+
+    /// The cheapest path from (`from`, cell of `from_theta`) to the target
+    /// cell of `to` (with [`Target::AnyCell`], to the cheapest cell of `to`).
+    /// Empty when the source vertex is the destination vertex.
+    fn lead(
+        &self,
+        graph: &TransitionGraph,
+        from: FamilyId,
+        from_theta: &[f64],
+        to: FamilyId,
+        target: Target<'_>,
+        _rng: &mut dyn RngCore,
+    ) -> Result<Lead, LeadError> {
+        self.inner.check(graph)?;
+        let from_cell = graph.cell_of(from, from_theta)?;
+        let goal = match resolve_target(graph, to, target)? {
+            Some(cell) => Goal::Cell(cell),
+            None => Goal::Any,
+        };
+        self.inner.lead(from, from_cell, to, goal, true)
+    }
+
+    /// Adds the outcome's penalty at (cell of `from_theta`, `to_cell`) with
+    /// drop-off; with `to_cell == None` every destination cell is penalised by
+    /// its source-cell distance only (see `TransitionWeights::record`).
+    fn record(
+        &mut self,
+        graph: &TransitionGraph,
+        from: FamilyId,
+        from_theta: &[f64],
+        to: FamilyId,
+        to_cell: Option<CellIndex>,
+        outcome: Outcome,
+    ) -> Result<(), LeadError> {
+        self.inner
+            .record(graph, from, from_theta, to, to_cell, outcome)
+    }
+
+    fn weights(&self) -> Option<&TransitionWeights> {
+        Some(self.inner.weights())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn leads_carry_cells_and_reach_the_target_cell() {
+        let mut g = TransitionGraph::new();
+        let a = g.add_family_with_cells("A", 1, 4).unwrap();
+        let b = g.add_family_with_cells("B", 1, 4).unwrap();
+        g.add_edge(a, b).unwrap();
+        g.add_edge(b, a).unwrap();
+        let s = Augmented::new(&g, WeightConfig::default()).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        let lead = s
+            .lead(&g, a, &[0.1], b, Target::Theta(&[0.8]), &mut rng)
+            .unwrap();
+        assert_eq!(lead.steps.len(), 1);
+        assert_eq!(lead.steps[0].family, b);
+        assert_eq!(lead.steps[0].cell, Some(CellIndex(3)));
+        // Same family, other cell: out and back (no self edge).
+        let back = s
+            .lead(&g, a, &[0.1], a, Target::Cell(CellIndex(2)), &mut rng)
+            .unwrap();
+        assert_eq!(back.steps.len(), 2);
+        assert_eq!(back.steps[1].cell, Some(CellIndex(2)));
+        assert_eq!(
+            back.steps[0],
+            crate::LeadStep {
+                family: b,
+                cell: Some(CellIndex(0))
+            }
+        );
+        // Same vertex: empty.
+        assert!(
+            s.lead(&g, a, &[0.1], a, Target::Cell(CellIndex(0)), &mut rng)
+                .unwrap()
+                .is_empty()
+        );
+        assert!(
+            s.lead(&g, a, &[0.1], a, Target::AnyCell, &mut rng)
+                .unwrap()
+                .is_empty()
+        );
+    }
+
+    #[test]
+    fn any_cell_target_takes_the_cheapest_cell() {
+        let mut g = TransitionGraph::new();
+        let a = g.add_family("A", 0).unwrap();
+        let b = g.add_family_with_cells("B", 1, 3).unwrap();
+        g.add_edge(a, b).unwrap();
+        let cfg = WeightConfig {
+            spread: 0.0,
+            ..Default::default()
+        };
+        let mut s = Augmented::new(&g, cfg).unwrap();
+        s.record(&g, a, &[], b, Some(CellIndex(0)), Outcome::Success)
+            .unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        let lead = s.lead(&g, a, &[], b, Target::AnyCell, &mut rng).unwrap();
+        assert_eq!(lead.steps[0].cell, Some(CellIndex(1)));
+    }
+}

@@ -1,0 +1,28 @@
+#![doc = include_str!("../README.md")]
+//!
+//! # Modules
+//! - [`strategy`]: the [`LeadStrategy`] trait, [`StrategyKind`], [`build_strategy`].
+//! - [`lead`]: [`Lead`], [`LeadStep`], [`Target`].
+//! - [`uniform`], [`dijkstra`], [`augmented`]: the three strategies.
+//! - [`error`]: [`LeadError`], with the typed "no lead" result.
+//!
+//! Inside: the lead graph over (family, cell) vertices, built once per graph
+//! shape, and a Dijkstra with deterministic tie-breaking over it.
+
+pub mod augmented;
+pub mod dijkstra;
+pub mod error;
+pub mod lead;
+mod lead_graph;
+mod search;
+pub mod strategy;
+pub mod uniform;
+mod weighted;
+
+pub use augmented::Augmented;
+pub use dijkstra::Dijkstra;
+pub use error::LeadError;
+pub use lead::{Lead, LeadStep, Target};
+pub use strategy::{LeadStrategy, StrategyKind, UnknownStrategy, build_strategy};
+pub use transition_graph::{CellIndex, FamilyId, Outcome};
+pub use uniform::Uniform;

@@ -1,0 +1,204 @@
+//! Dijkstra over the lead graph with edge costs read from a slice, and
+//! deterministic tie-breaking.
+//!
+//! Ties: vertices are settled in increasing (cost, number of steps, vertex
+//! index) order, and a vertex's predecessor changes only on a strict
+//! improvement of (cost, steps). So among equally cheap paths the one with
+//! fewest steps wins, and among those the one through the earliest-settled,
+//! i.e. lowest-indexed, vertices (vertex index = family id, then cell index).
+//! The result depends only on the graph and the costs.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use petgraph::graph::NodeIndex;
+use petgraph::visit::EdgeRef;
+
+use crate::lead_graph::LeadGraph;
+
+/// A cheapest path: its vertices after the source, and its cost.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Path {
+    pub(crate) vertices: Vec<u32>,
+    pub(crate) cost: f64,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    cost: f64,
+    steps: u32,
+    vertex: u32,
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Entry {
+    /// Reversed, so that `BinaryHeap` pops the smallest (cost, steps, vertex).
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .cost
+            .total_cmp(&self.cost)
+            .then(other.steps.cmp(&self.steps))
+            .then(other.vertex.cmp(&self.vertex))
+    }
+}
+
+const NONE: u32 = u32::MAX;
+
+/// The cheapest path from `source` to the first settled vertex for which
+/// `is_target` holds (not the source itself), or `None` when none is reachable.
+/// `costs[e]` is the cost of lead-graph edge `e`; all costs are finite and positive.
+pub(crate) fn cheapest_path(
+    lead_graph: &LeadGraph,
+    costs: &[f64],
+    source: u32,
+    is_target: impl Fn(u32) -> bool,
+) -> Option<Path> {
+    let graph = lead_graph.graph();
+    let n = graph.node_count();
+    let mut dist = vec![f64::INFINITY; n];
+    let mut steps = vec![u32::MAX; n];
+    let mut pred = vec![NONE; n];
+    let mut settled = vec![false; n];
+    let mut heap = BinaryHeap::new();
+    dist[source as usize] = 0.0;
+    steps[source as usize] = 0;
+    heap.push(Entry {
+        cost: 0.0,
+        steps: 0,
+        vertex: source,
+    });
+    while let Some(Entry {
+        cost,
+        steps: hops,
+        vertex,
+    }) = heap.pop()
+    {
+        let v = vertex as usize;
+        if settled[v] {
+            continue;
+        }
+        settled[v] = true;
+        if vertex != source && is_target(vertex) {
+            let mut vertices = Vec::with_capacity(hops as usize);
+            let mut at = vertex;
+            while at != source {
+                vertices.push(at);
+                at = pred[at as usize];
+            }
+            vertices.reverse();
+            return Some(Path { vertices, cost });
+        }
+        for edge in graph.edges(NodeIndex::new(v)) {
+            let w = edge.target().index();
+            if settled[w] {
+                continue;
+            }
+            let (c, s) = (cost + costs[edge.id().index()], hops + 1);
+            if c < dist[w] || (c == dist[w] && s < steps[w]) {
+                dist[w] = c;
+                steps[w] = s;
+                pred[w] = vertex;
+                heap.push(Entry {
+                    cost: c,
+                    steps: s,
+                    vertex: w as u32,
+                });
+            }
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use transition_graph::{
+        CellIndex, EdgeId, FamilyId, TransitionGraph, TransitionWeights, WeightConfig,
+    };
+
+    /// A -> B -> D, A -> C -> D, A -> D; all families d = 0.
+    fn diamond() -> (TransitionGraph, TransitionWeights) {
+        let mut g = TransitionGraph::new();
+        let f: Vec<_> = ["A", "B", "C", "D"]
+            .iter()
+            .map(|n| g.add_family(*n, 0).unwrap())
+            .collect();
+        g.add_edge(f[0], f[1]).unwrap(); // e0
+        g.add_edge(f[1], f[3]).unwrap(); // e1
+        g.add_edge(f[0], f[2]).unwrap(); // e2
+        g.add_edge(f[2], f[3]).unwrap(); // e3
+        g.add_edge(f[0], f[3]).unwrap(); // e4
+        let w = TransitionWeights::new(&g, WeightConfig::default()).unwrap();
+        (g, w)
+    }
+
+    fn path(lg: &LeadGraph, costs: &[f64], to: u32) -> Option<Path> {
+        cheapest_path(lg, costs, 0, |v| v == to)
+    }
+
+    #[test]
+    fn finds_the_cheapest_path() {
+        let (_, w) = diamond();
+        let lg = LeadGraph::new(&w);
+        let costs = [1.0, 1.0, 0.5, 0.5, 5.0];
+        let p = path(&lg, &costs, 3).unwrap();
+        assert_eq!(p.vertices, vec![2, 3]);
+        assert_eq!(p.cost, 1.0);
+    }
+
+    #[test]
+    fn equal_cost_prefers_fewer_steps_then_lower_index() {
+        let (_, w) = diamond();
+        let lg = LeadGraph::new(&w);
+        // Direct edge costs 2, both two-step paths cost 2: fewest steps wins.
+        assert_eq!(
+            path(&lg, &[1.0, 1.0, 1.0, 1.0, 2.0], 3).unwrap().vertices,
+            vec![3]
+        );
+        // Direct edge dearer: two equal two-step paths, the lower vertex (B) wins.
+        assert_eq!(
+            path(&lg, &[1.0, 1.0, 1.0, 1.0, 3.0], 3).unwrap().vertices,
+            vec![1, 3]
+        );
+    }
+
+    #[test]
+    fn unreachable_is_none_and_source_is_not_a_target() {
+        let (_, w) = diamond();
+        let lg = LeadGraph::new(&w);
+        let costs = w.values();
+        assert!(cheapest_path(&lg, costs, 3, |v| v == 0).is_none());
+        assert!(cheapest_path(&lg, costs, 0, |v| v == 0).is_none());
+    }
+
+    #[test]
+    fn lead_graph_edges_follow_the_weight_order() {
+        let mut g = TransitionGraph::new();
+        let a = g.add_family_with_cells("A", 1, 3).unwrap();
+        let b = g.add_family_with_cells("B", 2, 2).unwrap();
+        g.add_edge(a, b).unwrap();
+        g.add_edge(b, a).unwrap();
+        let w = TransitionWeights::new(&g, WeightConfig::default()).unwrap();
+        let lg = LeadGraph::new(&w);
+        assert_eq!(lg.graph().node_count(), 7);
+        assert_eq!(lg.graph().edge_count(), w.values().len());
+        assert_eq!(lg.vertex(b, CellIndex(2)), 5);
+        assert_eq!(lg.label(5), (b, CellIndex(2)));
+        assert_eq!(lg.family_vertices(b), 3..7);
+        let info = w.table_info(EdgeId(1)).unwrap();
+        let e = petgraph::graph::EdgeIndex::new(info.index(CellIndex(3), CellIndex(1)));
+        let (s, t) = lg.graph().edge_endpoints(e).unwrap();
+        assert_eq!((s.index(), t.index()), (6, 1));
+        assert_eq!(lg.label(1), (FamilyId(0), CellIndex(1)));
+    }
+}

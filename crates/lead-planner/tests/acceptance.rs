@@ -1,0 +1,299 @@
+//! Acceptance tests of issue 4 across the three strategies: avoiding and
+//! returning to a penalised cell pair, Dijkstra = Augmented on one-cell
+//! families, typed "no lead", save -> load through a strategy, and the
+//! monkey-sized graph.
+
+use lead_planner::{
+    Augmented, Dijkstra, LeadError, LeadStrategy, Outcome, StrategyKind, Target, build_strategy,
+};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use transition_graph::{CellIndex, FamilyId, TransitionGraph, TransitionWeights, WeightConfig};
+
+fn rng() -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(4)
+}
+
+/// S (d = 0) -> M (d = 1, 3 cells) -> G (d = 0): the lead's only choice is M's cell.
+fn one_choice() -> (TransitionGraph, [FamilyId; 3]) {
+    let mut g = TransitionGraph::new();
+    let s = g.add_family("S", 0).unwrap();
+    let m = g.add_family_with_cells("M", 1, 3).unwrap();
+    let goal = g.add_family("G", 0).unwrap();
+    g.add_edge(s, m).unwrap();
+    g.add_edge(m, goal).unwrap();
+    (g, [s, m, goal])
+}
+
+fn middle_cell(s: &Augmented, g: &TransitionGraph, f: [FamilyId; 3]) -> CellIndex {
+    let lead = s
+        .lead(g, f[0], &[], f[2], Target::AnyCell, &mut rng())
+        .unwrap();
+    assert_eq!(lead.families().collect::<Vec<_>>(), vec![f[1], f[2]]);
+    lead.steps[0].cell.unwrap()
+}
+
+#[test]
+fn augmented_avoids_a_penalised_pair_then_returns_to_it() {
+    let (g, f) = one_choice();
+    let [s_fam, m, _] = f;
+    let mut s = Augmented::new(&g, WeightConfig::default()).unwrap();
+    // All ties: the lowest cell.
+    assert_eq!(middle_cell(&s, &g, f), CellIndex(0));
+    for _ in 0..5 {
+        s.record(&g, s_fam, &[], m, Some(CellIndex(0)), Outcome::NoTransition)
+            .unwrap();
+        assert_ne!(middle_cell(&s, &g, f), CellIndex(0));
+    }
+    // The alternatives fail too, until they cost more than cell 0: it comes back.
+    let mut rounds = 0;
+    loop {
+        let cell = middle_cell(&s, &g, f);
+        if cell == CellIndex(0) {
+            break;
+        }
+        s.record(&g, s_fam, &[], m, Some(cell), Outcome::NoTransition)
+            .unwrap();
+        rounds += 1;
+        assert!(rounds < 100, "cell 0 was ruled out");
+    }
+    let edge = g.edge(s_fam, m).unwrap();
+    let w = s.weights().unwrap();
+    let w0 = w.weight(edge, CellIndex(0), CellIndex(0)).unwrap();
+    for c in 1..3 {
+        assert!(w.weight(edge, CellIndex(0), CellIndex(c)).unwrap() >= w0);
+    }
+    assert!(w.values().iter().all(|v| v.is_finite()));
+}
+
+/// A random graph whose families all have exactly one cell (d = 0, or d = 1 with one cell).
+fn one_cell_graph(seed: u64) -> TransitionGraph {
+    let mut r = ChaCha8Rng::seed_from_u64(seed);
+    let mut g = TransitionGraph::new();
+    let n = 8;
+    for i in 0..n {
+        if r.random_bool(0.5) {
+            g.add_family(format!("F{i}"), 0).unwrap();
+        } else {
+            g.add_family_with_cells(format!("F{i}"), 1, 1).unwrap();
+        }
+    }
+    for a in 0..n {
+        for b in 0..n {
+            if a != b && r.random_bool(0.3) {
+                g.add_edge(FamilyId(a), FamilyId(b)).unwrap();
+            }
+        }
+    }
+    g
+}
+
+#[test]
+fn dijkstra_and_augmented_agree_when_every_family_has_one_cell() {
+    for seed in 0..10 {
+        let g = one_cell_graph(seed);
+        let cfg = WeightConfig::default();
+        let mut dij = Dijkstra::new(&g, cfg).unwrap();
+        let mut aug = Augmented::new(&g, cfg).unwrap();
+        let mut r = ChaCha8Rng::seed_from_u64(seed + 100);
+        let outcomes = [
+            Outcome::Success,
+            Outcome::PlanningFailed,
+            Outcome::NoTransition,
+        ];
+        let edges: Vec<_> = g.edges().collect();
+        let theta = |f: FamilyId| vec![0.5; g.family(f).unwrap().dim()];
+        for round in 0..30 {
+            if !edges.is_empty() {
+                let (_, a, b) = edges[r.random_range(0..edges.len())];
+                let o = outcomes[r.random_range(0..3)];
+                let cell = r.random_bool(0.5).then_some(CellIndex(0));
+                dij.record(&g, a, &theta(a), b, cell, o).unwrap();
+                aug.record(&g, a, &theta(a), b, cell, o).unwrap();
+            }
+            if round % 5 != 0 {
+                continue;
+            }
+            for from in 0..g.family_count() as u32 {
+                for to in 0..g.family_count() as u32 {
+                    let (from, to) = (FamilyId(from), FamilyId(to));
+                    let t = theta(to);
+                    let d = dij.lead(&g, from, &theta(from), to, Target::Theta(&t), &mut r);
+                    let a = aug.lead(&g, from, &theta(from), to, Target::Theta(&t), &mut r);
+                    match (d, a) {
+                        (Ok(d), Ok(a)) => {
+                            assert_eq!(
+                                d.families().collect::<Vec<_>>(),
+                                a.families().collect::<Vec<_>>()
+                            );
+                            assert_eq!(d.cost, a.cost);
+                            assert_eq!(d.is_empty(), from == to);
+                        }
+                        (Err(d), Err(a)) => assert!(d.is_no_lead() && a.is_no_lead()),
+                        (d, a) => panic!("disagree: {d:?} vs {a:?}"),
+                    }
+                }
+            }
+        }
+        assert_eq!(
+            dij.weights().unwrap().values(),
+            aug.weights().unwrap().values()
+        );
+    }
+}
+
+#[test]
+fn unreachable_destination_is_a_typed_no_lead() {
+    let (g, [s, m, goal]) = one_choice();
+    for kind in [StrategyKind::Dijkstra, StrategyKind::Augmented] {
+        let strategy = build_strategy(kind, &g, WeightConfig::default()).unwrap();
+        let err = strategy
+            .lead(&g, goal, &[], s, Target::AnyCell, &mut rng())
+            .unwrap_err();
+        assert!(
+            matches!(err, LeadError::NoLead { from, to } if from == goal && to == s),
+            "{err:?}"
+        );
+        assert!(!g.is_reachable(goal, s).unwrap());
+        assert!(g.is_reachable(s, goal).unwrap());
+        // Bad input is an error, not a panic.
+        assert!(
+            strategy
+                .lead(&g, m, &[f64::NAN], goal, Target::AnyCell, &mut rng())
+                .is_err()
+        );
+        assert!(
+            strategy
+                .lead(&g, FamilyId(7), &[], goal, Target::AnyCell, &mut rng())
+                .is_err()
+        );
+        assert!(
+            strategy
+                .lead(&g, s, &[], m, Target::Cell(CellIndex(3)), &mut rng())
+                .is_err()
+        );
+        assert!(
+            strategy
+                .lead(&g, s, &[], m, Target::Theta(&[1.5]), &mut rng())
+                .is_err()
+        );
+    }
+}
+
+#[test]
+fn strategies_refuse_another_graph() {
+    let (g, [s, _, goal]) = one_choice();
+    let (mut other, _) = one_choice();
+    other.add_family("extra", 0).unwrap();
+    let mut aug = Augmented::new(&g, WeightConfig::default()).unwrap();
+    assert!(matches!(
+        aug.lead(&other, s, &[], goal, Target::AnyCell, &mut rng()),
+        Err(LeadError::GraphMismatch { .. })
+    ));
+    assert!(
+        aug.record(&other, s, &[], FamilyId(1), None, Outcome::Success)
+            .is_err()
+    );
+    assert!(
+        aug.record(&g, s, &[], goal, None, Outcome::Success)
+            .is_err()
+    ); // no edge S -> G
+}
+
+#[test]
+fn learnt_weights_save_load_and_drive_a_new_strategy() {
+    let (g, f) = one_choice();
+    let mut s = Augmented::new(&g, WeightConfig::default()).unwrap();
+    s.record(
+        &g,
+        f[0],
+        &[],
+        f[1],
+        Some(CellIndex(0)),
+        Outcome::NoTransition,
+    )
+    .unwrap();
+    s.record(&g, f[1], &[0.9], f[2], None, Outcome::Success)
+        .unwrap();
+    let text = s.weights().unwrap().to_toml(&g).unwrap();
+    let loaded = TransitionWeights::from_toml(&g, &text).unwrap();
+    assert_eq!(&loaded, s.weights().unwrap());
+    let again = Augmented::with_weights(&g, loaded.clone()).unwrap();
+    assert_eq!(middle_cell(&again, &g, f), middle_cell(&s, &g, f));
+    assert!(matches!(
+        Dijkstra::with_weights(&g, loaded),
+        Err(LeadError::WrongLayout { .. })
+    ));
+    let mut d = Dijkstra::new(&g, WeightConfig::default()).unwrap();
+    d.record(
+        &g,
+        f[0],
+        &[],
+        f[1],
+        Some(CellIndex(2)),
+        Outcome::PlanningFailed,
+    )
+    .unwrap();
+    let json = d.weights().unwrap().to_json(&g).unwrap();
+    let back = TransitionWeights::from_json(&g, &json).unwrap();
+    assert_eq!(&back, d.weights().unwrap());
+    Dijkstra::with_weights(&g, back).unwrap();
+}
+
+/// The 12-bar long monkey's shape: Left/Right_Bar1..12 (d = 1) and Base_Goal,
+/// hand-over-hand edges between bars at most 3 apart, goal reached from bars 11 and 12.
+fn monkey12() -> (TransitionGraph, FamilyId, FamilyId) {
+    let mut g = TransitionGraph::new();
+    let left: Vec<_> = (1..=12)
+        .map(|k| g.add_family(format!("Left_Bar{k}"), 1).unwrap())
+        .collect();
+    let right: Vec<_> = (1..=12)
+        .map(|k| g.add_family(format!("Right_Bar{k}"), 1).unwrap())
+        .collect();
+    let goal = g.add_family("Base_Goal", 1).unwrap();
+    for i in 0..12usize {
+        for j in 0..12usize {
+            if i.abs_diff(j) <= 3 {
+                g.add_edge(left[i], right[j]).unwrap();
+                g.add_edge(right[i], left[j]).unwrap();
+            }
+        }
+    }
+    for k in [10, 11] {
+        g.add_edge(left[k], goal).unwrap();
+        g.add_edge(right[k], goal).unwrap();
+    }
+    (g, right[0], goal)
+}
+
+#[test]
+fn monkey_sized_leads_cross_the_bars() {
+    let (g, start, goal) = monkey12();
+    assert_eq!(g.family_count(), 25);
+    assert!((140..=160).contains(&g.edge_count()));
+    let mut aug = Augmented::new(&g, WeightConfig::default()).unwrap();
+    let lead = aug
+        .lead(&g, start, &[0.5], goal, Target::Theta(&[0.5]), &mut rng())
+        .unwrap();
+    // Bar 1 -> 4 -> 7 -> 10 -> 11 or 12 -> goal: at least 5 steps.
+    assert!(lead.len() >= 5, "{lead:?}");
+    assert_eq!(lead.steps.last().unwrap().family, goal);
+    assert_eq!(lead.steps.last().unwrap().cell, Some(CellIndex(5)));
+    // Learning changes the lead without rebuilding anything.
+    let first = lead.steps[0];
+    for _ in 0..10 {
+        aug.record(
+            &g,
+            start,
+            &[0.5],
+            first.family,
+            first.cell,
+            Outcome::NoTransition,
+        )
+        .unwrap();
+    }
+    let next = aug
+        .lead(&g, start, &[0.5], goal, Target::Theta(&[0.5]), &mut rng())
+        .unwrap();
+    assert_ne!(next.steps[0], first);
+}
