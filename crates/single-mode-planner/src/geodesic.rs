@@ -1,0 +1,364 @@
+//! The discrete geodesic (DESIGN §3.2): walk from `a` toward `b` in steps of `delta`,
+//! projecting every step onto the manifold and checking it, so that the states walked form
+//! a path that passes [`check_path`](crate::check_path) in either direction.
+
+use crate::space::Space;
+use crate::stats::WorkCounters;
+use crate::validity::StateValidity;
+use constraint_manifold::{Constraint, Projector};
+use thiserror::Error;
+
+/// Settings of the discrete geodesic.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GeodesicConfig {
+    /// Ambient step toward the target before projection (default 0.05, as OMPL).
+    pub delta: f64,
+    /// Slack factor, > 1 (default 2.0, as OMPL): a step may be at most `lambda * delta`
+    /// long and the walk at most `lambda * d(a, b)`.
+    pub lambda: f64,
+    /// Spacing of the validity checks on the straight segment between consecutive states
+    /// (default `delta / 2`, i.e. the midpoint of a `delta`-long hop).
+    pub resolution: f64,
+}
+
+impl Default for GeodesicConfig {
+    fn default() -> Self {
+        Self {
+            delta: 0.05,
+            lambda: 2.0,
+            resolution: 0.025,
+        }
+    }
+}
+
+/// An unusable [`GeodesicConfig`].
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum GeodesicConfigError {
+    /// `delta` must be finite and > 0.
+    #[error("geodesic delta must be finite and > 0, got {0}")]
+    Delta(f64),
+    /// `lambda` must be finite and > 1.
+    #[error("geodesic lambda must be finite and > 1, got {0}")]
+    Lambda(f64),
+    /// `resolution` must be finite and > 0.
+    #[error("geodesic resolution must be finite and > 0, got {0}")]
+    Resolution(f64),
+}
+
+impl GeodesicConfig {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), GeodesicConfigError> {
+        if !(self.delta.is_finite() && self.delta > 0.0) {
+            return Err(GeodesicConfigError::Delta(self.delta));
+        }
+        if !(self.lambda.is_finite() && self.lambda > 1.0) {
+            return Err(GeodesicConfigError::Lambda(self.lambda));
+        }
+        if !(self.resolution.is_finite() && self.resolution > 0.0) {
+            return Err(GeodesicConfigError::Resolution(self.resolution));
+        }
+        Ok(())
+    }
+
+    /// Longest distance allowed between consecutive states: `lambda * delta`.
+    pub fn max_step(&self) -> f64 {
+        self.lambda * self.delta
+    }
+}
+
+/// Why a walk stopped short of its target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
+pub enum GeodesicStop {
+    /// Projection of the next step failed.
+    #[error("projection failed")]
+    ProjectionFailed,
+    /// The next state left the bounds.
+    #[error("state out of bounds")]
+    OutOfBounds,
+    /// The next state, or the segment to it, is invalid.
+    #[error("state or segment invalid")]
+    Invalid,
+    /// Projection moved the state more than `lambda * delta` from the previous one.
+    #[error("step longer than lambda * delta")]
+    StepTooLong,
+    /// The walked length exceeded `lambda * d(a, b)`.
+    #[error("walk longer than lambda * d(a, b)")]
+    TooLong,
+    /// The distance to the target did not shrink.
+    #[error("no progress toward the target")]
+    NoProgress,
+    /// Within `delta` of the target, but the target is off the manifold.
+    #[error("target off the manifold")]
+    TargetOffManifold,
+}
+
+/// How a walk ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WalkEnd {
+    /// The target was reached; it is the last state appended (none when `a == b`).
+    Reached,
+    /// The requested length limit was walked (the target is farther).
+    LengthLimit,
+    /// The walk stopped; the states appended so far are all good.
+    Stopped(GeodesicStop),
+}
+
+/// Summary of one walk.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Walk {
+    /// How it ended.
+    pub end: WalkEnd,
+    /// States appended to the output (each `dim` values).
+    pub states: usize,
+    /// Length walked (sum of the distances between consecutive states, from `a`).
+    pub length: f64,
+}
+
+/// A walk that did not reach its target, from [`discrete_geodesic`].
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("geodesic stopped after {} states: {reason}", walked.len())]
+pub struct GeodesicFailure {
+    /// Why it stopped.
+    pub reason: GeodesicStop,
+    /// The states walked, `a` first (all of them good).
+    pub walked: Vec<Vec<f64>>,
+}
+
+/// The discrete-geodesic walker with its scratch buffers (reuse one per planner: walks
+/// then do not allocate).
+#[derive(Debug, Clone, Default)]
+pub struct Geodesic {
+    config: GeodesicConfig,
+    prev: Vec<f64>,
+    next: Vec<f64>,
+    mid: Vec<f64>,
+}
+
+impl Geodesic {
+    /// A walker with the given settings, after validating them.
+    pub fn new(config: GeodesicConfig) -> Result<Self, GeodesicConfigError> {
+        config.validate()?;
+        Ok(Self {
+            config,
+            ..Self::default()
+        })
+    }
+
+    /// The settings in use.
+    pub fn config(&self) -> &GeodesicConfig {
+        &self.config
+    }
+
+    /// Walks from `from` toward `to`, appending every state after `from` to `out` (flat,
+    /// `dim` values per state), and stops when `to` is reached (appending `to` itself,
+    /// bit for bit, after checking the final hop), when `max_length` has been walked
+    /// (`f64::INFINITY` for no limit), or at the first failure (DESIGN §3.2).
+    ///
+    /// `from` is taken as good (on the manifold, valid, in bounds): it is a node the caller
+    /// already checked. Every appended state is on the manifold, in bounds and valid, at
+    /// most `lambda * delta` from its predecessor, and the straight segment to it is
+    /// valid at `resolution`. Dimensions must agree (`from`, `to`, space and constraint).
+    #[allow(clippy::too_many_arguments)]
+    pub fn walk<C, V>(
+        &mut self,
+        constraint: &C,
+        validity: &V,
+        space: &Space,
+        projector: &mut Projector,
+        from: &[f64],
+        to: &[f64],
+        max_length: f64,
+        out: &mut Vec<f64>,
+        work: &mut WorkCounters,
+    ) -> Walk
+    where
+        C: Constraint + ?Sized,
+        V: StateValidity + ?Sized,
+    {
+        work.geodesic_calls += 1;
+        let GeodesicConfig {
+            delta,
+            lambda,
+            resolution,
+        } = self.config;
+        let n = from.len();
+        self.prev.clear();
+        self.prev.extend_from_slice(from);
+        self.next.resize(n, 0.0);
+        self.mid.resize(n, 0.0);
+        let d_ab = space.distance(from, to);
+        let max_total = lambda * d_ab;
+        let max_step = lambda * delta;
+        let mut dist = d_ab;
+        let mut total = 0.0;
+        let mut states = 0;
+        let stop = |reason, states, length| Walk {
+            end: WalkEnd::Stopped(reason),
+            states,
+            length,
+        };
+        if d_ab == 0.0 {
+            return Walk {
+                end: WalkEnd::Reached,
+                states: 0,
+                length: 0.0,
+            };
+        }
+        loop {
+            if dist <= delta {
+                // Final hop onto the target itself, checked like every other hop.
+                if !projector.satisfies(constraint, to) {
+                    return stop(GeodesicStop::TargetOffManifold, states, total);
+                }
+                if !space.contains(to) {
+                    return stop(GeodesicStop::OutOfBounds, states, total);
+                }
+                work.validity_checks += 1;
+                if !validity.is_valid(to)
+                    || !segment_valid(
+                        validity,
+                        space,
+                        &self.prev,
+                        to,
+                        dist,
+                        resolution,
+                        &mut self.mid,
+                        work,
+                    )
+                {
+                    return stop(GeodesicStop::Invalid, states, total);
+                }
+                out.extend_from_slice(to);
+                return Walk {
+                    end: WalkEnd::Reached,
+                    states: states + 1,
+                    length: total + dist,
+                };
+            }
+            if total >= max_length {
+                return Walk {
+                    end: WalkEnd::LengthLimit,
+                    states,
+                    length: total,
+                };
+            }
+            space.interpolate(&self.prev, to, delta / dist, &mut self.next);
+            if projector.project(constraint, &mut self.next).is_err() {
+                return stop(GeodesicStop::ProjectionFailed, states, total);
+            }
+            if !space.contains(&self.next) {
+                return stop(GeodesicStop::OutOfBounds, states, total);
+            }
+            let step = space.distance(&self.prev, &self.next);
+            if step > max_step {
+                return stop(GeodesicStop::StepTooLong, states, total);
+            }
+            if total + step > max_total {
+                return stop(GeodesicStop::TooLong, states, total);
+            }
+            let d_new = space.distance(&self.next, to);
+            if !(d_new < dist) {
+                return stop(GeodesicStop::NoProgress, states, total);
+            }
+            work.validity_checks += 1;
+            if !validity.is_valid(&self.next)
+                || !segment_valid(
+                    validity,
+                    space,
+                    &self.prev,
+                    &self.next,
+                    step,
+                    resolution,
+                    &mut self.mid,
+                    work,
+                )
+            {
+                return stop(GeodesicStop::Invalid, states, total);
+            }
+            out.extend_from_slice(&self.next);
+            std::mem::swap(&mut self.prev, &mut self.next);
+            total += step;
+            dist = d_new;
+            states += 1;
+        }
+    }
+}
+
+/// Whether the interior points of the straight segment `a`-`b` (of length `len`), spaced at
+/// most `resolution` apart, are valid. The endpoints are not checked.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn segment_valid<V: StateValidity + ?Sized>(
+    validity: &V,
+    space: &Space,
+    a: &[f64],
+    b: &[f64],
+    len: f64,
+    resolution: f64,
+    mid: &mut [f64],
+    work: &mut WorkCounters,
+) -> bool {
+    let pieces = (len / resolution).ceil();
+    if !(pieces > 1.0) {
+        return true;
+    }
+    let pieces = pieces.min(1e6) as usize;
+    for i in 1..pieces {
+        space.interpolate(a, b, i as f64 / pieces as f64, mid);
+        work.validity_checks += 1;
+        if !validity.is_valid(mid) {
+            return false;
+        }
+    }
+    true
+}
+
+/// Convenience wrapper: the full discrete geodesic from `a` to `b`, `a` and `b` included,
+/// or the states walked before it stopped. `a` is assumed good (see [`Geodesic::walk`]).
+pub fn discrete_geodesic<C, V>(
+    constraint: &C,
+    validity: &V,
+    space: &Space,
+    projector: &mut Projector,
+    config: GeodesicConfig,
+    a: &[f64],
+    b: &[f64],
+) -> Result<Vec<Vec<f64>>, GeodesicFailure>
+where
+    C: Constraint + ?Sized,
+    V: StateValidity + ?Sized,
+{
+    let mut g = Geodesic {
+        config,
+        ..Geodesic::default()
+    };
+    let mut flat = Vec::new();
+    let mut work = WorkCounters::default();
+    let walk = g.walk(
+        constraint,
+        validity,
+        space,
+        projector,
+        a,
+        b,
+        f64::INFINITY,
+        &mut flat,
+        &mut work,
+    );
+    let n = a.len().max(1);
+    let mut states = vec![a.to_vec()];
+    states.extend(flat.chunks(n).map(<[f64]>::to_vec));
+    match walk.end {
+        WalkEnd::Reached => {
+            if walk.states == 0 {
+                states.push(b.to_vec());
+            }
+            Ok(states)
+        }
+        WalkEnd::LengthLimit => unreachable!("no length limit was set"),
+        WalkEnd::Stopped(reason) => Err(GeodesicFailure {
+            reason,
+            walked: states,
+        }),
+    }
+}

@@ -1,0 +1,141 @@
+//! [`Space`]: the ambient configuration space of a leaf — its box, its (weighted
+//! Euclidean) distance and straight-line interpolation.
+
+use constraint_manifold::Bounds;
+use thiserror::Error;
+
+/// Why a [`Space`] cannot be built.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SpaceError {
+    /// The weights do not have one entry per coordinate.
+    #[error("{weights} distance weights for a {dim}-dimensional space")]
+    WeightCount {
+        /// Entries given.
+        weights: usize,
+        /// Dimension of the bounds.
+        dim: usize,
+    },
+    /// A weight is not finite and strictly positive.
+    #[error("distance weight {index} must be finite and > 0, got {value}")]
+    BadWeight {
+        /// The coordinate.
+        index: usize,
+        /// Its weight.
+        value: f64,
+    },
+}
+
+/// The ambient space of a leaf: a box and the distance
+/// `d(a, b) = sqrt(sum_i w_i (a_i - b_i)^2)` (all weights 1 by default).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Space {
+    bounds: Bounds,
+    weights: Option<Vec<f64>>,
+}
+
+impl Space {
+    /// The space of `bounds` with the plain Euclidean distance.
+    pub fn new(bounds: Bounds) -> Self {
+        Self {
+            bounds,
+            weights: None,
+        }
+    }
+
+    /// The space of `bounds` with per-coordinate distance weights (each finite and > 0).
+    pub fn with_weights(bounds: Bounds, weights: Vec<f64>) -> Result<Self, SpaceError> {
+        if weights.len() != bounds.dim() {
+            return Err(SpaceError::WeightCount {
+                weights: weights.len(),
+                dim: bounds.dim(),
+            });
+        }
+        if let Some((index, &value)) = weights
+            .iter()
+            .enumerate()
+            .find(|(_, w)| !(w.is_finite() && **w > 0.0))
+        {
+            return Err(SpaceError::BadWeight { index, value });
+        }
+        let unit = weights.iter().all(|&w| w == 1.0);
+        Ok(Self {
+            bounds,
+            weights: (!unit).then_some(weights),
+        })
+    }
+
+    /// Number of coordinates.
+    pub fn dim(&self) -> usize {
+        self.bounds.dim()
+    }
+
+    /// The box.
+    pub fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+
+    /// The distance weights, `None` when all are 1.
+    pub fn weights(&self) -> Option<&[f64]> {
+        self.weights.as_deref()
+    }
+
+    /// Whether `q` lies in the box.
+    pub fn contains(&self, q: &[f64]) -> bool {
+        self.bounds.contains(q)
+    }
+
+    /// Squared distance between `a` and `b` (same length assumed).
+    #[inline]
+    pub fn distance_sq(&self, a: &[f64], b: &[f64]) -> f64 {
+        match &self.weights {
+            None => a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum(),
+            Some(w) => a
+                .iter()
+                .zip(b)
+                .zip(w)
+                .map(|((x, y), w)| w * (x - y) * (x - y))
+                .sum(),
+        }
+    }
+
+    /// Distance between `a` and `b`.
+    #[inline]
+    pub fn distance(&self, a: &[f64], b: &[f64]) -> f64 {
+        self.distance_sq(a, b).sqrt()
+    }
+
+    /// Writes `a + t (b - a)` into `out` (straight line in the ambient space).
+    #[inline]
+    pub fn interpolate(&self, a: &[f64], b: &[f64], t: f64, out: &mut [f64]) {
+        for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+            *o = x + t * (y - x);
+        }
+    }
+
+    /// Length of the box's diagonal under this distance (OMPL's "maximum extent").
+    pub fn extent(&self) -> f64 {
+        self.distance(self.bounds.lower(), self.bounds.upper())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn distance_interpolation_and_weights() {
+        let s = Space::new(Bounds::cube(2, -1.0, 1.0).unwrap());
+        assert!((s.distance(&[0.0, 0.0], &[3.0, 4.0]) - 5.0).abs() < 1e-12);
+        let mut m = [0.0; 2];
+        s.interpolate(&[0.0, 0.0], &[2.0, 4.0], 0.25, &mut m);
+        assert_eq!(m, [0.5, 1.0]);
+        assert!((s.extent() - 8f64.sqrt()).abs() < 1e-12);
+        let w = Space::with_weights(Bounds::cube(2, -1.0, 1.0).unwrap(), vec![4.0, 1.0]).unwrap();
+        assert!((w.distance(&[0.0, 0.0], &[1.0, 0.0]) - 2.0).abs() < 1e-12);
+        assert!(Space::with_weights(Bounds::cube(2, -1.0, 1.0).unwrap(), vec![1.0]).is_err());
+        assert!(Space::with_weights(Bounds::cube(2, -1.0, 1.0).unwrap(), vec![1.0, 0.0]).is_err());
+        let unit =
+            Space::with_weights(Bounds::cube(2, -1.0, 1.0).unwrap(), vec![1.0, 1.0]).unwrap();
+        assert!(unit.weights().is_none());
+    }
+}
