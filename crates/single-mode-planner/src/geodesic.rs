@@ -362,3 +362,182 @@ where
         }),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::path_check::{PathCheck, check_path};
+    use crate::validity::AlwaysValid;
+    use constraint_manifold::Bounds;
+    use constraint_manifold::example_constraints::Sphere;
+
+    fn cube3() -> Space {
+        Space::new(Bounds::cube(3, -2.0, 2.0).unwrap())
+    }
+
+    /// Parallel planes z = j * spacing (F = sin(pi z / spacing)).
+    struct Planes(f64);
+    impl Constraint for Planes {
+        fn ambient_dim(&self) -> usize {
+            3
+        }
+        fn codim(&self) -> usize {
+            1
+        }
+        fn function(&self, q: &[f64], out: &mut [f64]) {
+            out[0] = (std::f64::consts::PI * q[2] / self.0).sin();
+        }
+        fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+            let k = std::f64::consts::PI / self.0;
+            out[0] = 0.0;
+            out[1] = 0.0;
+            out[2] = k * (k * q[2]).cos();
+        }
+    }
+
+    #[test]
+    fn reaches_the_target_on_the_manifold() {
+        let s = Sphere::unit(3);
+        let mut p = Projector::default();
+        let cfg = GeodesicConfig::default();
+        let a = [1.0, 0.0, 0.0];
+        let b = [0.0, 0.6, 0.8];
+        let path = discrete_geodesic(&s, &AlwaysValid, &cube3(), &mut p, cfg, &a, &b).unwrap();
+        assert_eq!(path.first().unwrap(), &a.to_vec());
+        assert_eq!(path.last().unwrap(), &b.to_vec());
+        assert!(path.len() > 20);
+        for q in &path {
+            assert!(p.satisfies(&s, q));
+        }
+        let check = PathCheck::default();
+        assert_eq!(
+            check_path(&s, &AlwaysValid, &cube3(), &check, &path),
+            Ok(())
+        );
+        let mut back = path.clone();
+        back.reverse();
+        assert_eq!(
+            check_path(&s, &AlwaysValid, &cube3(), &check, &back),
+            Ok(())
+        );
+    }
+
+    #[test]
+    fn stops_on_an_obstacle_with_only_good_states() {
+        let s = Sphere::unit(3);
+        let mut p = Projector::default();
+        let wall = |q: &[f64]| !(q[1] > 0.4 && q[1] < 0.5);
+        let a = [1.0, 0.0, 0.0];
+        let b = [0.0, 1.0, 0.0];
+        let e = discrete_geodesic(
+            &s,
+            &wall,
+            &cube3(),
+            &mut p,
+            GeodesicConfig::default(),
+            &a,
+            &b,
+        )
+        .unwrap_err();
+        assert_eq!(e.reason, GeodesicStop::Invalid);
+        assert!(e.walked.len() > 3);
+        assert!(e.walked.iter().all(|q| q[1] <= 0.4));
+        let check = PathCheck::default();
+        assert_eq!(check_path(&s, &wall, &cube3(), &check, &e.walked), Ok(()));
+    }
+
+    #[test]
+    fn refuses_to_jump_between_sheets() {
+        // Planes 0.09 apart: one ambient step of 0.05 lands nearer the next plane, and the
+        // projection jumps 0.09 > lambda * delta = 0.075.
+        let planes = Planes(0.09);
+        let mut p = Projector::default();
+        let cfg = GeodesicConfig {
+            lambda: 1.5,
+            ..GeodesicConfig::default()
+        };
+        let e = discrete_geodesic(
+            &planes,
+            &AlwaysValid,
+            &cube3(),
+            &mut p,
+            cfg,
+            &[0.0, 0.0, 0.0],
+            &[0.0, 0.0, 0.27],
+        )
+        .unwrap_err();
+        assert_eq!(e.reason, GeodesicStop::StepTooLong);
+        assert_eq!(e.walked.len(), 1);
+    }
+
+    #[test]
+    fn fails_without_progress_and_on_off_manifold_targets() {
+        let s = Sphere::unit(3);
+        let mut p = Projector::default();
+        let cfg = GeodesicConfig::default();
+        // Antipodes: the straight line passes through the centre; steps project back.
+        let e = discrete_geodesic(
+            &s,
+            &AlwaysValid,
+            &cube3(),
+            &mut p,
+            cfg,
+            &[0.0, 0.0, -1.0],
+            &[0.0, 0.0, 1.0],
+        )
+        .unwrap_err();
+        assert_eq!(e.reason, GeodesicStop::NoProgress);
+        let e = discrete_geodesic(
+            &s,
+            &AlwaysValid,
+            &cube3(),
+            &mut p,
+            cfg,
+            &[1.0, 0.0, 0.0],
+            &[1.0, 0.04, 0.0],
+        )
+        .unwrap_err();
+        assert_eq!(e.reason, GeodesicStop::TargetOffManifold);
+    }
+
+    #[test]
+    fn length_limit_and_counters() {
+        let s = Sphere::unit(3);
+        let mut p = Projector::default();
+        let mut g = Geodesic::new(GeodesicConfig::default()).unwrap();
+        let mut out = Vec::new();
+        let mut work = WorkCounters::default();
+        let w = g.walk(
+            &s,
+            &AlwaysValid,
+            &cube3(),
+            &mut p,
+            &[1.0, 0.0, 0.0],
+            &[-0.6, 0.8, 0.0],
+            0.3,
+            &mut out,
+            &mut work,
+        );
+        assert_eq!(w.end, WalkEnd::LengthLimit);
+        assert!(w.length >= 0.3 && w.length < 0.3 + 0.1);
+        assert_eq!(out.len(), 3 * w.states);
+        assert_eq!(work.geodesic_calls, 1);
+        assert!(work.validity_checks >= w.states as u64);
+        assert!(
+            GeodesicConfig {
+                lambda: 1.0,
+                ..Default::default()
+            }
+            .validate()
+            .is_err()
+        );
+        assert!(
+            GeodesicConfig {
+                delta: 0.0,
+                ..Default::default()
+            }
+            .validate()
+            .is_err()
+        );
+    }
+}

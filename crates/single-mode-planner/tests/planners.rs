@@ -1,0 +1,268 @@
+//! Integration tests of the planners on OMPL's parity problems: they solve with fixed seeds,
+//! paths pass `check_path` in path order (and reversed), a seed gives the same path bit for
+//! bit, the PRM grows one roadmap across queries, and bad queries are typed failures.
+
+use constraint_manifold::{Constraint, Projector, sample_on_manifold};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use single_mode_planner::parity::{self, ParityProblem};
+use single_mode_planner::{
+    Budget, Endpoint, EndpointFault, PathCheck, PlanFailure, Prm, PrmConfig, RrtConnect,
+    RrtConnectConfig, SingleModePath, StateValidity, check_path,
+};
+
+fn rrt<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, seed: u64) -> SingleModePath {
+    let mut planner = RrtConnect::new(RrtConnectConfig::default()).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    planner
+        .query(
+            &p.constraint,
+            &p.validity,
+            &p.space,
+            &mut Projector::default(),
+            &p.start,
+            &p.goal,
+            &Budget::default(),
+            &mut rng,
+        )
+        .unwrap()
+}
+
+fn prm<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, seed: u64) -> SingleModePath {
+    let mut planner = Prm::new(PrmConfig::default()).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    planner
+        .query(
+            &p.constraint,
+            &p.validity,
+            &p.space,
+            &mut Projector::default(),
+            &p.start,
+            &p.goal,
+            &Budget::default(),
+            &mut rng,
+        )
+        .unwrap()
+}
+
+fn assert_good<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, path: &SingleModePath) {
+    assert_eq!(path.states.first(), Some(&p.start));
+    assert_eq!(path.states.last(), Some(&p.goal));
+    let check = PathCheck::default();
+    assert_eq!(
+        check_path(&p.constraint, &p.validity, &p.space, &check, &path.states),
+        Ok(())
+    );
+    let back: Vec<_> = path.states.iter().rev().cloned().collect();
+    assert_eq!(
+        check_path(&p.constraint, &p.validity, &p.space, &check, &back),
+        Ok(())
+    );
+    assert!(path.stats.projections > 0 && path.stats.geodesic_calls > 0);
+}
+
+#[test]
+fn rrt_connect_solves_sphere_and_chain() {
+    let sphere = parity::sphere();
+    let chain = parity::chain(5).unwrap();
+    for seed in 0..5 {
+        assert_good(&sphere, &rrt(&sphere, seed));
+        assert_good(&chain, &rrt(&chain, seed));
+    }
+}
+
+#[test]
+fn prm_solves_sphere_and_chain() {
+    let sphere = parity::sphere();
+    let chain = parity::chain(5).unwrap();
+    for seed in 0..5 {
+        assert_good(&sphere, &prm(&sphere, seed));
+        assert_good(&chain, &prm(&chain, seed));
+    }
+}
+
+#[test]
+fn longer_chains_solve() {
+    let chain = parity::chain(8).unwrap();
+    assert_good(&chain, &rrt(&chain, 1));
+    assert_good(&chain, &prm(&chain, 1));
+}
+
+#[test]
+fn same_seed_same_path_bit_for_bit() {
+    let sphere = parity::sphere();
+    let (a, b) = (rrt(&sphere, 7), rrt(&sphere, 7));
+    assert_eq!(a.states, b.states);
+    assert_eq!(a.stats, b.stats);
+    let (a, b) = (prm(&sphere, 7), prm(&sphere, 7));
+    assert_eq!(a.states, b.states);
+    assert_eq!(a.stats, b.stats);
+    assert_ne!(rrt(&sphere, 8).states, rrt(&sphere, 7).states);
+}
+
+#[test]
+fn prm_second_query_grows_the_same_roadmap() {
+    let p = parity::sphere();
+    let mut planner = Prm::new(PrmConfig::default()).unwrap();
+    let mut projector = Projector::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let first = planner
+        .query(
+            &p.constraint,
+            &p.validity,
+            &p.space,
+            &mut projector,
+            &p.start,
+            &p.goal,
+            &Budget::default(),
+            &mut rng,
+        )
+        .unwrap();
+    assert_good(&p, &first);
+    let roadmap = planner.roadmap().unwrap();
+    let nodes = roadmap.node_count();
+    let edges = roadmap.edge_count();
+    let old: Vec<Vec<f64>> = (0..nodes).map(|i| roadmap.node(i).to_vec()).collect();
+    assert_eq!(first.stats.roadmap_nodes, nodes);
+
+    // Same endpoints: answered from the roadmap, no sampling.
+    let again = planner
+        .query(
+            &p.constraint,
+            &p.validity,
+            &p.space,
+            &mut projector,
+            &p.goal,
+            &p.start,
+            &Budget::default(),
+            &mut rng,
+        )
+        .unwrap();
+    assert_eq!(again.stats.samples, 0);
+    assert_eq!(planner.roadmap().unwrap().node_count(), nodes);
+
+    // New endpoints on the leaf: inserted into the same roadmap, which grows.
+    let bounds = p.space.bounds().clone();
+    let mut new_ends = Vec::new();
+    while new_ends.len() < 2 {
+        let mut q = vec![0.0; 3];
+        sample_on_manifold(&p.constraint, &mut projector, &bounds, &mut rng, 10, &mut q).unwrap();
+        if p.validity.is_valid(&q) {
+            new_ends.push(q);
+        }
+    }
+    let third = planner
+        .query(
+            &p.constraint,
+            &p.validity,
+            &p.space,
+            &mut projector,
+            &new_ends[0],
+            &new_ends[1],
+            &Budget::default(),
+            &mut rng,
+        )
+        .unwrap();
+    assert_eq!(third.states.first(), Some(&new_ends[0]));
+    assert_eq!(third.states.last(), Some(&new_ends[1]));
+    let roadmap = planner.roadmap().unwrap();
+    assert!(roadmap.node_count() >= nodes + 2);
+    assert!(roadmap.edge_count() > edges);
+    for (i, q) in old.iter().enumerate() {
+        assert_eq!(roadmap.node(i), q.as_slice(), "node {i} changed");
+    }
+    assert!(third.stats.samples < first.stats.samples.max(1) * 10);
+    let total = planner.total_stats();
+    assert_eq!(
+        total.samples,
+        first.stats.samples + again.stats.samples + third.stats.samples
+    );
+}
+
+#[test]
+fn bad_queries_are_typed_failures() {
+    let p = parity::sphere();
+    let mut planner = RrtConnect::new(RrtConnectConfig::default()).unwrap();
+    let mut prm = Prm::new(PrmConfig::default()).unwrap();
+    let mut projector = Projector::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let budget = Budget::default();
+    let validity: &dyn StateValidity = &p.validity;
+    let mut run = |start: &[f64], goal: &[f64], budget: &Budget| {
+        let a = planner.query(
+            &p.constraint,
+            validity,
+            &p.space,
+            &mut projector,
+            start,
+            goal,
+            budget,
+            &mut rng,
+        );
+        let b = prm.query(
+            &p.constraint,
+            validity,
+            &p.space,
+            &mut projector,
+            start,
+            goal,
+            budget,
+            &mut rng,
+        );
+        (a.unwrap_err(), b.unwrap_err())
+    };
+    let (a, b) = run(&[0.0, 0.0, 1.1], &p.goal, &budget);
+    for e in [a, b] {
+        assert!(matches!(
+            e,
+            PlanFailure::BadEndpoint {
+                which: Endpoint::Start,
+                fault: EndpointFault::OffManifold { .. }
+            }
+        ));
+    }
+    // (0, 1, 0): y > 0 in the middle wall, invalid.
+    let (a, b) = run(&p.start, &[0.0, 1.0, 0.0], &budget);
+    for e in [a, b] {
+        assert_eq!(
+            e,
+            PlanFailure::BadEndpoint {
+                which: Endpoint::Goal,
+                fault: EndpointFault::Invalid
+            }
+        );
+    }
+    let (a, b) = run(&[0.0, 0.0], &p.goal, &budget);
+    for e in [a, b] {
+        assert!(matches!(e, PlanFailure::DimensionMismatch { .. }));
+    }
+    let (a, b) = run(&[f64::NAN, 0.0, 1.0], &p.goal, &budget);
+    for e in [a, b] {
+        assert!(matches!(
+            e,
+            PlanFailure::BadEndpoint {
+                fault: EndpointFault::NonFinite,
+                ..
+            }
+        ));
+    }
+    let tiny = Budget::samples(3);
+    let (a, b) = run(&p.start, &p.goal, &tiny);
+    for e in [a, b] {
+        assert!(matches!(e, PlanFailure::BudgetExhausted { samples: 3, .. }));
+    }
+    assert!(
+        Prm::new(PrmConfig {
+            k: 0,
+            ..PrmConfig::default()
+        })
+        .is_err()
+    );
+    assert!(
+        RrtConnect::new(RrtConnectConfig {
+            range: Some(-1.0),
+            ..RrtConnectConfig::default()
+        })
+        .is_err()
+    );
+}
