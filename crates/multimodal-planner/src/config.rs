@@ -1,0 +1,190 @@
+//! [`PlannerConfig`]: every constant of the multi-modal planner in one serde struct, with
+//! documented defaults and validation.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+use transition_graph::WeightConfig;
+
+/// All settings of the multi-modal planner. Budgets are counts so that a seed replays a
+/// run bit for bit; `time_limit_s` only bounds the whole solve from outside.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerConfig {
+    /// Probability that an iteration's destination is the goal (default 0.1).
+    pub goal_bias: f64,
+    /// Iterations of the tree search before giving up (default 100 000).
+    pub max_iterations: u64,
+    /// Wall-clock limit of one solve in seconds (default 60). Reaching it makes the run
+    /// irreproducible, so deterministic benchmarks keep it above the time they need.
+    pub time_limit_s: Option<f64>,
+    /// Projection attempts when sampling one transition (default 20).
+    pub transition_attempts: u32,
+    /// Probability that a transition seed is drawn near the expanding node rather than
+    /// uniformly in the bounds (default 0.5).
+    pub transition_near_probability: f64,
+    /// Half-width (per coordinate) of the box around the node that near seeds come from
+    /// (default 1.0).
+    pub transition_near_radius: f64,
+    /// Sampling attempts of one single-mode query (default 100). The leaf's roadmap keeps
+    /// what it learnt, so later queries in the same leaf continue where this one stopped.
+    pub single_mode_samples: u64,
+    /// Ambient step of the discrete geodesic (default 0.05).
+    pub delta: f64,
+    /// Geodesic slack factor, > 1 (default 2.0).
+    pub lambda: f64,
+    /// Constraint tolerance on ||F|| (default 1e-4).
+    pub tolerance: f64,
+    /// Newton iterations of one projection (default 50).
+    pub projection_iterations: usize,
+    /// Lead steps followed per iteration at most (default 0 = the whole lead, as in the
+    /// paper).
+    pub max_lead_steps: usize,
+    /// Transition-weight constants: base weight, penalties 3 / 5 / 10, spread, cut-off,
+    /// and `cells_per_dim` (default 10). Families of the problem's graph that use the
+    /// graph's default cell count are re-gridded to `weights.cells_per_dim`; families that
+    /// chose their own count keep it.
+    pub weights: WeightConfig,
+}
+
+impl Default for PlannerConfig {
+    fn default() -> Self {
+        Self {
+            goal_bias: 0.1,
+            max_iterations: 100_000,
+            time_limit_s: Some(60.0),
+            transition_attempts: 20,
+            transition_near_probability: 0.5,
+            transition_near_radius: 1.0,
+            single_mode_samples: 100,
+            delta: 0.05,
+            lambda: 2.0,
+            tolerance: 1e-4,
+            projection_iterations: 50,
+            max_lead_steps: 0,
+            weights: WeightConfig::default(),
+        }
+    }
+}
+
+/// A [`PlannerConfig`] field that cannot be used.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ConfigError {
+    /// A probability outside [0, 1] (or NaN).
+    #[error("{field} must be a probability in [0, 1], got {value}")]
+    Probability {
+        /// The field.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A quantity that must be finite and strictly positive.
+    #[error("{field} must be finite and > 0, got {value}")]
+    NotPositive {
+        /// The field.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A count that must be at least 1.
+    #[error("{field} must be at least 1")]
+    ZeroCount {
+        /// The field.
+        field: &'static str,
+    },
+    /// lambda must exceed 1.
+    #[error("lambda must be finite and > 1, got {0}")]
+    Lambda(f64),
+    /// The transition-weight constants are invalid.
+    #[error("weights: {0}")]
+    Weights(#[from] transition_graph::ConfigError),
+}
+
+fn probability(field: &'static str, value: f64) -> Result<(), ConfigError> {
+    if (0.0..=1.0).contains(&value) {
+        Ok(())
+    } else {
+        Err(ConfigError::Probability { field, value })
+    }
+}
+
+fn positive(field: &'static str, value: f64) -> Result<(), ConfigError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ConfigError::NotPositive { field, value })
+    }
+}
+
+fn count(field: &'static str, value: u64) -> Result<(), ConfigError> {
+    if value >= 1 {
+        Ok(())
+    } else {
+        Err(ConfigError::ZeroCount { field })
+    }
+}
+
+impl PlannerConfig {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        probability("goal_bias", self.goal_bias)?;
+        probability(
+            "transition_near_probability",
+            self.transition_near_probability,
+        )?;
+        count("max_iterations", self.max_iterations)?;
+        if let Some(t) = self.time_limit_s {
+            positive("time_limit_s", t)?;
+        }
+        count("transition_attempts", u64::from(self.transition_attempts))?;
+        positive("transition_near_radius", self.transition_near_radius)?;
+        count("single_mode_samples", self.single_mode_samples)?;
+        positive("delta", self.delta)?;
+        if !(self.lambda.is_finite() && self.lambda > 1.0) {
+            return Err(ConfigError::Lambda(self.lambda));
+        }
+        positive("tolerance", self.tolerance)?;
+        count("projection_iterations", self.projection_iterations as u64)?;
+        self.weights.validate()?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_round_trip() {
+        let c = PlannerConfig::default();
+        c.validate().unwrap();
+        let text = serde_json::to_string(&c).unwrap();
+        let back: PlannerConfig = serde_json::from_str(&text).unwrap();
+        assert_eq!(c, back);
+        let partial: PlannerConfig = serde_json::from_str(r#"{"goal_bias": 0.2}"#).unwrap();
+        assert_eq!(partial.goal_bias, 0.2);
+        assert_eq!(partial.delta, 0.05);
+        assert!(serde_json::from_str::<PlannerConfig>(r#"{"goal_bais": 0.2}"#).is_err());
+    }
+
+    #[test]
+    fn each_bad_field_is_named() {
+        type Mutation = fn(&mut PlannerConfig);
+        let cases: Vec<(Mutation, &str)> = vec![
+            (|c| c.goal_bias = 1.5, "goal_bias"),
+            (|c| c.goal_bias = f64::NAN, "goal_bias"),
+            (|c| c.max_iterations = 0, "max_iterations"),
+            (|c| c.time_limit_s = Some(-1.0), "time_limit_s"),
+            (|c| c.transition_attempts = 0, "transition_attempts"),
+            (|c| c.delta = 0.0, "delta"),
+            (|c| c.lambda = 1.0, "lambda"),
+            (|c| c.tolerance = f64::INFINITY, "tolerance"),
+            (|c| c.weights.success_penalty = -3.0, "weights"),
+        ];
+        for (mutate, field) in cases {
+            let mut c = PlannerConfig::default();
+            mutate(&mut c);
+            let e = c.validate().unwrap_err().to_string();
+            assert!(e.contains(field), "{e} should name {field}");
+        }
+    }
+}

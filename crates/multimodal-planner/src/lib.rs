@@ -1,0 +1,29 @@
+//! The synergistic multi-modal planner of Kingston, Wells, Moll and Kavraki (ICRA 2020).
+//!
+//! This crate owns the tree search over (configuration, mode) nodes, transition sampling
+//! by projection onto the intersection of two leaves, the [`MultiModalProblem`] trait that
+//! domains implement, and the independent plan validator. It knows no geometry: a domain
+//! supplies constraints, co-parameter maps, validity and the transition graph.
+//!
+#![doc = include_str!("../README.md")]
+
+mod config;
+mod leaf;
+mod leaves;
+mod mode;
+mod planner;
+mod preflight;
+mod problem;
+mod report;
+mod transition;
+mod tree;
+mod validate;
+
+pub use config::{ConfigError, PlannerConfig};
+pub use lead_planner::StrategyKind;
+pub use leaf::{GenericLeaf, coparameter_of, leaf_of};
+pub use mode::{Goal, Mode, MultiModalPath, PathSegment};
+pub use planner::Planner;
+pub use problem::MultiModalProblem;
+pub use report::{PlanReport, ProblemError, SearchFailure, SearchStats};
+pub use validate::{PathLocation, ValidatorConfig, Violation, validate};

@@ -1,0 +1,139 @@
+//! What a solve returns: the [`PlanReport`] with the path or the reason for failure, and
+//! the [`SearchStats`] of the run; and the [`ProblemError`]s found before search starts.
+
+use crate::mode::MultiModalPath;
+use serde::{Deserialize, Serialize};
+use std::time::Duration;
+use thiserror::Error;
+use transition_graph::TransitionWeights;
+
+/// Work and time of one solve. Everything but the durations is a deterministic count: the
+/// same seed gives the same numbers.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct SearchStats {
+    /// Tree-search iterations.
+    pub iterations: u64,
+    /// Nodes in the tree (the start included).
+    pub tree_nodes: u64,
+    /// Lead queries asked of the strategy.
+    pub lead_queries: u64,
+    /// Lead queries that found no lead (destination unreachable from the node).
+    pub no_leads: u64,
+    /// Lead steps attempted (transition searches started).
+    pub transitions_attempted: u64,
+    /// Transition searches that found a transition configuration.
+    pub transitions_found: u64,
+    /// Projection attempts made while sampling transitions.
+    pub transition_samples: u64,
+    /// Single-mode planning queries.
+    pub single_mode_attempted: u64,
+    /// Single-mode queries that found a path.
+    pub single_mode_succeeded: u64,
+    /// Projections over the whole solve (transition sampling and single-mode planning).
+    pub projections: u64,
+    /// Newton steps over the whole solve.
+    pub newton_steps: u64,
+    /// Validity checks over the whole solve.
+    pub validity_checks: u64,
+    /// Leaves that own a roadmap.
+    pub roadmaps: u64,
+    /// Roadmap nodes over all leaves.
+    pub roadmap_nodes: u64,
+    /// Mode changes in the returned path (0 when unsolved).
+    pub mode_changes: u64,
+    /// Wall-clock time in lead queries.
+    pub lead_time: Duration,
+    /// Wall-clock time in transition sampling.
+    pub transition_time: Duration,
+    /// Wall-clock time in single-mode planning.
+    pub single_mode_time: Duration,
+    /// Wall-clock time of the whole solve.
+    pub total_time: Duration,
+}
+
+/// Why a search ended without a path.
+#[derive(Debug, Clone, PartialEq, Error, Serialize, Deserialize)]
+#[serde(tag = "reason", rename_all = "snake_case")]
+pub enum SearchFailure {
+    /// The wall-clock limit was reached.
+    #[error("time limit of {seconds} s reached")]
+    TimeLimit {
+        /// The limit.
+        seconds: f64,
+    },
+    /// The iteration budget ran out.
+    #[error("iteration budget of {iterations} exhausted")]
+    IterationBudget {
+        /// The budget.
+        iterations: u64,
+    },
+    /// The discrete layer reported an inconsistency (a bug, not a property of the problem).
+    #[error("internal error in the discrete layer: {0}")]
+    Internal(String),
+}
+
+/// The outcome of one solve.
+#[derive(Debug, Clone)]
+pub struct PlanReport {
+    /// The path, when solved; it passed [`validate`](crate::validate) with the planner's
+    /// own validator config before being returned.
+    pub path: Option<MultiModalPath>,
+    /// Why there is no path.
+    pub failure: Option<SearchFailure>,
+    /// Work and time.
+    pub stats: SearchStats,
+    /// The learnt transition weights at the end (None for Uniform).
+    pub weights: Option<TransitionWeights>,
+    /// The seed that produced this run.
+    pub seed: u64,
+}
+
+impl PlanReport {
+    /// Whether a path was found.
+    pub fn solved(&self) -> bool {
+        self.path.is_some()
+    }
+}
+
+/// The problem cannot be searched: found before the first iteration.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ProblemError {
+    /// The planner configuration is invalid.
+    #[error("planner configuration: {0}")]
+    Config(#[from] crate::config::ConfigError),
+    /// The start configuration has the wrong length, is not finite or is out of bounds.
+    #[error("start configuration: {0}")]
+    StartMalformed(String),
+    /// The start mode names an unknown family or a bad co-parameter.
+    #[error("start mode: {0}")]
+    StartMode(String),
+    /// The start configuration is off its leaf.
+    #[error(
+        "start configuration is off the leaf of its mode (residual {residual:.3e} > {tolerance:.1e})"
+    )]
+    StartOffLeaf {
+        /// The residual.
+        residual: f64,
+        /// The tolerance.
+        tolerance: f64,
+    },
+    /// The start configuration is in collision in its mode.
+    #[error("start configuration is invalid (in collision) in its mode")]
+    StartInvalid,
+    /// The goal is malformed (unknown family, bad box, bad configuration).
+    #[error("goal: {0}")]
+    Goal(String),
+    /// The goal family cannot be reached from the start family in the transition graph.
+    #[error(
+        "goal family {goal:?} is unreachable from start family {start:?} in the transition graph"
+    )]
+    GoalUnreachable {
+        /// Start family name.
+        start: String,
+        /// Goal family name.
+        goal: String,
+    },
+    /// The lead strategy could not be built.
+    #[error("lead strategy: {0}")]
+    Strategy(String),
+}

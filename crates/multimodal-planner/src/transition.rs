@@ -1,0 +1,153 @@
+//! Transition sampling (DESIGN §3.3): configurations on the intersection of the current
+//! leaf and a leaf of the next family, found by the generic projection from a seed near the
+//! expanding node or uniform in the bounds. No domain-specific sampler is involved.
+
+use crate::leaf::{coparameter_of, leaf_of};
+use crate::mode::Mode;
+use crate::problem::MultiModalProblem;
+use constraint_manifold::{Constraint, Intersection, Projector};
+use rand::Rng;
+use transition_graph::{CellIndex, FamilyId, TransitionGraph};
+
+/// Where the next family's co-parameter is drawn from.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum ThetaSource {
+    /// Uniformly in this box (a lead cell, possibly narrowed to the goal box).
+    Box { lower: Vec<f64>, upper: Vec<f64> },
+    /// Exactly this value (the leaf of the goal configuration).
+    Fixed(Vec<f64>),
+}
+
+impl ThetaSource {
+    /// The box of `cell` of `family` (all of [0,1]^d for `None`). When the step aims at the
+    /// goal (`to_goal`: the iteration's destination is the goal and this step enters the
+    /// goal family), the box is narrowed to the goal box where the two overlap, or fixed to
+    /// the goal configuration's leaf when one is given.
+    pub(crate) fn for_step<P: MultiModalProblem + ?Sized>(
+        problem: &P,
+        graph: &TransitionGraph,
+        family: FamilyId,
+        cell: Option<CellIndex>,
+        to_goal: bool,
+    ) -> Option<Self> {
+        let goal = problem.goal();
+        let to_goal = to_goal && family == goal.family;
+        if to_goal && let Some(q) = &goal.configuration {
+            return Some(ThetaSource::Fixed(coparameter_of(problem, family, q)));
+        }
+        let d = graph.family(family).ok()?.dim();
+        let (mut lower, mut upper) = match cell {
+            Some(c) => graph.cell_bounds(family, c).ok()?,
+            None => (vec![0.0; d], vec![1.0; d]),
+        };
+        if to_goal {
+            let lo: Vec<f64> = lower
+                .iter()
+                .zip(&goal.theta_lower)
+                .map(|(a, b)| a.max(*b))
+                .collect();
+            let hi: Vec<f64> = upper
+                .iter()
+                .zip(&goal.theta_upper)
+                .map(|(a, b)| a.min(*b))
+                .collect();
+            if lo.iter().zip(&hi).all(|(l, h)| l <= h) {
+                lower = lo;
+                upper = hi;
+            }
+        }
+        Some(ThetaSource::Box { lower, upper })
+    }
+
+    fn draw<R: Rng + ?Sized>(&self, rng: &mut R) -> Vec<f64> {
+        match self {
+            ThetaSource::Fixed(t) => t.clone(),
+            ThetaSource::Box { lower, upper } => lower
+                .iter()
+                .zip(upper)
+                .map(|(l, u)| if l < u { rng.random_range(*l..=*u) } else { *l })
+                .collect(),
+        }
+    }
+}
+
+/// What a transition search needs besides the problem.
+pub(crate) struct TransitionRequest<'a> {
+    /// The expanding node's configuration.
+    pub from_q: &'a [f64],
+    /// The expanding node's mode.
+    pub from_mode: &'a Mode,
+    /// The family to transition into.
+    pub to_family: FamilyId,
+    /// Where its co-parameter is drawn from.
+    pub theta: ThetaSource,
+}
+
+/// Settings of transition sampling (from the planner config).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TransitionSettings {
+    pub attempts: u32,
+    pub near_probability: f64,
+    pub near_radius: f64,
+}
+
+/// A transition found: the configuration, its mode in the next family (theta = pi(q)) and
+/// the co-parameter that was aimed at.
+pub(crate) struct Transition {
+    pub q: Vec<f64>,
+    pub mode: Mode,
+}
+
+/// Work of one transition search.
+#[derive(Debug, Default, Clone, Copy)]
+pub(crate) struct TransitionWork {
+    pub attempts: u64,
+    pub validity_checks: u64,
+}
+
+/// Searches for a transition; `None` when every attempt failed.
+pub(crate) fn sample_transition<P: MultiModalProblem + ?Sized, R: Rng + ?Sized>(
+    problem: &P,
+    from_leaf: &dyn Constraint,
+    request: &TransitionRequest<'_>,
+    settings: &TransitionSettings,
+    projector: &mut Projector,
+    rng: &mut R,
+    work: &mut TransitionWork,
+) -> Option<Transition> {
+    let bounds = problem.bounds();
+    let n = bounds.dim();
+    let mut q = vec![0.0; n];
+    for _ in 0..settings.attempts {
+        work.attempts += 1;
+        let theta_b = request.theta.draw(rng);
+        let target = Mode::new(request.to_family, theta_b);
+        let to_leaf = leaf_of(problem, &target)?;
+        let Ok(both) = Intersection::new(vec![from_leaf, to_leaf.as_ref()]) else {
+            return None;
+        };
+        if rng.random::<f64>() < settings.near_probability {
+            bounds.sample_near(rng, request.from_q, settings.near_radius, &mut q);
+        } else {
+            bounds.sample_uniform(rng, &mut q);
+        }
+        if projector.project(&both, &mut q).is_err() || !bounds.contains(&q) {
+            continue;
+        }
+        let theta = coparameter_of(problem, request.to_family, &q);
+        if theta.iter().any(|t| !(0.0..=1.0).contains(t)) {
+            continue;
+        }
+        let mode = Mode::new(request.to_family, theta);
+        work.validity_checks += 1;
+        if !problem.is_valid(&q, request.from_mode) {
+            continue;
+        }
+        work.validity_checks += 1;
+        if !problem.is_valid(&q, &mode) {
+            continue;
+        }
+        return Some(Transition { q, mode });
+    }
+    None
+}
