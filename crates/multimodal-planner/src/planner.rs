@@ -331,7 +331,8 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             if self.out_of_time() {
                 break;
             }
-            let from = self.tree.node(current).clone();
+            // Only the configuration and mode: the node's path from its parent stays put.
+            let from = self.tree.node(current).endpoint();
             let Some(theta_source) = ThetaSource::for_step(
                 problem,
                 graph,
@@ -448,7 +449,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
     fn try_finish(&mut self, i: usize) -> Option<MultiModalPath> {
         let problem = self.planner.problem;
         let goal = problem.goal();
-        let node = self.tree.node(i).clone();
+        let node = self.tree.node(i).endpoint();
         if node.mode.family != goal.family || !goal.contains_theta(&node.mode.theta) {
             return None;
         }

@@ -14,6 +14,23 @@ pub(crate) struct Node {
     pub path_from_parent: Vec<Vec<f64>>,
 }
 
+/// A node's configuration and mode, without its path.
+#[derive(Debug, Clone)]
+pub(crate) struct NodeEnd {
+    pub q: Vec<f64>,
+    pub mode: Mode,
+}
+
+impl Node {
+    /// A copy of the configuration and mode.
+    pub fn endpoint(&self) -> NodeEnd {
+        NodeEnd {
+            q: self.q.clone(),
+            mode: self.mode.clone(),
+        }
+    }
+}
+
 /// The tree, rooted at the start.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SearchTree {
