@@ -1,0 +1,413 @@
+//! Collision checking: robot (and object) shapes against static obstacles through a uniform
+//! grid broad phase, and chosen pairs of robot shapes against each other, with an AABB
+//! pre-check before every parry2d narrow-phase test.
+//!
+//! The grid makes the cost of a check grow with the obstacles *near* the robot, not with
+//! their number. Everything a check needs is computed on the stack: no allocation, no
+//! interior state, so one [`Collider`] serves many threads.
+
+use crate::geometry::{Aabb, Pose};
+use crate::kinematics::{Frames, KinematicTree};
+use crate::shapes::{Collidable, ShapeSpec};
+use parry2d::query::intersection_test;
+
+/// Most shapes (over all bodies) a robot may have.
+pub const MAX_SHAPES: usize = 64;
+
+/// A shape attached to a body of the kinematic tree.
+#[derive(Debug, Clone)]
+pub struct BodyShape {
+    /// Index of the body.
+    pub body: usize,
+    /// The shape in the body's frame.
+    pub shape: Collidable,
+}
+
+#[derive(Debug, Clone)]
+struct Obstacle {
+    shape: Collidable,
+    pose: parry2d::math::Pose,
+    aabb: Aabb,
+}
+
+/// A uniform grid over the obstacles' bounding box; each cell lists the obstacles whose
+/// boxes overlap it (compressed rows).
+#[derive(Debug, Clone)]
+struct Grid {
+    min: [f64; 2],
+    inv_cell: f64,
+    nx: usize,
+    ny: usize,
+    starts: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl Grid {
+    fn new(boxes: &[Aabb]) -> Self {
+        let Some(first) = boxes.first() else {
+            return Self {
+                min: [0.0; 2],
+                inv_cell: 1.0,
+                nx: 0,
+                ny: 0,
+                starts: vec![0],
+                items: vec![],
+            };
+        };
+        let all = boxes.iter().fold(*first, |a, b| a.union(b));
+        let w = (all.max[0] - all.min[0]).max(1e-9);
+        let h = (all.max[1] - all.min[1]).max(1e-9);
+        // About four cells per obstacle, at most 128 per side.
+        let cell = (w * h / (4.0 * boxes.len() as f64))
+            .sqrt()
+            .max(w / 128.0)
+            .max(h / 128.0);
+        let nx = ((w / cell).ceil() as usize).clamp(1, 128);
+        let ny = ((h / cell).ceil() as usize).clamp(1, 128);
+        let mut g = Self {
+            min: all.min,
+            inv_cell: 1.0 / cell,
+            nx,
+            ny,
+            starts: vec![],
+            items: vec![],
+        };
+        let mut cells: Vec<Vec<u32>> = vec![Vec::new(); nx * ny];
+        for (i, b) in boxes.iter().enumerate() {
+            let (x0, y0, x1, y1) = g.range(b);
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    cells[y * nx + x].push(i as u32);
+                }
+            }
+        }
+        g.starts.push(0);
+        for c in cells {
+            g.items.extend(c);
+            g.starts.push(g.items.len() as u32);
+        }
+        g
+    }
+
+    fn cell_of(&self, p: [f64; 2]) -> (usize, usize) {
+        let fx = ((p[0] - self.min[0]) * self.inv_cell).floor();
+        let fy = ((p[1] - self.min[1]) * self.inv_cell).floor();
+        // `as usize` saturates (NaN -> 0), so this never indexes out of range.
+        let cx = (fx.max(0.0) as usize).min(self.nx.saturating_sub(1));
+        let cy = (fy.max(0.0) as usize).min(self.ny.saturating_sub(1));
+        (cx, cy)
+    }
+
+    fn range(&self, b: &Aabb) -> (usize, usize, usize, usize) {
+        let (x0, y0) = self.cell_of(b.min);
+        let (x1, y1) = self.cell_of(b.max);
+        (x0, y0, x1, y1)
+    }
+
+    /// Calls `hit` for every obstacle whose box may overlap `q` (each at most once); returns
+    /// true as soon as `hit` does.
+    fn any(&self, q: &Aabb, boxes: &[Aabb], mut hit: impl FnMut(usize) -> bool) -> bool {
+        if self.nx == 0 {
+            return false;
+        }
+        let (x0, y0, x1, y1) = self.range(q);
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                let c = y * self.nx + x;
+                let (Some(&s), Some(&e)) = (self.starts.get(c), self.starts.get(c + 1)) else {
+                    continue;
+                };
+                for &o in self.items.get(s as usize..e as usize).unwrap_or(&[]) {
+                    let o = o as usize;
+                    let Some(b) = boxes.get(o) else { continue };
+                    if !b.overlaps(q) {
+                        continue;
+                    }
+                    // Test each pair once: in the cell holding the corner of the overlap.
+                    let corner = [q.min[0].max(b.min[0]), q.min[1].max(b.min[1])];
+                    if self.cell_of(corner) != (x, y) {
+                        continue;
+                    }
+                    if hit(o) {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+}
+
+/// The collision checker of a scene: the robot's shapes and the static obstacles.
+#[derive(Debug, Clone)]
+pub struct Collider {
+    shapes: Vec<BodyShape>,
+    obstacles: Vec<Obstacle>,
+    boxes: Vec<Aabb>,
+    grid: Grid,
+}
+
+/// Whether two shapes at the given poses intersect (an unsupported pair counts as a hit).
+fn narrow(
+    a: &Collidable,
+    pa: &parry2d::math::Pose,
+    b: &Collidable,
+    pb: &parry2d::math::Pose,
+) -> bool {
+    intersection_test(pa, a.shape(), pb, b.shape()).map_or(true, |r| r.intersecting)
+}
+
+impl Collider {
+    /// A checker for `shapes` (at most [`MAX_SHAPES`]; extra shapes are ignored, which the
+    /// scene loader prevents) among the world-fixed `obstacles`.
+    pub fn new(shapes: Vec<BodyShape>, obstacles: &[ShapeSpec]) -> Self {
+        let obstacles: Vec<Obstacle> = obstacles
+            .iter()
+            .map(|s| {
+                let shape = Collidable::new(*s);
+                let pose = shape.pose_in(&Pose::IDENTITY).to_parry();
+                let aabb = shape.aabb(&Pose::IDENTITY);
+                Obstacle { shape, pose, aabb }
+            })
+            .collect();
+        let boxes: Vec<Aabb> = obstacles.iter().map(|o| o.aabb).collect();
+        let grid = Grid::new(&boxes);
+        let mut shapes = shapes;
+        shapes.truncate(MAX_SHAPES);
+        Self {
+            shapes,
+            obstacles,
+            boxes,
+            grid,
+        }
+    }
+
+    /// The robot's shapes, in index order.
+    pub fn shapes(&self) -> &[BodyShape] {
+        &self.shapes
+    }
+
+    /// Number of static obstacles.
+    pub fn obstacle_count(&self) -> usize {
+        self.obstacles.len()
+    }
+
+    /// The shape-index pairs to check against each other: shapes of different bodies that
+    /// are not parent and child, minus the body pairs in `exempt` (in either order).
+    pub fn self_pairs(&self, tree: &KinematicTree, exempt: &[(usize, usize)]) -> Vec<(u16, u16)> {
+        let mut out = Vec::new();
+        for (i, a) in self.shapes.iter().enumerate() {
+            for (j, b) in self.shapes.iter().enumerate().skip(i + 1) {
+                let (x, y) = (a.body, b.body);
+                let adjacent = x == y || tree.parent(x) == Some(y) || tree.parent(y) == Some(x);
+                let excused = exempt
+                    .iter()
+                    .any(|&(p, q)| (p, q) == (x, y) || (q, p) == (x, y));
+                if !adjacent && !excused {
+                    out.push((i as u16, j as u16));
+                }
+            }
+        }
+        out
+    }
+
+    /// Whether any robot shape at `frames` hits an obstacle, or any of `pairs` hit each
+    /// other.
+    pub fn collides(&self, frames: &Frames, pairs: &[(u16, u16)]) -> bool {
+        let n = self.shapes.len().min(MAX_SHAPES);
+        let mut aabbs = [Aabb {
+            min: [0.0; 2],
+            max: [0.0; 2],
+        }; MAX_SHAPES];
+        let mut poses = [parry2d::math::Pose::IDENTITY; MAX_SHAPES];
+        for (i, s) in self.shapes.iter().take(n).enumerate() {
+            let frame = frames.body(s.body);
+            aabbs[i] = s.shape.aabb(&frame);
+            poses[i] = s.shape.pose_in(&frame).to_parry();
+        }
+        for (i, s) in self.shapes.iter().take(n).enumerate() {
+            let hit = self.grid.any(&aabbs[i], &self.boxes, |o| {
+                self.obstacles
+                    .get(o)
+                    .is_some_and(|ob| narrow(&s.shape, &poses[i], &ob.shape, &ob.pose))
+            });
+            if hit {
+                return true;
+            }
+        }
+        pairs.iter().any(|&(i, j)| {
+            let (i, j) = (i as usize, j as usize);
+            match (self.shapes.get(i), self.shapes.get(j)) {
+                (Some(a), Some(b)) if i < n && j < n => {
+                    aabbs[i].overlaps(&aabbs[j]) && narrow(&a.shape, &poses[i], &b.shape, &poses[j])
+                }
+                _ => false,
+            }
+        })
+    }
+
+    /// The pairs of `pairs` whose shapes intersect at `frames` (for diagnostics).
+    pub fn colliding_pairs(&self, frames: &Frames, pairs: &[(u16, u16)]) -> Vec<(u16, u16)> {
+        pairs
+            .iter()
+            .copied()
+            .filter(
+                |&(i, j)| match (self.shapes.get(i as usize), self.shapes.get(j as usize)) {
+                    (Some(a), Some(b)) => {
+                        let (fa, fb) = (frames.body(a.body), frames.body(b.body));
+                        a.shape.aabb(&fa).overlaps(&b.shape.aabb(&fb))
+                            && narrow(
+                                &a.shape,
+                                &a.shape.pose_in(&fa).to_parry(),
+                                &b.shape,
+                                &b.shape.pose_in(&fb).to_parry(),
+                            )
+                    }
+                    _ => false,
+                },
+            )
+            .collect()
+    }
+
+    /// Indices of the obstacles that shape `shape` hits at `frames` (for diagnostics).
+    pub fn obstacle_hits(&self, frames: &Frames, shape: usize) -> Vec<usize> {
+        let Some(s) = self.shapes.get(shape) else {
+            return vec![];
+        };
+        let frame = frames.body(s.body);
+        let pose = s.shape.pose_in(&frame).to_parry();
+        let aabb = s.shape.aabb(&frame);
+        (0..self.obstacles.len())
+            .filter(|&o| {
+                self.boxes[o].overlaps(&aabb)
+                    && narrow(
+                        &s.shape,
+                        &pose,
+                        &self.obstacles[o].shape,
+                        &self.obstacles[o].pose,
+                    )
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Pose;
+    use crate::kinematics::{BodySpec, Joint, JointKind};
+
+    fn one_body() -> KinematicTree {
+        KinematicTree::new(vec![
+            BodySpec {
+                name: "b".into(),
+                parent: None,
+                joint: Joint {
+                    kind: JointKind::Planar,
+                    origin: Pose::IDENTITY,
+                    limits: vec![(-10.0, 10.0); 3],
+                },
+            },
+            BodySpec {
+                name: "c".into(),
+                parent: Some(0),
+                joint: Joint {
+                    kind: JointKind::Revolute,
+                    origin: Pose::new(0.5, 0.0, 0.0),
+                    limits: vec![(-4.0, 4.0)],
+                },
+            },
+            BodySpec {
+                name: "d".into(),
+                parent: Some(1),
+                joint: Joint {
+                    kind: JointKind::Revolute,
+                    origin: Pose::new(0.5, 0.0, 0.0),
+                    limits: vec![(-4.0, 4.0)],
+                },
+            },
+        ])
+        .unwrap()
+    }
+
+    fn capsule() -> Collidable {
+        Collidable::new(ShapeSpec::Capsule {
+            from: [0.0, 0.0],
+            to: [0.5, 0.0],
+            radius: 0.05,
+        })
+    }
+
+    fn collider(obstacles: &[ShapeSpec]) -> Collider {
+        let shapes = (0..3)
+            .map(|body| BodyShape {
+                body,
+                shape: capsule(),
+            })
+            .collect();
+        Collider::new(shapes, obstacles)
+    }
+
+    #[test]
+    fn obstacles_hit_and_miss() {
+        let t = one_body();
+        let ball = ShapeSpec::Ball {
+            center: [1.0, 0.3],
+            radius: 0.2,
+        };
+        let c = collider(&[ball]);
+        let pairs = c.self_pairs(&t, &[]);
+        assert_eq!(pairs, vec![(0, 2)]);
+        // Straight along x at y = 0: passes 0.3 below the ball's centre (radius 0.2 + 0.05).
+        assert!(!c.collides(&t.forward(&[0.0, 0.0, 0.0, 0.0, 0.0]), &pairs));
+        // Shifted up by 0.1: now within reach.
+        assert!(c.collides(&t.forward(&[0.0, 0.1, 0.0, 0.0, 0.0]), &pairs));
+        assert_eq!(
+            c.obstacle_hits(&t.forward(&[0.0, 0.1, 0.0, 0.0, 0.0]), 2),
+            vec![0]
+        );
+    }
+
+    #[test]
+    fn self_collision_of_non_adjacent_bodies() {
+        let t = one_body();
+        let c = collider(&[]);
+        let pairs = c.self_pairs(&t, &[]);
+        // Fold the chain back on itself: body d overlaps body b.
+        let folded = t.forward(&[0.0, 0.0, 0.0, 3.0, 3.0]);
+        assert!(c.collides(&folded, &pairs));
+        // Exempting the pair makes it pass.
+        let none = c.self_pairs(&t, &[(0, 2)]);
+        assert!(!c.collides(&folded, &none));
+    }
+
+    #[test]
+    fn grid_finds_every_obstacle_once() {
+        // Many obstacles: a check against each must agree with brute force.
+        let obstacles: Vec<ShapeSpec> = (0..60)
+            .map(|i| ShapeSpec::Cuboid {
+                center: [(i % 10) as f64 * 0.7 - 3.0, (i / 10) as f64 * 0.7 - 2.0],
+                half_extents: [0.1 + 0.02 * (i % 3) as f64, 0.15],
+                angle: 0.1 * i as f64,
+            })
+            .collect();
+        let t = one_body();
+        let c = collider(&obstacles);
+        let pairs = c.self_pairs(&t, &[]);
+        for k in 0..400 {
+            let k = k as f64;
+            let q = [
+                (k * 0.37).sin() * 3.0,
+                (k * 0.23).cos() * 2.5,
+                k * 0.1,
+                (k * 0.7).sin(),
+                (k * 0.3).cos(),
+            ];
+            let f = t.forward(&q);
+            let brute = (0..3).any(|s| !c.obstacle_hits(&f, s).is_empty());
+            let folded = c.collides(&f, &[]);
+            assert_eq!(brute, folded, "q = {q:?}");
+            let _ = c.collides(&f, &pairs);
+        }
+    }
+}

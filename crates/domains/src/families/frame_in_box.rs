@@ -1,0 +1,75 @@
+//! A body point inside an axis-aligned box: the co-parameter map (x, y) -> position in the
+//! box, normalised to [0, 1]^2 (the `in_box` family kind, e.g. the monkey's `Base_Goal`).
+
+use crate::geometry::Vec2;
+use crate::kinematics::{KinematicTree, MAX_DOF};
+use constraint_manifold::Constraint;
+use std::sync::Arc;
+
+/// The co-parameter map of a point of `body` in the box `[min, max]`:
+/// ((x - min_x) / (max_x - min_x), (y - min_y) / (max_y - min_y)). Two rows, affine in the
+/// point, so smooth everywhere; its values lie in [0, 1]^2 exactly when the point is in
+/// the box.
+#[derive(Debug, Clone)]
+pub struct FrameInBox {
+    tree: Arc<KinematicTree>,
+    body: usize,
+    point: Vec2,
+    min: Vec2,
+    max: Vec2,
+}
+
+impl FrameInBox {
+    /// The map for `point` (in `body`'s frame) and the box `[min, max]`, which must have
+    /// `min < max` in both coordinates (the loader checks).
+    pub fn new(tree: Arc<KinematicTree>, body: usize, point: Vec2, min: Vec2, max: Vec2) -> Self {
+        Self {
+            tree,
+            body,
+            point,
+            min,
+            max,
+        }
+    }
+
+    /// The box.
+    pub fn bounds(&self) -> (Vec2, Vec2) {
+        (self.min, self.max)
+    }
+
+    fn scale(&self) -> Vec2 {
+        [
+            1.0 / (self.max[0] - self.min[0]),
+            1.0 / (self.max[1] - self.min[1]),
+        ]
+    }
+}
+
+impl Constraint for FrameInBox {
+    fn ambient_dim(&self) -> usize {
+        self.tree.dof()
+    }
+    fn codim(&self) -> usize {
+        2
+    }
+    fn function(&self, q: &[f64], out: &mut [f64]) {
+        let p = self
+            .tree
+            .forward(q)
+            .body(self.body)
+            .transform_point(self.point);
+        let s = self.scale();
+        out[0] = (p[0] - self.min[0]) * s[0];
+        out[1] = (p[1] - self.min[1]) * s[1];
+    }
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let n = self.tree.dof().min(MAX_DOF);
+        let f = self.tree.forward(q);
+        let p = f.body(self.body).transform_point(self.point);
+        let (rx, ry) = out.split_at_mut(n);
+        self.tree.point_jacobian(&f, self.body, p, rx, &mut ry[..n]);
+        let s = self.scale();
+        rx.iter_mut().for_each(|x| *x *= s[0]);
+        ry[..n].iter_mut().for_each(|x| *x *= s[1]);
+    }
+}

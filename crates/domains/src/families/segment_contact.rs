@@ -1,0 +1,304 @@
+//! A point of one body on a segment attached to another body (or the world): the family
+//! constraint "perpendicular offset = c (and relative angle = a)" and the co-parameter map
+//! "position along the segment in [0, 1]".
+//!
+//! With `p` the contact point expressed in the segment body's frame, `d` the unit direction
+//! from `from` to `to`, `n = (-d_y, d_x)` its left normal and `L` the segment's length:
+//!
+//! - family rows: `n . (p - from) - offset` and, when an angle is given,
+//!   `phi_point_body - phi_segment_body - angle` (angles unwrapped, as the joints give them);
+//! - co-parameter: `d . (p - from) / L`, in [0, 1] when the point is over the segment.
+
+use crate::geometry::{Vec2, dot, length, sub};
+use crate::kinematics::{Frames, KinematicTree, MAX_DOF};
+use constraint_manifold::Constraint;
+use std::sync::Arc;
+
+/// What touches what, in body-local coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentContactSpec {
+    /// The body carrying the contact point (an end-effector's link, or an object).
+    pub point_body: usize,
+    /// The contact point in `point_body`'s frame.
+    pub point: Vec2,
+    /// The body carrying the segment, or `None` for the world.
+    pub segment_body: Option<usize>,
+    /// Segment start, in the segment body's frame.
+    pub from: Vec2,
+    /// Segment end (different from `from`: the loader checks).
+    pub to: Vec2,
+    /// Required signed distance of the point from the segment's line (positive on the left
+    /// of `from -> to`).
+    pub offset: f64,
+    /// Required angle of `point_body` relative to the segment body, if constrained.
+    pub angle: Option<f64>,
+}
+
+/// Which of the two maps a [`SegmentContact`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ContactPart {
+    /// The family constraint (1 or 2 rows).
+    Rows,
+    /// The co-parameter map (1 row).
+    Coparameter,
+}
+
+/// The family constraint or the co-parameter map of a segment contact.
+#[derive(Debug, Clone)]
+pub struct SegmentContact {
+    tree: Arc<KinematicTree>,
+    spec: SegmentContactSpec,
+    part: ContactPart,
+    dir: Vec2,
+    normal: Vec2,
+    len: f64,
+}
+
+/// The contact point in the segment body's frame, with its Jacobian rows when asked for.
+struct Local {
+    w: Vec2,
+    jx: [f64; MAX_DOF],
+    jy: [f64; MAX_DOF],
+}
+
+impl SegmentContact {
+    /// One part of the contact `spec` for robot `tree`.
+    pub fn new(tree: Arc<KinematicTree>, spec: SegmentContactSpec, part: ContactPart) -> Self {
+        let v = sub(spec.to, spec.from);
+        let len = length(v).max(f64::MIN_POSITIVE);
+        let dir = [v[0] / len, v[1] / len];
+        Self {
+            tree,
+            spec,
+            part,
+            dir,
+            normal: [-dir[1], dir[0]],
+            len,
+        }
+    }
+
+    /// Both parts of `spec`: (family constraint, co-parameter map).
+    pub fn pair(tree: Arc<KinematicTree>, spec: SegmentContactSpec) -> (Self, Self) {
+        (
+            Self::new(tree.clone(), spec, ContactPart::Rows),
+            Self::new(tree, spec, ContactPart::Coparameter),
+        )
+    }
+
+    /// The contact's description.
+    pub fn spec(&self) -> &SegmentContactSpec {
+        &self.spec
+    }
+
+    fn rows(&self) -> usize {
+        1 + usize::from(self.spec.angle.is_some())
+    }
+
+    fn local(&self, f: &Frames, jac: bool) -> Local {
+        let n = self.tree.dof().min(MAX_DOF);
+        let a = self.spec.point_body;
+        let p = f.body(a).transform_point(self.spec.point);
+        let mut out = Local {
+            w: p,
+            jx: [0.0; MAX_DOF],
+            jy: [0.0; MAX_DOF],
+        };
+        if jac {
+            self.tree
+                .point_jacobian(f, a, p, &mut out.jx[..n], &mut out.jy[..n]);
+        }
+        let Some(b) = self.spec.segment_body else {
+            return out;
+        };
+        let pb = f.body(b);
+        let w = pb.inverse_transform_point(p);
+        out.w = w;
+        if jac {
+            let mut ox = [0.0; MAX_DOF];
+            let mut oy = [0.0; MAX_DOF];
+            let mut phi = [0.0; MAX_DOF];
+            self.tree
+                .point_jacobian(f, b, pb.origin(), &mut ox[..n], &mut oy[..n]);
+            self.tree.angle_jacobian(b, &mut phi[..n]);
+            for j in 0..n {
+                let r = pb.inverse_rotate([out.jx[j] - ox[j], out.jy[j] - oy[j]]);
+                out.jx[j] = r[0] + phi[j] * w[1];
+                out.jy[j] = r[1] - phi[j] * w[0];
+            }
+        }
+        out
+    }
+
+    fn relative_angle(&self, f: &Frames) -> f64 {
+        let b = self.spec.segment_body.map_or(0.0, |b| f.body(b).angle);
+        f.body(self.spec.point_body).angle - b
+    }
+}
+
+impl Constraint for SegmentContact {
+    fn ambient_dim(&self) -> usize {
+        self.tree.dof()
+    }
+
+    fn codim(&self) -> usize {
+        match self.part {
+            ContactPart::Rows => self.rows(),
+            ContactPart::Coparameter => 1,
+        }
+    }
+
+    fn function(&self, q: &[f64], out: &mut [f64]) {
+        let f = self.tree.forward(q);
+        let l = self.local(&f, false);
+        let rel = sub(l.w, self.spec.from);
+        match self.part {
+            ContactPart::Rows => {
+                out[0] = dot(self.normal, rel) - self.spec.offset;
+                if let Some(a) = self.spec.angle {
+                    out[1] = self.relative_angle(&f) - a;
+                }
+            }
+            ContactPart::Coparameter => out[0] = dot(self.dir, rel) / self.len,
+        }
+    }
+
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let n = self.tree.dof().min(MAX_DOF);
+        let f = self.tree.forward(q);
+        let l = self.local(&f, true);
+        let (axis, scale) = match self.part {
+            ContactPart::Rows => (self.normal, 1.0),
+            ContactPart::Coparameter => (self.dir, 1.0 / self.len),
+        };
+        for j in 0..n {
+            out[j] = (axis[0] * l.jx[j] + axis[1] * l.jy[j]) * scale;
+        }
+        if self.part == ContactPart::Rows && self.spec.angle.is_some() {
+            let mut pa = [0.0; MAX_DOF];
+            let mut pb = [0.0; MAX_DOF];
+            self.tree.angle_jacobian(self.spec.point_body, &mut pa[..n]);
+            if let Some(b) = self.spec.segment_body {
+                self.tree.angle_jacobian(b, &mut pb[..n]);
+            }
+            for j in 0..n {
+                out[n + j] = pa[j] - pb[j];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Pose;
+    use crate::kinematics::{BodySpec, Joint, JointKind};
+    use constraint_manifold::check_jacobian;
+    use rand::{Rng, SeedableRng};
+
+    /// An arm (planar base + two revolute links) and a free object (planar joint).
+    fn tree() -> Arc<KinematicTree> {
+        let body = |name: &str, parent, kind, origin, n| BodySpec {
+            name: name.into(),
+            parent,
+            joint: Joint {
+                kind,
+                origin,
+                limits: vec![(-5.0, 5.0); n],
+            },
+        };
+        Arc::new(
+            KinematicTree::new(vec![
+                body("base", None, JointKind::Planar, Pose::IDENTITY, 3),
+                body(
+                    "l1",
+                    Some(0),
+                    JointKind::Revolute,
+                    Pose::new(0.1, 0.0, 0.0),
+                    1,
+                ),
+                body(
+                    "l2",
+                    Some(1),
+                    JointKind::Revolute,
+                    Pose::new(0.4, 0.0, 0.0),
+                    1,
+                ),
+                body("obj", None, JointKind::Planar, Pose::new(1.0, 0.0, 0.2), 3),
+            ])
+            .unwrap(),
+        )
+    }
+
+    fn specs() -> Vec<SegmentContactSpec> {
+        vec![
+            // A hand on a world bar, no angle.
+            SegmentContactSpec {
+                point_body: 2,
+                point: [0.4, 0.0],
+                segment_body: None,
+                from: [-1.0, 1.0],
+                to: [1.0, 1.2],
+                offset: 0.0,
+                angle: None,
+            },
+            // An object resting on a surface, with an angle.
+            SegmentContactSpec {
+                point_body: 3,
+                point: [0.0, -0.1],
+                segment_body: None,
+                from: [0.0, 0.0],
+                to: [2.0, 0.0],
+                offset: 0.05,
+                angle: Some(0.3),
+            },
+            // A hand holding the object.
+            SegmentContactSpec {
+                point_body: 2,
+                point: [0.4, 0.0],
+                segment_body: Some(3),
+                from: [0.0, -0.5],
+                to: [0.0, 0.5],
+                offset: -0.09,
+                angle: Some(0.0),
+            },
+        ]
+    }
+
+    #[test]
+    fn jacobians_match_finite_differences() {
+        let t = tree();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        for spec in specs() {
+            let (rows, map) = SegmentContact::pair(t.clone(), spec);
+            for _ in 0..100 {
+                let q: Vec<f64> = (0..t.dof()).map(|_| rng.random_range(-2.0..2.0)).collect();
+                for c in [&rows, &map] {
+                    let r = check_jacobian(c, &q).unwrap();
+                    assert!(r.within(1e-6), "{r}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn values_by_hand() {
+        let t = tree();
+        // Base at (0.5, 0.3), arm straight along x: hand at (0.5 + 0.1 + 0.4 + 0.4, 0.3).
+        let q = [0.5, 0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let spec = SegmentContactSpec {
+            point_body: 2,
+            point: [0.4, 0.0],
+            segment_body: None,
+            from: [0.0, 0.0],
+            to: [2.0, 0.0],
+            offset: 0.0,
+            angle: None,
+        };
+        let (rows, map) = SegmentContact::pair(t, spec);
+        let mut f = [0.0];
+        rows.function(&q, &mut f);
+        assert!((f[0] - 0.3).abs() < 1e-12);
+        map.function(&q, &mut f);
+        assert!((f[0] - 1.4 / 2.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,36 @@
+//! Concrete multi-modal planning problems for leadplan: planar robots built from general
+//! primitives, collision checking with parry2d, and the paper's scenes as TOML files.
+//!
+//! - [`kinematics`]: trees of bodies joined by revolute, prismatic, planar or fixed joints;
+//!   forward kinematics and analytic Jacobians.
+//! - [`shapes`] and [`collision`]: capsules, cuboids and balls; a grid broad phase and
+//!   parry2d's narrow phase.
+//! - [`families`]: the family primitives (a point on a segment, a point in a box), each a
+//!   family constraint and a co-parameter map with analytic Jacobians.
+//! - [`scene`]: the file format, the loader and its errors; [`Scene`] implements
+//!   [`MultiModalProblem`](multimodal_planner::MultiModalProblem).
+//! - [`draw`]: world-space shape lists for renderers.
+//!
+//! No sampler or planner lives here: a scene supplies constraints, co-parameter maps,
+//! validity and the transition graph, and the planner's generic projection does the rest.
+//!
+#![doc = include_str!("../README.md")]
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
+
+pub mod collision;
+pub mod draw;
+pub mod families;
+pub mod geometry;
+pub mod kinematics;
+mod problem;
+pub mod scene;
+pub mod shapes;
+mod shipped;
+
+pub use draw::{DrawItem, DrawRole, DrawShape};
+pub use problem::{EndEffector, FamilyKind, NamedSegment, Scene};
+pub use scene::{SceneError, load_scene, load_scene_file, parse_scene};
+pub use shipped::{shipped_scene_text, shipped_scenes};

@@ -1,0 +1,269 @@
+//! [`Scene`]: a loaded scene, and its implementation of
+//! [`MultiModalProblem`](multimodal_planner::MultiModalProblem) — bounds, families
+//! (constraint and co-parameter map), validity per mode, the transition graph, start and
+//! goal. The planner's generic projection does all sampling; nothing here samples.
+
+use crate::collision::Collider;
+use crate::geometry::Vec2;
+use crate::kinematics::KinematicTree;
+use crate::shapes::ShapeSpec;
+use constraint_manifold::{Bounds, Constraint};
+use multimodal_planner::{Goal, Mode, MultiModalProblem};
+use std::sync::Arc;
+use transition_graph::{FamilyId, TransitionGraph};
+
+/// A constraint that may be shared between threads.
+pub(crate) type SharedConstraint = Box<dyn Constraint + Send + Sync>;
+
+/// What a family constrains, by name (for reports and pictures).
+#[derive(Debug, Clone, PartialEq)]
+pub enum FamilyKind {
+    /// An end-effector on a bar.
+    GraspBar {
+        /// The end-effector.
+        end_effector: String,
+        /// The bar.
+        bar: String,
+    },
+    /// A body point in a box.
+    InBox {
+        /// The body.
+        body: String,
+        /// Lower corner.
+        min: Vec2,
+        /// Upper corner.
+        max: Vec2,
+    },
+    /// An object on a surface.
+    OnSurface {
+        /// The object.
+        object: String,
+        /// The surface.
+        surface: String,
+    },
+    /// An object held by an end-effector.
+    Held {
+        /// The end-effector.
+        end_effector: String,
+        /// The object.
+        object: String,
+    },
+}
+
+impl FamilyKind {
+    /// The scene-file name of the kind.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            FamilyKind::GraspBar { .. } => "grasp_bar",
+            FamilyKind::InBox { .. } => "in_box",
+            FamilyKind::OnSurface { .. } => "on_surface",
+            FamilyKind::Held { .. } => "held",
+        }
+    }
+}
+
+/// One mode family of a scene.
+pub(crate) struct Family {
+    pub(crate) name: String,
+    pub(crate) kind: FamilyKind,
+    pub(crate) rows: SharedConstraint,
+    pub(crate) map: SharedConstraint,
+    /// Shape pairs checked against each other in this family's modes.
+    pub(crate) pairs: Vec<(u16, u16)>,
+}
+
+/// A named end-effector point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EndEffector {
+    /// Name.
+    pub name: String,
+    /// Body index.
+    pub body: usize,
+    /// Point in the body frame.
+    pub point: Vec2,
+}
+
+/// A named world segment (bar or surface).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NamedSegment {
+    /// Name.
+    pub name: String,
+    /// Start.
+    pub from: Vec2,
+    /// End.
+    pub to: Vec2,
+}
+
+/// A loaded scene: a multi-modal planning problem.
+pub struct Scene {
+    pub(crate) name: String,
+    pub(crate) description: String,
+    pub(crate) min_transitions: usize,
+    pub(crate) tree: Arc<KinematicTree>,
+    pub(crate) end_effectors: Vec<EndEffector>,
+    pub(crate) objects: Vec<usize>,
+    pub(crate) collider: Collider,
+    pub(crate) families: Vec<Family>,
+    pub(crate) graph: TransitionGraph,
+    pub(crate) bounds: Bounds,
+    pub(crate) start: Vec<f64>,
+    pub(crate) start_mode: Mode,
+    pub(crate) goal: Goal,
+    pub(crate) obstacles: Vec<(String, ShapeSpec)>,
+    pub(crate) bars: Vec<NamedSegment>,
+    pub(crate) surfaces: Vec<NamedSegment>,
+    pub(crate) fallback: Family,
+}
+
+impl std::fmt::Debug for Scene {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Scene")
+            .field("name", &self.name)
+            .field("dof", &self.tree.dof())
+            .field("families", &self.families.len())
+            .field("edges", &self.graph.edge_count())
+            .field("obstacles", &self.obstacles.len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl Scene {
+    /// The one-line description from the file.
+    pub fn description(&self) -> &str {
+        &self.description
+    }
+
+    /// The fewest mode transitions a solution needs, as the file states.
+    pub fn min_transitions(&self) -> usize {
+        self.min_transitions
+    }
+
+    /// The kinematic tree (robot and objects).
+    pub fn tree(&self) -> &KinematicTree {
+        &self.tree
+    }
+
+    /// Number of configuration coordinates.
+    pub fn dof(&self) -> usize {
+        self.tree.dof()
+    }
+
+    /// The end-effectors.
+    pub fn end_effectors(&self) -> &[EndEffector] {
+        &self.end_effectors
+    }
+
+    /// Body indices of the movable objects.
+    pub fn objects(&self) -> &[usize] {
+        &self.objects
+    }
+
+    /// The collision checker.
+    pub fn collider(&self) -> &Collider {
+        &self.collider
+    }
+
+    /// Family names in id order.
+    pub fn family_names(&self) -> impl Iterator<Item = &str> {
+        self.families.iter().map(|f| f.name.as_str())
+    }
+
+    /// What family `id` constrains (`None` for an id not in the graph).
+    pub fn family_kind(&self, id: FamilyId) -> Option<&FamilyKind> {
+        self.families.get(id.index()).map(|f| &f.kind)
+    }
+
+    /// The static obstacles with their names.
+    pub fn obstacles(&self) -> &[(String, ShapeSpec)] {
+        &self.obstacles
+    }
+
+    /// The bars.
+    pub fn bars(&self) -> &[NamedSegment] {
+        &self.bars
+    }
+
+    /// The surfaces.
+    pub fn surfaces(&self) -> &[NamedSegment] {
+        &self.surfaces
+    }
+
+    fn family(&self, id: FamilyId) -> &Family {
+        self.families.get(id.index()).unwrap_or(&self.fallback)
+    }
+
+    /// Whether `q` is collision-free in the modes of `family` (also false for a `q` of the
+    /// wrong length or with a non-finite entry).
+    pub fn is_collision_free(&self, q: &[f64], family: FamilyId) -> bool {
+        if q.len() != self.tree.dof() || q.iter().any(|x| !x.is_finite()) {
+            return false;
+        }
+        let frames = self.tree.forward(q);
+        !self.collider.collides(&frames, &self.family(family).pairs)
+    }
+
+    /// Human-readable reasons why `q` collides in `family` (empty when it does not).
+    pub fn collision_report(&self, q: &[f64], family: FamilyId) -> Vec<String> {
+        let frames = self.tree.forward(q);
+        let body_name = |b: usize| self.tree.body_name(b).unwrap_or("?").to_string();
+        let mut out = Vec::new();
+        for (i, s) in self.collider.shapes().iter().enumerate() {
+            for o in self.collider.obstacle_hits(&frames, i) {
+                let ob = self.obstacles.get(o).map_or("?", |x| x.0.as_str());
+                out.push(format!("body '{}' hits obstacle '{ob}'", body_name(s.body)));
+            }
+        }
+        let shapes = self.collider.shapes();
+        for (i, j) in self
+            .collider
+            .colliding_pairs(&frames, &self.family(family).pairs)
+        {
+            if let (Some(a), Some(b)) = (shapes.get(i as usize), shapes.get(j as usize)) {
+                out.push(format!(
+                    "body '{}' hits body '{}'",
+                    body_name(a.body),
+                    body_name(b.body)
+                ));
+            }
+        }
+        out
+    }
+}
+
+impl MultiModalProblem for Scene {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+
+    fn graph(&self) -> &TransitionGraph {
+        &self.graph
+    }
+
+    fn family_constraint(&self, family: FamilyId) -> &dyn Constraint {
+        &*self.family(family).rows
+    }
+
+    fn coparameter_map(&self, family: FamilyId) -> &dyn Constraint {
+        &*self.family(family).map
+    }
+
+    fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {
+        self.is_collision_free(q, mode.family)
+    }
+
+    fn start_configuration(&self) -> &[f64] {
+        &self.start
+    }
+
+    fn start_mode(&self) -> &Mode {
+        &self.start_mode
+    }
+
+    fn goal(&self) -> &Goal {
+        &self.goal
+    }
+}

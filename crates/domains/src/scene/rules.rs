@@ -1,0 +1,148 @@
+//! Edge rules: transition-graph edges computed from a scene's geometry instead of listed.
+//!
+//! - `bars_within_reach`: between `grasp_bar` families of *different* end-effectors whose
+//!   bars are at most `bar_reach` apart (closest distance between the segments; a bar with
+//!   itself is at distance 0, so one hand can join the other on the same bar), and from every
+//!   `grasp_bar` family whose bar is at most `box_reach` from an `in_box` family's box into
+//!   that family. Never from a family to itself, never between two families of the same
+//!   end-effector.
+//! - `pick_place_handoff`: for each object, every `on_surface` family to every `held` family
+//!   and back (pick and place), and between `held` families of different end-effectors
+//!   (handoff).
+
+use crate::geometry::{Aabb, Vec2, segment_box_distance, segment_segment_distance};
+
+/// The names of the known edge rules.
+pub const EDGE_RULES: &[&str] = &["bars_within_reach", "pick_place_handoff"];
+
+/// What the rules need to know about a family.
+#[derive(Debug, Clone)]
+pub(crate) enum RuleInfo {
+    /// End-effector index and bar segment.
+    Bar { ee: usize, from: Vec2, to: Vec2 },
+    /// The box.
+    Box(Aabb),
+    /// Object body on a surface.
+    Surface { object: usize },
+    /// End-effector index holding object body.
+    Held { ee: usize, object: usize },
+}
+
+/// Edges (by family index) of `bars_within_reach`.
+pub(crate) fn bars_within_reach(
+    info: &[RuleInfo],
+    bar_reach: f64,
+    box_reach: Option<f64>,
+) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    for (a, ia) in info.iter().enumerate() {
+        let RuleInfo::Bar {
+            ee: ea,
+            from: fa,
+            to: ta,
+        } = ia
+        else {
+            continue;
+        };
+        for (b, ib) in info.iter().enumerate() {
+            match ib {
+                RuleInfo::Bar {
+                    ee: eb,
+                    from: fb,
+                    to: tb,
+                } => {
+                    if a != b
+                        && ea != eb
+                        && segment_segment_distance(*fa, *ta, *fb, *tb) <= bar_reach
+                    {
+                        out.push((a, b));
+                    }
+                }
+                RuleInfo::Box(bx) => {
+                    if box_reach.is_some_and(|r| segment_box_distance(*fa, *ta, bx) <= r) {
+                        out.push((a, b));
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    out
+}
+
+/// Edges (by family index) of `pick_place_handoff`.
+pub(crate) fn pick_place_handoff(info: &[RuleInfo]) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    for (a, ia) in info.iter().enumerate() {
+        for (b, ib) in info.iter().enumerate() {
+            let edge = match (ia, ib) {
+                (RuleInfo::Surface { object: o1 }, RuleInfo::Held { object: o2, .. })
+                | (RuleInfo::Held { object: o1, .. }, RuleInfo::Surface { object: o2 }) => o1 == o2,
+                (RuleInfo::Held { ee: e1, object: o1 }, RuleInfo::Held { ee: e2, object: o2 }) => {
+                    o1 == o2 && e1 != e2
+                }
+                _ => false,
+            };
+            if edge && a != b {
+                out.push((a, b));
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reach_rule() {
+        let info = vec![
+            RuleInfo::Bar {
+                ee: 0,
+                from: [0.0, 0.0],
+                to: [1.0, 0.0],
+            },
+            RuleInfo::Bar {
+                ee: 1,
+                from: [0.0, 0.0],
+                to: [1.0, 0.0],
+            },
+            RuleInfo::Bar {
+                ee: 0,
+                from: [0.0, 2.0],
+                to: [1.0, 2.0],
+            },
+            RuleInfo::Bar {
+                ee: 1,
+                from: [0.0, 2.0],
+                to: [1.0, 2.0],
+            },
+            RuleInfo::Box(Aabb {
+                min: [0.0, 2.5],
+                max: [1.0, 3.0],
+            }),
+        ];
+        let e = bars_within_reach(&info, 2.5, Some(1.0));
+        // Same bar, other hand; other bar, other hand; never same hand.
+        assert!(e.contains(&(0, 1)) && e.contains(&(0, 3)) && e.contains(&(3, 0)));
+        assert!(!e.contains(&(0, 2)) && !e.contains(&(1, 3)));
+        // Into the box from the upper bar only.
+        assert!(e.contains(&(2, 4)) && e.contains(&(3, 4)) && !e.contains(&(0, 4)));
+        let far = bars_within_reach(&info, 1.5, None);
+        assert!(!far.contains(&(0, 3)) && !far.iter().any(|&(_, b)| b == 4));
+    }
+
+    #[test]
+    fn handoff_rule() {
+        let info = vec![
+            RuleInfo::Surface { object: 5 },
+            RuleInfo::Held { ee: 0, object: 5 },
+            RuleInfo::Held { ee: 1, object: 5 },
+            RuleInfo::Surface { object: 5 },
+        ];
+        let e = pick_place_handoff(&info);
+        assert_eq!(e.len(), 2 * 4 + 2);
+        assert!(!e.contains(&(0, 3)));
+    }
+}

@@ -1,0 +1,71 @@
+//! The scenes shipped with the crate: the files of the workspace's top-level `domains/`
+//! folder, compiled into the binary so that loading by name works from anywhere.
+
+/// (name, one-line description) of every shipped scene, in a stable order.
+const SCENES: &[(&str, &str)] = &[
+    (
+        "simple-monkey",
+        "The paper's Fig. 2: two bars, an obstacle beside bar 2, reach the goal above it",
+    ),
+    (
+        "long-monkey-6",
+        "A route of 7 short bars (6 hand-over-hand moves) with dead-end branches",
+    ),
+    (
+        "long-monkey-9",
+        "A route of 10 short bars (9 hand-over-hand moves) with dead-end branches",
+    ),
+    (
+        "long-monkey-12",
+        "A route of 13 short bars (12 hand-over-hand moves) with dead-end branches",
+    ),
+    (
+        "lateral-monkey-1",
+        "Eight long bars, light clutter: where to grasp each bar starts to matter",
+    ),
+    (
+        "lateral-monkey-2",
+        "Eight long bars, medium clutter: only parts of each bar lead on",
+    ),
+    (
+        "lateral-monkey-3",
+        "Eight long bars, heavy clutter: narrow windows decide where to grasp",
+    ),
+    (
+        "tall-handoff",
+        "Two translating grippers lift a long rod up a narrow shaft by regrasps and handoffs",
+    ),
+];
+
+/// The shipped scenes as (name, one-line description).
+pub fn shipped_scenes() -> &'static [(&'static str, &'static str)] {
+    SCENES
+}
+
+/// The file text of shipped scene `name`.
+pub fn shipped_scene_text(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "simple-monkey" => include_str!("../../../domains/simple-monkey.toml"),
+        "long-monkey-6" => include_str!("../../../domains/long-monkey-6.toml"),
+        "long-monkey-9" => include_str!("../../../domains/long-monkey-9.toml"),
+        "long-monkey-12" => include_str!("../../../domains/long-monkey-12.toml"),
+        "lateral-monkey-1" => include_str!("../../../domains/lateral-monkey-1.toml"),
+        "lateral-monkey-2" => include_str!("../../../domains/lateral-monkey-2.toml"),
+        "lateral-monkey-3" => include_str!("../../../domains/lateral-monkey-3.toml"),
+        "tall-handoff" => include_str!("../../../domains/tall-handoff.toml"),
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_listed_scene_has_text() {
+        for (name, _) in shipped_scenes() {
+            assert!(shipped_scene_text(name).is_some(), "{name}");
+        }
+        assert!(shipped_scene_text("nope").is_none());
+    }
+}
