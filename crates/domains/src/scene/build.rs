@@ -727,11 +727,20 @@ impl Builder<'_> {
         theta.iter_mut().for_each(|t| *t = t.clamp(0.0, 1.0));
         let (lo, hi) = (bounds.lower(), bounds.upper());
         if let Some(i) = (0..n).find(|&i| q[i] < lo[i] || q[i] > hi[i]) {
+            let body = (0..tree.body_count())
+                .rev()
+                .find(|&b| tree.coordinate_offset(b).is_some_and(|o| o <= i))
+                .unwrap_or(0);
+            let k = i - tree.coordinate_offset(body).unwrap_or(0);
             return Err(self.err(
                 "start",
                 format!(
-                    "coordinate {i} = {} is outside its joint limits [{}, {}]",
-                    q[i], lo[i], hi[i]
+                    "body '{}' coordinate {} = {} is outside its joint limits [{}, {}]",
+                    tree.body_name(body).unwrap_or("?"),
+                    k + 1,
+                    q[i],
+                    lo[i],
+                    hi[i]
                 ),
             ));
         }
