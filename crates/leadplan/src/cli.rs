@@ -1,0 +1,147 @@
+//! The command line: subcommands and their arguments (clap derive).
+
+use clap::{Args, Parser, Subcommand};
+use multimodal_planner::StrategyKind;
+use std::path::PathBuf;
+
+/// Text appended to `leadplan --help`: the exit codes and where to start.
+pub const AFTER_HELP: &str = "\
+Exit codes:
+  0  solved (solve), plan valid (validate), or the command did what was asked
+  1  not solved (solve) or plan invalid (validate)
+  2  bad input: usage, a missing or broken file, a plan of another scene, an unwritable output
+  3  internal error (a bug: please report the command line)
+
+Start with `leadplan scenes`, then e.g.
+  leadplan solve simple-monkey --seed 1 --svg plan.svg";
+
+/// Sampling-based multi-modal motion planning with synergistic discrete leads.
+#[derive(Debug, Parser)]
+#[command(name = "leadplan", version, about, after_help = AFTER_HELP)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Solve a scene and report what happened; exit 0 only when solved.
+    Solve(SolveArgs),
+    /// Check a plan file against its scene with the independent validator.
+    Validate(ValidateArgs),
+    /// Draw a scene, alone or with a plan, as SVG (or as an animated HTML page).
+    Render(RenderArgs),
+    /// Draw one edge's learnt transition weights as a heat map (the paper's Fig. 2b).
+    Weights(WeightsArgs),
+    /// List the shipped scenes, one line each.
+    Scenes,
+}
+
+/// Which lead strategy to plan with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PlannerChoice {
+    /// Family and co-parameter cell leads over learnt weights (the paper's method).
+    Augmented,
+    /// Family-level leads (co-parameters not chosen by the lead).
+    Dijkstra,
+    /// No lead: a uniformly random neighbouring family.
+    Uniform,
+}
+
+impl PlannerChoice {
+    /// The planner crate's strategy kind.
+    pub fn kind(self) -> StrategyKind {
+        match self {
+            PlannerChoice::Augmented => StrategyKind::Augmented,
+            PlannerChoice::Dijkstra => StrategyKind::Dijkstra,
+            PlannerChoice::Uniform => StrategyKind::Uniform,
+        }
+    }
+}
+
+/// `leadplan solve`.
+#[derive(Debug, Args)]
+#[command(after_help = "Exit codes: 0 solved, 1 not solved, 2 bad input, 3 internal error.")]
+pub struct SolveArgs {
+    /// A shipped scene name (see `leadplan scenes`) or the path of a scene TOML file.
+    pub scene: String,
+    /// Lead strategy.
+    #[arg(long, value_enum, default_value_t = PlannerChoice::Augmented)]
+    pub planner: PlannerChoice,
+    /// Random seed: the same seed replays the same run (unless the time limit cuts it).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Wall-clock limit of the solve in seconds (overrides the config file's).
+    #[arg(long, value_name = "S")]
+    pub time_limit: Option<f64>,
+    /// Planner settings as TOML (the fields of `PlannerConfig`; all optional).
+    #[arg(long, value_name = "planner.toml")]
+    pub config: Option<PathBuf>,
+    /// Write the plan file (JSON) here.
+    #[arg(long, value_name = "plan.json")]
+    pub plan: Option<PathBuf>,
+    /// Write an SVG picture of the plan here (of the scene alone when unsolved).
+    #[arg(long, value_name = "plan.svg")]
+    pub svg: Option<PathBuf>,
+    /// Write a self-contained HTML page animating the plan here.
+    #[arg(long, value_name = "plan.html")]
+    pub html: Option<PathBuf>,
+    /// Write the learnt transition weights (JSON) here (augmented and dijkstra only).
+    #[arg(long, value_name = "weights.json")]
+    pub weights: Option<PathBuf>,
+    /// Show a progress line on standard error (shown anyway on a terminal after a second).
+    #[arg(long)]
+    pub progress: bool,
+}
+
+/// `leadplan validate`.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Exit codes: 0 valid, 1 invalid (or the plan holds no path), \
+2 bad input (e.g. a plan of another scene), 3 internal error."
+)]
+pub struct ValidateArgs {
+    /// The scene the plan was made for (shipped name or path).
+    pub scene: String,
+    /// The plan file written by `leadplan solve --plan`.
+    pub plan: PathBuf,
+    /// Planner settings (TOML) whose tolerances the plan must meet; default: the defaults.
+    #[arg(long, value_name = "planner.toml")]
+    pub config: Option<PathBuf>,
+}
+
+/// `leadplan render`.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "An output ending in .html is the animated page (it needs --plan).\n\
+Exit codes: 0 written, 2 bad input, 3 internal error."
+)]
+pub struct RenderArgs {
+    /// The scene (shipped name or path).
+    pub scene: String,
+    /// A plan file of this scene to draw over it.
+    #[arg(long, value_name = "plan.json")]
+    pub plan: Option<PathBuf>,
+    /// Where to write the picture (.svg, or .html for the animation).
+    #[arg(short, long, value_name = "out.svg")]
+    pub output: PathBuf,
+}
+
+/// `leadplan weights`.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Without --edge, lists the edges of the file with their weight range.\n\
+Exit codes: 0 done, 2 bad input, 3 internal error."
+)]
+pub struct WeightsArgs {
+    /// A weights file written by `leadplan solve --weights`.
+    pub weights: PathBuf,
+    /// The edge to draw, as "Source->Destination" family names.
+    #[arg(long, value_name = "FROM->TO")]
+    pub edge: Option<String>,
+    /// Where to write the heat map (SVG); needs --edge.
+    #[arg(short, long, value_name = "w.svg")]
+    pub output: Option<PathBuf>,
+}

@@ -1,0 +1,231 @@
+//! [`CliError`]: every way a command can fail before or around its real work, each with
+//! what went wrong, where, and how to fix it, mapped to an [`ExitCode`].
+
+use std::fmt;
+use std::path::Path;
+
+/// The documented exit codes of `leadplan`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExitCode {
+    /// Solved, valid, or done (0).
+    Success = 0,
+    /// Not solved, or the plan is invalid (1).
+    Failure = 1,
+    /// Bad input: usage, a missing or broken file, a plan of another scene, an unwritable
+    /// output (2).
+    BadInput = 2,
+    /// An internal error: a bug (3).
+    Internal = 3,
+}
+
+impl ExitCode {
+    /// The process exit status.
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+}
+
+/// Why a command could not do its work, as one readable report.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CliError {
+    /// The scene could not be found, read or parsed.
+    Scene {
+        /// The scene argument as given.
+        scene: String,
+        /// The loader's message (it names the file, line and column or the item).
+        message: String,
+    },
+    /// A file could not be read.
+    Read {
+        /// What the file is ("plan file", "planner config", ...).
+        what: &'static str,
+        /// The path.
+        path: String,
+        /// The OS error.
+        message: String,
+    },
+    /// A file was read but its content is malformed.
+    Malformed {
+        /// What the file is.
+        what: &'static str,
+        /// The path (with line and column when known).
+        location: String,
+        /// What is wrong.
+        message: String,
+        /// How to fix it.
+        fix: String,
+    },
+    /// A plan file was made for another scene (or another version of it).
+    WrongScene {
+        /// The plan file.
+        plan: String,
+        /// The scene and digest the plan names.
+        plan_scene: String,
+        /// The plan's digest.
+        plan_digest: String,
+        /// The scene given on the command line.
+        given_scene: String,
+        /// Its digest.
+        given_digest: String,
+    },
+    /// An output could not be written.
+    Write {
+        /// What the output is.
+        what: &'static str,
+        /// The path.
+        path: String,
+        /// The OS error.
+        message: String,
+    },
+    /// The arguments do not fit together (beyond what clap checks).
+    Usage {
+        /// What is wrong.
+        message: String,
+        /// How to fix it.
+        fix: String,
+    },
+    /// The scene cannot be planned on as given (bad start, goal or planner settings).
+    Problem {
+        /// The scene.
+        scene: String,
+        /// The planner's message.
+        message: String,
+    },
+    /// A bug: something that must not happen did.
+    Internal {
+        /// What happened.
+        message: String,
+    },
+}
+
+impl CliError {
+    /// A read error for `path`.
+    pub fn read(what: &'static str, path: &Path, e: &std::io::Error) -> Self {
+        CliError::Read {
+            what,
+            path: path.display().to_string(),
+            message: e.to_string(),
+        }
+    }
+
+    /// A write error for `path`.
+    pub fn write(what: &'static str, path: &Path, e: &std::io::Error) -> Self {
+        CliError::Write {
+            what,
+            path: path.display().to_string(),
+            message: e.to_string(),
+        }
+    }
+
+    /// The exit code this error ends the process with.
+    pub fn exit_code(&self) -> ExitCode {
+        match self {
+            CliError::Internal { .. } => ExitCode::Internal,
+            _ => ExitCode::BadInput,
+        }
+    }
+
+    /// One line: what went wrong.
+    pub fn what(&self) -> String {
+        match self {
+            CliError::Scene { scene, .. } => format!("cannot load scene '{scene}'"),
+            CliError::Read { what, .. } => format!("cannot read the {what}"),
+            CliError::Malformed { what, .. } => format!("the {what} is malformed"),
+            CliError::WrongScene {
+                plan_scene,
+                given_scene,
+                ..
+            } => {
+                if plan_scene == given_scene {
+                    format!("the plan was made for another version of scene '{given_scene}'")
+                } else {
+                    format!("the plan was made for scene '{plan_scene}', not for '{given_scene}'")
+                }
+            }
+            CliError::Write { what, .. } => format!("cannot write the {what}"),
+            CliError::Usage { message, .. } => message.clone(),
+            CliError::Problem { scene, .. } => format!("scene '{scene}' cannot be planned on"),
+            CliError::Internal { .. } => "internal error".to_string(),
+        }
+    }
+
+    /// Where: the file, item or scene concerned.
+    pub fn location(&self) -> Option<String> {
+        match self {
+            CliError::Scene { .. } | CliError::Usage { .. } | CliError::Internal { .. } => None,
+            CliError::Read { path, .. } | CliError::Write { path, .. } => Some(path.clone()),
+            CliError::Malformed { location, .. } => Some(location.clone()),
+            CliError::WrongScene { plan, .. } => Some(plan.clone()),
+            CliError::Problem { scene, .. } => Some(scene.clone()),
+        }
+    }
+
+    /// The detail: the underlying message.
+    pub fn cause(&self) -> Option<String> {
+        match self {
+            CliError::Scene { message, .. }
+            | CliError::Read { message, .. }
+            | CliError::Malformed { message, .. }
+            | CliError::Write { message, .. }
+            | CliError::Problem { message, .. }
+            | CliError::Internal { message } => Some(message.clone()),
+            CliError::WrongScene {
+                plan_scene,
+                plan_digest,
+                given_scene,
+                given_digest,
+                ..
+            } => Some(format!(
+                "plan: scene '{plan_scene}', digest {plan_digest}; given: scene \
+                 '{given_scene}', digest {given_digest}"
+            )),
+            CliError::Usage { .. } => None,
+        }
+    }
+
+    /// How to fix it.
+    pub fn fix(&self) -> String {
+        match self {
+            CliError::Scene { .. } => {
+                "give a shipped scene name (`leadplan scenes` lists them) or \
+                 the path of a scene TOML file; see domains/README.md for the format"
+                    .to_string()
+            }
+            CliError::Read { .. } => "check that the path exists and is readable".to_string(),
+            CliError::Malformed { fix, .. } | CliError::Usage { fix, .. } => fix.clone(),
+            CliError::WrongScene { .. } => "validate against the scene the plan was solved on, or \
+                 solve this scene again with `leadplan solve <scene> --plan FILE`"
+                .to_string(),
+            CliError::Write { .. } => {
+                "check that the folder exists and is writable, or choose another path".to_string()
+            }
+            CliError::Problem { .. } => "fix the scene's start or goal, or the planner settings \
+                 named above (see `leadplan solve --help`)"
+                .to_string(),
+            CliError::Internal { .. } => "this is a bug in leadplan: please report it with the \
+                 command line that caused it"
+                .to_string(),
+        }
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "error: {}", self.what())?;
+        if let Some(at) = self.location() {
+            writeln!(f, "  where: {at}")?;
+        }
+        if let Some(cause) = self.cause() {
+            let mut lines = cause.lines();
+            if let Some(first) = lines.next() {
+                writeln!(f, "  cause: {first}")?;
+            }
+            for line in lines {
+                writeln!(f, "         {line}")?;
+            }
+        }
+        write!(f, "  fix:   {}", self.fix())
+    }
+}
+
+impl std::error::Error for CliError {}

@@ -1,0 +1,266 @@
+//! The plan file: a solve's outcome as JSON, tied to its scene by name and by the digest of
+//! the scene file, so that a plan is never validated against the wrong scene by accident.
+//!
+//! ```json
+//! {
+//!   "format_version": 1,
+//!   "scene": "simple-monkey",
+//!   "scene_digest": "fnv1a64:0123456789abcdef",
+//!   "planner": "augmented",
+//!   "seed": 1,
+//!   "solved": true,
+//!   "failure": null,
+//!   "stats": {"iterations": 12, "tree_nodes": 9, ...},
+//!   "validator": {"tolerance": 0.0001, ...},
+//!   "path": [
+//!     {
+//!       "family": "Right_Bar1",
+//!       "theta": [0.5],
+//!       "configurations": [
+//!         [0.1, 0.2, ...],
+//!         ...
+//!       ]
+//!     }
+//!   ]
+//! }
+//! ```
+//!
+//! Families are named, not numbered. Nothing in the file depends on the clock (times are
+//! printed by `solve`, not saved), so the same scene, planner, settings and seed write a
+//! byte-identical file. One configuration per line keeps it readable and diffable.
+
+use crate::error::CliError;
+use crate::scene::LoadedScene;
+use multimodal_planner::{Mode, MultiModalPath, PathSegment, PlanReport, ValidatorConfig};
+use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The format version this crate writes and reads.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// A plan file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanFile {
+    /// [`FORMAT_VERSION`].
+    pub format_version: u32,
+    /// The scene's name.
+    pub scene: String,
+    /// The digest of the scene file ([`crate::scene::digest`]).
+    pub scene_digest: String,
+    /// The lead strategy (`uniform`, `dijkstra`, `augmented`).
+    pub planner: String,
+    /// The seed.
+    pub seed: u64,
+    /// Whether a path was found.
+    pub solved: bool,
+    /// Why not, when unsolved.
+    pub failure: Option<String>,
+    /// The deterministic work counts of the solve.
+    pub stats: StatsSummary,
+    /// The tolerances the planner guaranteed (informational; `validate` uses its own).
+    pub validator: ValidatorConfig,
+    /// The path (absent when unsolved).
+    pub path: Option<Vec<SegmentRecord>>,
+}
+
+/// The deterministic counts of a solve (no times: they would break byte identity).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StatsSummary {
+    /// Tree-search iterations.
+    pub iterations: u64,
+    /// Tree nodes.
+    pub tree_nodes: u64,
+    /// Transition searches started.
+    pub transitions_attempted: u64,
+    /// Transition searches that found a transition.
+    pub transitions_found: u64,
+    /// Single-mode planning queries.
+    pub single_mode_attempted: u64,
+    /// Single-mode queries that found a path.
+    pub single_mode_succeeded: u64,
+    /// Mode changes of the path.
+    pub mode_changes: u64,
+}
+
+/// One segment: a mode (family by name) and its configurations.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SegmentRecord {
+    /// The family's name.
+    pub family: String,
+    /// The co-parameter.
+    pub theta: Vec<f64>,
+    /// Configurations in path order.
+    pub configurations: Vec<Vec<f64>>,
+}
+
+impl PlanFile {
+    /// The plan file of `report`, solved on `scene` with `planner`.
+    pub fn from_report(
+        scene: &LoadedScene,
+        planner: &str,
+        report: &PlanReport,
+        validator: ValidatorConfig,
+    ) -> Self {
+        let s = &report.stats;
+        Self {
+            format_version: FORMAT_VERSION,
+            scene: scene.name.clone(),
+            scene_digest: scene.digest.clone(),
+            planner: planner.to_string(),
+            seed: report.seed,
+            solved: report.solved(),
+            failure: report.failure.as_ref().map(ToString::to_string),
+            stats: StatsSummary {
+                iterations: s.iterations,
+                tree_nodes: s.tree_nodes,
+                transitions_attempted: s.transitions_attempted,
+                transitions_found: s.transitions_found,
+                single_mode_attempted: s.single_mode_attempted,
+                single_mode_succeeded: s.single_mode_succeeded,
+                mode_changes: s.mode_changes,
+            },
+            validator,
+            path: report.path.as_ref().map(|p| {
+                p.segments
+                    .iter()
+                    .map(|seg| SegmentRecord {
+                        family: scene.family_name(seg.mode.family),
+                        theta: seg.mode.theta.clone(),
+                        configurations: seg.configurations.clone(),
+                    })
+                    .collect()
+            }),
+        }
+    }
+
+    /// The file text: pretty JSON with one configuration per line, ending in a newline.
+    pub fn to_json(&self) -> String {
+        fn j<T: Serialize + ?Sized>(v: &T) -> String {
+            // Plain data (numbers, strings, flat structs): serialising cannot fail.
+            serde_json::to_string(v).unwrap_or_else(|_| "null".to_string())
+        }
+        let mut o = String::new();
+        let _ = writeln!(o, "{{");
+        let _ = writeln!(o, "  \"format_version\": {},", self.format_version);
+        let _ = writeln!(o, "  \"scene\": {},", j(&self.scene));
+        let _ = writeln!(o, "  \"scene_digest\": {},", j(&self.scene_digest));
+        let _ = writeln!(o, "  \"planner\": {},", j(&self.planner));
+        let _ = writeln!(o, "  \"seed\": {},", self.seed);
+        let _ = writeln!(o, "  \"solved\": {},", self.solved);
+        let _ = writeln!(o, "  \"failure\": {},", j(&self.failure));
+        let _ = writeln!(o, "  \"stats\": {},", j(&self.stats));
+        let _ = writeln!(o, "  \"validator\": {},", j(&self.validator));
+        match &self.path {
+            None => {
+                let _ = writeln!(o, "  \"path\": null");
+            }
+            Some(segments) => {
+                let _ = writeln!(o, "  \"path\": [");
+                for (i, seg) in segments.iter().enumerate() {
+                    let _ = writeln!(o, "    {{");
+                    let _ = writeln!(o, "      \"family\": {},", j(&seg.family));
+                    let _ = writeln!(o, "      \"theta\": {},", j(&seg.theta));
+                    let _ = writeln!(o, "      \"configurations\": [");
+                    for (k, q) in seg.configurations.iter().enumerate() {
+                        let comma = if k + 1 < seg.configurations.len() {
+                            ","
+                        } else {
+                            ""
+                        };
+                        let _ = writeln!(o, "        {}{comma}", j(q));
+                    }
+                    let _ = writeln!(o, "      ]");
+                    let comma = if i + 1 < segments.len() { "," } else { "" };
+                    let _ = writeln!(o, "    }}{comma}");
+                }
+                let _ = writeln!(o, "  ]");
+            }
+        }
+        let _ = writeln!(o, "}}");
+        o
+    }
+
+    /// Parses plan-file text; `file` names it in errors.
+    pub fn parse(text: &str, file: &str) -> Result<Self, CliError> {
+        let plan: PlanFile = serde_json::from_str(text).map_err(|e| CliError::Malformed {
+            what: "plan file",
+            location: if e.line() > 0 {
+                format!("{file}:{}:{}", e.line(), e.column())
+            } else {
+                file.to_string()
+            },
+            message: e.to_string(),
+            fix: "give a file written by `leadplan solve <scene> --plan FILE`".to_string(),
+        })?;
+        if plan.format_version != FORMAT_VERSION {
+            return Err(CliError::Malformed {
+                what: "plan file",
+                location: file.to_string(),
+                message: format!(
+                    "format_version {} is not supported (this leadplan reads version \
+                     {FORMAT_VERSION})",
+                    plan.format_version
+                ),
+                fix: "solve again with this leadplan to write a current plan file".to_string(),
+            });
+        }
+        Ok(plan)
+    }
+
+    /// Reads and parses the plan file at `path`.
+    pub fn read(path: &Path) -> Result<Self, CliError> {
+        let text =
+            std::fs::read_to_string(path).map_err(|e| CliError::read("plan file", path, &e))?;
+        Self::parse(&text, &path.display().to_string())
+    }
+
+    /// Checks that this plan was made for `scene` (same name and file digest).
+    pub fn check_scene(&self, scene: &LoadedScene, file: &str) -> Result<(), CliError> {
+        if self.scene == scene.name && self.scene_digest == scene.digest {
+            Ok(())
+        } else {
+            Err(CliError::WrongScene {
+                plan: file.to_string(),
+                plan_scene: self.scene.clone(),
+                plan_digest: self.scene_digest.clone(),
+                given_scene: scene.name.clone(),
+                given_digest: scene.digest.clone(),
+            })
+        }
+    }
+
+    /// The path as the planner's type, resolving family names in `scene`; `Ok(None)` when
+    /// the plan holds no path.
+    pub fn to_path(
+        &self,
+        scene: &LoadedScene,
+        file: &str,
+    ) -> Result<Option<MultiModalPath>, CliError> {
+        let Some(segments) = &self.path else {
+            return Ok(None);
+        };
+        let mut out = Vec::with_capacity(segments.len());
+        for (i, seg) in segments.iter().enumerate() {
+            let family = scene
+                .family_id(&seg.family)
+                .ok_or_else(|| CliError::Malformed {
+                    what: "plan file",
+                    location: format!("{file}: path segment {i}"),
+                    message: format!(
+                        "family '{}' is not a family of scene '{}'",
+                        seg.family, scene.name
+                    ),
+                    fix: "give a file written by `leadplan solve` for this scene".to_string(),
+                })?;
+            out.push(PathSegment {
+                mode: Mode::new(family, seg.theta.clone()),
+                configurations: seg.configurations.clone(),
+            });
+        }
+        Ok(Some(MultiModalPath { segments: out }))
+    }
+}

@@ -1,0 +1,70 @@
+//! The printed report of a solve: what was solved with what, whether it worked, the work
+//! done, the mode sequence by family name with co-parameters, and why it failed.
+
+use crate::plan_file::PlanFile;
+use crate::svg::scene::theta_text;
+use std::fmt::Write as _;
+use std::time::Duration;
+
+/// The report text for `plan` (its counts and path) and the solve's wall-clock `time`.
+pub fn solve_report(
+    plan: &PlanFile,
+    source: &str,
+    time: Duration,
+    min_transitions: usize,
+) -> String {
+    let s = &plan.stats;
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "scene        {} ({source})\nplanner      {}, seed {}",
+        plan.scene, plan.planner, plan.seed
+    );
+    let _ = writeln!(
+        o,
+        "solved       {} in {:.2} s",
+        if plan.solved { "yes" } else { "NO" },
+        time.as_secs_f64()
+    );
+    let _ = writeln!(o, "iterations   {}", s.iterations);
+    let _ = writeln!(o, "tree nodes   {}", s.tree_nodes);
+    let _ = writeln!(
+        o,
+        "transitions  {} found of {} attempted",
+        s.transitions_found, s.transitions_attempted
+    );
+    let _ = writeln!(
+        o,
+        "single-mode  {} plans of {} attempted",
+        s.single_mode_succeeded, s.single_mode_attempted
+    );
+    match &plan.path {
+        Some(segments) => {
+            let _ = writeln!(
+                o,
+                "mode changes {} (the scene needs at least {min_transitions})",
+                segments.len().saturating_sub(1)
+            );
+            let _ = writeln!(o, "mode sequence");
+            for (i, seg) in segments.iter().enumerate() {
+                let _ = writeln!(
+                    o,
+                    "  {:>2}. {}{}  ({} configurations)",
+                    i + 1,
+                    seg.family,
+                    theta_text(&seg.theta),
+                    seg.configurations.len()
+                );
+            }
+        }
+        None => {
+            let why = plan.failure.as_deref().unwrap_or("no path found");
+            let _ = writeln!(o, "why          {why}");
+            let _ = writeln!(
+                o,
+                "try          another --seed, a longer --time-limit, or another --planner"
+            );
+        }
+    }
+    o
+}

@@ -1,0 +1,246 @@
+//! The one module that knows the `domains` crate: loading a scene by name or path (with the
+//! digest of its file), the shipped scene list, and the scene's drawable geometry turned
+//! into this crate's plain [`Item`]s so that the pictures never see a domain type.
+
+use crate::error::CliError;
+use domains::{DrawRole, DrawShape, Scene};
+use multimodal_planner::{Mode, MultiModalProblem};
+use std::path::Path;
+use transition_graph::FamilyId;
+
+/// A loaded scene with where it came from and the digest of its file.
+#[derive(Debug)]
+pub struct LoadedScene {
+    /// The scene (a [`MultiModalProblem`]).
+    pub scene: Scene,
+    /// The scene's own name (from the file).
+    pub name: String,
+    /// Where it came from: `shipped scene 'NAME'` or the path.
+    pub source: String,
+    /// The digest of the file's bytes ([`digest`]).
+    pub digest: String,
+}
+
+/// The digest of a scene file: FNV-1a 64 over its bytes, as `fnv1a64:` and 16 hex digits.
+///
+/// It guards against validating a plan against the wrong scene by accident, not against
+/// forgery, so a small stable hash written here is enough (no dependency).
+pub fn digest(bytes: &[u8]) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("fnv1a64:{h:016x}")
+}
+
+/// Loads `arg`: a shipped scene name first, else a path to a scene TOML file.
+pub fn load(arg: &str) -> Result<LoadedScene, CliError> {
+    let err = |message: String| CliError::Scene {
+        scene: arg.to_string(),
+        message,
+    };
+    let (text, file, source) = if let Some(text) = domains::shipped_scene_text(arg) {
+        (
+            text.to_string(),
+            format!("{arg}.toml"),
+            format!("shipped scene '{arg}'"),
+        )
+    } else if Path::new(arg).exists() {
+        let text = std::fs::read_to_string(arg)
+            .map_err(|e| CliError::read("scene file", Path::new(arg), &e))?;
+        (text, arg.to_string(), arg.to_string())
+    } else {
+        // Not shipped, no such file: the loader's own message lists the shipped names.
+        return Err(match domains::load_scene(arg) {
+            Err(e) => err(e.to_string()),
+            Ok(_) => err("the scene appeared while it was being loaded; try again".into()),
+        });
+    };
+    let scene = domains::parse_scene(&text, &file).map_err(|e| err(e.to_string()))?;
+    Ok(LoadedScene {
+        name: scene.name().to_string(),
+        digest: digest(text.as_bytes()),
+        scene,
+        source,
+    })
+}
+
+/// The shipped scenes as (name, one-line description).
+pub fn shipped() -> Vec<(&'static str, &'static str)> {
+    domains::shipped_scenes().to_vec()
+}
+
+impl LoadedScene {
+    /// The one-line description from the scene file.
+    pub fn description(&self) -> &str {
+        self.scene.description()
+    }
+
+    /// The fewest transitions a solution needs, as the file states.
+    pub fn min_transitions(&self) -> usize {
+        self.scene.min_transitions()
+    }
+
+    /// The name of family `id` (or `#id` for an id the scene does not have).
+    pub fn family_name(&self, id: FamilyId) -> String {
+        self.scene
+            .graph()
+            .family(id)
+            .map_or_else(|_| format!("#{}", id.0), |f| f.name().to_string())
+    }
+
+    /// The id of the family called `name`.
+    pub fn family_id(&self, name: &str) -> Option<FamilyId> {
+        self.scene.graph().family_by_name(name)
+    }
+
+    /// The start configuration.
+    pub fn start(&self) -> Vec<f64> {
+        self.scene.start_configuration().to_vec()
+    }
+
+    /// The start mode.
+    pub fn start_mode(&self) -> Mode {
+        self.scene.start_mode().clone()
+    }
+
+    /// Obstacles, bars, surfaces and regions, in world coordinates.
+    pub fn static_items(&self) -> Vec<Item> {
+        self.scene
+            .static_geometry()
+            .into_iter()
+            .map(convert)
+            .collect()
+    }
+
+    /// Robot and object shapes and end-effector points at configuration `q`.
+    pub fn shapes_at(&self, q: &[f64]) -> Vec<Item> {
+        self.scene.shapes_at(q).into_iter().map(convert).collect()
+    }
+}
+
+/// What a drawn item is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// A static obstacle.
+    Obstacle,
+    /// A graspable bar.
+    Bar,
+    /// A surface objects rest on.
+    Surface,
+    /// A region (the box of an `in_box` family, e.g. the goal).
+    Region,
+    /// A robot body.
+    Robot,
+    /// A movable object.
+    Object,
+    /// An end-effector point.
+    EndEffector,
+}
+
+/// A world-space shape (y up).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// Points within `radius` of the segment `[from, to]`.
+    Capsule {
+        /// One end.
+        from: [f64; 2],
+        /// The other end.
+        to: [f64; 2],
+        /// Radius.
+        radius: f64,
+    },
+    /// A rectangle rotated by `angle` (radians) about its centre.
+    Rect {
+        /// Centre.
+        center: [f64; 2],
+        /// Half-widths along its own axes.
+        half: [f64; 2],
+        /// Rotation in radians.
+        angle: f64,
+    },
+    /// A disc.
+    Disc {
+        /// Centre.
+        center: [f64; 2],
+        /// Radius.
+        radius: f64,
+    },
+    /// A line segment.
+    Segment {
+        /// Start.
+        from: [f64; 2],
+        /// End.
+        to: [f64; 2],
+    },
+    /// An axis-aligned box.
+    Region {
+        /// Lower corner.
+        min: [f64; 2],
+        /// Upper corner.
+        max: [f64; 2],
+    },
+    /// A point.
+    Point {
+        /// Position.
+        at: [f64; 2],
+    },
+}
+
+/// One drawable item.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Item {
+    /// What it is.
+    pub role: Role,
+    /// Its name.
+    pub name: String,
+    /// Where it is.
+    pub shape: Shape,
+}
+
+fn convert(d: domains::DrawItem) -> Item {
+    let role = match d.role {
+        DrawRole::Obstacle => Role::Obstacle,
+        DrawRole::Bar => Role::Bar,
+        DrawRole::Surface => Role::Surface,
+        DrawRole::Region => Role::Region,
+        DrawRole::Robot => Role::Robot,
+        DrawRole::Object => Role::Object,
+        DrawRole::EndEffector => Role::EndEffector,
+    };
+    let shape = match d.shape {
+        DrawShape::Capsule { from, to, radius } => Shape::Capsule { from, to, radius },
+        DrawShape::Cuboid {
+            center,
+            half_extents,
+            angle,
+        } => Shape::Rect {
+            center,
+            half: half_extents,
+            angle,
+        },
+        DrawShape::Ball { center, radius } => Shape::Disc { center, radius },
+        DrawShape::Segment { from, to } => Shape::Segment { from, to },
+        DrawShape::Region { min, max } => Shape::Region { min, max },
+        DrawShape::Point { at } => Shape::Point { at },
+    };
+    Item {
+        role,
+        name: d.name,
+        shape,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fnv1a_reference_values() {
+        // Published FNV-1a 64 test vectors.
+        assert_eq!(digest(b""), "fnv1a64:cbf29ce484222325");
+        assert_eq!(digest(b"a"), "fnv1a64:af63dc4c8601ec8c");
+        assert_eq!(digest(b"foobar"), "fnv1a64:85944171f73967e8");
+    }
+}
