@@ -1,32 +1,45 @@
-//! [`KdTree`]: an incremental k-d tree over points of a runtime dimension, with the
+//! [`KdTree`]: an incremental bucket k-d tree over points of a runtime dimension, with the
 //! weighted Euclidean distance of a [`Space`](crate::Space), for nearest and k-nearest
 //! queries. It also stores the points: planners use its indices as node ids.
 //!
 //! Why hand-written: leaf dimensions are runtime values, and `kiddo` (the well-kept crate)
-//! fixes the dimension as a const generic. Points are inserted one by one (the roadmap grows
-//! during queries); when an insertion makes the tree deeper than `2 log2(n) + 16` the tree is
-//! rebuilt with median splits, so queries stay logarithmic even for correlated insertion
-//! orders (an RRT grows outward from its root).
+//! fixes the dimension as a const generic. Points are inserted one by one (roadmaps grow
+//! during queries) into leaf buckets of up to [`BUCKET`] points; a full bucket splits at the
+//! median of its widest coordinate, so the tree adapts to the data (points on a surface,
+//! trees growing outward from a root) without rebalancing. Every node keeps the tight
+//! bounding box of its points, and queries prune by the distance to that box (much tighter
+//! than the distance to a splitting plane when the query is far from the data, as RRT
+//! samples usually are). Small sets are one bucket: a linear scan.
 
-const NONE: u32 = u32::MAX;
-
-#[derive(Debug, Clone, Copy)]
-struct KdNode {
-    left: u32,
-    right: u32,
-    axis: u32,
+fn empty_box(dim: usize) -> impl Iterator<Item = f64> {
+    std::iter::repeat_n(f64::INFINITY, dim).chain(std::iter::repeat_n(f64::NEG_INFINITY, dim))
 }
 
-/// An incremental k-d tree; see the module documentation.
+/// Points per leaf bucket before it splits.
+pub const BUCKET: usize = 12;
+
+#[derive(Debug, Clone)]
+enum KdNode {
+    Split {
+        axis: u32,
+        value: f64,
+        left: u32,
+        right: u32,
+    },
+    Leaf(Vec<u32>),
+}
+
+/// An incremental bucket k-d tree; see the module documentation.
 #[derive(Debug, Clone)]
 pub struct KdTree {
     dim: usize,
     weights: Option<Vec<f64>>,
     points: Vec<f64>,
+    len: usize,
     nodes: Vec<KdNode>,
-    root: u32,
+    /// Tight bounding box of each node's points: lower then upper corner, `2 dim` values.
+    boxes: Vec<f64>,
     stack: Vec<(u32, f64)>,
-    order: Vec<u32>,
 }
 
 impl KdTree {
@@ -37,10 +50,10 @@ impl KdTree {
             dim,
             weights: weights.map(<[f64]>::to_vec),
             points: Vec::new(),
-            nodes: Vec::new(),
-            root: NONE,
+            len: 0,
+            nodes: vec![KdNode::Leaf(Vec::new())],
+            boxes: empty_box(dim).collect(),
             stack: Vec::new(),
-            order: Vec::new(),
         }
     }
 
@@ -56,19 +69,52 @@ impl KdTree {
 
     /// Number of points.
     pub fn len(&self) -> usize {
-        self.nodes.len()
+        self.len
     }
 
     /// Whether the tree holds no point.
     pub fn is_empty(&self) -> bool {
-        self.nodes.is_empty()
+        self.len == 0
     }
 
-    /// Removes every point (keeps the allocations).
+    /// Removes every point (keeps the point storage's allocation).
     pub fn clear(&mut self) {
         self.points.clear();
+        self.len = 0;
         self.nodes.clear();
-        self.root = NONE;
+        self.nodes.push(KdNode::Leaf(Vec::new()));
+        self.boxes.clear();
+        self.boxes.extend(empty_box(self.dim));
+    }
+
+    /// Squared (weighted) distance from `q` to the box of node `at` (0 inside).
+    #[inline]
+    fn box_dist_sq(&self, q: &[f64], at: u32) -> f64 {
+        let d = self.dim;
+        let b = &self.boxes[at as usize * 2 * d..(at as usize + 1) * 2 * d];
+        let (lo, hi) = b.split_at(d);
+        let mut sum = 0.0;
+        for a in 0..d {
+            let x = q[a];
+            let off = if x < lo[a] {
+                lo[a] - x
+            } else if x > hi[a] {
+                x - hi[a]
+            } else {
+                0.0
+            };
+            sum += self.axis_weight(a) * off * off;
+        }
+        sum
+    }
+
+    fn grow_box(&mut self, at: usize, p: &[f64]) {
+        let d = self.dim;
+        let b = &mut self.boxes[at * 2 * d..(at + 1) * 2 * d];
+        for a in 0..d {
+            b[a] = b[a].min(p[a]);
+            b[d + a] = b[d + a].max(p[a]);
+        }
     }
 
     /// Point `i` (in insertion order).
@@ -101,147 +147,162 @@ impl KdTree {
 
     /// Adds a point (its first `dim` coordinates) and returns its index.
     pub fn insert(&mut self, p: &[f64]) -> usize {
-        let index = self.nodes.len() as u32;
+        let index = self.len as u32;
         self.points.extend_from_slice(&p[..self.dim]);
-        self.nodes.push(KdNode {
-            left: NONE,
-            right: NONE,
-            axis: 0,
-        });
-        if self.root == NONE {
-            self.root = index;
-            return index as usize;
-        }
-        let mut at = self.root;
-        let mut depth = 1usize;
+        self.len += 1;
+        let mut at = 0usize;
         loop {
-            let node = self.nodes[at as usize];
-            let axis = node.axis as usize;
-            let go_left = p[axis] < self.points[at as usize * self.dim + axis];
-            let child = if go_left { node.left } else { node.right };
-            if child == NONE {
-                let next_axis = ((axis + 1) % self.dim.max(1)) as u32;
-                let n = &mut self.nodes[at as usize];
-                if go_left {
-                    n.left = index;
-                } else {
-                    n.right = index;
+            self.grow_box(at, p);
+            match &mut self.nodes[at] {
+                KdNode::Split {
+                    axis,
+                    value,
+                    left,
+                    right,
+                } => {
+                    at = if p[*axis as usize] < *value {
+                        *left
+                    } else {
+                        *right
+                    } as usize;
                 }
-                self.nodes[index as usize].axis = next_axis;
-                break;
+                KdNode::Leaf(bucket) => {
+                    bucket.push(index);
+                    if bucket.len() > BUCKET {
+                        self.split(at);
+                    }
+                    return index as usize;
+                }
             }
-            at = child;
-            depth += 1;
         }
-        let n = self.nodes.len();
-        if n >= 64 && depth > 2 * (usize::BITS - n.leading_zeros()) as usize + 16 {
-            self.rebuild();
-        }
-        index as usize
     }
 
-    /// Rebuilds the whole tree with median splits (balanced).
-    pub fn rebuild(&mut self) {
-        let mut order = std::mem::take(&mut self.order);
-        order.clear();
-        order.extend(0..self.nodes.len() as u32);
-        self.root = self.build(&mut order, 0);
-        self.order = order;
-    }
-
-    fn build(&mut self, idx: &mut [u32], depth: usize) -> u32 {
-        if idx.is_empty() {
-            return NONE;
-        }
-        let axis = depth % self.dim.max(1);
-        let mid = idx.len() / 2;
-        let (dim, points) = (self.dim, &self.points);
-        idx.select_nth_unstable_by(mid, |&a, &b| {
-            points[a as usize * dim + axis]
-                .total_cmp(&points[b as usize * dim + axis])
-                .then(a.cmp(&b))
-        });
-        let me = idx[mid];
-        // Points equal to the median on the axis may sit left of it; insertion sends equal
-        // coordinates right, and queries handle both sides, so correctness does not depend
-        // on the tie rule (only pruning efficiency does).
-        let (lo, rest) = idx.split_at_mut(mid);
-        let left = self.build(lo, depth + 1);
-        let right = self.build(&mut rest[1..], depth + 1);
-        self.nodes[me as usize] = KdNode {
-            left,
-            right,
-            axis: axis as u32,
+    /// Splits leaf `at` at the median of its widest coordinate (no-op when all its points
+    /// coincide).
+    fn split(&mut self, at: usize) {
+        let KdNode::Leaf(bucket) = &mut self.nodes[at] else {
+            return;
         };
-        me
+        let mut bucket = std::mem::take(bucket);
+        let (dim, points) = (self.dim, &self.points);
+        let coord = |i: u32, a: usize| points[i as usize * dim + a];
+        let mut axis = 0;
+        let mut widest = -1.0;
+        for a in 0..dim {
+            let (lo, hi) = bucket
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &i| {
+                    (lo.min(coord(i, a)), hi.max(coord(i, a)))
+                });
+            let w = (hi - lo) * self.weights.as_ref().map_or(1.0, |w| w[a].sqrt());
+            if w > widest {
+                widest = w;
+                axis = a;
+            }
+        }
+        bucket.sort_by(|&a, &b| coord(a, axis).total_cmp(&coord(b, axis)).then(a.cmp(&b)));
+        let mid = bucket.len() / 2;
+        let value = coord(bucket[mid], axis);
+        // Left: coordinate < value; right: >= value (the rule queries and inserts use).
+        let cut = bucket.partition_point(|&i| coord(i, axis) < value);
+        if !(widest > 0.0) || cut == 0 {
+            // Every point has the same coordinate at the median: keep one (bigger) leaf.
+            self.nodes[at] = KdNode::Leaf(bucket);
+            return;
+        }
+        let right = bucket.split_off(cut);
+        let l = self.nodes.len() as u32;
+        for side in [&bucket, &right] {
+            let first = self.boxes.len();
+            self.boxes.extend(empty_box(dim));
+            for &i in side.iter() {
+                for a in 0..dim {
+                    let x = self.points[i as usize * dim + a];
+                    self.boxes[first + a] = self.boxes[first + a].min(x);
+                    self.boxes[first + dim + a] = self.boxes[first + dim + a].max(x);
+                }
+            }
+        }
+        self.nodes.push(KdNode::Leaf(bucket));
+        self.nodes.push(KdNode::Leaf(right));
+        self.nodes[at] = KdNode::Split {
+            axis: axis as u32,
+            value,
+            left: l,
+            right: l + 1,
+        };
     }
 
-    /// The nearest point to `q` and its squared distance, `None` when empty.
+    /// The nearest point to `q` and its squared distance, `None` when empty. Ties go to the
+    /// lowest index.
     pub fn nearest(&mut self, q: &[f64]) -> Option<(usize, f64)> {
-        let mut best = (NONE, f64::INFINITY);
+        let mut best = (u32::MAX, f64::INFINITY);
         self.stack.clear();
-        if self.root != NONE {
-            self.stack.push((self.root, 0.0));
-        }
+        self.stack.push((0, 0.0));
         while let Some((at, bound)) = self.stack.pop() {
-            if bound >= best.1 {
+            if bound > best.1 {
                 continue;
             }
-            let d = self.dist_sq(q, at);
-            if d < best.1 {
-                best = (at, d);
+            match &self.nodes[at as usize] {
+                KdNode::Leaf(bucket) => {
+                    for &i in bucket {
+                        let d = self.dist_sq(q, i);
+                        if d < best.1 || (d == best.1 && i < best.0) {
+                            best = (i, d);
+                        }
+                    }
+                }
+                &KdNode::Split { left, right, .. } => self.push_children(q, left, right),
             }
-            self.push_children(q, at, bound);
         }
-        (best.0 != NONE).then_some((best.0 as usize, best.1))
+        (best.0 != u32::MAX).then_some((best.0 as usize, best.1))
     }
 
+    /// Pushes both children, the nearer (by box distance) on top, each with its box
+    /// distance as bound.
     #[inline]
-    fn push_children(&mut self, q: &[f64], at: u32, bound: f64) {
-        let node = self.nodes[at as usize];
-        let axis = node.axis as usize;
-        let diff = q[axis] - self.points[at as usize * self.dim + axis];
-        let (near, far) = if diff < 0.0 {
-            (node.left, node.right)
+    fn push_children(&mut self, q: &[f64], left: u32, right: u32) {
+        let (dl, dr) = (self.box_dist_sq(q, left), self.box_dist_sq(q, right));
+        if dl <= dr {
+            self.stack.push((right, dr));
+            self.stack.push((left, dl));
         } else {
-            (node.right, node.left)
-        };
-        if far != NONE {
-            let far_bound = bound.max(self.axis_weight(axis) * diff * diff);
-            self.stack.push((far, far_bound));
-        }
-        if near != NONE {
-            self.stack.push((near, bound));
+            self.stack.push((left, dl));
+            self.stack.push((right, dr));
         }
     }
 
     /// The `k` nearest points to `q`, nearest first, as (index, squared distance) in `out`
-    /// (cleared first; fewer than `k` when the tree is smaller). Ties keep insertion order.
+    /// (cleared first; fewer than `k` when the tree is smaller). Ties go to the lower index.
     pub fn k_nearest(&mut self, q: &[f64], k: usize, out: &mut Vec<(usize, f64)>) {
         out.clear();
-        if k == 0 || self.root == NONE {
+        if k == 0 {
             return;
         }
         self.stack.clear();
-        self.stack.push((self.root, 0.0));
+        self.stack.push((0, 0.0));
         while let Some((at, bound)) = self.stack.pop() {
-            let worst = if out.len() == k {
-                out[k - 1].1
-            } else {
-                f64::INFINITY
-            };
-            if bound >= worst {
+            if out.len() == k && bound > out[k - 1].1 {
                 continue;
             }
-            let d = self.dist_sq(q, at);
-            if d < worst {
-                let pos = out.partition_point(|&(i, e)| e < d || (e == d && i < at as usize));
-                if out.len() == k {
-                    out.pop();
+            match &self.nodes[at as usize] {
+                KdNode::Leaf(bucket) => {
+                    for &i in bucket {
+                        let d = self.dist_sq(q, i);
+                        let i = i as usize;
+                        if out.len() == k {
+                            let (wi, wd) = out[k - 1];
+                            if d > wd || (d == wd && i > wi) {
+                                continue;
+                            }
+                            out.pop();
+                        }
+                        let pos = out.partition_point(|&(j, e)| e < d || (e == d && j < i));
+                        out.insert(pos, (i, d));
+                    }
                 }
-                out.insert(pos, (at as usize, d));
+                &KdNode::Split { left, right, .. } => self.push_children(q, left, right),
             }
-            self.push_children(q, at, bound);
         }
     }
 }
@@ -262,13 +323,13 @@ mod tests {
     }
 
     #[test]
-    fn matches_brute_force_including_after_rebuilds() {
+    fn matches_brute_force_for_correlated_insertions() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
         for dim in [1, 3, 5] {
             let mut t = KdTree::new(dim, None);
             let mut pts = Vec::new();
             for i in 0..600 {
-                // Correlated insertion order (a walk) to force rebuilds.
+                // Correlated insertion order (a walk), as an RRT makes.
                 let p: Vec<f64> = (0..dim)
                     .map(|j| {
                         if j == 0 {
@@ -290,6 +351,23 @@ mod tests {
                 assert_eq!(t.nearest(&q).unwrap().0, brute(&pts, &q, 1)[0]);
             }
         }
+    }
+
+    #[test]
+    fn duplicates_and_ties() {
+        let mut t = KdTree::new(2, None);
+        for _ in 0..50 {
+            t.insert(&[1.0, 1.0]);
+        }
+        t.insert(&[0.0, 0.0]);
+        assert_eq!(t.nearest(&[1.0, 1.0]), Some((0, 0.0)));
+        let mut out = Vec::new();
+        t.k_nearest(&[1.0, 1.0], 3, &mut out);
+        assert_eq!(out, vec![(0, 0.0), (1, 0.0), (2, 0.0)]);
+        t.k_nearest(&[0.0, 0.0], 2, &mut out);
+        assert_eq!(out, vec![(50, 0.0), (0, 2.0)]);
+        t.clear();
+        assert!(t.is_empty() && t.nearest(&[0.0, 0.0]).is_none());
     }
 
     #[test]
