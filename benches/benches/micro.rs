@@ -67,8 +67,115 @@ mod projection {
     }
 }
 
+mod geodesic {
+    //! One discrete-geodesic step and nearest-neighbour queries (single-mode-planner).
+    use constraint_manifold::Projector;
+    use criterion::Criterion;
+    use rand::{Rng, SeedableRng};
+    use single_mode_planner::{
+        AlwaysValid, Geodesic, GeodesicConfig, KdTree, WalkEnd, WorkCounters, parity,
+    };
+    use std::hint::black_box;
+
+    pub fn bench(c: &mut Criterion) {
+        let mut g = c.benchmark_group("geodesic");
+        let sphere = parity::sphere();
+        let mut p = Projector::default();
+        let mut walker = Geodesic::new(GeodesicConfig::default()).expect("valid config");
+        let mut out = Vec::with_capacity(64);
+        let mut work = WorkCounters::default();
+        // One step: a walk limited to one delta (projection, bounds, checks, midpoint).
+        let (a, b) = ([1.0, 0.0, 0.0], [0.0, 0.6, 0.8]);
+        g.bench_function("one_step_sphere_walls", |bch| {
+            bch.iter(|| {
+                out.clear();
+                let w = walker.walk(
+                    &sphere.constraint,
+                    &sphere.validity,
+                    &sphere.space,
+                    &mut p,
+                    black_box(&a),
+                    black_box(&b),
+                    1e-9,
+                    &mut out,
+                    &mut work,
+                );
+                debug_assert_eq!(w.end, WalkEnd::LengthLimit);
+                black_box(w)
+            })
+        });
+        let chain = parity::chain(5).expect("valid chain");
+        let ca = chain.start.clone();
+        let cb = chain.goal.clone();
+        g.bench_function("one_step_chain5", |bch| {
+            bch.iter(|| {
+                out.clear();
+                black_box(walker.walk(
+                    &chain.constraint,
+                    &chain.validity,
+                    &chain.space,
+                    &mut p,
+                    black_box(&ca),
+                    black_box(&cb),
+                    1e-9,
+                    &mut out,
+                    &mut work,
+                ))
+            })
+        });
+        g.bench_function("full_walk_sphere_quarter_circle", |bch| {
+            bch.iter(|| {
+                out.clear();
+                black_box(walker.walk(
+                    &sphere.constraint,
+                    &AlwaysValid,
+                    &sphere.space,
+                    &mut p,
+                    black_box(&a),
+                    black_box(&b),
+                    f64::INFINITY,
+                    &mut out,
+                    &mut work,
+                ))
+            })
+        });
+        g.finish();
+
+        let mut g = c.benchmark_group("nearest");
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        for (dim, n) in [(3, 10_000), (5, 10_000)] {
+            let mut tree = KdTree::new(dim, None);
+            let mut q = vec![0.0; dim];
+            for _ in 0..n {
+                q.iter_mut().for_each(|x| *x = rng.random_range(-1.0..1.0));
+                tree.insert(&q);
+            }
+            let queries: Vec<Vec<f64>> = (0..256)
+                .map(|_| (0..dim).map(|_| rng.random_range(-1.0..1.0)).collect())
+                .collect();
+            let mut i = 0;
+            g.bench_function(format!("nearest_{dim}d_{n}"), |bch| {
+                bch.iter(|| {
+                    i = (i + 1) % queries.len();
+                    black_box(tree.nearest(black_box(&queries[i])))
+                })
+            });
+            let mut out = Vec::with_capacity(16);
+            g.bench_function(format!("k10_nearest_{dim}d_{n}"), |bch| {
+                bch.iter(|| {
+                    i = (i + 1) % queries.len();
+                    tree.k_nearest(black_box(&queries[i]), 10, &mut out);
+                    black_box(&out);
+                })
+            });
+        }
+        g.finish();
+    }
+}
+
 fn all(c: &mut Criterion) {
     projection::bench(c);
+    geodesic::bench(c);
 }
 
 criterion_group!(micro, all);

@@ -1,0 +1,36 @@
+//! `leadplan-bench`: the benchmark command line. Each subcommand lives in its own module of
+//! the `leadplan_bench` library; add new ones (e.g. `figures`, `gate`) as variants of
+//! [`Command`].
+
+use clap::{Parser, Subcommand};
+use leadplan_bench::single_mode::{self, SingleModeArgs};
+use std::process::ExitCode;
+
+/// Benchmarks of leadplan.
+#[derive(Debug, Parser)]
+#[command(name = "leadplan-bench", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// The benchmark to run.
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Single-mode parity with OMPL's constrained demos (sphere, chain).
+    SingleMode(SingleModeArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::SingleMode(args) => single_mode::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
