@@ -173,9 +173,130 @@ mod geodesic {
     }
 }
 
+mod multimodal {
+    //! The multi-modal layers on the monkey of `long-monkey-12`: the Jacobian of a leaf
+    //! constraint, one transition-sampling attempt, a lead query per strategy, and one
+    //! planner iteration (timed as a whole solve capped at `max_iterations: 1`, so it
+    //! includes setting up the run: fresh tree, weights and roadmaps).
+    use constraint_manifold::{Constraint, Intersection, Projector};
+    use criterion::Criterion;
+    use lead_planner::{Target, build_strategy};
+    use multimodal_planner::{
+        Mode, MultiModalProblem, Planner, PlannerConfig, StrategyKind, coparameter_of, leaf_of,
+    };
+    use rand::{Rng, SeedableRng};
+    use std::hint::black_box;
+
+    pub fn bench(c: &mut Criterion) {
+        let scene = match domains::load_scene("long-monkey-12") {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("multimodal benches skipped: long-monkey-12 does not load: {e}");
+                return;
+            }
+        };
+        let config = PlannerConfig::default();
+        let Ok(planner) = Planner::new(&scene, config.clone(), StrategyKind::Augmented) else {
+            eprintln!("multimodal benches skipped: long-monkey-12 is refused by the planner");
+            return;
+        };
+        let graph = planner.graph();
+        let start = scene.start_configuration().to_vec();
+        let start_mode = scene.start_mode().clone();
+        let Some(leaf) = leaf_of(&scene, &start_mode) else {
+            return;
+        };
+        let mut g = c.benchmark_group("multimodal");
+
+        let mut jac = vec![0.0; leaf.codim() * leaf.ambient_dim()];
+        g.bench_function("jacobian_monkey_leaf", |b| {
+            b.iter(|| {
+                leaf.jacobian(black_box(&start), &mut jac);
+                black_box(&jac);
+            })
+        });
+
+        // One attempt of transition sampling (DESIGN 3.3) from the start into its first
+        // neighbour family: draw theta, seed near the start, project onto both leaves,
+        // check bounds and validity in both modes; as the planner does per attempt.
+        let next = graph
+            .edges()
+            .find(|(_, a, _)| *a == start_mode.family)
+            .map(|(_, _, b)| b);
+        if let Some(next) = next {
+            let bounds = scene.bounds();
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+            let mut projector = Projector::default();
+            let mut q = vec![0.0; bounds.dim()];
+            let d = graph.family(next).map(|f| f.dim()).unwrap_or(0);
+            g.bench_function("transition_sample_attempt", |b| {
+                b.iter(|| {
+                    let theta: Vec<f64> = (0..d).map(|_| rng.random::<f64>()).collect();
+                    let target = Mode::new(next, theta);
+                    let Some(to_leaf) = leaf_of(&scene, &target) else {
+                        return false;
+                    };
+                    let Ok(both) = Intersection::new(vec![leaf.as_ref(), to_leaf.as_ref()]) else {
+                        return false;
+                    };
+                    bounds.sample_near(&mut rng, &start, 1.0, &mut q);
+                    if projector.project(&both, &mut q).is_err() || !bounds.contains(&q) {
+                        return false;
+                    }
+                    let mode = Mode::new(next, coparameter_of(&scene, next, &q));
+                    black_box(scene.is_valid(&q, &start_mode) && scene.is_valid(&q, &mode))
+                })
+            });
+        }
+
+        // A lead from the start mode to the goal, per strategy (fresh weights).
+        let goal = scene.goal().clone();
+        let goal_theta: Vec<f64> = goal
+            .theta_lower
+            .iter()
+            .zip(&goal.theta_upper)
+            .map(|(l, u)| 0.5 * (l + u))
+            .collect();
+        for kind in StrategyKind::ALL {
+            let Ok(strategy) = build_strategy(kind, graph, config.weights) else {
+                continue;
+            };
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+            g.bench_function(format!("lead_query_{kind}"), |b| {
+                b.iter(|| {
+                    black_box(strategy.lead(
+                        graph,
+                        start_mode.family,
+                        &start_mode.theta,
+                        goal.family,
+                        Target::Theta(&goal_theta),
+                        &mut rng,
+                    ))
+                })
+            });
+        }
+
+        // One planner iteration: a solve capped at one iteration on a fixed seed.
+        for kind in [StrategyKind::Dijkstra, StrategyKind::Augmented] {
+            let one = PlannerConfig {
+                max_iterations: 1,
+                ..config.clone()
+            };
+            let Ok(p) = Planner::new(&scene, one, kind) else {
+                continue;
+            };
+            g.bench_function(format!("solve_capped_at_1_iteration_{kind}"), |b| {
+                b.iter(|| black_box(p.solve(black_box(11)).stats.iterations))
+            });
+        }
+        g.finish();
+    }
+}
+
 fn all(c: &mut Criterion) {
     projection::bench(c);
     geodesic::bench(c);
+    multimodal::bench(c);
 }
 
 criterion_group!(micro, all);

@@ -1,4 +1,12 @@
-//! Shared code of the leadplan benchmarks (the figure reproduction, the single-mode parity
-//! problems and the CI gate live here as they are built).
+//! Shared code of the leadplan benchmarks: the reproduction of the paper's figures
+//! ([`figures`]), the CI regression gate ([`gate`]), the single-mode parity problems
+//! ([`single_mode`]), and their helpers. The binary `leadplan-bench` and the bench targets
+//! are thin fronts over these modules.
 
+pub mod figures;
+pub mod gate;
+pub mod machine;
+pub mod profile;
+pub mod scenes;
 pub mod single_mode;
+pub mod toy;

@@ -3,6 +3,8 @@
 //! [`Command`].
 
 use clap::{Parser, Subcommand};
+use leadplan_bench::figures::{self, FiguresArgs};
+use leadplan_bench::gate::{self, GateArgs};
 use leadplan_bench::single_mode::{self, SingleModeArgs};
 use std::process::ExitCode;
 
@@ -19,12 +21,18 @@ struct Cli {
 enum Command {
     /// Single-mode parity with OMPL's constrained demos (sphere, chain).
     SingleMode(SingleModeArgs),
+    /// Reproduce the paper's Figs. 3-5: every scene x planner x trial, resumable.
+    Figures(FiguresArgs),
+    /// CI regression gate: fixed-seed work counts against benches/baseline.toml.
+    Gate(GateArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::SingleMode(args) => single_mode::run(args),
+        Command::Figures(args) => figures::run(args).map_err(|e| e.to_string()),
+        Command::Gate(args) => gate::run(args).map_err(|e| e.to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,335 @@
+//! The reproduction of the paper's Figs. 3-5 (DESIGN §6): every scene x {uniform,
+//! dijkstra, augmented} x 30 trials with fixed seeds and a per-trial time limit, in
+//! parallel, written as `trials.csv` (resumable), `summary.md`, `fig3.svg`-`fig5.svg` and
+//! OMPL benchmark logs. [`run_figures`] is the one entry point of both
+//! `leadplan-bench figures` and `cargo bench --bench figures`.
+//!
+//! - Seeds: [`trial::seed_for`], a function of (scene name, trial index) only.
+//! - Time limit: [`DEFAULT_TIME_LIMIT_S`] per trial; a failed trial is recorded with
+//!   `solved = false` and `time_s` = the limit, as the paper plots failures.
+
+pub mod csv;
+pub mod ompl_log;
+pub mod protocol;
+pub mod stats;
+pub mod summary;
+pub mod svg;
+pub mod trial;
+
+use crate::machine;
+use crate::profile::peak_rss_mib;
+use crate::scenes::{self, Figure, PAPER_SCENES, Scene, SceneError};
+use clap::Args;
+use multimodal_planner::StrategyKind;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+use thiserror::Error;
+use trial::TrialRecord;
+
+/// Trials per (scene, planner), as in the paper.
+pub const DEFAULT_TRIALS: u32 = 30;
+
+/// Wall-clock limit of one trial in seconds. Chosen so the full protocol (720 trials on
+/// two threads) stays under 20 minutes even if every Uniform trial of the five hard
+/// scenes hits it: see `docs/RESULTS.md` and the README for the arithmetic.
+pub const DEFAULT_TIME_LIMIT_S: f64 = 10.0;
+
+/// The default output directory: `target/figures` of the workspace.
+#[must_use]
+pub fn default_out_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("target")
+        .join("figures")
+}
+
+/// The figure protocol failed before or while running.
+#[derive(Debug, Error)]
+pub enum FiguresError {
+    /// A scene name is unknown or its file does not load.
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    /// A planner name is not uniform, dijkstra or augmented.
+    #[error(transparent)]
+    Planner(#[from] lead_planner::UnknownStrategy),
+    /// An option is out of range.
+    #[error("{0}")]
+    Option(String),
+    /// `trials.csv` could not be read or written.
+    #[error(transparent)]
+    Csv(#[from] csv::CsvError),
+    /// Another output file could not be written.
+    #[error("{path}: {source}")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// The worker pool could not be built.
+    #[error("thread pool: {0}")]
+    Pool(String),
+}
+
+/// The options of a figure run (the command line of `leadplan-bench figures`).
+#[derive(Debug, Clone, Args)]
+pub struct FiguresArgs {
+    /// Trials per scene and planner.
+    #[arg(long, default_value_t = DEFAULT_TRIALS)]
+    pub trials: u32,
+    /// Scenes to run, comma separated (default: the eight scenes of the paper's figures).
+    #[arg(long, value_delimiter = ',')]
+    pub scenes: Vec<String>,
+    /// Planners to run, comma separated (default: uniform,dijkstra,augmented).
+    #[arg(long, value_delimiter = ',')]
+    pub planners: Vec<String>,
+    /// Wall-clock limit per trial, seconds.
+    #[arg(long = "time-limit", default_value_t = DEFAULT_TIME_LIMIT_S)]
+    pub time_limit: f64,
+    /// Trials run at once (worker threads; default: the number of cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Output directory (default: target/figures of the workspace).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// No progress display.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+impl Default for FiguresArgs {
+    fn default() -> Self {
+        Self {
+            trials: DEFAULT_TRIALS,
+            scenes: Vec::new(),
+            planners: Vec::new(),
+            time_limit: DEFAULT_TIME_LIMIT_S,
+            jobs: None,
+            out: None,
+            quiet: false,
+        }
+    }
+}
+
+/// What a figure run produced.
+#[derive(Debug, Clone)]
+pub struct FiguresOutcome {
+    /// Every record of the selection (resumed and new).
+    pub records: Vec<TrialRecord>,
+    /// Trials skipped because `trials.csv` had them.
+    pub resumed: usize,
+    /// Trials run now.
+    pub ran: usize,
+    /// Failures among the trials run now.
+    pub failures: usize,
+    /// The files written.
+    pub files: Vec<PathBuf>,
+    /// Peak resident memory of the process, MiB (Linux).
+    pub peak_rss_mib: Option<f64>,
+    /// Wall-clock seconds of this run.
+    pub wall_s: f64,
+}
+
+/// Runs the protocol with `args` and writes every output; prints where they are.
+///
+/// # Errors
+/// [`FiguresError`].
+pub fn run(args: &FiguresArgs) -> Result<(), FiguresError> {
+    let out = run_figures(args)?;
+    println!(
+        "{} trials ({} resumed, {} run now, {} failures now) in {:.1} s",
+        out.records.len(),
+        out.resumed,
+        out.ran,
+        out.failures,
+        out.wall_s
+    );
+    if let Some(m) = out.peak_rss_mib {
+        println!("peak resident memory of the process (VmHWM): {m:.1} MiB");
+    }
+    for f in &out.files {
+        println!("wrote {}", f.display());
+    }
+    Ok(())
+}
+
+fn parse_planners(names: &[String]) -> Result<Vec<StrategyKind>, FiguresError> {
+    if names.is_empty() {
+        return Ok(StrategyKind::ALL.to_vec());
+    }
+    let mut out: Vec<StrategyKind> = Vec::new();
+    for n in names {
+        let k: StrategyKind = n.trim().parse()?;
+        if !out.contains(&k) {
+            out.push(k);
+        }
+    }
+    Ok(out)
+}
+
+fn load_scenes(names: &[String]) -> Result<Vec<Scene>, FiguresError> {
+    let names: Vec<String> = if names.is_empty() {
+        PAPER_SCENES.iter().map(|s| (*s).to_owned()).collect()
+    } else {
+        let mut v: Vec<String> = Vec::new();
+        for n in names.iter().map(|n| n.trim().to_owned()) {
+            if !v.contains(&n) {
+                v.push(n);
+            }
+        }
+        v
+    };
+    names
+        .iter()
+        .map(|n| scenes::load(n).map_err(FiguresError::from))
+        .collect()
+}
+
+fn write(path: PathBuf, text: &str, files: &mut Vec<PathBuf>) -> Result<(), FiguresError> {
+    std::fs::write(&path, text).map_err(|source| FiguresError::Write {
+        path: path.clone(),
+        source,
+    })?;
+    files.push(path);
+    Ok(())
+}
+
+/// Runs the protocol: loads the scenes, runs the pending trials (resuming from an existing
+/// `trials.csv` in the output directory), then writes `summary.md`, the figures whose
+/// scenes were run, `ompl.log` and `ompl/<scene>.log`.
+///
+/// # Errors
+/// [`FiguresError`]: bad options or names (before anything runs), I/O.
+pub fn run_figures(args: &FiguresArgs) -> Result<FiguresOutcome, FiguresError> {
+    let started = Instant::now();
+    if args.trials == 0 {
+        return Err(FiguresError::Option("--trials must be at least 1".into()));
+    }
+    if !(args.time_limit.is_finite() && args.time_limit > 0.0) {
+        return Err(FiguresError::Option(format!(
+            "--time-limit must be a positive number of seconds, got {}",
+            args.time_limit
+        )));
+    }
+    let jobs = args.jobs.unwrap_or_else(machine::cores);
+    if jobs == 0 {
+        return Err(FiguresError::Option("--jobs must be at least 1".into()));
+    }
+    let planners = parse_planners(&args.planners)?;
+    let scenes = load_scenes(&args.scenes)?;
+    let out_dir = args.out.clone().unwrap_or_else(default_out_dir);
+    std::fs::create_dir_all(out_dir.join("ompl")).map_err(|source| FiguresError::Write {
+        path: out_dir.clone(),
+        source,
+    })?;
+    let csv_path = out_dir.join("trials.csv");
+    let (all, counts) = protocol::run_trials(
+        &scenes,
+        &planners,
+        args.trials,
+        args.time_limit,
+        jobs,
+        &csv_path,
+        !args.quiet,
+    )?;
+    let names: Vec<String> = scenes.iter().map(|s| s.name.clone()).collect();
+    let records: Vec<TrialRecord> = all
+        .into_iter()
+        .filter(|r| {
+            names.contains(&r.scene) && planners.contains(&r.planner) && r.trial < args.trials
+        })
+        .collect();
+    let wall_s = started.elapsed().as_secs_f64();
+    let mut files = vec![csv_path];
+
+    let mins: HashMap<String, Option<usize>> = scenes
+        .iter()
+        .map(|s| (s.name.clone(), s.min_transitions))
+        .collect();
+    let info = summary::RunInfo {
+        date: machine::now_utc(),
+        machine: machine::describe(),
+        command: std::env::args().collect::<Vec<_>>().join(" "),
+        trials: args.trials,
+        jobs,
+        time_limit_s: args.time_limit,
+        wall_s,
+    };
+    let md = summary::render(
+        &records,
+        &names,
+        &planners,
+        &|s| mins.get(s).copied().flatten(),
+        &info,
+    );
+    write(out_dir.join("summary.md"), &md, &mut files)?;
+
+    for fig in Figure::ALL {
+        let in_run: Vec<&str> = fig
+            .scenes()
+            .iter()
+            .copied()
+            .filter(|s| names.iter().any(|n| n == s))
+            .collect();
+        if in_run.is_empty() {
+            continue;
+        }
+        let svg = svg::render(fig.title(), &in_run, &records, &planners);
+        write(
+            out_dir.join(format!("{}.svg", fig.stem())),
+            &svg,
+            &mut files,
+        )?;
+    }
+
+    let host = machine::hostname();
+    let cpu = machine::describe();
+    let setup = format!(
+        "leadplan figure protocol: scenes {}; planners {}; PlannerConfig::default() with time_limit_s = {}; seeds = seed_for(scene, trial)",
+        names.join(","),
+        planners
+            .iter()
+            .map(|p| p.name())
+            .collect::<Vec<_>>()
+            .join(","),
+        args.time_limit
+    );
+    let base = ompl_log::Experiment {
+        name: "leadplan-figures",
+        host: &host,
+        date: &info.date,
+        cpu: &cpu,
+        setup: &setup,
+        time_limit_s: args.time_limit,
+        runs: args.trials,
+    };
+    let all_planners = ompl_log::planners_of(&records, &names, &planners, None);
+    write(
+        out_dir.join("ompl.log"),
+        &ompl_log::render(&base, &all_planners),
+        &mut files,
+    )?;
+    for scene in &names {
+        let ps = ompl_log::planners_of(&records, &names, &planners, Some(scene));
+        let e = ompl_log::Experiment {
+            name: scene,
+            ..base.clone()
+        };
+        write(
+            out_dir.join("ompl").join(format!("{scene}.log")),
+            &ompl_log::render(&e, &ps),
+            &mut files,
+        )?;
+    }
+
+    Ok(FiguresOutcome {
+        records,
+        resumed: counts.resumed,
+        ran: counts.ran,
+        failures: counts.failures,
+        files,
+        peak_rss_mib: peak_rss_mib(),
+        wall_s: started.elapsed().as_secs_f64(),
+    })
+}

@@ -1,0 +1,243 @@
+//! The figure protocol: every selected scene x planner x trial, run in parallel on a
+//! rayon pool of `jobs` threads (each trial single-threaded and seeded by
+//! [`seed_for`](super::trial::seed_for)), with each finished trial sent to the main thread,
+//! appended to `trials.csv` and flushed at once. Trials already in `trials.csv` are
+//! skipped, so a rerun with the same output directory resumes.
+
+use super::FiguresError;
+use super::csv::{TrialWriter, contains, read_existing};
+use super::trial::{TrialRecord, TrialSpec, run_trial, seed_for};
+use crate::scenes::{Scene, SharedProblem};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use multimodal_planner::StrategyKind;
+use rayon::prelude::*;
+use std::io::IsTerminal;
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc;
+use std::time::Instant;
+
+/// One pending trial: which scene (index into the loaded scenes) and what to run.
+struct Job {
+    scene: usize,
+    planner: StrategyKind,
+    trial: u32,
+    seed: u64,
+}
+
+/// The trials of `scenes` x `planners` x `0..trials` not yet in `done`, ordered by trial
+/// index, then scene, then planner, so a partial run covers every (scene, planner) evenly.
+fn pending(
+    scenes: &[Scene],
+    planners: &[StrategyKind],
+    trials: u32,
+    done: &[TrialRecord],
+) -> Vec<Job> {
+    let mut jobs = Vec::new();
+    for trial in 0..trials {
+        for (i, s) in scenes.iter().enumerate() {
+            for &planner in planners {
+                if !contains(done, &s.name, planner, trial) {
+                    jobs.push(Job {
+                        scene: i,
+                        planner,
+                        trial,
+                        seed: seed_for(&s.name, trial),
+                    });
+                }
+            }
+        }
+    }
+    jobs
+}
+
+/// The progress display: an indicatif bar on a terminal, a line every 5% otherwise.
+struct Progress {
+    bar: Option<ProgressBar>,
+    total: u64,
+    done: u64,
+    failures: u64,
+    started: Instant,
+}
+
+impl Progress {
+    fn new(total: u64, show: bool) -> Self {
+        let bar = (show && std::io::stderr().is_terminal()).then(|| {
+            let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+            let style = ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:40}] {pos}/{len} trials, {msg}, ~{eta} left",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> ");
+            bar.set_style(style);
+            bar.set_message("0 failures");
+            bar
+        });
+        Self {
+            bar,
+            total,
+            done: 0,
+            failures: 0,
+            started: Instant::now(),
+        }
+    }
+
+    fn finished(&mut self, r: &TrialRecord, show: bool) {
+        self.done += 1;
+        if !r.success() {
+            self.failures += 1;
+        }
+        if let Some(bar) = &self.bar {
+            bar.set_message(format!("{} failures", self.failures));
+            bar.inc(1);
+        } else if show {
+            let step = (self.total / 20).max(1);
+            if self.done % step == 0 || self.done == self.total {
+                let el = self.started.elapsed().as_secs_f64();
+                let left = el / self.done as f64 * (self.total - self.done) as f64;
+                eprintln!(
+                    "[{}/{}] {} failures, {el:.0} s elapsed, ~{left:.0} s left",
+                    self.done, self.total, self.failures
+                );
+            }
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish();
+        }
+    }
+}
+
+/// What [`run_trials`] did.
+#[derive(Debug, Clone, Default)]
+pub struct RunCounts {
+    /// Trials found already done in `trials.csv`.
+    pub resumed: usize,
+    /// Trials run now.
+    pub ran: usize,
+    /// Of those, failures (unsolved or invalid).
+    pub failures: usize,
+}
+
+/// Runs every pending trial and appends it to `csv_path`; returns all records of the file
+/// (earlier and new) and the counts.
+///
+/// # Errors
+/// [`FiguresError`] for I/O on the CSV, an unreadable CSV, or a thread-pool failure. When
+/// appending fails, no new trial is started and the error is returned after the running
+/// ones finish.
+pub fn run_trials(
+    scenes: &[Scene],
+    planners: &[StrategyKind],
+    trials: u32,
+    time_limit_s: f64,
+    jobs: usize,
+    csv_path: &Path,
+    show_progress: bool,
+) -> Result<(Vec<TrialRecord>, RunCounts), FiguresError> {
+    let mut records = read_existing(csv_path)?;
+    let todo = pending(scenes, planners, trials, &records);
+    let mut counts = RunCounts {
+        resumed: scenes.len() * planners.len() * trials as usize - todo.len(),
+        ..RunCounts::default()
+    };
+    if show_progress && counts.resumed > 0 {
+        eprintln!(
+            "resuming: {} trials already in {}, {} to run",
+            counts.resumed,
+            csv_path.display(),
+            todo.len()
+        );
+    }
+    let mut writer = TrialWriter::open(csv_path)?;
+    if todo.is_empty() {
+        return Ok((records, counts));
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .thread_name(|i| format!("trial-{i}"))
+        .build()
+        .map_err(|e| FiguresError::Pool(e.to_string()))?;
+    let problems: Vec<SharedProblem> = scenes.iter().map(|s| s.problem.clone()).collect();
+    let names: Vec<&str> = scenes.iter().map(|s| s.name.as_str()).collect();
+    let stop = AtomicBool::new(false);
+    let (tx, rx) = mpsc::channel::<TrialRecord>();
+    let mut progress = Progress::new(todo.len() as u64, show_progress);
+    let mut write_error = None;
+    std::thread::scope(|scope| {
+        let (problems, names, stop) = (&problems, &names, &stop);
+        scope.spawn(move || {
+            pool.install(|| {
+                todo.into_par_iter()
+                    .with_max_len(1)
+                    .for_each_with(tx, |tx, job| {
+                        if stop.load(Ordering::Relaxed) {
+                            return;
+                        }
+                        let spec = TrialSpec {
+                            scene: names[job.scene],
+                            planner: job.planner,
+                            trial: job.trial,
+                            seed: job.seed,
+                            time_limit_s,
+                        };
+                        let rec = run_trial(problems[job.scene].as_ref(), &spec);
+                        // The receiver only goes away after the pool is done.
+                        let _ = tx.send(rec);
+                    });
+            });
+        });
+        for rec in rx {
+            if write_error.is_none()
+                && let Err(e) = writer.append(&rec)
+            {
+                stop.store(true, Ordering::Relaxed);
+                write_error = Some(e);
+            }
+            counts.ran += 1;
+            if !rec.success() {
+                counts.failures += 1;
+            }
+            progress.finished(&rec, show_progress);
+            records.push(rec);
+        }
+    });
+    progress.finish();
+    match write_error {
+        Some(e) => Err(e.into()),
+        None => Ok((records, counts)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pending_skips_done_and_interleaves() {
+        let toy = crate::scenes::load(crate::toy::TOY_SCENE).expect("toy");
+        let scenes = vec![toy];
+        let mut done = Vec::new();
+        let mut r = crate::figures::csv::tests_support::record(
+            crate::toy::TOY_SCENE,
+            StrategyKind::Uniform,
+            0,
+        );
+        done.push(r.clone());
+        r.trial = 1;
+        done.push(r);
+        let jobs = pending(&scenes, &StrategyKind::ALL, 2, &done);
+        let got: Vec<(StrategyKind, u32)> = jobs.iter().map(|j| (j.planner, j.trial)).collect();
+        use StrategyKind::{Augmented, Dijkstra};
+        assert_eq!(
+            got,
+            vec![(Dijkstra, 0), (Augmented, 0), (Dijkstra, 1), (Augmented, 1)]
+        );
+        assert!(
+            jobs.iter()
+                .all(|j| j.seed == seed_for(crate::toy::TOY_SCENE, j.trial))
+        );
+    }
+}

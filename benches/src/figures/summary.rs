@@ -1,0 +1,470 @@
+//! `summary.md`: per scene and planner the success count, the median and quartiles of the
+//! time, the speed-ups over Uniform (and of Augmented over Dijkstra) with Mann-Whitney U
+//! p-values, where the time goes by layer, and a check of each of the paper's claims.
+//!
+//! Times of failed trials are the time limit (as the paper plots them), so medians and
+//! tests count a failure as "at least the limit". A speed-up is the ratio of medians.
+
+use super::stats::{mann_whitney, median, quantile};
+use super::trial::TrialRecord;
+use crate::scenes::Figure;
+use multimodal_planner::StrategyKind;
+use std::fmt::Write;
+
+/// What the summary says about the run itself.
+#[derive(Debug, Clone, Default)]
+pub struct RunInfo {
+    /// When the summary was written (free text, e.g. RFC 3339).
+    pub date: String,
+    /// The machine (host name, CPU, cores).
+    pub machine: String,
+    /// The command line.
+    pub command: String,
+    /// Trials per (scene, planner) asked for.
+    pub trials: u32,
+    /// Worker threads.
+    pub jobs: usize,
+    /// The time limit of this run's trials.
+    pub time_limit_s: f64,
+    /// Wall-clock seconds of this invocation (resumed trials not included).
+    pub wall_s: f64,
+}
+
+/// The records of one (scene, planner).
+fn group<'a>(recs: &'a [TrialRecord], scene: &str, planner: StrategyKind) -> Vec<&'a TrialRecord> {
+    let mut g: Vec<&TrialRecord> = recs
+        .iter()
+        .filter(|r| r.scene == scene && r.planner == planner)
+        .collect();
+    g.sort_by_key(|r| r.trial);
+    g
+}
+
+/// Times, with failures (unsolved or invalid) at their time limit.
+fn times(g: &[&TrialRecord]) -> Vec<f64> {
+    g.iter()
+        .map(|r| {
+            if r.success() {
+                r.time_s
+            } else {
+                r.time_limit_s
+            }
+        })
+        .collect()
+}
+
+/// A speed-up of `fast` over `slow` (ratio of median times) with its p-value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpeedUp {
+    /// median(slow) / median(fast).
+    pub ratio: f64,
+    /// Two-sided Mann-Whitney U p-value.
+    pub p: f64,
+}
+
+/// The speed-up of planner `fast` over `slow` on `scene`, when both have trials.
+#[must_use]
+pub fn speed_up(
+    recs: &[TrialRecord],
+    scene: &str,
+    fast: StrategyKind,
+    slow: StrategyKind,
+) -> Option<SpeedUp> {
+    let f = times(&group(recs, scene, fast));
+    let s = times(&group(recs, scene, slow));
+    let mw = mann_whitney(&f, &s)?;
+    Some(SpeedUp {
+        ratio: median(&s)? / median(&f)?,
+        p: mw.p,
+    })
+}
+
+fn fmt_time(t: Option<f64>) -> String {
+    match t {
+        Some(t) if t < 0.1 => format!("{:.1} ms", t * 1e3),
+        Some(t) => format!("{t:.2} s"),
+        None => "-".into(),
+    }
+}
+
+fn fmt_speed(s: Option<SpeedUp>) -> String {
+    match s {
+        Some(s) => format!("{:.2}x (p = {})", s.ratio, fmt_p(s.p)),
+        None => "-".into(),
+    }
+}
+
+fn fmt_p(p: f64) -> String {
+    if p < 1e-4 {
+        format!("{p:.1e}")
+    } else {
+        format!("{p:.4}")
+    }
+}
+
+fn median_of(g: &[&TrialRecord], f: impl Fn(&TrialRecord) -> u64) -> String {
+    let v: Vec<f64> = g.iter().map(|r| f(r) as f64).collect();
+    median(&v).map_or("-".into(), |m| format!("{m:.0}"))
+}
+
+/// Writes the summary of `recs` for `scenes` x `planners`.
+#[must_use]
+pub fn render(
+    recs: &[TrialRecord],
+    scenes: &[String],
+    planners: &[StrategyKind],
+    min_transitions: &dyn Fn(&str) -> Option<usize>,
+    info: &RunInfo,
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# leadplan: reproduction of the paper's Figs. 3-5\n");
+    let _ = writeln!(s, "- date: {}", info.date);
+    let _ = writeln!(s, "- machine: {}", info.machine);
+    let _ = writeln!(s, "- command: `{}`", info.command);
+    let _ = writeln!(
+        s,
+        "- {} trials per scene and planner, time limit {} s per trial (failures are plotted and ranked at the limit), {} worker threads",
+        info.trials, info.time_limit_s, info.jobs
+    );
+    let _ = writeln!(
+        s,
+        "- wall-clock time of this invocation: {:.0} s; trials in the table: {}\n",
+        info.wall_s,
+        recs.len()
+    );
+
+    let _ = writeln!(s, "## Results per scene and planner\n");
+    let _ = writeln!(
+        s,
+        "Success = solved and the plan passed the independent validator. Times are medians \
+         [first quartile, third quartile] over all trials, failures counted at the limit. \
+         Work columns are medians.\n"
+    );
+    let _ = writeln!(
+        s,
+        "| scene | planner | success | invalid | median time | [Q1, Q3] | iterations | projections | validity checks | transitions in path |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
+    for scene in scenes {
+        for &p in planners {
+            let g = group(recs, scene, p);
+            if g.is_empty() {
+                continue;
+            }
+            let t = times(&g);
+            let ok = g.iter().filter(|r| r.success()).count();
+            let invalid = g.iter().filter(|r| r.solved && !r.valid).count();
+            let _ = writeln!(
+                s,
+                "| {scene} | {p} | {ok}/{} | {invalid} | {} | [{}, {}] | {} | {} | {} | {} |",
+                g.len(),
+                fmt_time(median(&t)),
+                fmt_time(quantile(&t, 0.25)),
+                fmt_time(quantile(&t, 0.75)),
+                median_of(&g, |r| r.iterations),
+                median_of(&g, |r| r.projections),
+                median_of(&g, |r| r.validity_checks),
+                median_of(&g, |r| r.transitions_in_path),
+            );
+        }
+    }
+
+    let _ = writeln!(s, "\n## Speed-ups\n");
+    let _ = writeln!(
+        s,
+        "Ratio of median times (> 1: the first planner is faster), two-sided Mann-Whitney U \
+         p-value (normal approximation, tie and continuity corrected).\n"
+    );
+    let _ = writeln!(
+        s,
+        "| scene | dijkstra over uniform | augmented over uniform | augmented over dijkstra |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|");
+    use StrategyKind::{Augmented, Dijkstra, Uniform};
+    for scene in scenes {
+        let _ = writeln!(
+            s,
+            "| {scene} | {} | {} | {} |",
+            fmt_speed(speed_up(recs, scene, Dijkstra, Uniform)),
+            fmt_speed(speed_up(recs, scene, Augmented, Uniform)),
+            fmt_speed(speed_up(recs, scene, Augmented, Dijkstra)),
+        );
+    }
+
+    let _ = writeln!(s, "\n## Where the time goes\n");
+    let _ = writeln!(
+        s,
+        "Share of the summed planning time of all trials of a row. Lead queries, transition \
+         sampling and single-mode planning are disjoint layers of the planner; collision \
+         checks (every validity check, timed around the scene's `is_valid`) happen inside \
+         the transition and single-mode layers and are also shown on their own. `other` is \
+         the rest (nearest-node selection, destination sampling, path assembly, final \
+         validation).\n"
+    );
+    let _ = writeln!(
+        s,
+        "| scene | planner | total | lead queries | transition sampling | single-mode planning | other | of which collision checks |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
+    for scene in scenes {
+        for &p in planners {
+            let g = group(recs, scene, p);
+            if g.is_empty() {
+                continue;
+            }
+            // Measured time of the solve (failed trials: their stats, not the limit).
+            let sum = |f: &dyn Fn(&TrialRecord) -> f64| g.iter().map(|r| f(r)).sum::<f64>();
+            let lead = sum(&|r| r.lead_s);
+            let tr = sum(&|r| r.transition_s);
+            let sm = sum(&|r| r.single_mode_s);
+            let col = sum(&|r| r.collision_s);
+            let total = sum(&|r| r.time_s.max(r.lead_s + r.transition_s + r.single_mode_s));
+            if total <= 0.0 {
+                continue;
+            }
+            let pc = |x: f64| format!("{:.1}%", 100.0 * x / total);
+            let _ = writeln!(
+                s,
+                "| {scene} | {p} | {total:.1} s | {} | {} | {} | {} | {} |",
+                pc(lead),
+                pc(tr),
+                pc(sm),
+                pc((total - lead - tr - sm).max(0.0)),
+                pc(col)
+            );
+        }
+    }
+
+    let _ = writeln!(s, "\n## The paper's claims on our scenes\n");
+    for line in claims(recs, scenes, min_transitions) {
+        let _ = writeln!(s, "- {line}");
+    }
+    s
+}
+
+/// A verdict on one claim.
+fn verdict(ok: Option<bool>) -> &'static str {
+    match ok {
+        Some(true) => "**reproduced**",
+        Some(false) => "**not reproduced**",
+        None => "not run",
+    }
+}
+
+/// Whether a speed-up is a real win: faster median and p < 0.05.
+fn wins(s: Option<SpeedUp>) -> Option<bool> {
+    s.map(|s| s.ratio > 1.0 && s.p < 0.05)
+}
+
+fn all_some(v: &[Option<bool>]) -> Option<bool> {
+    v.iter()
+        .copied()
+        .collect::<Option<Vec<bool>>>()
+        .map(|v| v.iter().all(|b| *b))
+}
+
+/// The claims of the issue, each checked against the records (one line each).
+#[must_use]
+pub fn claims(
+    recs: &[TrialRecord],
+    scenes: &[String],
+    min_transitions: &dyn Fn(&str) -> Option<usize>,
+) -> Vec<String> {
+    use StrategyKind::{Augmented, Dijkstra, Uniform};
+    let present = |name: &str| scenes.iter().any(|s| s == name);
+    let mut out = Vec::new();
+
+    // Fig. 3.
+    let f3 = Figure::Fig3.scenes();
+    if f3.iter().all(|s| present(s)) {
+        let d: Vec<_> = f3
+            .iter()
+            .map(|s| speed_up(recs, s, Dijkstra, Uniform))
+            .collect();
+        let a: Vec<_> = f3
+            .iter()
+            .map(|s| speed_up(recs, s, Augmented, Uniform))
+            .collect();
+        let beat = all_some(&d.iter().chain(&a).map(|s| wins(*s)).collect::<Vec<_>>());
+        let grows = match (d[0], d[2], a[0], a[2]) {
+            (Some(d6), Some(d12), Some(a6), Some(a12)) => {
+                Some(d12.ratio > d6.ratio && a12.ratio > a6.ratio)
+            }
+            _ => None,
+        };
+        let r = |v: &[Option<SpeedUp>]| {
+            v.iter()
+                .map(|s| s.map_or("-".into(), |s| format!("{:.2}x", s.ratio)))
+                .collect::<Vec<_>>()
+                .join(" / ")
+        };
+        out.push(format!(
+            "Fig. 3, Dijkstra and Augmented beat Uniform on long monkey (faster median, p < 0.05): {} (Dijkstra {}, Augmented {} on 6 / 9 / 12 bars)",
+            verdict(beat),
+            r(&d),
+            r(&a)
+        ));
+        out.push(format!(
+            "Fig. 3, the gap grows from 6 to 12 bars (speed-up over Uniform larger on 12 than on 6, both planners): {}",
+            verdict(grows)
+        ));
+    } else {
+        out.push("Fig. 3: not run (long-monkey-6/9/12 not all in this run)".into());
+    }
+
+    // Fig. 4.
+    let f4 = Figure::Fig4.scenes();
+    if f4.iter().all(|s| present(s)) {
+        let ad: Vec<_> = f4
+            .iter()
+            .map(|s| speed_up(recs, s, Augmented, Dijkstra))
+            .collect();
+        let beat = all_some(&ad.iter().map(|s| wins(*s)).collect::<Vec<_>>());
+        let grows = match (ad[0], ad[2]) {
+            (Some(a1), Some(a3)) => Some(a3.ratio > a1.ratio),
+            _ => None,
+        };
+        let r = ad
+            .iter()
+            .map(|s| {
+                s.map_or("-".into(), |s| {
+                    format!("{:.2}x (p = {})", s.ratio, fmt_p(s.p))
+                })
+            })
+            .collect::<Vec<_>>()
+            .join(" / ");
+        out.push(format!(
+            "Fig. 4, Augmented beats Dijkstra on lateral monkey (faster median, p < 0.05): {} ({r} on clutter 1 / 2 / 3)",
+            verdict(beat)
+        ));
+        out.push(format!(
+            "Fig. 4, the gap grows with clutter (speed-up larger on clutter 3 than on 1): {}",
+            verdict(grows)
+        ));
+    } else {
+        out.push("Fig. 4: not run (lateral-monkey-1/2/3 not all in this run)".into());
+    }
+
+    // Fig. 5.
+    if present("tall-handoff") {
+        let au = speed_up(recs, "tall-handoff", Augmented, Uniform);
+        let fails = group(recs, "tall-handoff", Uniform)
+            .iter()
+            .filter(|r| !r.success())
+            .count();
+        out.push(format!(
+            "Fig. 5, Augmented beats Uniform on tall handoff: {} ({}; Uniform failed {fails} trials, the paper's failed 4)",
+            verdict(wins(au)),
+            fmt_speed(au)
+        ));
+    } else {
+        out.push("Fig. 5: not run (tall-handoff not in this run)".into());
+    }
+
+    // Success and validity.
+    let mut short = Vec::new();
+    for scene in scenes {
+        for p in [Dijkstra, Augmented] {
+            let g = group(recs, scene, p);
+            let ok = g.iter().filter(|r| r.success()).count();
+            if !g.is_empty() && ok < g.len() {
+                short.push(format!("{scene}/{p} {ok}/{}", g.len()));
+            }
+        }
+    }
+    let any_da = scenes
+        .iter()
+        .any(|s| !group(recs, s, Dijkstra).is_empty() || !group(recs, s, Augmented).is_empty());
+    out.push(format!(
+        "Dijkstra and Augmented solve every trial of every scene: {}{}",
+        verdict(any_da.then_some(short.is_empty())),
+        if short.is_empty() {
+            String::new()
+        } else {
+            format!(" (short: {})", short.join(", "))
+        }
+    ));
+    let solved: Vec<&TrialRecord> = recs.iter().filter(|r| r.solved).collect();
+    let invalid = solved.iter().filter(|r| !r.valid).count();
+    let too_short: Vec<String> = solved
+        .iter()
+        .filter(|r| min_transitions(&r.scene).is_some_and(|m| (r.transitions_in_path as usize) < m))
+        .map(|r| format!("{}/{}/{}", r.scene, r.planner, r.trial))
+        .collect();
+    out.push(format!(
+        "Every plan passes the independent validator: {} ({invalid} of {} solved trials invalid)",
+        verdict((!solved.is_empty()).then_some(invalid == 0)),
+        solved.len()
+    ));
+    out.push(format!(
+        "Every plan has at least the scene's stated minimum number of transitions: {}{}",
+        verdict((!solved.is_empty()).then_some(too_short.is_empty())),
+        if too_short.is_empty() {
+            String::new()
+        } else {
+            format!(" (fewer: {})", too_short.join(", "))
+        }
+    ));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rec(scene: &str, planner: StrategyKind, trial: u32, time_s: f64, ok: bool) -> TrialRecord {
+        TrialRecord {
+            scene: scene.into(),
+            planner,
+            trial,
+            seed: u64::from(trial),
+            solved: ok,
+            valid: ok,
+            time_s,
+            iterations: 10,
+            nodes: 5,
+            transitions_in_path: if ok { 3 } else { 0 },
+            projections: 100,
+            validity_checks: 200,
+            newton_steps: 300,
+            transitions_attempted: 4,
+            transitions_found: 3,
+            single_mode_attempted: 3,
+            single_mode_succeeded: 3,
+            lead_s: 0.1 * time_s,
+            transition_s: 0.4 * time_s,
+            single_mode_s: 0.4 * time_s,
+            collision_s: 0.5 * time_s,
+            time_limit_s: 10.0,
+            failure: String::new(),
+        }
+    }
+
+    #[test]
+    fn speed_up_counts_failures_at_the_limit() {
+        use StrategyKind::{Augmented, Uniform};
+        let mut recs = Vec::new();
+        for i in 0..5 {
+            recs.push(rec("s", Uniform, i, 1.0 + f64::from(i), i != 0));
+            recs.push(rec("s", Augmented, i, 0.1 + 0.1 * f64::from(i), true));
+        }
+        // Uniform: trial 0 failed -> 10 s; times {10, 2, 3, 4, 5}: median 4.
+        // Augmented median 0.3: speed-up 13.33.
+        let s = speed_up(&recs, "s", Augmented, Uniform).expect("both present");
+        assert!((s.ratio - 4.0 / 0.3).abs() < 1e-9, "{}", s.ratio);
+        assert!(s.p < 0.05);
+        let md = render(
+            &recs,
+            &["s".to_owned()],
+            &[Uniform, Augmented],
+            &|_| Some(3),
+            &RunInfo::default(),
+        );
+        assert!(
+            md.contains("| s | uniform | 4/5 | 0 | 4.00 s | [3.00 s, 5.00 s] |"),
+            "{md}"
+        );
+        assert!(md.contains("13.33x"), "{md}");
+        assert!(md.contains("Fig. 3: not run"));
+    }
+}

@@ -1,0 +1,260 @@
+//! One trial: the seed rule, running one (scene, planner, seed) with a time limit, checking
+//! the plan with the independent validator, and the [`TrialRecord`] that becomes a row of
+//! `trials.csv`. Shared by the figure protocol and the CI gate.
+
+use crate::profile::CollisionTimer;
+use multimodal_planner::{
+    MultiModalProblem, Planner, PlannerConfig, SearchFailure, StrategyKind, ValidatorConfig,
+    validate,
+};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+/// The seed of trial `trial` of `scene`: FNV-1a (64 bit) of the scene name, XORed with the
+/// trial index, through the SplitMix64 finaliser. It depends on the scene name and trial
+/// index only, so the three planners of one trial index start from the same seed.
+#[must_use]
+pub fn seed_for(scene: &str, trial: u32) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in scene.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    let mut z = h ^ u64::from(trial);
+    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// Everything recorded about one trial (one row of `trials.csv`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrialRecord {
+    /// Scene name.
+    pub scene: String,
+    /// Lead strategy.
+    pub planner: StrategyKind,
+    /// Trial index, 0-based.
+    pub trial: u32,
+    /// The seed ([`seed_for`]).
+    pub seed: u64,
+    /// A path was returned.
+    pub solved: bool,
+    /// The path passed the independent validator (false when unsolved).
+    pub valid: bool,
+    /// Planning time in seconds; the time limit for a failed trial.
+    pub time_s: f64,
+    /// Tree-search iterations.
+    pub iterations: u64,
+    /// Tree nodes at the end.
+    pub nodes: u64,
+    /// Mode changes of the returned path (0 when unsolved).
+    pub transitions_in_path: u64,
+    /// Projections.
+    pub projections: u64,
+    /// Validity checks (as the planner counts them).
+    pub validity_checks: u64,
+    /// Newton steps.
+    pub newton_steps: u64,
+    /// Lead steps attempted.
+    pub transitions_attempted: u64,
+    /// Transitions found.
+    pub transitions_found: u64,
+    /// Single-mode queries.
+    pub single_mode_attempted: u64,
+    /// Single-mode queries that succeeded.
+    pub single_mode_succeeded: u64,
+    /// Seconds in lead queries.
+    pub lead_s: f64,
+    /// Seconds in transition sampling (collision checks included).
+    pub transition_s: f64,
+    /// Seconds in single-mode planning (collision checks included).
+    pub single_mode_s: f64,
+    /// Seconds in validity checks, wherever they happened.
+    pub collision_s: f64,
+    /// The wall-clock limit the trial ran under.
+    pub time_limit_s: f64,
+    /// Why it failed (`time_limit`, `iteration_budget`, `invalid_plan`, `setup: ...`,
+    /// `internal: ...`, `panic: ...`), empty when solved and valid.
+    pub failure: String,
+}
+
+impl TrialRecord {
+    /// Solved with a plan that passed the validator: what the summary counts as success.
+    #[must_use]
+    pub fn success(&self) -> bool {
+        self.solved && self.valid
+    }
+
+    /// An unsolved record with zero work (setup failures, panics).
+    fn failed(scene: &str, planner: StrategyKind, trial: u32, seed: u64, limit: f64) -> Self {
+        Self {
+            scene: scene.to_owned(),
+            planner,
+            trial,
+            seed,
+            solved: false,
+            valid: false,
+            time_s: limit,
+            iterations: 0,
+            nodes: 0,
+            transitions_in_path: 0,
+            projections: 0,
+            validity_checks: 0,
+            newton_steps: 0,
+            transitions_attempted: 0,
+            transitions_found: 0,
+            single_mode_attempted: 0,
+            single_mode_succeeded: 0,
+            lead_s: 0.0,
+            transition_s: 0.0,
+            single_mode_s: 0.0,
+            collision_s: 0.0,
+            time_limit_s: limit,
+            failure: String::new(),
+        }
+    }
+}
+
+/// What to run in one trial.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrialSpec<'a> {
+    /// Scene name (for the record).
+    pub scene: &'a str,
+    /// Lead strategy.
+    pub planner: StrategyKind,
+    /// Trial index.
+    pub trial: u32,
+    /// Seed.
+    pub seed: u64,
+    /// Wall-clock limit in seconds.
+    pub time_limit_s: f64,
+}
+
+/// Runs one trial on the calling thread: `PlannerConfig { time_limit_s: Some(limit),
+/// ..Default }`, `Planner::new`, `solve(seed)`, then the independent validator. A panic
+/// inside the planner or the scene is caught and recorded as a failure, so one bad trial
+/// never ends a run.
+pub fn run_trial<P: MultiModalProblem + ?Sized>(problem: &P, spec: &TrialSpec<'_>) -> TrialRecord {
+    let mut rec = TrialRecord::failed(
+        spec.scene,
+        spec.planner,
+        spec.trial,
+        spec.seed,
+        spec.time_limit_s,
+    );
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        solve_and_check(problem, spec, &mut rec)
+    }));
+    if let Err(panic) = outcome {
+        let msg = panic
+            .downcast_ref::<&str>()
+            .map(|s| (*s).to_owned())
+            .or_else(|| panic.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic".to_owned());
+        let mut failed = TrialRecord::failed(
+            spec.scene,
+            spec.planner,
+            spec.trial,
+            spec.seed,
+            spec.time_limit_s,
+        );
+        failed.failure = format!("panic: {msg}");
+        return failed;
+    }
+    rec
+}
+
+fn solve_and_check<P: MultiModalProblem + ?Sized>(
+    problem: &P,
+    spec: &TrialSpec<'_>,
+    rec: &mut TrialRecord,
+) {
+    let config = PlannerConfig {
+        time_limit_s: Some(spec.time_limit_s),
+        ..PlannerConfig::default()
+    };
+    let timed = CollisionTimer::new(problem);
+    let planner = match Planner::new(&timed, config.clone(), spec.planner) {
+        Ok(p) => p,
+        Err(e) => {
+            rec.failure = format!("setup: {e}");
+            return;
+        }
+    };
+    let report = planner.solve(spec.seed);
+    let s = &report.stats;
+    rec.iterations = s.iterations;
+    rec.nodes = s.tree_nodes;
+    rec.transitions_in_path = s.mode_changes;
+    rec.projections = s.projections;
+    rec.validity_checks = s.validity_checks;
+    rec.newton_steps = s.newton_steps;
+    rec.transitions_attempted = s.transitions_attempted;
+    rec.transitions_found = s.transitions_found;
+    rec.single_mode_attempted = s.single_mode_attempted;
+    rec.single_mode_succeeded = s.single_mode_succeeded;
+    rec.lead_s = s.lead_time.as_secs_f64();
+    rec.transition_s = s.transition_time.as_secs_f64();
+    rec.single_mode_s = s.single_mode_time.as_secs_f64();
+    rec.collision_s = timed.time().as_secs_f64();
+    match &report.path {
+        Some(path) => {
+            rec.solved = true;
+            rec.time_s = s.total_time.as_secs_f64();
+            // Validate against the unwrapped problem: the validator sees the scene itself.
+            match validate(problem, path, &ValidatorConfig::for_planner(&config)) {
+                Ok(()) => rec.valid = true,
+                Err(v) => {
+                    rec.valid = false;
+                    rec.failure = format!("invalid_plan: {v}");
+                }
+            }
+        }
+        None => {
+            rec.time_s = spec.time_limit_s;
+            rec.failure = match &report.failure {
+                Some(SearchFailure::TimeLimit { .. }) => "time_limit".to_owned(),
+                Some(SearchFailure::IterationBudget { .. }) => "iteration_budget".to_owned(),
+                Some(SearchFailure::Internal(m)) => format!("internal: {m}"),
+                None => "unknown".to_owned(),
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::toy::ToyLines;
+
+    #[test]
+    fn seeds_depend_on_scene_and_trial_only() {
+        assert_eq!(seed_for("a", 0), seed_for("a", 0));
+        assert_ne!(seed_for("a", 0), seed_for("a", 1));
+        assert_ne!(seed_for("a", 0), seed_for("b", 0));
+        // Pinned: changing the rule changes every published result.
+        // (Checked against an independent Python implementation of the rule.)
+        assert_eq!(seed_for("long-monkey-6", 0), 0x9603_7356_ba33_98ca);
+    }
+
+    #[test]
+    fn a_toy_trial_solves_validates_and_replays() {
+        let toy = ToyLines::new();
+        let spec = TrialSpec {
+            scene: "toy-lines",
+            planner: StrategyKind::Augmented,
+            trial: 0,
+            seed: seed_for("toy-lines", 0),
+            time_limit_s: 30.0,
+        };
+        let a = run_trial(&toy, &spec);
+        assert!(a.success(), "{a:?}");
+        assert!(a.transitions_in_path >= 3 && a.projections > 0);
+        assert!(a.time_s < 30.0 && a.collision_s <= a.time_s);
+        let b = run_trial(&toy, &spec);
+        assert_eq!(
+            (a.iterations, a.projections, a.validity_checks),
+            (b.iterations, b.projections, b.validity_checks)
+        );
+    }
+}

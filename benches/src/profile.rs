@@ -1,0 +1,110 @@
+//! Measuring where a trial's time goes: [`CollisionTimer`] wraps a problem and times its
+//! validity checks (the planner itself times lead queries, transition sampling and
+//! single-mode planning), and [`peak_rss_mib`] reads the process's peak resident memory.
+
+use constraint_manifold::{Bounds, Constraint};
+use multimodal_planner::{Goal, Mode, MultiModalProblem};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+use transition_graph::{FamilyId, TransitionGraph};
+
+/// A problem that forwards everything to `inner` and adds up the wall-clock time spent in
+/// [`is_valid`](MultiModalProblem::is_valid) (collision checking). One per trial: the
+/// counters are atomics only so that the wrapper is `Sync`, never contended. The two
+/// clock reads add about 40 ns per check.
+pub struct CollisionTimer<'a, P: MultiModalProblem + ?Sized> {
+    inner: &'a P,
+    nanos: AtomicU64,
+    calls: AtomicU64,
+}
+
+impl<'a, P: MultiModalProblem + ?Sized> CollisionTimer<'a, P> {
+    /// Wraps `inner` with zeroed counters.
+    pub fn new(inner: &'a P) -> Self {
+        Self {
+            inner,
+            nanos: AtomicU64::new(0),
+            calls: AtomicU64::new(0),
+        }
+    }
+
+    /// Time spent in validity checks so far.
+    pub fn time(&self) -> Duration {
+        Duration::from_nanos(self.nanos.load(Ordering::Relaxed))
+    }
+
+    /// Validity checks so far.
+    pub fn calls(&self) -> u64 {
+        self.calls.load(Ordering::Relaxed)
+    }
+}
+
+impl<P: MultiModalProblem + ?Sized> MultiModalProblem for CollisionTimer<'_, P> {
+    fn name(&self) -> &str {
+        self.inner.name()
+    }
+    fn bounds(&self) -> &Bounds {
+        self.inner.bounds()
+    }
+    fn distance_weights(&self) -> Option<&[f64]> {
+        self.inner.distance_weights()
+    }
+    fn graph(&self) -> &TransitionGraph {
+        self.inner.graph()
+    }
+    fn family_constraint(&self, family: FamilyId) -> &dyn Constraint {
+        self.inner.family_constraint(family)
+    }
+    fn coparameter_map(&self, family: FamilyId) -> &dyn Constraint {
+        self.inner.coparameter_map(family)
+    }
+    fn leaf_constraint(&self, mode: &Mode) -> Option<Box<dyn Constraint + '_>> {
+        self.inner.leaf_constraint(mode)
+    }
+    fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {
+        let t = Instant::now();
+        let valid = self.inner.is_valid(q, mode);
+        let ns = u64::try_from(t.elapsed().as_nanos()).unwrap_or(u64::MAX);
+        self.nanos.fetch_add(ns, Ordering::Relaxed);
+        self.calls.fetch_add(1, Ordering::Relaxed);
+        valid
+    }
+    fn start_configuration(&self) -> &[f64] {
+        self.inner.start_configuration()
+    }
+    fn start_mode(&self) -> &Mode {
+        self.inner.start_mode()
+    }
+    fn goal(&self) -> &Goal {
+        self.inner.goal()
+    }
+}
+
+/// The peak resident set size of this process in MiB (`VmHWM` of `/proc/self/status`),
+/// or `None` where that file does not exist (not Linux).
+#[must_use]
+pub fn peak_rss_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::toy::ToyLines;
+
+    #[test]
+    fn counts_checks_and_forwards() {
+        let toy = ToyLines::new();
+        let timed = CollisionTimer::new(&toy);
+        assert_eq!(timed.name(), toy.name());
+        assert!(timed.is_valid(&[0.1, 0.1], toy.start_mode()));
+        assert!(!timed.is_valid(&[0.5, 0.1], toy.start_mode()));
+        assert_eq!(timed.calls(), 2);
+        if cfg!(target_os = "linux") {
+            assert!(peak_rss_mib().is_some_and(|m| m > 0.0));
+        }
+    }
+}

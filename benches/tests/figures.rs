@@ -1,0 +1,121 @@
+//! The figure protocol end to end on the built-in toy scene and one fast paper scene:
+//! every output is written, the SVG is well formed, and a rerun after an interruption
+//! resumes without losing or repeating a trial.
+
+use leadplan_bench::figures::csv::read_existing;
+use leadplan_bench::figures::svg::check_well_formed;
+use leadplan_bench::figures::{FiguresArgs, FiguresError, run_figures};
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("leadplan-bench-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn args(out: &Path) -> FiguresArgs {
+    FiguresArgs {
+        trials: 2,
+        scenes: vec!["toy-lines".into(), "long-monkey-6".into()],
+        planners: Vec::new(),
+        time_limit: 30.0,
+        jobs: Some(2),
+        out: Some(out.to_path_buf()),
+        quiet: true,
+    }
+}
+
+#[test]
+fn writes_every_output_and_resumes_after_an_interruption() {
+    let out = temp_dir("figures");
+    let first = run_figures(&args(&out)).expect("runs");
+    assert_eq!((first.ran, first.resumed), (12, 0));
+    assert_eq!(first.records.len(), 12);
+    assert!(
+        first.records.iter().all(|r| r.success()),
+        "{:?}",
+        first.records
+    );
+    for f in [
+        "trials.csv",
+        "summary.md",
+        "fig3.svg",
+        "ompl.log",
+        "ompl/long-monkey-6.log",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    assert!(!out.join("fig4.svg").exists(), "no panel of fig. 4 was run");
+    let svg = std::fs::read_to_string(out.join("fig3.svg")).expect("svg");
+    check_well_formed(&svg).expect("well-formed SVG");
+    assert_eq!(svg.matches("<circle").count(), 6);
+    let md = std::fs::read_to_string(out.join("summary.md")).expect("summary");
+    assert!(md.contains("| toy-lines | augmented | 2/2 |"), "{md}");
+    assert!(md.contains("| long-monkey-6 | uniform | 2/2 |"), "{md}");
+
+    // Same output directory again: nothing to do.
+    let again = run_figures(&args(&out)).expect("reruns");
+    assert_eq!((again.ran, again.resumed), (0, 12));
+
+    // Simulate an interruption: keep the header and five rows, plus half a row.
+    let csv = out.join("trials.csv");
+    let text = std::fs::read_to_string(&csv).expect("csv");
+    let mut kept: Vec<&str> = text.lines().take(6).collect();
+    kept.push("toy-lines,uniform,1,123,tr");
+    std::fs::write(&csv, kept.join("\n")).expect("truncate");
+    let resumed = run_figures(&args(&out)).expect("resumes");
+    assert_eq!((resumed.ran, resumed.resumed), (7, 5));
+    let rows = read_existing(&csv).expect("reads");
+    assert_eq!(rows.len(), 12);
+    let keys: HashSet<_> = rows
+        .iter()
+        .map(|r| (r.scene.clone(), r.planner, r.trial))
+        .collect();
+    assert_eq!(keys.len(), 12, "no trial twice");
+    // Same seed, same counts: the rerun trial replays the original exactly.
+    let by_key = |rs: &[leadplan_bench::figures::trial::TrialRecord]| {
+        let mut v: Vec<_> = rs
+            .iter()
+            .map(|r| {
+                (
+                    r.scene.clone(),
+                    r.planner,
+                    r.trial,
+                    r.seed,
+                    r.projections,
+                    r.iterations,
+                )
+            })
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(by_key(&rows), by_key(&first.records));
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn bad_names_are_clear_errors() {
+    let out = temp_dir("bad-names");
+    let mut a = args(&out);
+    a.scenes = vec!["no-such-scene".into()];
+    let e = run_figures(&a).expect_err("unknown scene");
+    assert!(matches!(e, FiguresError::Scene(_)));
+    let text = e.to_string();
+    assert!(
+        text.contains("no-such-scene") && text.contains("long-monkey-12"),
+        "{text}"
+    );
+    let mut a = args(&out);
+    a.planners = vec!["rrt".into()];
+    let text = run_figures(&a).expect_err("unknown planner").to_string();
+    assert!(text.contains("uniform, dijkstra or augmented"), "{text}");
+    let mut a = args(&out);
+    a.trials = 0;
+    assert!(run_figures(&a).is_err());
+    assert!(
+        !out.exists(),
+        "nothing written before the options are checked"
+    );
+}
