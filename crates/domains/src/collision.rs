@@ -6,7 +6,7 @@
 //! their number. Everything a check needs is computed on the stack: no allocation, no
 //! interior state, so one [`Collider`] serves many threads.
 
-use crate::geometry::{Aabb, Pose};
+use crate::geometry::{Aabb, Pose, segment_segment_distance};
 use crate::kinematics::{Frames, KinematicTree};
 use crate::shapes::{Collidable, ShapeSpec};
 use parry2d::query::intersection_test;
@@ -26,8 +26,7 @@ pub struct BodyShape {
 #[derive(Debug, Clone)]
 struct Obstacle {
     shape: Collidable,
-    pose: parry2d::math::Pose,
-    aabb: Aabb,
+    placed: Placed,
 }
 
 /// A uniform grid over the obstacles' bounding box; each cell lists the obstacles whose
@@ -147,14 +146,53 @@ pub struct Collider {
     grid: Grid,
 }
 
-/// Whether two shapes at the given poses intersect (an unsupported pair counts as a hit).
-fn narrow(
-    a: &Collidable,
-    pa: &parry2d::math::Pose,
-    b: &Collidable,
-    pb: &parry2d::math::Pose,
-) -> bool {
-    intersection_test(pa, a.shape(), pb, b.shape()).map_or(true, |r| r.intersecting)
+/// A shape placed in the world: its box, its parry pose, and for capsules and balls the
+/// world core segment (a ball's is a point) so that those pairs skip parry.
+#[derive(Debug, Clone, Copy)]
+struct Placed {
+    aabb: Aabb,
+    pose: parry2d::math::Pose,
+    core: Option<([f64; 2], [f64; 2], f64)>,
+}
+
+impl Placed {
+    const EMPTY: Placed = Placed {
+        aabb: Aabb {
+            min: [0.0; 2],
+            max: [0.0; 2],
+        },
+        pose: parry2d::math::Pose::IDENTITY,
+        core: None,
+    };
+
+    fn new(shape: &Collidable, frame: &Pose) -> Self {
+        let core = match *shape.spec() {
+            ShapeSpec::Capsule { from, to, radius } => Some((
+                frame.transform_point(from),
+                frame.transform_point(to),
+                radius,
+            )),
+            ShapeSpec::Ball { center, radius } => {
+                let c = frame.transform_point(center);
+                Some((c, c, radius))
+            }
+            ShapeSpec::Cuboid { .. } => None,
+        };
+        Self {
+            aabb: shape.aabb(frame),
+            pose: shape.pose_in(frame).to_parry(),
+            core,
+        }
+    }
+}
+
+/// Whether two placed shapes intersect: capsules and balls by segment distance, anything
+/// else by parry2d (an unsupported pair counts as a hit).
+fn narrow(a: &Collidable, pa: &Placed, b: &Collidable, pb: &Placed) -> bool {
+    if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
+        return segment_segment_distance(a0, a1, b0, b1) <= ra + rb;
+    }
+    intersection_test(&pa.pose, a.shape(), &pb.pose, b.shape()).map_or(true, |r| r.intersecting)
 }
 
 impl Collider {
@@ -165,12 +203,11 @@ impl Collider {
             .iter()
             .map(|s| {
                 let shape = Collidable::new(*s);
-                let pose = shape.pose_in(&Pose::IDENTITY).to_parry();
-                let aabb = shape.aabb(&Pose::IDENTITY);
-                Obstacle { shape, pose, aabb }
+                let placed = Placed::new(&shape, &Pose::IDENTITY);
+                Obstacle { shape, placed }
             })
             .collect();
-        let boxes: Vec<Aabb> = obstacles.iter().map(|o| o.aabb).collect();
+        let boxes: Vec<Aabb> = obstacles.iter().map(|o| o.placed.aabb).collect();
         let grid = Grid::new(&boxes);
         let mut shapes = shapes;
         shapes.truncate(MAX_SHAPES);
@@ -214,22 +251,27 @@ impl Collider {
     /// Whether any robot shape at `frames` hits an obstacle, or any of `pairs` hit each
     /// other.
     pub fn collides(&self, frames: &Frames, pairs: &[(u16, u16)]) -> bool {
-        let n = self.shapes.len().min(MAX_SHAPES);
-        let mut aabbs = [Aabb {
-            min: [0.0; 2],
-            max: [0.0; 2],
-        }; MAX_SHAPES];
-        let mut poses = [parry2d::math::Pose::IDENTITY; MAX_SHAPES];
-        for (i, s) in self.shapes.iter().take(n).enumerate() {
-            let frame = frames.body(s.body);
-            aabbs[i] = s.shape.aabb(&frame);
-            poses[i] = s.shape.pose_in(&frame).to_parry();
+        // Stack buffers sized to the robot: filling a 64-entry buffer would cost more than
+        // the checks of a small robot.
+        match self.shapes.len() {
+            0..=8 => self.collides_in::<8>(frames, pairs),
+            9..=16 => self.collides_in::<16>(frames, pairs),
+            17..=32 => self.collides_in::<32>(frames, pairs),
+            _ => self.collides_in::<MAX_SHAPES>(frames, pairs),
         }
-        for (i, s) in self.shapes.iter().take(n).enumerate() {
-            let hit = self.grid.any(&aabbs[i], &self.boxes, |o| {
+    }
+
+    fn collides_in<const N: usize>(&self, frames: &Frames, pairs: &[(u16, u16)]) -> bool {
+        let n = self.shapes.len().min(N);
+        let mut placed = [Placed::EMPTY; N];
+        for (p, s) in placed.iter_mut().zip(&self.shapes) {
+            *p = Placed::new(&s.shape, &frames.body(s.body));
+        }
+        for (s, pi) in self.shapes.iter().zip(&placed) {
+            let hit = self.grid.any(&pi.aabb, &self.boxes, |o| {
                 self.obstacles
                     .get(o)
-                    .is_some_and(|ob| narrow(&s.shape, &poses[i], &ob.shape, &ob.pose))
+                    .is_some_and(|ob| narrow(&s.shape, pi, &ob.shape, &ob.placed))
             });
             if hit {
                 return true;
@@ -237,9 +279,14 @@ impl Collider {
         }
         pairs.iter().any(|&(i, j)| {
             let (i, j) = (i as usize, j as usize);
-            match (self.shapes.get(i), self.shapes.get(j)) {
-                (Some(a), Some(b)) if i < n && j < n => {
-                    aabbs[i].overlaps(&aabbs[j]) && narrow(&a.shape, &poses[i], &b.shape, &poses[j])
+            match (
+                self.shapes.get(i),
+                self.shapes.get(j),
+                placed.get(i),
+                placed.get(j),
+            ) {
+                (Some(a), Some(b), Some(pa), Some(pb)) if i < n && j < n => {
+                    pa.aabb.overlaps(&pb.aabb) && narrow(&a.shape, pa, &b.shape, pb)
                 }
                 _ => false,
             }
@@ -254,14 +301,9 @@ impl Collider {
             .filter(
                 |&(i, j)| match (self.shapes.get(i as usize), self.shapes.get(j as usize)) {
                     (Some(a), Some(b)) => {
-                        let (fa, fb) = (frames.body(a.body), frames.body(b.body));
-                        a.shape.aabb(&fa).overlaps(&b.shape.aabb(&fb))
-                            && narrow(
-                                &a.shape,
-                                &a.shape.pose_in(&fa).to_parry(),
-                                &b.shape,
-                                &b.shape.pose_in(&fb).to_parry(),
-                            )
+                        let pa = Placed::new(&a.shape, &frames.body(a.body));
+                        let pb = Placed::new(&b.shape, &frames.body(b.body));
+                        pa.aabb.overlaps(&pb.aabb) && narrow(&a.shape, &pa, &b.shape, &pb)
                     }
                     _ => false,
                 },
@@ -274,19 +316,14 @@ impl Collider {
         let Some(s) = self.shapes.get(shape) else {
             return vec![];
         };
-        let frame = frames.body(s.body);
-        let pose = s.shape.pose_in(&frame).to_parry();
-        let aabb = s.shape.aabb(&frame);
-        (0..self.obstacles.len())
-            .filter(|&o| {
-                self.boxes[o].overlaps(&aabb)
-                    && narrow(
-                        &s.shape,
-                        &pose,
-                        &self.obstacles[o].shape,
-                        &self.obstacles[o].pose,
-                    )
+        let p = Placed::new(&s.shape, &frames.body(s.body));
+        self.obstacles
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| {
+                o.placed.aabb.overlaps(&p.aabb) && narrow(&s.shape, &p, &o.shape, &o.placed)
             })
+            .map(|(i, _)| i)
             .collect()
     }
 }

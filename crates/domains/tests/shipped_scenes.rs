@@ -2,7 +2,7 @@
 //! is reachable in the graph and no nearer than the file's stated lower bound allows; and
 //! every family's constraint and co-parameter map has a correct analytic Jacobian.
 
-use constraint_manifold::{Constraint, Projector, check_jacobian};
+use constraint_manifold::{Projector, check_jacobian};
 use domains::{Scene, load_scene, shipped_scenes};
 use multimodal_planner::{MultiModalProblem, leaf_of};
 use rand::{Rng, SeedableRng};

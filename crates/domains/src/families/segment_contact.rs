@@ -170,8 +170,8 @@ impl Constraint for SegmentContact {
             ContactPart::Rows => (self.normal, 1.0),
             ContactPart::Coparameter => (self.dir, 1.0 / self.len),
         };
-        for j in 0..n {
-            out[j] = (axis[0] * l.jx[j] + axis[1] * l.jy[j]) * scale;
+        for ((o, x), y) in out[..n].iter_mut().zip(&l.jx[..n]).zip(&l.jy[..n]) {
+            *o = (axis[0] * x + axis[1] * y) * scale;
         }
         if self.part == ContactPart::Rows && self.spec.angle.is_some() {
             let mut pa = [0.0; MAX_DOF];
@@ -180,8 +180,8 @@ impl Constraint for SegmentContact {
             if let Some(b) = self.spec.segment_body {
                 self.tree.angle_jacobian(b, &mut pb[..n]);
             }
-            for j in 0..n {
-                out[n + j] = pa[j] - pb[j];
+            for ((o, a), b) in out[n..2 * n].iter_mut().zip(&pa[..n]).zip(&pb[..n]) {
+                *o = a - b;
             }
         }
     }

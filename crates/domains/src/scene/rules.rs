@@ -45,25 +45,21 @@ pub(crate) fn bars_within_reach(
             continue;
         };
         for (b, ib) in info.iter().enumerate() {
-            match ib {
+            let edge = match ib {
                 RuleInfo::Bar {
                     ee: eb,
                     from: fb,
                     to: tb,
                 } => {
-                    if a != b
-                        && ea != eb
-                        && segment_segment_distance(*fa, *ta, *fb, *tb) <= bar_reach
-                    {
-                        out.push((a, b));
-                    }
+                    a != b && ea != eb && segment_segment_distance(*fa, *ta, *fb, *tb) <= bar_reach
                 }
                 RuleInfo::Box(bx) => {
-                    if box_reach.is_some_and(|r| segment_box_distance(*fa, *ta, bx) <= r) {
-                        out.push((a, b));
-                    }
+                    box_reach.is_some_and(|r| segment_box_distance(*fa, *ta, bx) <= r)
                 }
-                _ => {}
+                _ => false,
+            };
+            if edge {
+                out.push((a, b));
             }
         }
     }
