@@ -34,6 +34,8 @@ pub enum CliError {
         scene: String,
         /// The loader's message (it names the file, line and column or the item).
         message: String,
+        /// Whether the scene was not found at all (neither shipped nor a file).
+        unknown: bool,
     },
     /// A file could not be read.
     Read {

@@ -36,7 +36,13 @@ fn main() -> std::process::ExitCode {
             });
         }
     };
-    let code = match std::panic::catch_unwind(|| leadplan::run(cli)) {
+    let code = match std::panic::catch_unwind(|| {
+        // Lets the end-to-end tests check that a bug ends as exit code 3 with a report.
+        if std::env::var_os("LEADPLAN_TEST_PANIC").is_some() {
+            panic!("LEADPLAN_TEST_PANIC is set");
+        }
+        leadplan::run(cli)
+    }) {
         Ok(Ok(code)) => code,
         Ok(Err(e)) => {
             let _ = writeln!(std::io::stderr(), "{e}");

@@ -49,11 +49,16 @@ pub fn solve_report(
             for (i, seg) in segments.iter().enumerate() {
                 let _ = writeln!(
                     o,
-                    "  {:>2}. {}{}  ({} configurations)",
+                    "  {:>2}. {}{}  ({} configuration{})",
                     i + 1,
                     seg.family,
                     theta_text(&seg.theta),
-                    seg.configurations.len()
+                    seg.configurations.len(),
+                    if seg.configurations.len() == 1 {
+                        ""
+                    } else {
+                        "s"
+                    }
                 );
             }
         }

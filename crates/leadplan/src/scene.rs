@@ -36,9 +36,10 @@ pub fn digest(bytes: &[u8]) -> String {
 
 /// Loads `arg`: a shipped scene name first, else a path to a scene TOML file.
 pub fn load(arg: &str) -> Result<LoadedScene, CliError> {
-    let err = |message: String| CliError::Scene {
+    let err = |message: String, unknown: bool| CliError::Scene {
         scene: arg.to_string(),
         message,
+        unknown,
     };
     let (text, file, source) = if let Some(text) = domains::shipped_scene_text(arg) {
         (
@@ -53,11 +54,14 @@ pub fn load(arg: &str) -> Result<LoadedScene, CliError> {
     } else {
         // Not shipped, no such file: the loader's own message lists the shipped names.
         return Err(match domains::load_scene(arg) {
-            Err(e) => err(e.to_string()),
-            Ok(_) => err("the scene appeared while it was being loaded; try again".into()),
+            Err(e) => err(e.to_string(), true),
+            Ok(_) => err(
+                "the scene appeared while it was being loaded; try again".into(),
+                false,
+            ),
         });
     };
-    let scene = domains::parse_scene(&text, &file).map_err(|e| err(e.to_string()))?;
+    let scene = domains::parse_scene(&text, &file).map_err(|e| err(e.to_string(), false))?;
     Ok(LoadedScene {
         name: scene.name().to_string(),
         digest: digest(text.as_bytes()),

@@ -1,0 +1,455 @@
+//! End-to-end tests of the `leadplan` binary: every subcommand, every documented exit code,
+//! bad input of each kind, XML-valid pictures, plan round trips and byte-identical replays.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// A shipped scene that solves in a fraction of a second.
+const QUICK: &str = "simple-monkey";
+
+fn leadplan(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_leadplan"))
+        .args(args)
+        .env_remove("LEADPLAN_TEST_PANIC")
+        .output()
+        .expect("run leadplan")
+}
+
+fn code(o: &Output) -> i32 {
+    o.status.code().expect("exit code")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A fresh folder for one test.
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("leadplan-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+/// Asserts a readable error report: what, where/fix lines, no panic or debug dump.
+fn assert_report(o: &Output, expect: &str) {
+    let e = stderr(o);
+    assert!(e.starts_with("error: "), "not a report:\n{e}");
+    assert!(e.contains("  fix:"), "no fix line:\n{e}");
+    assert!(e.contains(expect), "expected {expect:?} in:\n{e}");
+    assert!(
+        !e.contains("panicked") && !e.contains("RUST_BACKTRACE"),
+        "{e}"
+    );
+    assert!(!e.contains(" { "), "looks like a debug dump:\n{e}");
+}
+
+/// Solves QUICK with seed 1 into `dir`, writing every output.
+fn solve_all(dir: &Path) -> Output {
+    leadplan(&[
+        "solve",
+        QUICK,
+        "--seed",
+        "1",
+        "--plan",
+        s(&dir.join("plan.json")),
+        "--svg",
+        s(&dir.join("plan.svg")),
+        "--html",
+        s(&dir.join("plan.html")),
+        "--weights",
+        s(&dir.join("weights.json")),
+    ])
+}
+
+fn parse_svg(path: &Path) -> String {
+    let text = std::fs::read_to_string(path).expect("svg written");
+    roxmltree::Document::parse(&text)
+        .unwrap_or_else(|e| panic!("{} is not XML: {e}", path.display()));
+    text
+}
+
+fn has_element_with_id(text: &str, id: &str) -> bool {
+    let doc = roxmltree::Document::parse(text).expect("xml");
+    doc.descendants().any(|n| n.attribute("id") == Some(id))
+}
+
+#[test]
+fn scenes_lists_every_shipped_scene() {
+    let o = leadplan(&["scenes"]);
+    assert_eq!(code(&o), 0);
+    let out = stdout(&o);
+    for name in [
+        "simple-monkey",
+        "long-monkey-6",
+        "long-monkey-9",
+        "long-monkey-12",
+        "lateral-monkey-1",
+        "lateral-monkey-2",
+        "lateral-monkey-3",
+        "tall-handoff",
+    ] {
+        assert!(
+            out.lines().any(|l| l.starts_with(name)),
+            "{name} missing:\n{out}"
+        );
+    }
+    assert_eq!(out.lines().count(), 8);
+}
+
+#[test]
+fn help_documents_exit_codes_and_usage_errors_exit_2() {
+    let o = leadplan(&["--help"]);
+    assert_eq!(code(&o), 0);
+    let out = stdout(&o);
+    assert!(
+        out.contains("Exit codes:") && out.contains("3  internal error"),
+        "{out}"
+    );
+    assert_eq!(code(&leadplan(&["solve"])), 2);
+    assert_eq!(code(&leadplan(&["frobnicate"])), 2);
+    assert_eq!(code(&leadplan(&["solve", QUICK, "--planner", "best"])), 2);
+}
+
+#[test]
+fn solve_writes_everything_and_the_plan_validates() {
+    let dir = temp("solve");
+    let o = solve_all(&dir);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+    let out = stdout(&o);
+    for needle in [
+        "scene        simple-monkey",
+        "planner      augmented, seed 1",
+        "solved       yes",
+        "iterations",
+        "tree nodes",
+        "transitions",
+        "mode changes",
+        "mode sequence",
+        "Right_Bar1",
+        "wrote",
+    ] {
+        assert!(out.contains(needle), "{needle:?} missing:\n{out}");
+    }
+
+    // The plan file: named scene, digest, a path; it validates.
+    let plan: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("plan.json")).expect("plan"))
+            .expect("plan is JSON");
+    assert_eq!(plan["scene"], "simple-monkey");
+    assert!(
+        plan["scene_digest"]
+            .as_str()
+            .is_some_and(|d| d.starts_with("fnv1a64:"))
+    );
+    assert_eq!(plan["solved"], true);
+    assert!(plan["path"].as_array().is_some_and(|p| p.len() >= 2));
+    let v = leadplan(&["validate", QUICK, s(&dir.join("plan.json"))]);
+    assert_eq!(code(&v), 0, "{}{}", stdout(&v), stderr(&v));
+    assert!(stdout(&v).starts_with("valid:"));
+    // The scene file by path is the same scene (same bytes, same digest).
+    let by_path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../domains/simple-monkey.toml"
+    );
+    assert_eq!(
+        code(&leadplan(&["validate", by_path, s(&dir.join("plan.json"))])),
+        0
+    );
+
+    // The SVG parses and holds the layers of the picture.
+    let svg = parse_svg(&dir.join("plan.svg"));
+    for id in ["scene", "swept", "transitions", "legend"] {
+        assert!(has_element_with_id(&svg, id), "no #{id}");
+    }
+    assert!(svg.contains("class=\"segment\"") && svg.contains("Left_Bar2"));
+
+    // The HTML page: self-contained, one SVG with the robot group, controls, frames.
+    let html = std::fs::read_to_string(dir.join("plan.html")).expect("html");
+    for needle in [
+        "<svg",
+        "id=\"robot\"",
+        "type=\"range\"",
+        "id=\"play\"",
+        "const FRAMES = [[",
+    ] {
+        assert!(html.contains(needle), "{needle:?} missing from the page");
+    }
+    let without_ns = html.replace("http://www.w3.org/2000/svg", "");
+    assert!(!without_ns.contains("http://") && !without_ns.contains("https://"));
+    let start = html.find("<svg").expect("svg");
+    let end = html.find("</svg>").expect("svg end") + "</svg>".len();
+    roxmltree::Document::parse(&html[start..end]).expect("the page's SVG is XML");
+
+    // Weights: JSON; listed; one edge drawn as a parseable heat map.
+    let w = std::fs::read_to_string(dir.join("weights.json")).expect("weights");
+    let _: serde_json::Value = serde_json::from_str(&w).expect("weights are JSON");
+    let list = leadplan(&["weights", s(&dir.join("weights.json"))]);
+    assert_eq!(code(&list), 0);
+    assert!(
+        stdout(&list).contains("Right_Bar1->Left_Bar2"),
+        "{}",
+        stdout(&list)
+    );
+    let heat = dir.join("w.svg");
+    let h = leadplan(&[
+        "weights",
+        s(&dir.join("weights.json")),
+        "--edge",
+        "Right_Bar1->Left_Bar2",
+        "-o",
+        s(&heat),
+    ]);
+    assert_eq!(code(&h), 0, "{}", stderr(&h));
+    let heat_svg = parse_svg(&heat);
+    assert!(has_element_with_id(&heat_svg, "cells"));
+    assert!(
+        heat_svg.contains("Right_Bar1: source cell")
+            && heat_svg.contains("Left_Bar2: destination cell")
+    );
+    let doc = roxmltree::Document::parse(&heat_svg).expect("xml");
+    let cells = doc
+        .descendants()
+        .filter(|n| n.attribute("data-weight").is_some())
+        .count();
+    assert_eq!(cells, 100, "a 10 x 10 table");
+    let bad_edge = leadplan(&[
+        "weights",
+        s(&dir.join("weights.json")),
+        "--edge",
+        "Right_Bar1->Nowhere",
+        "-o",
+        s(&heat),
+    ]);
+    assert_eq!(code(&bad_edge), 2);
+    assert_report(&bad_edge, "has no edge");
+}
+
+#[test]
+fn same_seed_writes_byte_identical_plans_and_pictures() {
+    let (a, b) = (temp("same-a"), temp("same-b"));
+    assert_eq!(code(&solve_all(&a)), 0);
+    assert_eq!(code(&solve_all(&b)), 0);
+    for f in ["plan.json", "plan.svg", "plan.html"] {
+        let x = std::fs::read(a.join(f)).expect("a");
+        let y = std::fs::read(b.join(f)).expect("b");
+        assert!(x == y, "{f} differs between two runs with the same seed");
+    }
+    // Rendering the plan file again gives the SVG that solve wrote.
+    let again = a.join("again.svg");
+    let r = leadplan(&[
+        "render",
+        QUICK,
+        "--plan",
+        s(&a.join("plan.json")),
+        "-o",
+        s(&again),
+    ]);
+    assert_eq!(code(&r), 0, "{}", stderr(&r));
+    assert_eq!(
+        std::fs::read(&again).expect("again"),
+        std::fs::read(a.join("plan.svg")).expect("svg")
+    );
+}
+
+#[test]
+fn render_scene_alone_and_html_needs_a_plan() {
+    let dir = temp("render");
+    let out = dir.join("scene.svg");
+    let o = leadplan(&["render", "tall-handoff", "-o", s(&out)]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let svg = parse_svg(&out);
+    assert!(has_element_with_id(&svg, "scene") && has_element_with_id(&svg, "start"));
+    assert!(svg.contains("robot at the start"));
+    let h = leadplan(&["render", QUICK, "-o", s(&dir.join("x.html"))]);
+    assert_eq!(code(&h), 2);
+    assert_report(&h, "--plan is missing");
+}
+
+#[test]
+fn manipulation_plans_get_a_storyboard() {
+    let dir = temp("storyboard");
+    let svg = dir.join("th.svg");
+    let o = leadplan(&["solve", "tall-handoff", "--seed", "1", "--svg", s(&svg)]);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+    let text = parse_svg(&svg);
+    assert!(has_element_with_id(&text, "storyboard"));
+    assert!(text.contains("class=\"still\""));
+}
+
+#[test]
+fn unsolved_exits_1_and_its_plan_holds_no_path() {
+    let dir = temp("unsolved");
+    let config = dir.join("planner.toml");
+    std::fs::write(&config, "max_iterations = 1\n").expect("config");
+    let plan = dir.join("plan.json");
+    let svg = dir.join("plan.svg");
+    let o = leadplan(&[
+        "solve",
+        QUICK,
+        "--config",
+        s(&config),
+        "--plan",
+        s(&plan),
+        "--svg",
+        s(&svg),
+    ]);
+    assert_eq!(code(&o), 1, "{}{}", stdout(&o), stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("solved       NO") && out.contains("iteration budget"),
+        "{out}"
+    );
+    assert!(parse_svg(&svg).contains("not solved"));
+    let v = leadplan(&["validate", QUICK, s(&plan)]);
+    assert_eq!(code(&v), 1);
+    assert!(stdout(&v).contains("holds no path"), "{}", stdout(&v));
+}
+
+#[test]
+fn a_broken_plan_is_invalid_with_the_first_violation() {
+    let dir = temp("invalid");
+    assert_eq!(code(&solve_all(&dir)), 0);
+    let text = std::fs::read_to_string(dir.join("plan.json")).expect("plan");
+    let mut plan: serde_json::Value = serde_json::from_str(&text).expect("json");
+    // Move one configuration of the first segment far away.
+    let q = &mut plan["path"][0]["configurations"][3][0];
+    *q = serde_json::json!(q.as_f64().expect("number") + 0.7);
+    let broken = dir.join("broken.json");
+    std::fs::write(&broken, serde_json::to_string(&plan).expect("json")).expect("write");
+    let v = leadplan(&["validate", QUICK, s(&broken)]);
+    assert_eq!(code(&v), 1, "{}{}", stdout(&v), stderr(&v));
+    let out = stdout(&v);
+    assert!(
+        out.starts_with("invalid: ") && out.contains("segment 0"),
+        "{out}"
+    );
+}
+
+#[test]
+fn a_plan_of_another_scene_is_bad_input() {
+    let dir = temp("other-scene");
+    assert_eq!(code(&solve_all(&dir)), 0);
+    let plan = dir.join("plan.json");
+    let v = leadplan(&["validate", "long-monkey-6", s(&plan)]);
+    assert_eq!(code(&v), 2);
+    assert_report(
+        &v,
+        "made for scene 'simple-monkey', not for 'long-monkey-6'",
+    );
+    let r = leadplan(&[
+        "render",
+        "long-monkey-6",
+        "--plan",
+        s(&plan),
+        "-o",
+        s(&dir.join("x.svg")),
+    ]);
+    assert_eq!(code(&r), 2);
+    // Same name, other content (an edited copy of the scene file).
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../domains/simple-monkey.toml"
+    );
+    let copy = dir.join("edited.toml");
+    let mut text = std::fs::read_to_string(scene).expect("scene");
+    text.push_str("\n# edited\n");
+    std::fs::write(&copy, text).expect("copy");
+    let v = leadplan(&["validate", s(&copy), s(&plan)]);
+    assert_eq!(code(&v), 2);
+    assert_report(&v, "another version of scene 'simple-monkey'");
+}
+
+#[test]
+fn bad_input_is_exit_2_with_a_readable_report() {
+    let dir = temp("bad-input");
+    // Unknown scene name, missing scene file.
+    let o = leadplan(&["solve", "no-such-scene"]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "unknown scene 'no-such-scene'");
+    let o = leadplan(&[
+        "render",
+        s(&dir.join("missing.toml")),
+        "-o",
+        s(&dir.join("x.svg")),
+    ]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "cannot load scene");
+    // A broken scene file: the report names the file, line and column.
+    let broken = dir.join("broken.toml");
+    std::fs::write(&broken, "name = \"x\"\ndescription = 3\n").expect("write");
+    let o = leadplan(&["solve", s(&broken)]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "broken.toml:2:");
+    // Missing and malformed plan files.
+    let o = leadplan(&["validate", QUICK, s(&dir.join("missing.json"))]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "cannot read the plan file");
+    let junk = dir.join("junk.json");
+    std::fs::write(&junk, "{\"format_version\": 1,\n \"scene\": 7}").expect("write");
+    let o = leadplan(&["validate", QUICK, s(&junk)]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "the plan file is malformed");
+    // A broken planner config: named key and place.
+    let cfg = dir.join("planner.toml");
+    std::fs::write(&cfg, "goal_bais = 0.2\n").expect("write");
+    let o = leadplan(&["solve", QUICK, "--config", s(&cfg)]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "planner.toml:1:");
+    std::fs::write(&cfg, "goal_bias = 2.0\n").expect("write");
+    let o = leadplan(&["solve", QUICK, "--config", s(&cfg)]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "goal_bias");
+    // Options that do not fit together.
+    let o = leadplan(&[
+        "solve",
+        QUICK,
+        "--planner",
+        "uniform",
+        "--weights",
+        s(&dir.join("w.json")),
+    ]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "--weights needs a planner that learns weights");
+    let o = leadplan(&["solve", QUICK, "--time-limit", "-1"]);
+    assert_eq!(code(&o), 2);
+}
+
+#[test]
+fn unwritable_output_fails_before_solving() {
+    let dir = temp("unwritable");
+    let nowhere = dir.join("no-such-folder").join("plan.svg");
+    let o = leadplan(&["solve", QUICK, "--svg", s(&nowhere)]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "cannot write the SVG picture");
+    assert!(stdout(&o).is_empty(), "it solved first:\n{}", stdout(&o));
+    // A folder is not a file.
+    let o = leadplan(&["render", QUICK, "-o", s(&dir)]);
+    assert_eq!(code(&o), 2);
+    assert_report(&o, "it is a folder");
+}
+
+#[test]
+fn an_internal_error_exits_3_with_a_report() {
+    let o = Command::new(env!("CARGO_BIN_EXE_leadplan"))
+        .args(["scenes"])
+        .env("LEADPLAN_TEST_PANIC", "1")
+        .output()
+        .expect("run");
+    assert_eq!(code(&o), 3);
+    let e = stderr(&o);
+    assert!(e.starts_with("error: internal error"), "{e}");
+    assert!(e.contains("fix:") && e.contains("bug"), "{e}");
+    assert!(
+        !e.contains("panicked at") && !e.contains("RUST_BACKTRACE"),
+        "{e}"
+    );
+}
