@@ -293,10 +293,94 @@ mod multimodal {
     }
 }
 
+mod collision {
+    //! One validity check of the 9-DOF monkey among 50 obstacles (domains): the target is
+    //! at most 1 us. The scene is simple-monkey with 49 extra obstacles on a grid.
+    use criterion::Criterion;
+    use multimodal_planner::MultiModalProblem;
+    use rand::SeedableRng;
+    use std::hint::black_box;
+
+    /// simple-monkey plus 49 obstacles (boxes and balls) spread over the scene, clear of
+    /// the start: 50 obstacles in all.
+    pub fn fifty_obstacle_monkey() -> domains::Scene {
+        let mut text = domains::shipped_scene_text("simple-monkey")
+            .expect("shipped")
+            .to_string();
+        let mut added = 0;
+        'grid: for i in 0..12 {
+            for j in 0..12 {
+                let (x, y) = (-2.4 + 0.45 * i as f64, -2.4 + 0.5 * j as f64);
+                let near_start = (x - 0.0f64).hypot(y + 0.5) < 1.7;
+                let near_ledge = (x + 0.75f64).abs() < 0.6 && (y - 2.15f64).abs() < 0.7;
+                if near_start || near_ledge || (i + j) % 2 == 1 {
+                    continue;
+                }
+                text.push_str(&if added % 2 == 0 {
+                    format!(
+                        "\n[[obstacle]]\ntype = \"cuboid\"\ncenter = [{x}, {y}]\nhalf_extents = [0.08, 0.06]\nangle = {}\n",
+                        0.3 * added as f64
+                    )
+                } else {
+                    format!("\n[[obstacle]]\ntype = \"ball\"\ncenter = [{x}, {y}]\nradius = 0.07\n")
+                });
+                added += 1;
+                if added == 49 {
+                    break 'grid;
+                }
+            }
+        }
+        domains::parse_scene(&text, "fifty-obstacles.toml").expect("bench scene loads")
+    }
+
+    pub fn bench(c: &mut Criterion) {
+        let scene = fifty_obstacle_monkey();
+        assert_eq!(scene.obstacles().len(), 50);
+        let mode = scene.start_mode().clone();
+        let start = scene.start_configuration().to_vec();
+        assert!(scene.is_valid(&start, &mode));
+        // Valid configurations near the start (a valid check runs every test to the end).
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let mut valid = Vec::new();
+        let mut q = start.clone();
+        while valid.len() < 64 {
+            scene.bounds().sample_near(&mut rng, &start, 0.4, &mut q);
+            if scene.is_valid(&q, &mode) {
+                valid.push(q.clone());
+            }
+        }
+        let mut random = Vec::new();
+        while random.len() < 64 {
+            scene.bounds().sample_uniform(&mut rng, &mut q);
+            random.push(q.clone());
+        }
+        let mut g = c.benchmark_group("collision");
+        g.bench_function("monkey_50_obstacles_start", |b| {
+            b.iter(|| black_box(scene.is_valid(black_box(&start), &mode)))
+        });
+        let mut i = 0;
+        g.bench_function("monkey_50_obstacles_valid", |b| {
+            b.iter(|| {
+                i = (i + 1) % valid.len();
+                black_box(scene.is_valid(black_box(&valid[i]), &mode))
+            })
+        });
+        let mut k = 0;
+        g.bench_function("monkey_50_obstacles_uniform", |b| {
+            b.iter(|| {
+                k = (k + 1) % random.len();
+                black_box(scene.is_valid(black_box(&random[k]), &mode))
+            })
+        });
+        g.finish();
+    }
+}
+
 fn all(c: &mut Criterion) {
     projection::bench(c);
     geodesic::bench(c);
     multimodal::bench(c);
+    collision::bench(c);
 }
 
 criterion_group!(micro, all);
