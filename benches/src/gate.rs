@@ -23,6 +23,7 @@ use multimodal_planner::StrategyKind;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use thiserror::Error;
@@ -406,8 +407,9 @@ pub fn run(args: &GateArgs) -> Result<(), GateError> {
         notes,
         records,
     } = measure(jobs)?;
+    let mut o = std::io::stdout().lock();
     for n in &notes {
-        println!("note: {n}");
+        let _ = writeln!(o, "note: {n}");
     }
     let time_limited: Vec<String> = records
         .iter()
@@ -428,7 +430,8 @@ pub fn run(args: &GateArgs) -> Result<(), GateError> {
             path: path.clone(),
             source,
         })?;
-        println!(
+        let _ = writeln!(
+            o,
             "wrote {} ({} cases, {} trials, {elapsed:.1} s)",
             path.display(),
             base.cases.len(),
@@ -438,9 +441,10 @@ pub fn run(args: &GateArgs) -> Result<(), GateError> {
     }
     let base = read_baseline(&path)?;
     let verdicts = compare(&base, &now, &time_limited);
-    print!("{}", table(&base, &now, &verdicts));
+    let _ = write!(o, "{}", table(&base, &now, &verdicts));
     let bad = verdicts.iter().filter(|v| !v.failures.is_empty()).count();
-    println!(
+    let _ = writeln!(
+        o,
         "gate: {} cases, {} trials, margin +{:.0}%, {elapsed:.1} s: {}",
         verdicts.len(),
         records.len(),

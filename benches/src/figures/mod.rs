@@ -136,8 +136,12 @@ pub struct FiguresOutcome {
 /// # Errors
 /// [`FiguresError`].
 pub fn run(args: &FiguresArgs) -> Result<(), FiguresError> {
+    use std::io::Write as _;
     let out = run_figures(args)?;
-    println!(
+    // Writes to a closed pipe (`| head`) are not errors of the run: ignore them.
+    let mut o = std::io::stdout().lock();
+    let _ = writeln!(
+        o,
         "{} trials ({} resumed, {} run now, {} failures now) in {:.1} s",
         out.records.len(),
         out.resumed,
@@ -146,10 +150,10 @@ pub fn run(args: &FiguresArgs) -> Result<(), FiguresError> {
         out.wall_s
     );
     if let Some(m) = out.peak_rss_mib {
-        println!("peak resident memory of the process (VmHWM): {m:.1} MiB");
+        let _ = writeln!(o, "peak resident memory of the process (VmHWM): {m:.1} MiB");
     }
     for f in &out.files {
-        println!("wrote {}", f.display());
+        let _ = writeln!(o, "wrote {}", f.display());
     }
     Ok(())
 }

@@ -66,8 +66,9 @@ fn panel(s: &mut String, x0: f64, scene: &str, recs: &[TrialRecord], planners: &
     } else {
         (0.1, 10.0)
     };
-    let e_lo = lo.log10().floor() as i32;
-    let e_hi = (hi.log10().ceil() as i32).max(e_lo + 1);
+    // Whole decades around the data; at least one decade, ending at or above the limit.
+    let e_hi = hi.log10().ceil() as i32;
+    let e_lo = (lo.log10().floor() as i32).min(e_hi - 1);
     let (plot_l, plot_r) = (x0 + LEFT, x0 + PANEL_W - RIGHT);
     let (plot_t, plot_b) = (TOP, PANEL_H - BOTTOM);
     let y_of = |t: f64| {
@@ -118,6 +119,14 @@ fn panel(s: &mut String, x0: f64, scene: &str, recs: &[TrialRecord], planners: &
         x0 + 14.0,
         (plot_t + plot_b) / 2.0
     );
+    let limit = rows.iter().map(|r| r.time_limit_s).fold(0.0f64, f64::max);
+    if limit > 0.0 {
+        let y = y_of(limit);
+        let _ = writeln!(
+            s,
+            r##"<line x1="{plot_l:.1}" y1="{y:.1}" x2="{plot_r:.1}" y2="{y:.1}" stroke="#000" stroke-dasharray="4 3"><title>time limit {limit} s</title></line>"##
+        );
+    }
     let col_w = (plot_r - plot_l) / planners.len().max(1) as f64;
     for (k, &p) in planners.iter().enumerate() {
         let cx = plot_l + col_w * (k as f64 + 0.5);
@@ -195,7 +204,7 @@ pub fn render(
     }
     let _ = writeln!(
         s,
-        r#"<text x="{:.1}" y="{:.1}" text-anchor="middle" font-size="10">one dot per trial; black: failed (drawn at the time limit); bar: median</text>"#,
+        r#"<text x="{:.1}" y="{:.1}" text-anchor="middle" font-size="10">one dot per trial; black: failed (drawn at the time limit, dashed); bar: median</text>"#,
         width / 2.0,
         height - 6.0
     );
