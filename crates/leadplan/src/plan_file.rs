@@ -264,3 +264,65 @@ impl PlanFile {
         Ok(Some(MultiModalPath { segments: out }))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(path: Option<Vec<SegmentRecord>>) -> PlanFile {
+        PlanFile {
+            format_version: FORMAT_VERSION,
+            scene: "s \"quoted\"".to_string(),
+            scene_digest: crate::scene::digest(b"x"),
+            planner: "augmented".to_string(),
+            seed: 7,
+            solved: path.is_some(),
+            failure: path
+                .is_none()
+                .then(|| "time limit of 1 s reached".to_string()),
+            stats: StatsSummary {
+                iterations: 3,
+                tree_nodes: 4,
+                transitions_attempted: 5,
+                transitions_found: 2,
+                single_mode_attempted: 2,
+                single_mode_succeeded: 1,
+                mode_changes: 1,
+            },
+            validator: ValidatorConfig::default(),
+            path,
+        }
+    }
+
+    #[test]
+    fn json_round_trips_exactly() {
+        let path = vec![
+            SegmentRecord {
+                family: "A".to_string(),
+                theta: vec![0.1 + 0.2],
+                configurations: vec![vec![1.0 / 3.0, -2.5e-17], vec![std::f64::consts::PI, 0.0]],
+            },
+            SegmentRecord {
+                family: "B".to_string(),
+                theta: vec![],
+                configurations: vec![vec![std::f64::consts::PI, 0.0]],
+            },
+        ];
+        for plan in [sample(Some(path)), sample(None)] {
+            let text = plan.to_json();
+            assert_eq!(PlanFile::parse(&text, "t.json").expect("parses"), plan);
+            assert!(text.ends_with("}\n"));
+        }
+    }
+
+    #[test]
+    fn other_versions_and_unknown_keys_are_refused() {
+        let text = sample(None).to_json();
+        let newer = text.replace("\"format_version\": 1", "\"format_version\": 2");
+        let e = PlanFile::parse(&newer, "t.json").expect_err("version");
+        assert!(e.to_string().contains("format_version 2"), "{e}");
+        let extra = text.replacen('{', "{\"colour\": 1,", 1);
+        let e = PlanFile::parse(&extra, "t.json").expect_err("unknown key");
+        assert!(e.to_string().contains("t.json:1:"), "{e}");
+    }
+}

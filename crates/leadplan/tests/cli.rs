@@ -170,7 +170,12 @@ fn solve_writes_everything_and_the_plan_validates() {
     for id in ["scene", "swept", "transitions", "legend"] {
         assert!(has_element_with_id(&svg, id), "no #{id}");
     }
-    assert!(svg.contains("class=\"segment\"") && svg.contains("Left_Bar2"));
+    let segments = plan["path"].as_array().map_or(0, Vec::len);
+    assert_eq!(svg.matches("class=\"segment\"").count(), segments);
+    for seg in plan["path"].as_array().into_iter().flatten() {
+        let family = seg["family"].as_str().expect("family name");
+        assert!(svg.contains(family), "legend lacks {family}");
+    }
 
     // The HTML page: self-contained, one SVG with the robot group, controls, frames.
     let html = std::fs::read_to_string(dir.join("plan.html")).expect("html");
@@ -320,8 +325,15 @@ fn a_broken_plan_is_invalid_with_the_first_violation() {
     assert_eq!(code(&solve_all(&dir)), 0);
     let text = std::fs::read_to_string(dir.join("plan.json")).expect("plan");
     let mut plan: serde_json::Value = serde_json::from_str(&text).expect("json");
-    // Move one configuration of the first segment far away.
-    let q = &mut plan["path"][0]["configurations"][3][0];
+    // Move one configuration in the middle of the first segment far away.
+    let n = plan["path"][0]["configurations"]
+        .as_array()
+        .map_or(0, Vec::len);
+    assert!(
+        n >= 3,
+        "the first segment is too short to break in the middle"
+    );
+    let q = &mut plan["path"][0]["configurations"][n / 2][0];
     *q = serde_json::json!(q.as_f64().expect("number") + 0.7);
     let broken = dir.join("broken.json");
     std::fs::write(&broken, serde_json::to_string(&plan).expect("json")).expect("write");
