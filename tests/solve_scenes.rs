@@ -1,0 +1,103 @@
+//! Every shipped scene is solved with the Augmented strategy for a fixed seed; the path
+//! passes the independent validator, and it makes at least as many mode changes as the
+//! scene file says any solution needs.
+//!
+//! Meant to run in release (`cargo test --release`), as CI does; the time limits below are
+//! generous for that.
+
+use domains::{Scene, load_scene, shipped_scenes};
+use multimodal_planner::{
+    MultiModalProblem, Planner, PlannerConfig, StrategyKind, ValidatorConfig, validate,
+};
+
+/// (scene, seed, time limit in seconds).
+const RUNS: &[(&str, u64, f64)] = &[
+    ("simple-monkey", 1, 60.0),
+    ("long-monkey-6", 1, 60.0),
+    ("long-monkey-9", 1, 60.0),
+    ("long-monkey-12", 1, 60.0),
+    ("lateral-monkey-1", 1, 120.0),
+    ("lateral-monkey-2", 1, 180.0),
+    ("lateral-monkey-3", 1, 240.0),
+    ("tall-handoff", 1, 60.0),
+];
+
+fn solve(name: &str, seed: u64, seconds: f64) {
+    let scene: Scene = load_scene(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let config = PlannerConfig {
+        time_limit_s: Some(seconds),
+        max_iterations: 1_000_000,
+        ..PlannerConfig::default()
+    };
+    let planner = Planner::new(&scene, config.clone(), StrategyKind::Augmented)
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    let report = planner.solve(seed);
+    let path = report
+        .path
+        .as_ref()
+        .unwrap_or_else(|| panic!("{name} seed {seed}: not solved: {:?}", report.failure));
+    if let Err(v) = validate(&scene, path, &ValidatorConfig::for_planner(&config)) {
+        panic!("{name} seed {seed}: invalid path: {v:?}");
+    }
+    assert!(
+        path.mode_changes() >= scene.min_transitions(),
+        "{name}: {} mode changes, the file says at least {} are needed",
+        path.mode_changes(),
+        scene.min_transitions()
+    );
+    let last = path.segments.last().map(|s| s.mode.family);
+    assert_eq!(
+        last,
+        Some(scene.goal().family),
+        "{name}: ends outside the goal family"
+    );
+}
+
+#[test]
+fn every_shipped_scene_has_a_run() {
+    let mut listed: Vec<&str> = RUNS.iter().map(|r| r.0).collect();
+    let mut shipped: Vec<&str> = shipped_scenes().iter().map(|s| s.0).collect();
+    listed.sort_unstable();
+    shipped.sort_unstable();
+    assert_eq!(listed, shipped);
+}
+
+fn solve_named(name: &str) {
+    let (_, seed, seconds) = RUNS
+        .iter()
+        .find(|r| r.0 == name)
+        .unwrap_or_else(|| panic!("{name} has no entry in RUNS"));
+    solve(name, *seed, *seconds);
+}
+
+#[test]
+fn simple_monkey() {
+    solve_named("simple-monkey");
+}
+
+#[test]
+fn long_monkeys() {
+    for name in ["long-monkey-6", "long-monkey-9", "long-monkey-12"] {
+        solve_named(name);
+    }
+}
+
+#[test]
+fn lateral_monkey_1() {
+    solve_named("lateral-monkey-1");
+}
+
+#[test]
+fn lateral_monkey_2() {
+    solve_named("lateral-monkey-2");
+}
+
+#[test]
+fn lateral_monkey_3() {
+    solve_named("lateral-monkey-3");
+}
+
+#[test]
+fn tall_handoff() {
+    solve_named("tall-handoff");
+}
