@@ -162,3 +162,25 @@ fn drawing_lists_cover_the_scene() {
         );
     }
 }
+
+#[test]
+fn a_held_object_may_touch_its_holder_only() {
+    let s = load_scene("tall-handoff").unwrap();
+    let g = s.graph();
+    let (on_s0, held_red, held_blue) = (
+        g.family_by_name("On_S0").unwrap(),
+        g.family_by_name("Held_Red").unwrap(),
+        g.family_by_name("Held_Blue").unwrap(),
+    );
+    // red_x, red, blue_x, blue, rod (x, y, angle): red's tip pressed into the rod's left side
+    // through window L0, blue out of the way.
+    let q = [-0.05, 0.6, 1.0, 2.2, 0.0, 0.6, 0.0];
+    assert!(!s.is_collision_free(&q, on_s0));
+    assert!(s.is_collision_free(&q, held_red));
+    assert!(!s.is_collision_free(&q, held_blue));
+    let why = s.collision_report(&q, on_s0).join("; ");
+    assert!(why.contains("body 'red' hits body 'rod'"), "{why}");
+    // Walls still count while held.
+    let into_wall = [-0.05, 1.2, 1.0, 2.2, 0.0, 1.2, 0.0];
+    assert!(!s.is_collision_free(&into_wall, held_red));
+}
