@@ -15,7 +15,10 @@ fn main() {
     let mut projector = Projector::default();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
     let mut q = [0.0; 3];
-    for (name, manifold) in [("torus", &torus as &dyn constraint_manifold::Constraint), ("torus ∩ sphere", &circle)] {
+    for (name, manifold) in [
+        ("torus", &torus as &dyn constraint_manifold::Constraint),
+        ("torus ∩ sphere", &circle),
+    ] {
         projector.reset_stats();
         let mut worst: f64 = 0.0;
         for _ in 0..1000 {
