@@ -56,7 +56,7 @@ impl LeadStrategy for Augmented {
         from_theta: &[f64],
         to: FamilyId,
         target: Target<'_>,
-        _rng: &mut dyn RngCore,
+        rng: &mut dyn RngCore,
     ) -> Result<Lead, LeadError> {
         self.inner.check(graph)?;
         let from_cell = graph.cell_of(from, from_theta)?;
@@ -64,7 +64,7 @@ impl LeadStrategy for Augmented {
             Some(cell) => Goal::Cell(cell),
             None => Goal::Any,
         };
-        self.inner.lead(from, from_cell, to, goal, true)
+        self.inner.lead(from, from_cell, to, goal, true, rng)
     }
 
     /// Adds the outcome's penalty at (cell of `from_theta`, `to_cell`) with
@@ -148,8 +148,12 @@ mod tests {
         let mut s = Augmented::new(&g, cfg).unwrap();
         s.record(&g, a, &[], b, Some(CellIndex(0)), Outcome::Success)
             .unwrap();
+        // Cells 1 and 2 are equally cheap; the penalised cell 0 is never chosen.
         let mut rng = ChaCha8Rng::seed_from_u64(0);
-        let lead = s.lead(&g, a, &[], b, Target::AnyCell, &mut rng).unwrap();
-        assert_eq!(lead.steps[0].cell, Some(CellIndex(1)));
+        for _ in 0..50 {
+            let lead = s.lead(&g, a, &[], b, Target::AnyCell, &mut rng).unwrap();
+            assert!(matches!(lead.steps[0].cell, Some(CellIndex(1 | 2))));
+            assert_eq!(lead.cost, 1.0);
+        }
     }
 }

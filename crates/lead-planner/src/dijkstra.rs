@@ -57,13 +57,13 @@ impl LeadStrategy for Dijkstra {
         from_theta: &[f64],
         to: FamilyId,
         target: Target<'_>,
-        _rng: &mut dyn RngCore,
+        rng: &mut dyn RngCore,
     ) -> Result<Lead, LeadError> {
         self.inner.check(graph)?;
         graph.cell_of(from, from_theta)?;
         resolve_target(graph, to, target)?;
         self.inner
-            .lead(from, CellIndex(0), to, Goal::Cell(CellIndex(0)), false)
+            .lead(from, CellIndex(0), to, Goal::Cell(CellIndex(0)), false, rng)
     }
 
     /// Adds the outcome's penalty to the family edge's single weight; `to_cell`

@@ -7,7 +7,8 @@
 //! - [`error`]: [`LeadError`], with the typed "no lead" result.
 //!
 //! Inside: the lead graph over (family, cell) vertices, built once per graph
-//! shape, and a Dijkstra with deterministic tie-breaking over it.
+//! shape, and a Dijkstra over it whose ties are broken by a per-query random
+//! vertex rank from the caller's RNG (reproducible for a seed).
 
 pub mod augmented;
 pub mod dijkstra;

@@ -1,12 +1,15 @@
 //! Dijkstra over the lead graph with edge costs read from a slice, and
-//! deterministic tie-breaking.
+//! tie-breaking by a caller-given vertex rank.
 //!
-//! Ties: vertices are settled in increasing (cost, number of steps, vertex
-//! index) order, and a vertex's predecessor changes only on a strict
+//! Ties: vertices are settled in increasing (cost, number of steps, rank,
+//! vertex index) order, and a vertex's predecessor changes only on a strict
 //! improvement of (cost, steps). So among equally cheap paths the one with
 //! fewest steps wins, and among those the one through the earliest-settled,
-//! i.e. lowest-indexed, vertices (vertex index = family id, then cell index).
-//! The result depends only on the graph and the costs.
+//! i.e. lowest-ranked, vertices. The strategies draw a fresh random rank per
+//! query from the caller's RNG, so equally cheap cells are chosen uniformly
+//! rather than always the lowest-indexed one (which would aim every untouched
+//! lead at cell 0), and the result still depends only on the graph, the costs
+//! and the RNG state.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -27,6 +30,7 @@ pub(crate) struct Path {
 struct Entry {
     cost: f64,
     steps: u32,
+    rank: u32,
     vertex: u32,
 }
 
@@ -42,12 +46,13 @@ impl PartialOrd for Entry {
     }
 }
 impl Ord for Entry {
-    /// Reversed, so that `BinaryHeap` pops the smallest (cost, steps, vertex).
+    /// Reversed, so that `BinaryHeap` pops the smallest (cost, steps, rank, vertex).
     fn cmp(&self, other: &Self) -> Ordering {
         other
             .cost
             .total_cmp(&self.cost)
             .then(other.steps.cmp(&self.steps))
+            .then(other.rank.cmp(&self.rank))
             .then(other.vertex.cmp(&self.vertex))
     }
 }
@@ -57,12 +62,16 @@ const NONE: u32 = u32::MAX;
 /// The cheapest path from `source` to the first settled vertex for which
 /// `is_target` holds (not the source itself), or `None` when none is reachable.
 /// `costs[e]` is the cost of lead-graph edge `e`; all costs are finite and positive.
+/// `rank[v]` breaks ties between equally cheap vertices (lower first); vertices
+/// beyond its end rank as `u32::MAX`.
 pub(crate) fn cheapest_path(
     lead_graph: &LeadGraph,
     costs: &[f64],
     source: u32,
     is_target: impl Fn(u32) -> bool,
+    rank: &[u32],
 ) -> Option<Path> {
+    let rank_of = |v: usize| rank.get(v).copied().unwrap_or(u32::MAX);
     let graph = lead_graph.graph();
     let n = graph.node_count();
     let mut dist = vec![f64::INFINITY; n];
@@ -75,12 +84,14 @@ pub(crate) fn cheapest_path(
     heap.push(Entry {
         cost: 0.0,
         steps: 0,
+        rank: rank_of(source as usize),
         vertex: source,
     });
     while let Some(Entry {
         cost,
         steps: hops,
         vertex,
+        ..
     }) = heap.pop()
     {
         let v = vertex as usize;
@@ -111,6 +122,7 @@ pub(crate) fn cheapest_path(
                 heap.push(Entry {
                     cost: c,
                     steps: s,
+                    rank: rank_of(w),
                     vertex: w as u32,
                 });
             }
@@ -143,7 +155,7 @@ mod tests {
     }
 
     fn path(lg: &LeadGraph, costs: &[f64], to: u32) -> Option<Path> {
-        cheapest_path(lg, costs, 0, |v| v == to)
+        cheapest_path(lg, costs, 0, |v| v == to, &[])
     }
 
     #[test]
@@ -177,8 +189,8 @@ mod tests {
         let (_, w) = diamond();
         let lg = LeadGraph::new(&w);
         let costs = w.values();
-        assert!(cheapest_path(&lg, costs, 3, |v| v == 0).is_none());
-        assert!(cheapest_path(&lg, costs, 0, |v| v == 0).is_none());
+        assert!(cheapest_path(&lg, costs, 3, |v| v == 0, &[]).is_none());
+        assert!(cheapest_path(&lg, costs, 0, |v| v == 0, &[]).is_none());
     }
 
     #[test]

@@ -5,6 +5,8 @@ use transition_graph::{
     CellIndex, CellLayout, FamilyId, Outcome, TransitionGraph, TransitionWeights, WeightConfig,
 };
 
+use rand::RngCore;
+
 use crate::lead_graph::LeadGraph;
 use crate::search::cheapest_path;
 use crate::{Lead, LeadError, LeadStep};
@@ -78,7 +80,8 @@ impl WeightedLeads {
     }
 
     /// The cheapest lead from (`from`, `from_cell`) to `to` (cells of the weights' grids).
-    /// `with_cells` chooses whether the steps carry their cell.
+    /// `with_cells` chooses whether the steps carry their cell. Ties between
+    /// equally cheap leads are broken by a random vertex rank drawn from `rng`.
     pub(crate) fn lead(
         &self,
         from: FamilyId,
@@ -86,6 +89,7 @@ impl WeightedLeads {
         to: FamilyId,
         goal: Goal,
         with_cells: bool,
+        rng: &mut dyn RngCore,
     ) -> Result<Lead, LeadError> {
         let lg = &self.lead_graph;
         let source = lg.vertex(from, from_cell);
@@ -97,7 +101,10 @@ impl WeightedLeads {
         if is_target(source) {
             return Ok(Lead::empty());
         }
-        let path = cheapest_path(lg, self.weights.values(), source, is_target)
+        let rank: Vec<u32> = (0..lg.graph().node_count())
+            .map(|_| rng.next_u32())
+            .collect();
+        let path = cheapest_path(lg, self.weights.values(), source, is_target, &rank)
             .ok_or(LeadError::NoLead { from, to })?;
         let steps = path
             .vertices

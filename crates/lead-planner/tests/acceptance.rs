@@ -34,28 +34,48 @@ fn middle_cell(s: &Augmented, g: &TransitionGraph, f: [FamilyId; 3]) -> CellInde
 }
 
 #[test]
+fn equally_cheap_cells_are_chosen_uniformly() {
+    // Untouched weights: every middle cell is equally cheap. The tie-break must not always
+    // pick the lowest-indexed cell; over many RNG states each cell is chosen about 1/3 of
+    // the time (3 cells, 3000 queries: a 5-sigma band is +-130 around 1000).
+    let (g, f) = one_choice();
+    let s = Augmented::new(&g, WeightConfig::default()).unwrap();
+    let mut r = rng();
+    let mut counts = [0u32; 3];
+    for _ in 0..3000 {
+        let lead = s
+            .lead(&g, f[0], &[], f[2], Target::AnyCell, &mut r)
+            .unwrap();
+        counts[lead.steps[0].cell.unwrap().index()] += 1;
+    }
+    for c in counts {
+        assert!((870..=1130).contains(&c), "{counts:?}");
+    }
+}
+
+#[test]
 fn augmented_avoids_a_penalised_pair_then_returns_to_it() {
     let (g, f) = one_choice();
     let [s_fam, m, _] = f;
     let mut s = Augmented::new(&g, WeightConfig::default()).unwrap();
-    // All ties: the lowest cell.
-    assert_eq!(middle_cell(&s, &g, f), CellIndex(0));
+    // All ties: some cell, chosen by the random tie-break of this RNG state.
+    let first = middle_cell(&s, &g, f);
     for _ in 0..5 {
-        s.record(&g, s_fam, &[], m, Some(CellIndex(0)), Outcome::NoTransition)
+        s.record(&g, s_fam, &[], m, Some(first), Outcome::NoTransition)
             .unwrap();
-        assert_ne!(middle_cell(&s, &g, f), CellIndex(0));
+        assert_ne!(middle_cell(&s, &g, f), first);
     }
-    // The alternatives fail too, until they cost more than cell 0: it comes back.
+    // The alternatives fail too, until they cost more than the first: it comes back.
     let mut rounds = 0;
     loop {
         let cell = middle_cell(&s, &g, f);
-        if cell == CellIndex(0) {
+        if cell == first {
             break;
         }
         s.record(&g, s_fam, &[], m, Some(cell), Outcome::NoTransition)
             .unwrap();
         rounds += 1;
-        assert!(rounds < 100, "cell 0 was ruled out");
+        assert!(rounds < 100, "the first cell was ruled out");
     }
     let edge = g.edge(s_fam, m).unwrap();
     let w = s.weights().unwrap();
@@ -118,7 +138,9 @@ fn dijkstra_and_augmented_agree_when_every_family_has_one_cell() {
                 for to in 0..g.family_count() as u32 {
                     let (from, to) = (FamilyId(from), FamilyId(to));
                     let t = theta(to);
-                    let d = dij.lead(&g, from, &theta(from), to, Target::Theta(&t), &mut r);
+                    // The same RNG state for both, so ties break the same way.
+                    let mut same = r.clone();
+                    let d = dij.lead(&g, from, &theta(from), to, Target::Theta(&t), &mut same);
                     let a = aug.lead(&g, from, &theta(from), to, Target::Theta(&t), &mut r);
                     match (d, a) {
                         (Ok(d), Ok(a)) => {
