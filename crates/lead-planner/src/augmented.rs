@@ -48,7 +48,8 @@ impl LeadStrategy for Augmented {
 
     /// The cheapest path from (`from`, cell of `from_theta`) to the target
     /// cell of `to` (with [`Target::AnyCell`], to the cheapest cell of `to`).
-    /// Empty when the source vertex is the destination vertex.
+    /// When the source vertex is the destination vertex, the cheapest cycle out of the
+    /// family and back to it (leaves of one family never connect directly).
     fn lead(
         &self,
         graph: &TransitionGraph,
@@ -115,24 +116,16 @@ mod tests {
             .unwrap();
         assert_eq!(back.steps.len(), 2);
         assert_eq!(back.steps[1].cell, Some(CellIndex(2)));
-        assert_eq!(
-            back.steps[0],
-            crate::LeadStep {
-                family: b,
-                cell: Some(CellIndex(0))
-            }
-        );
-        // Same vertex: empty.
-        assert!(
-            s.lead(&g, a, &[0.1], a, Target::Cell(CellIndex(0)), &mut rng)
-                .unwrap()
-                .is_empty()
-        );
-        assert!(
-            s.lead(&g, a, &[0.1], a, Target::AnyCell, &mut rng)
-                .unwrap()
-                .is_empty()
-        );
+        assert_eq!(back.steps[0].family, b);
+        assert!(back.steps[0].cell.is_some());
+        // Same vertex: out to B and back to that very cell (never an empty lead).
+        let cycle = s
+            .lead(&g, a, &[0.1], a, Target::Cell(CellIndex(0)), &mut rng)
+            .unwrap();
+        assert_eq!(cycle.families().collect::<Vec<_>>(), vec![b, a]);
+        assert_eq!(cycle.steps[1].cell, Some(CellIndex(0)));
+        let any = s.lead(&g, a, &[0.1], a, Target::AnyCell, &mut rng).unwrap();
+        assert_eq!(any.families().collect::<Vec<_>>(), vec![b, a]);
     }
 
     #[test]

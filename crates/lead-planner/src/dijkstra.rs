@@ -49,7 +49,8 @@ impl LeadStrategy for Dijkstra {
     }
 
     /// The cheapest family sequence from `from` to `to`; the target cell is
-    /// checked but not used, and every step has cell `None`. Empty when `from == to`.
+    /// checked but not used, and every step has cell `None`. When `from == to`, the
+    /// cheapest cycle out of the family and back.
     fn lead(
         &self,
         graph: &TransitionGraph,
@@ -130,11 +131,9 @@ mod tests {
         assert_eq!(s.weights().unwrap().values()[0], 9.0);
         let lead = s.lead(&g, a, &[0.2], d, Target::AnyCell, &mut rng).unwrap();
         assert_eq!(lead.families().collect::<Vec<_>>(), vec![c, d]);
-        // Same family: empty lead, whatever the cells.
-        let same = s
-            .lead(&g, d, &[0.0], d, Target::Theta(&[1.0]), &mut rng)
-            .unwrap();
-        assert!(same.is_empty());
+        // Same family and D has no way out: no lead (never an empty one).
+        let same = s.lead(&g, d, &[0.0], d, Target::Theta(&[1.0]), &mut rng);
+        assert!(same.unwrap_err().is_no_lead());
         assert!(
             s.record(&g, a, &[0.1], b, Some(CellIndex(10)), Outcome::Success)
                 .is_err()

@@ -14,8 +14,10 @@ pub struct LeadStep {
 
 /// A lead: the steps AFTER the source vertex, to be realised in order.
 ///
-/// An empty lead means the source vertex already is the destination vertex
-/// (same family and, for Augmented, same cell): there is nothing to do.
+/// Dijkstra and Augmented never return an empty lead: when the source vertex is the
+/// destination vertex (same family and, for Augmented, same cell), the lead is the
+/// cheapest cycle out of the family and back, since modes of one family never connect
+/// directly. [`Lead::empty`] exists for callers that build leads by hand.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Lead {
     /// The steps, first to last; the last step is in the destination family.

@@ -59,8 +59,11 @@ impl Ord for Entry {
 
 const NONE: u32 = u32::MAX;
 
-/// The cheapest path from `source` to the first settled vertex for which
-/// `is_target` holds (not the source itself), or `None` when none is reachable.
+/// The cheapest path of at least one step from `source` to the first settled
+/// vertex for which `is_target` holds, or `None` when none is reachable. When
+/// the source itself is a target, the cheapest cycle back to it counts (a
+/// virtual copy of the source, index `n`, stands for "the source, reached
+/// again").
 /// `costs[e]` is the cost of lead-graph edge `e`; all costs are finite and positive.
 /// `rank[v]` breaks ties between equally cheap vertices (lower first); vertices
 /// beyond its end rank as `u32::MAX`.
@@ -74,10 +77,12 @@ pub(crate) fn cheapest_path(
     let rank_of = |v: usize| rank.get(v).copied().unwrap_or(u32::MAX);
     let graph = lead_graph.graph();
     let n = graph.node_count();
-    let mut dist = vec![f64::INFINITY; n];
-    let mut steps = vec![u32::MAX; n];
-    let mut pred = vec![NONE; n];
-    let mut settled = vec![false; n];
+    let again = n; // the virtual "source reached again" vertex
+    let source_is_target = is_target(source);
+    let mut dist = vec![f64::INFINITY; n + 1];
+    let mut steps = vec![u32::MAX; n + 1];
+    let mut pred = vec![NONE; n + 1];
+    let mut settled = vec![false; n + 1];
     let mut heap = BinaryHeap::new();
     dist[source as usize] = 0.0;
     steps[source as usize] = 0;
@@ -99,9 +104,10 @@ pub(crate) fn cheapest_path(
             continue;
         }
         settled[v] = true;
-        if vertex != source && is_target(vertex) {
+        if v == again || (vertex != source && is_target(vertex)) {
             let mut vertices = Vec::with_capacity(hops as usize);
-            let mut at = vertex;
+            vertices.push(if v == again { source } else { vertex });
+            let mut at = pred[v];
             while at != source {
                 vertices.push(at);
                 at = pred[at as usize];
@@ -110,7 +116,10 @@ pub(crate) fn cheapest_path(
             return Some(Path { vertices, cost });
         }
         for edge in graph.edges(NodeIndex::new(v)) {
-            let w = edge.target().index();
+            let mut w = edge.target().index();
+            if w == source as usize && source_is_target {
+                w = again;
+            }
             if settled[w] {
                 continue;
             }
@@ -122,7 +131,7 @@ pub(crate) fn cheapest_path(
                 heap.push(Entry {
                     cost: c,
                     steps: s,
-                    rank: rank_of(w),
+                    rank: rank_of(if w == again { source as usize } else { w }),
                     vertex: w as u32,
                 });
             }

@@ -24,8 +24,9 @@ pub trait LeadStrategy: fmt::Debug + Send {
 
     /// A lead from the mode (`from`, `from_theta`) to the destination family
     /// `to` with co-parameter `target`. Uniform ignores the destination and
-    /// returns one random out-neighbour step. An empty lead means the source
-    /// vertex is the destination vertex.
+    /// returns one random out-neighbour step. When the source vertex is the
+    /// destination vertex, Dijkstra and Augmented return the cheapest cycle out of the
+    /// family and back (never an empty lead).
     ///
     /// # Errors
     /// [`LeadError::NoLead`] when the destination is unreachable;

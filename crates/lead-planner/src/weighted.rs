@@ -98,9 +98,9 @@ impl WeightedLeads {
             Goal::Cell(c) => v == targets.start + c.0,
             Goal::Any => targets.contains(&v),
         };
-        if is_target(source) {
-            return Ok(Lead::empty());
-        }
+        // No early exit when the source is itself a destination vertex: modes of one
+        // family never connect directly, so the lead is then the cheapest cycle that
+        // leaves the family and comes back (`cheapest_path` never returns the source).
         let rank: Vec<u32> = (0..lg.graph().node_count())
             .map(|_| rng.next_u32())
             .collect();

@@ -149,7 +149,7 @@ fn dijkstra_and_augmented_agree_when_every_family_has_one_cell() {
                                 a.families().collect::<Vec<_>>()
                             );
                             assert_eq!(d.cost, a.cost);
-                            assert_eq!(d.is_empty(), from == to);
+                            assert!(!d.is_empty(), "a lead always has a step");
                         }
                         (Err(d), Err(a)) => assert!(d.is_no_lead() && a.is_no_lead()),
                         (d, a) => panic!("disagree: {d:?} vs {a:?}"),

@@ -93,7 +93,24 @@ proptest! {
             let theta = g.sample_theta(from, None, &mut r).unwrap();
             let from_cell = g.cell_of(from, &theta).unwrap();
             let to_cell = CellIndex(r.random_range(0..g.family(to).unwrap().cell_count()));
-            let best = bellman_ford(&g, &s, from, from_cell)[to.index()][to_cell.index()];
+            let dist = bellman_ford(&g, &s, from, from_cell);
+            // From a vertex to itself the lead is the cheapest cycle: the best way into it
+            // from any other vertex (there are no self edges).
+            let best = if (from, from_cell) == (to, to_cell) {
+                g.edges()
+                    .filter(|&(_, _, b)| b == to)
+                    .flat_map(|(e, a, _)| {
+                        let rows = w.table_info(e).unwrap().rows;
+                        let dist = &dist;
+                        (0..rows).map(move |ca| {
+                            dist[a.index()][ca as usize]
+                                + w.weight(e, CellIndex(ca), to_cell).unwrap()
+                        })
+                    })
+                    .fold(f64::INFINITY, f64::min)
+            } else {
+                dist[to.index()][to_cell.index()]
+            };
             match s.lead(&g, from, &theta, to, Target::Cell(to_cell), &mut r) {
                 Ok(lead) => {
                     let (mut fam, mut cell, mut cost) = (from, from_cell, 0.0);
@@ -106,11 +123,8 @@ proptest! {
                     }
                     prop_assert_eq!((fam, cell), (to, to_cell));
                     prop_assert!((cost - lead.cost).abs() < 1e-9);
-                    if lead.is_empty() {
-                        prop_assert_eq!((from, from_cell), (to, to_cell));
-                    } else {
-                        prop_assert!((lead.cost - best).abs() < 1e-9, "{} vs {}", lead.cost, best);
-                    }
+                    prop_assert!(!lead.is_empty());
+                    prop_assert!((lead.cost - best).abs() < 1e-9, "{} vs {}", lead.cost, best);
                 }
                 Err(err) => {
                     prop_assert!(err.is_no_lead(), "{err:?}");
