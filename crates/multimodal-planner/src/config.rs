@@ -2,6 +2,7 @@
 //! documented defaults and validation.
 
 use serde::{Deserialize, Serialize};
+use single_mode_planner::GeodesicConfig;
 use thiserror::Error;
 use transition_graph::WeightConfig;
 
@@ -39,11 +40,13 @@ pub struct PlannerConfig {
     /// Lead steps followed per iteration at most (default 0 = the whole lead, as in the
     /// paper).
     pub max_lead_steps: usize,
-    /// Transition-weight constants: base weight, penalties 3 / 5 / 10, spread, cut-off,
-    /// and `cells_per_dim` (default 10). Families of the problem's graph that use the
-    /// graph's default cell count are re-gridded to `weights.cells_per_dim`; families that
-    /// chose their own count keep it.
+    /// Transition-weight constants: base weight, penalties 3 / 5 / 10, spread, cut-off.
+    /// (`weights.cells_per_dim` is the default of graph builders such as the scene
+    /// loader; the planner uses the cells of the problem's graph, or `cells_per_dim`.)
     pub weights: WeightConfig,
+    /// Co-parameter cells per dimension for every family, overriding the cells of the
+    /// problem's graph (default `None`: keep the problem's, 10 unless its author chose).
+    pub cells_per_dim: Option<u32>,
 }
 
 impl Default for PlannerConfig {
@@ -62,6 +65,7 @@ impl Default for PlannerConfig {
             projection_iterations: 50,
             max_lead_steps: 0,
             weights: WeightConfig::default(),
+            cells_per_dim: None,
         }
     }
 }
@@ -94,6 +98,9 @@ pub enum ConfigError {
     /// lambda must exceed 1.
     #[error("lambda must be finite and > 1, got {0}")]
     Lambda(f64),
+    /// delta, lambda and the derived resolution delta / 2 do not make a usable geodesic.
+    #[error("geodesic: {0}")]
+    Geodesic(String),
     /// The transition-weight constants are invalid.
     #[error("weights: {0}")]
     Weights(#[from] transition_graph::ConfigError),
@@ -124,6 +131,16 @@ fn count(field: &'static str, value: u64) -> Result<(), ConfigError> {
 }
 
 impl PlannerConfig {
+    /// The discrete-geodesic settings of single-mode planning: delta, lambda, and the
+    /// segment-check resolution delta / 2.
+    pub fn geodesic(&self) -> GeodesicConfig {
+        GeodesicConfig {
+            delta: self.delta,
+            lambda: self.lambda,
+            resolution: self.delta / 2.0,
+        }
+    }
+
     /// Checks every field.
     pub fn validate(&self) -> Result<(), ConfigError> {
         probability("goal_bias", self.goal_bias)?;
@@ -142,7 +159,13 @@ impl PlannerConfig {
         if !(self.lambda.is_finite() && self.lambda > 1.0) {
             return Err(ConfigError::Lambda(self.lambda));
         }
+        self.geodesic()
+            .validate()
+            .map_err(|e| ConfigError::Geodesic(e.to_string()))?;
         positive("tolerance", self.tolerance)?;
+        if let Some(c) = self.cells_per_dim {
+            count("cells_per_dim", u64::from(c))?;
+        }
         count("projection_iterations", self.projection_iterations as u64)?;
         self.weights.validate()?;
         Ok(())
@@ -179,6 +202,8 @@ mod tests {
             (|c| c.lambda = 1.0, "lambda"),
             (|c| c.tolerance = f64::INFINITY, "tolerance"),
             (|c| c.weights.success_penalty = -3.0, "weights"),
+            (|c| c.delta = 5e-324, "geodesic"),
+            (|c| c.cells_per_dim = Some(0), "cells_per_dim"),
         ];
         for (mutate, field) in cases {
             let mut c = PlannerConfig::default();

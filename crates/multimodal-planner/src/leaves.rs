@@ -5,8 +5,9 @@ use crate::config::PlannerConfig;
 use crate::mode::Mode;
 use crate::problem::MultiModalProblem;
 use constraint_manifold::{Constraint, Projector};
-use single_mode_planner::{Budget, GeodesicConfig, Prm, PrmConfig, Space};
+use single_mode_planner::{Budget, Prm, PrmConfig, Space};
 use std::collections::HashMap;
+use std::collections::hash_map::Entry;
 use std::time::Instant;
 
 /// A leaf's identity: family and the exact bits of its co-parameter.
@@ -31,8 +32,8 @@ pub(crate) struct LeafPath {
     pub validity_checks: u64,
 }
 
-/// The roadmaps of all leaves planned on so far. Only looked up by key, never iterated in
-/// hash order, so runs stay deterministic.
+/// The roadmaps of all leaves planned on so far. Looked up by key; iterated only for
+/// order-independent totals, so hash order never reaches a run.
 pub(crate) struct LeafPlanners {
     roadmaps: HashMap<LeafKey, Prm>,
     prm: PrmConfig,
@@ -40,15 +41,12 @@ pub(crate) struct LeafPlanners {
 }
 
 impl LeafPlanners {
+    /// Roadmap settings from a validated planner config.
     pub fn new(config: &PlannerConfig) -> Self {
         Self {
             roadmaps: HashMap::new(),
             prm: PrmConfig {
-                geodesic: GeodesicConfig {
-                    delta: config.delta,
-                    lambda: config.lambda,
-                    resolution: config.delta / 2.0,
-                },
+                geodesic: config.geodesic(),
                 ..PrmConfig::default()
             },
             samples: config.single_mode_samples,
@@ -81,11 +79,12 @@ impl LeafPlanners {
         rng: &mut R,
         deadline: Option<Instant>,
     ) -> Result<LeafPath, u64> {
-        let prm_config = self.prm;
-        let prm = self
-            .roadmaps
-            .entry(LeafKey::of(mode))
-            .or_insert_with(|| Prm::new(prm_config).expect("validated geodesic settings"));
+        let prm = match self.roadmaps.entry(LeafKey::of(mode)) {
+            Entry::Occupied(e) => e.into_mut(),
+            // Settings come from a validated PlannerConfig, so this cannot fail; if it
+            // did, the leaf simply cannot be planned on.
+            Entry::Vacant(e) => e.insert(Prm::new(self.prm).map_err(|_| 0u64)?),
+        };
         let budget = Budget {
             max_samples: self.samples,
             max_extensions: None,

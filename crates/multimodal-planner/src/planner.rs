@@ -11,7 +11,7 @@ use crate::report::{PlanReport, ProblemError, SearchFailure, SearchStats};
 use crate::transition::{
     ThetaSource, TransitionRequest, TransitionSettings, TransitionWork, sample_transition,
 };
-use crate::tree::SearchTree;
+use crate::tree::{NodeEnd, SearchTree};
 use crate::validate::{ValidatorConfig, validate};
 use constraint_manifold::{ProjectionConfig, Projector};
 use lead_planner::{LeadError, LeadStrategy, StrategyKind, Target, build_strategy};
@@ -19,7 +19,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use single_mode_planner::Space;
 use std::time::{Duration, Instant};
-use transition_graph::{FamilyId, Outcome, TransitionGraph};
+use transition_graph::{CellIndex, FamilyId, Outcome, TransitionGraph};
 
 /// The multi-modal planner for one problem: checks the problem once, then solves it for
 /// any number of seeds. Each [`solve`](Self::solve) starts from scratch (fresh tree, fresh
@@ -30,6 +30,8 @@ pub struct Planner<'p, P: MultiModalProblem + ?Sized> {
     config: PlannerConfig,
     kind: StrategyKind,
     space: Space,
+    /// A fresh projector with the configured tolerance; each solve starts from a copy.
+    projector: Projector,
 }
 
 /// A destination of one iteration: a family, a co-parameter and a configuration.
@@ -49,12 +51,21 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
         kind: StrategyKind,
     ) -> Result<Self, ProblemError> {
         config.validate()?;
-        let graph = regrid(problem.graph(), config.weights.cells_per_dim)?;
+        let graph = match config.cells_per_dim {
+            Some(cells) => regrid(problem.graph(), cells)?,
+            None => problem.graph().clone(),
+        };
         let space = match problem.distance_weights() {
             Some(w) => Space::with_weights(problem.bounds().clone(), w.to_vec())
-                .map_err(|e| ProblemError::StartMalformed(format!("distance weights: {e}")))?,
+                .map_err(|e| ProblemError::DistanceWeights(e.to_string()))?,
             None => Space::new(problem.bounds().clone()),
         };
+        let projector = Projector::new(ProjectionConfig {
+            tolerance: config.tolerance,
+            max_iterations: config.projection_iterations,
+            ..ProjectionConfig::default()
+        })
+        .map_err(|e| ProblemError::Projection(e.to_string()))?;
         check_problem(problem, &config)?;
         build_strategy(kind, &graph, config.weights)
             .map_err(|e| ProblemError::Strategy(e.to_string()))?;
@@ -64,6 +75,7 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
             config,
             kind,
             space,
+            projector,
         })
     }
 
@@ -147,22 +159,13 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
     }
 }
 
-/// Copies `graph` giving every family that uses the graph's default cell count `cells`.
+/// Copies `graph` with `cells` cells per dimension for every family (same ids, names,
+/// dimensions and edges).
 fn regrid(graph: &TransitionGraph, cells: u32) -> Result<TransitionGraph, ProblemError> {
-    if cells == graph.default_cells_per_dim() {
-        return Ok(graph.clone());
-    }
     let err = |e: transition_graph::GraphError| ProblemError::Strategy(e.to_string());
     let mut out = TransitionGraph::with_default_cells(cells).map_err(err)?;
     for f in graph.families() {
-        let own = f.grid().cells_per_dim();
-        let c = if own == graph.default_cells_per_dim() {
-            cells
-        } else {
-            own
-        };
-        out.add_family_with_cells(f.name(), f.dim(), c)
-            .map_err(err)?;
+        out.add_family(f.name(), f.dim()).map_err(err)?;
     }
     for (_, a, b) in graph.edges() {
         out.add_edge(a, b).map_err(err)?;
@@ -185,12 +188,7 @@ struct Run<'a, 'p, P: MultiModalProblem + ?Sized> {
 impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
     fn new(planner: &'a Planner<'p, P>, seed: u64) -> Self {
         let c = &planner.config;
-        let projector = Projector::new(ProjectionConfig {
-            tolerance: c.tolerance,
-            max_iterations: c.projection_iterations,
-            ..ProjectionConfig::default()
-        })
-        .unwrap_or_default();
+        let projector = planner.projector.clone();
         let started = Instant::now();
         let problem = planner.problem;
         Self {
@@ -373,16 +371,14 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             self.stats.validity_checks += work.validity_checks;
             self.stats.transition_time += t1.elapsed();
             let Some(transition) = found else {
-                strategy
-                    .record(
-                        graph,
-                        from.mode.family,
-                        &from.mode.theta,
-                        step.family,
-                        step.cell,
-                        Outcome::NoTransition,
-                    )
-                    .map_err(internal)?;
+                record(
+                    strategy,
+                    graph,
+                    &from,
+                    step.family,
+                    step.cell,
+                    Outcome::NoTransition,
+                )?;
                 return Ok(None);
             };
             self.stats.transitions_found += 1;
@@ -412,30 +408,26 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
                 }
                 Err(checks) => {
                     self.stats.validity_checks += checks;
-                    strategy
-                        .record(
-                            graph,
-                            from.mode.family,
-                            &from.mode.theta,
-                            step.family,
-                            to_cell,
-                            Outcome::PlanningFailed,
-                        )
-                        .map_err(internal)?;
+                    record(
+                        strategy,
+                        graph,
+                        &from,
+                        step.family,
+                        to_cell,
+                        Outcome::PlanningFailed,
+                    )?;
                     return Ok(None);
                 }
             };
             self.stats.single_mode_succeeded += 1;
-            strategy
-                .record(
-                    graph,
-                    from.mode.family,
-                    &from.mode.theta,
-                    step.family,
-                    to_cell,
-                    Outcome::Success,
-                )
-                .map_err(internal)?;
+            record(
+                strategy,
+                graph,
+                &from,
+                step.family,
+                to_cell,
+                Outcome::Success,
+            )?;
             current = self.tree.add(current, transition.q, transition.mode, path);
             if let Some(path) = self.try_finish(current) {
                 return Ok(Some(path));
@@ -491,6 +483,27 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             }
         }
     }
+}
+
+/// Tells the strategy how an attempt from `from` into `to` (aimed at `to_cell`) ended.
+fn record(
+    strategy: &mut dyn LeadStrategy,
+    graph: &TransitionGraph,
+    from: &NodeEnd,
+    to: FamilyId,
+    to_cell: Option<CellIndex>,
+    outcome: Outcome,
+) -> Result<(), SearchFailure> {
+    strategy
+        .record(
+            graph,
+            from.mode.family,
+            &from.mode.theta,
+            to,
+            to_cell,
+            outcome,
+        )
+        .map_err(internal)
 }
 
 fn internal(e: LeadError) -> SearchFailure {

@@ -6,14 +6,7 @@ use crate::leaf::coparameter_of;
 use crate::mode::Mode;
 use crate::problem::MultiModalProblem;
 use crate::report::ProblemError;
-use constraint_manifold::norm;
-
-fn family_name<P: MultiModalProblem + ?Sized>(p: &P, f: transition_graph::FamilyId) -> String {
-    p.graph()
-        .family(f)
-        .map(|fam| fam.name().to_owned())
-        .unwrap_or_else(|_| f.to_string())
-}
+use crate::validate::{self, family_name, mode_fault};
 
 /// ||[F(q); pi(q) - theta]|| for a mode, or an error text when the mode is malformed.
 fn leaf_residual<P: MultiModalProblem + ?Sized>(
@@ -21,25 +14,10 @@ fn leaf_residual<P: MultiModalProblem + ?Sized>(
     mode: &Mode,
     q: &[f64],
 ) -> Result<f64, String> {
-    let fam = p.graph().family(mode.family).map_err(|e| e.to_string())?;
-    if mode.theta.len() != fam.dim() {
-        return Err(format!(
-            "co-parameter has {} entries, family {:?} has dimension {}",
-            mode.theta.len(),
-            fam.name(),
-            fam.dim()
-        ));
+    match mode_fault(p, mode) {
+        Some(fault) => Err(fault),
+        None => Ok(validate::leaf_residual(p, mode, q)),
     }
-    if mode.theta.iter().any(|t| !(0.0..=1.0).contains(t)) {
-        return Err(format!("co-parameter {:?} is outside [0, 1]", mode.theta));
-    }
-    let c = p.family_constraint(mode.family);
-    let mut f = vec![0.0; c.codim()];
-    c.function(q, &mut f);
-    let theta = coparameter_of(p, mode.family, q);
-    let diff: Vec<f64> = theta.iter().zip(&mode.theta).map(|(a, b)| a - b).collect();
-    let r = (norm(&f).powi(2) + norm(&diff).powi(2)).sqrt();
-    Ok(if r.is_nan() { f64::INFINITY } else { r })
 }
 
 fn check_configuration<P: MultiModalProblem + ?Sized>(p: &P, q: &[f64]) -> Result<(), String> {

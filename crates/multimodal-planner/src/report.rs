@@ -133,6 +133,12 @@ pub enum ProblemError {
         /// Goal family name.
         goal: String,
     },
+    /// The problem's distance weights are unusable (wrong length, negative, non-finite).
+    #[error("distance weights: {0}")]
+    DistanceWeights(String),
+    /// The projection settings derived from the planner configuration are unusable.
+    #[error("projection settings: {0}")]
+    Projection(String),
     /// The lead strategy could not be built.
     #[error("lead strategy: {0}")]
     Strategy(String),

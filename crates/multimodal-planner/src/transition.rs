@@ -5,7 +5,7 @@
 use crate::leaf::{coparameter_of, leaf_of};
 use crate::mode::Mode;
 use crate::problem::MultiModalProblem;
-use constraint_manifold::{Constraint, Intersection, Projector};
+use constraint_manifold::{Constraint, Projector, Stacked};
 use rand::Rng;
 use transition_graph::{CellIndex, FamilyId, TransitionGraph};
 
@@ -91,8 +91,8 @@ pub(crate) struct TransitionSettings {
     pub near_radius: f64,
 }
 
-/// A transition found: the configuration, its mode in the next family (theta = pi(q)) and
-/// the co-parameter that was aimed at.
+/// A transition found: the configuration and its mode in the next family (theta = pi(q),
+/// or the fixed goal leaf's theta).
 pub(crate) struct Transition {
     pub q: Vec<f64>,
     pub mode: Mode,
@@ -123,9 +123,7 @@ pub(crate) fn sample_transition<P: MultiModalProblem + ?Sized, R: Rng + ?Sized>(
         let theta_b = request.theta.draw(rng);
         let target = Mode::new(request.to_family, theta_b);
         let to_leaf = leaf_of(problem, &target)?;
-        let Ok(both) = Intersection::new(vec![from_leaf, to_leaf.as_ref()]) else {
-            return None;
-        };
+        let both = Stacked::new(from_leaf, to_leaf.as_ref()).ok()?;
         if rng.random::<f64>() < settings.near_probability {
             bounds.sample_near(rng, request.from_q, settings.near_radius, &mut q);
         } else {
@@ -134,7 +132,12 @@ pub(crate) fn sample_transition<P: MultiModalProblem + ?Sized, R: Rng + ?Sized>(
         if projector.project(&both, &mut q).is_err() || !bounds.contains(&q) {
             continue;
         }
-        let theta = coparameter_of(problem, request.to_family, &q);
+        // The node's leaf: pi(q) exactly, or the fixed goal leaf it was projected onto (so
+        // that every approach to the goal configuration shares that leaf's roadmap).
+        let theta = match &request.theta {
+            ThetaSource::Fixed(t) => t.clone(),
+            ThetaSource::Box { .. } => coparameter_of(problem, request.to_family, &q),
+        };
         if theta.iter().any(|t| !(0.0..=1.0).contains(t)) {
             continue;
         }

@@ -17,6 +17,7 @@ pub(crate) struct Node {
 /// A node's configuration and mode, without its path.
 #[derive(Debug, Clone)]
 pub(crate) struct NodeEnd {
+    /// The node's configuration.
     pub q: Vec<f64>,
     pub mode: Mode,
 }

@@ -170,7 +170,11 @@ pub enum Violation {
     },
 }
 
-fn family_name<P: MultiModalProblem + ?Sized>(p: &P, f: transition_graph::FamilyId) -> String {
+/// The family's name, for messages (its id when the graph does not know it).
+pub(crate) fn family_name<P: MultiModalProblem + ?Sized>(
+    p: &P,
+    f: transition_graph::FamilyId,
+) -> String {
     p.graph()
         .family(f)
         .map(|fam| fam.name().to_owned())
@@ -186,8 +190,9 @@ fn distance(weights: Option<&[f64]>, a: &[f64], b: &[f64]) -> f64 {
     s.sqrt()
 }
 
-/// The leaf residual ||[F(q); pi(q) - theta]||, computed from the problem's definitions.
-fn leaf_residual<P: MultiModalProblem + ?Sized>(p: &P, mode: &Mode, q: &[f64]) -> f64 {
+/// The leaf residual ||[F(q); pi(q) - theta]||, computed from the problem's definitions
+/// (NaN counts as infinite). The mode must be well formed (see [`mode_fault`]).
+pub(crate) fn leaf_residual<P: MultiModalProblem + ?Sized>(p: &P, mode: &Mode, q: &[f64]) -> f64 {
     let fam = p.family_constraint(mode.family);
     let map = p.coparameter_map(mode.family);
     let mut f = vec![0.0; fam.codim()];
@@ -203,31 +208,36 @@ fn leaf_residual<P: MultiModalProblem + ?Sized>(p: &P, mode: &Mode, q: &[f64]) -
     if r.is_nan() { f64::INFINITY } else { r }
 }
 
-fn check_mode<P: MultiModalProblem + ?Sized>(
-    p: &P,
-    segment: usize,
-    mode: &Mode,
-) -> Result<(), Violation> {
-    let bad = |detail: String| Violation::BadMode { segment, detail };
-    let fam = p
-        .graph()
-        .family(mode.family)
-        .map_err(|e| bad(e.to_string()))?;
+/// What is wrong with a mode: an unknown family, a co-parameter of the wrong length, or
+/// one outside [0, 1]^d.
+pub(crate) fn mode_fault<P: MultiModalProblem + ?Sized>(p: &P, mode: &Mode) -> Option<String> {
+    let fam = match p.graph().family(mode.family) {
+        Ok(f) => f,
+        Err(e) => return Some(e.to_string()),
+    };
     if mode.theta.len() != fam.dim() {
-        return Err(bad(format!(
+        return Some(format!(
             "co-parameter has {} entries, family {:?} has dimension {}",
             mode.theta.len(),
             fam.name(),
             fam.dim()
-        )));
+        ));
     }
     if mode.theta.iter().any(|t| !(0.0..=1.0).contains(t)) {
-        return Err(bad(format!(
-            "co-parameter {:?} is outside [0, 1]",
-            mode.theta
-        )));
+        return Some(format!("co-parameter {:?} is outside [0, 1]", mode.theta));
     }
-    Ok(())
+    None
+}
+
+/// Whether `a` precedes `b` lexicographically: segment checks interpolate from the smaller
+/// endpoint, so a motion and its reverse are checked at bit-identical points.
+fn lexicographically_less(a: &[f64], b: &[f64]) -> bool {
+    for (x, y) in a.iter().zip(b) {
+        if x != y {
+            return x < y;
+        }
+    }
+    false
 }
 
 /// Checks a multi-modal path against `problem` and returns the first violation (DESIGN §4):
@@ -255,7 +265,9 @@ pub fn validate<P: MultiModalProblem + ?Sized>(
     }
     let mut point = vec![0.0; n];
     for (s, seg) in segments.iter().enumerate() {
-        check_mode(problem, s, &seg.mode)?;
+        if let Some(detail) = mode_fault(problem, &seg.mode) {
+            return Err(Violation::BadMode { segment: s, detail });
+        }
         let Some(head) = seg.configurations.first() else {
             return Err(Violation::Empty { segment: s });
         };
@@ -342,13 +354,16 @@ pub fn validate<P: MultiModalProblem + ?Sized>(
                 });
             }
             let pieces = (length / config.resolution).ceil().min(1e6) as usize;
+            let reversed = lexicographically_less(q, p);
+            let (from, to) = if reversed { (q, p) } else { (p, q) };
             for k in 1..pieces {
                 let t = k as f64 / pieces as f64;
-                for ((o, a), b) in point.iter_mut().zip(p).zip(q) {
+                for ((o, a), b) in point.iter_mut().zip(from).zip(to) {
                     *o = a + t * (b - a);
                 }
                 if !problem.is_valid(&point, &seg.mode) {
-                    return Err(Violation::MotionInvalid { at, fraction: t });
+                    let fraction = if reversed { 1.0 - t } else { t };
+                    return Err(Violation::MotionInvalid { at, fraction });
                 }
             }
         }

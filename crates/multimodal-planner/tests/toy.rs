@@ -157,3 +157,43 @@ fn iteration_budget_is_reported() {
     );
     assert_eq!(r.stats.iterations, 1);
 }
+
+#[test]
+fn a_goal_configuration_is_reached_exactly() {
+    let mut p = Lines::new();
+    p.goal.configuration = Some(vec![0.9, 0.8]);
+    for kind in StrategyKind::ALL {
+        let planner = Planner::new(&p, config(), kind).unwrap();
+        let r = planner.solve(11);
+        let path = r.path.unwrap_or_else(|| panic!("{kind}: {:?}", r.failure));
+        let end = path.segments.last().unwrap();
+        assert_eq!(end.configurations.last().unwrap(), &vec![0.9, 0.8]);
+        assert_eq!(
+            end.mode.theta,
+            vec![0.9],
+            "the goal leaf is the goal configuration's"
+        );
+        validate(&p, &path, &ValidatorConfig::for_planner(&config())).unwrap();
+    }
+    // A goal configuration off the goal family's box is refused before search.
+    p.goal.configuration = Some(vec![0.5, 0.8]);
+    assert!(matches!(
+        Planner::new(&p, config(), StrategyKind::Augmented),
+        Err(ProblemError::Goal(_))
+    ));
+}
+
+#[test]
+fn cells_can_be_overridden() {
+    let p = Lines::new();
+    let keep = Planner::new(&p, config(), StrategyKind::Augmented).unwrap();
+    assert_eq!(keep.graph().family(p.h).unwrap().cell_count(), 10);
+    let cfg = PlannerConfig {
+        cells_per_dim: Some(4),
+        ..config()
+    };
+    let four = Planner::new(&p, cfg, StrategyKind::Augmented).unwrap();
+    assert_eq!(four.graph().family(p.v).unwrap().cell_count(), 4);
+    assert_eq!(four.graph().edge_count(), p.graph.edge_count());
+    assert!(four.solve(1).solved());
+}

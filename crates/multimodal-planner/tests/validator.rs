@@ -179,3 +179,30 @@ fn motion_through_an_obstacle_is_caught() {
         "{e}"
     );
 }
+
+#[test]
+fn a_motion_and_its_reverse_are_checked_at_the_same_points() {
+    // A zero-width obstacle exactly at the first interior check point of 0.30 -> 0.38
+    // (computed as the validator does, from the smaller endpoint). The path reaches 0.38
+    // by a hop whose check points miss it (0.28 -> 0.38), then comes back 0.38 -> 0.30:
+    // that reversed motion must be checked at the very same, bit-identical point.
+    let (mut p, _, v) = solved();
+    let (lo, hi) = (0.3f64, 0.38f64);
+    let m = ((hi - lo) / v.resolution).ceil();
+    let x = lo + (1.0 / m) * (hi - lo);
+    p.obstacle = Some([x, x, 0.1, 0.1]);
+    let path = MultiModalPath {
+        segments: vec![multimodal_planner::PathSegment {
+            mode: Mode::new(p.h, vec![0.1]),
+            configurations: [0.1, 0.2, 0.28, hi, lo]
+                .iter()
+                .map(|&x| vec![x, 0.1])
+                .collect(),
+        }],
+    };
+    let e = validate(&p, &path, &v).unwrap_err();
+    assert!(
+        matches!(e, Violation::MotionInvalid { at, .. } if at.index == 4),
+        "{e}"
+    );
+}
