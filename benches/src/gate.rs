@@ -2,16 +2,22 @@
 //! and deterministic work counts (projections, validity checks, iterations: never time)
 //! are compared with the committed `benches/baseline.toml`.
 //!
-//! - Cases: [`GATE_SCENES`] x {dijkstra, augmented} x trials 0-4 (the same seeds as
-//!   the first five trials of the figure protocol, [`seed_for`]).
+//! - Cases: [`GATE_SCENES`] x {dijkstra, augmented} x trials 0-14 (the same seeds as
+//!   the first fifteen trials of the figure protocol, [`seed_for`]).
 //! - Time limit: [`GATE_TIME_LIMIT_S`], far above what a case needs, so it is never hit
 //!   and the counts replay bit for bit; a case that hits it fails the gate, because its
 //!   counts would no longer be deterministic.
 //! - A case regresses when fewer trials are solved (and validated) than in the baseline, or
 //!   when the median of a count grows by more than the baseline's `margin` (default
-//!   [`DEFAULT_MARGIN`] = +25%: room for an intended small trade-off, while a real
-//!   regression of the search moves counts by integer factors). Shrinking counts pass, with
-//!   a note to refresh the baseline.
+//!   [`DEFAULT_MARGIN`] = +50%). The gate also fails when the geometric mean over all
+//!   cases and counts of now/baseline exceeds 1 + `aggregate_margin` (default
+//!   [`DEFAULT_AGGREGATE_MARGIN`] = +20%). Why two margins: a change that leaves the random
+//!   stream alone replays every count exactly, but one that draws one number more re-rolls
+//!   every run, and a median of 15 heavy-tailed runs then moves by up to about +-35% with
+//!   no change in the planner's quality. The per-case margin is above that noise and
+//!   catches a case that got much more expensive; the aggregate, averaging 36 such ratios,
+//!   catches a broad slow-down of 20%. Shrinking counts pass, with a note to refresh the
+//!   baseline.
 //! - `--update` reruns the cases and rewrites the baseline from that real run.
 
 use crate::figures::stats::median;
@@ -41,14 +47,26 @@ pub const GATE_SCENES: [&str; 6] = [
 /// The planners of the gate (Uniform is left out: its counts are the noisiest and slowest).
 pub const GATE_PLANNERS: [StrategyKind; 2] = [StrategyKind::Dijkstra, StrategyKind::Augmented];
 
-/// Trial indices of each case.
-pub const GATE_TRIALS: [u32; 5] = [0, 1, 2, 3, 4];
+/// Trials per case (indices 0..GATE_TRIALS).
+pub const GATE_TRIALS: u32 = 15;
 
 /// Wall-clock limit per gate trial, seconds (never reached by a healthy planner).
 pub const GATE_TIME_LIMIT_S: f64 = 120.0;
 
-/// Allowed growth of a median count before the gate fails (0.25 = +25%).
-pub const DEFAULT_MARGIN: f64 = 0.25;
+/// Allowed growth of one case's median count before the gate fails (0.5 = +50%).
+pub const DEFAULT_MARGIN: f64 = 0.5;
+
+/// Allowed growth of the geometric mean of now/baseline over all cases and counts
+/// (0.2 = +20%).
+pub const DEFAULT_AGGREGATE_MARGIN: f64 = 0.2;
+
+fn default_aggregate_margin() -> f64 {
+    DEFAULT_AGGREGATE_MARGIN
+}
+
+fn trial_indices() -> Vec<u32> {
+    (0..GATE_TRIALS).collect()
+}
 
 /// The default baseline file, `benches/baseline.toml`.
 #[must_use]
@@ -123,8 +141,11 @@ pub struct CaseResult {
 /// The baseline file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Baseline {
-    /// Allowed relative growth of a median count.
+    /// Allowed relative growth of one case's median count.
     pub margin: f64,
+    /// Allowed relative growth of the geometric mean of now/baseline over all counts.
+    #[serde(default = "default_aggregate_margin")]
+    pub aggregate_margin: f64,
     /// The cases.
     #[serde(rename = "case")]
     pub cases: Vec<CaseResult>,
@@ -135,11 +156,13 @@ const HEADER: &str = "\
 #   cargo run --release -p leadplan-bench -- gate --update
 # from a real run; never edit the numbers by hand.
 #
-# Each case is (scene, planner) over trials 0-4 with seed = seed_for(scene, trial)
+# Each case is (scene, planner) over trials 0-14 with seed = seed_for(scene, trial)
 # (FNV-1a of the scene name XOR trial, SplitMix64 finaliser), PlannerConfig::default()
 # with a 120 s time limit that is never reached, so every count below replays exactly.
-# The gate fails when `solved` drops, or when a median count (projections, validity
-# checks, iterations) exceeds the baseline by more than `margin` (0.25 = +25%).
+# The gate fails when `solved` drops, when a case's median count (projections, validity
+# checks, iterations) exceeds the baseline by more than `margin` (0.5 = +50%), or when
+# the geometric mean of now/baseline over all cases and counts exceeds 1 +
+# `aggregate_margin` (0.2 = +20%). See benches/src/gate.rs for why two margins.
 # median_time_s is for information only and is never compared.
 ";
 
@@ -166,7 +189,7 @@ fn measure(jobs: usize) -> Result<Measured, GateError> {
     let mut specs = Vec::new();
     for i in 0..loaded.len() {
         for planner in GATE_PLANNERS {
-            for trial in GATE_TRIALS {
+            for trial in 0..GATE_TRIALS {
                 specs.push((i, planner, trial));
             }
         }
@@ -205,7 +228,7 @@ fn measure(jobs: usize) -> Result<Measured, GateError> {
             cases.push(CaseResult {
                 scene: s.name.clone(),
                 planner: planner.name().to_owned(),
-                trials: GATE_TRIALS.to_vec(),
+                trials: trial_indices(),
                 solved: rs.iter().filter(|r| r.success()).count() as u32,
                 median_projections: med(|r| r.projections as f64),
                 median_validity_checks: med(|r| r.validity_checks as f64),
@@ -305,6 +328,32 @@ pub fn compare(base: &Baseline, now: &[CaseResult], time_limited: &[String]) -> 
         }
     }
     out
+}
+
+/// The geometric mean over every case present in both and every count of now/baseline
+/// (pairs with a zero skipped); `None` when nothing compares.
+#[must_use]
+pub fn aggregate(base: &Baseline, now: &[CaseResult]) -> Option<f64> {
+    let mut logs = Vec::new();
+    for c in now {
+        let Some(b) = base
+            .cases
+            .iter()
+            .find(|b| b.scene == c.scene && b.planner == c.planner)
+        else {
+            continue;
+        };
+        for (was, is) in [
+            (b.median_projections, c.median_projections),
+            (b.median_validity_checks, c.median_validity_checks),
+            (b.median_iterations, c.median_iterations),
+        ] {
+            if was > 0.0 && is > 0.0 {
+                logs.push((is / was).ln());
+            }
+        }
+    }
+    (!logs.is_empty()).then(|| (logs.iter().sum::<f64>() / logs.len() as f64).exp())
 }
 
 /// The readable table of a comparison.
@@ -423,8 +472,15 @@ pub fn run(args: &GateArgs) -> Result<(), GateError> {
                 "warning: cases hit the time limit, their counts are not deterministic: {time_limited:?}"
             );
         }
-        let margin = read_baseline(&path).map_or(DEFAULT_MARGIN, |b| b.margin);
-        let base = Baseline { margin, cases: now };
+        let (margin, aggregate_margin) = read_baseline(&path)
+            .map_or((DEFAULT_MARGIN, DEFAULT_AGGREGATE_MARGIN), |b| {
+                (b.margin, b.aggregate_margin)
+            });
+        let base = Baseline {
+            margin,
+            aggregate_margin,
+            cases: now,
+        };
         let text = baseline_text(&base, &path)?;
         std::fs::write(&path, text).map_err(|source| GateError::Io {
             path: path.clone(),
@@ -442,13 +498,26 @@ pub fn run(args: &GateArgs) -> Result<(), GateError> {
     let base = read_baseline(&path)?;
     let verdicts = compare(&base, &now, &time_limited);
     let _ = write!(o, "{}", table(&base, &now, &verdicts));
-    let bad = verdicts.iter().filter(|v| !v.failures.is_empty()).count();
+    let mut bad = verdicts.iter().filter(|v| !v.failures.is_empty()).count();
+    if let Some(g) = aggregate(&base, &now) {
+        let over = g > 1.0 + base.aggregate_margin;
+        let _ = writeln!(
+            o,
+            "all cases: geometric mean of now/baseline over every count = {g:.3} (limit {:.2}){}",
+            1.0 + base.aggregate_margin,
+            if over { "  REGRESSION" } else { "  ok" }
+        );
+        if over {
+            bad += 1;
+        }
+    }
     let _ = writeln!(
         o,
-        "gate: {} cases, {} trials, margin +{:.0}%, {elapsed:.1} s: {}",
+        "gate: {} cases, {} trials, margins +{:.0}% per case and +{:.0}% overall, {elapsed:.1} s: {}",
         verdicts.len(),
         records.len(),
         base.margin * 100.0,
+        base.aggregate_margin * 100.0,
         if bad == 0 { "pass" } else { "FAIL" }
     );
     if bad > 0 {
@@ -465,7 +534,7 @@ mod tests {
         CaseResult {
             scene: scene.into(),
             planner: "augmented".into(),
-            trials: GATE_TRIALS.to_vec(),
+            trials: trial_indices(),
             solved,
             median_projections: proj,
             median_validity_checks: 10.0,
@@ -478,6 +547,7 @@ mod tests {
     fn compare_flags_regressions_only() {
         let base = Baseline {
             margin: 0.25,
+            aggregate_margin: 0.2,
             cases: vec![
                 case("a", 3, 100.0),
                 case("b", 3, 100.0),
@@ -505,8 +575,13 @@ mod tests {
     fn baseline_round_trips_through_toml() {
         let base = Baseline {
             margin: 0.25,
+            aggregate_margin: 0.2,
             cases: vec![case("a", 3, 100.0)],
         };
+        // Projections x4, the other two counts unchanged: geometric mean 4^(1/3).
+        let g = aggregate(&base, &[case("a", 3, 400.0)]).expect("comparable");
+        assert!((g - 4f64.powf(1.0 / 3.0)).abs() < 1e-12, "{g}");
+        assert!(aggregate(&base, &[case("other", 3, 1.0)]).is_none());
         let p = Path::new("baseline.toml");
         let text = baseline_text(&base, p).expect("serialises");
         assert!(text.starts_with("# CI gate baseline"));

@@ -286,10 +286,14 @@ pub fn claims(
             .map(|s| speed_up(recs, s, Augmented, Uniform))
             .collect();
         let beat = all_some(&d.iter().chain(&a).map(|s| wins(*s)).collect::<Vec<_>>());
+        // Growing means a larger speed-up on 12 bars than on 6, and a real win on 12.
         let grows = match (d[0], d[2], a[0], a[2]) {
-            (Some(d6), Some(d12), Some(a6), Some(a12)) => {
-                Some(d12.ratio > d6.ratio && a12.ratio > a6.ratio)
-            }
+            (Some(d6), Some(d12), Some(a6), Some(a12)) => Some(
+                d12.ratio > d6.ratio
+                    && a12.ratio > a6.ratio
+                    && wins(Some(d12)) == Some(true)
+                    && wins(Some(a12)) == Some(true),
+            ),
             _ => None,
         };
         let r = |v: &[Option<SpeedUp>]| {
@@ -305,7 +309,7 @@ pub fn claims(
             r(&a)
         ));
         out.push(format!(
-            "Fig. 3, the gap grows from 6 to 12 bars (speed-up over Uniform larger on 12 than on 6, both planners): {}",
+            "Fig. 3, the gap grows from 6 to 12 bars (speed-up over Uniform larger on 12 than on 6 and significant on 12, both planners): {}",
             verdict(grows)
         ));
     } else {
@@ -320,8 +324,9 @@ pub fn claims(
             .map(|s| speed_up(recs, s, Augmented, Dijkstra))
             .collect();
         let beat = all_some(&ad.iter().map(|s| wins(*s)).collect::<Vec<_>>());
+        // Growing means a larger speed-up on clutter 3 than on 1, and a real win on 3.
         let grows = match (ad[0], ad[2]) {
-            (Some(a1), Some(a3)) => Some(a3.ratio > a1.ratio),
+            (Some(a1), Some(a3)) => Some(a3.ratio > a1.ratio && wins(Some(a3)) == Some(true)),
             _ => None,
         };
         let r = ad
@@ -333,12 +338,23 @@ pub fn claims(
             })
             .collect::<Vec<_>>()
             .join(" / ");
+        let solved = |p: StrategyKind| {
+            f4.iter()
+                .map(|s| {
+                    let g = group(recs, s, p);
+                    format!("{}/{}", g.iter().filter(|r| r.success()).count(), g.len())
+                })
+                .collect::<Vec<_>>()
+                .join(" / ")
+        };
         out.push(format!(
-            "Fig. 4, Augmented beats Dijkstra on lateral monkey (faster median, p < 0.05): {} ({r} on clutter 1 / 2 / 3)",
-            verdict(beat)
+            "Fig. 4, Augmented beats Dijkstra on lateral monkey (faster median, p < 0.05): {} ({r} on clutter 1 / 2 / 3; solved: Augmented {}, Dijkstra {})",
+            verdict(beat),
+            solved(Augmented),
+            solved(Dijkstra)
         ));
         out.push(format!(
-            "Fig. 4, the gap grows with clutter (speed-up larger on clutter 3 than on 1): {}",
+            "Fig. 4, the gap grows with clutter (speed-up larger on clutter 3 than on 1 and significant on 3): {}",
             verdict(grows)
         ));
     } else {
