@@ -4,6 +4,7 @@
 //! goal. The planner's generic projection does all sampling; nothing here samples.
 
 use crate::collision::Collider;
+use crate::families::{FrameInBox, SegmentContact};
 use crate::geometry::Vec2;
 use crate::kinematics::KinematicTree;
 use crate::shapes::ShapeSpec;
@@ -62,12 +63,24 @@ impl FamilyKind {
     }
 }
 
+/// The primitive a family's fused leaf is evaluated from.
+pub(crate) enum FusedLeaf {
+    /// A segment contact (either part: both carry the whole contact).
+    Contact(SegmentContact),
+    /// A point in a box (the family has no rows).
+    InBox(FrameInBox),
+    /// No fused leaf (the fallback family): the planner uses the generic leaf.
+    None,
+}
+
 /// One mode family of a scene.
 pub(crate) struct Family {
     pub(crate) name: String,
     pub(crate) kind: FamilyKind,
     pub(crate) rows: SharedConstraint,
     pub(crate) map: SharedConstraint,
+    /// The same family as one primitive, for [`MultiModalProblem::leaf_constraint`].
+    pub(crate) fused: FusedLeaf,
     /// Shape pairs checked against each other in this family's modes.
     pub(crate) pairs: Vec<(u16, u16)>,
 }
@@ -249,6 +262,19 @@ impl MultiModalProblem for Scene {
 
     fn coparameter_map(&self, family: FamilyId) -> &dyn Constraint {
         &*self.family(family).map
+    }
+
+    /// The fused leaf of `mode`: rows [F(q); pi(q) - theta] in the generic leaf's order and
+    /// with its values, from one forward-kinematics pass per evaluation instead of one per
+    /// part. `None` (the planner then builds the generic leaf, which refuses it too) when
+    /// theta has the wrong length or the family is not in the graph.
+    fn leaf_constraint(&self, mode: &Mode) -> Option<Box<dyn Constraint + '_>> {
+        let family = self.families.get(mode.family.index())?;
+        match (&family.fused, mode.theta.as_slice()) {
+            (FusedLeaf::Contact(c), &[t]) => Some(Box::new(c.leaf(t))),
+            (FusedLeaf::InBox(m), &[a, b]) => Some(Box::new(m.leaf([a, b]))),
+            _ => None,
+        }
     }
 
     fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {

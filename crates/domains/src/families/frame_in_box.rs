@@ -37,6 +37,24 @@ impl FrameInBox {
         (self.min, self.max)
     }
 
+    /// The fused leaf [pi(q) - `theta`] of this map (the `in_box` family has no rows of
+    /// its own): the same values, bit for bit, as the generic leaf, without its dynamic
+    /// dispatch through the empty family constraint.
+    pub fn leaf(&self, theta: [f64; 2]) -> FrameInBoxLeaf<'_> {
+        FrameInBoxLeaf { map: self, theta }
+    }
+
+    /// The map's two values at `q`.
+    fn values(&self, q: &[f64]) -> [f64; 2] {
+        let p = self
+            .tree
+            .forward(q)
+            .body(self.body)
+            .transform_point(self.point);
+        let s = self.scale();
+        [(p[0] - self.min[0]) * s[0], (p[1] - self.min[1]) * s[1]]
+    }
+
     fn scale(&self) -> Vec2 {
         [
             1.0 / (self.max[0] - self.min[0]),
@@ -53,14 +71,8 @@ impl Constraint for FrameInBox {
         2
     }
     fn function(&self, q: &[f64], out: &mut [f64]) {
-        let p = self
-            .tree
-            .forward(q)
-            .body(self.body)
-            .transform_point(self.point);
-        let s = self.scale();
-        out[0] = (p[0] - self.min[0]) * s[0];
-        out[1] = (p[1] - self.min[1]) * s[1];
+        let v = self.values(q);
+        out[..2].copy_from_slice(&v);
     }
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
         let n = self.tree.dof().min(MAX_DOF);
@@ -71,5 +83,30 @@ impl Constraint for FrameInBox {
         let s = self.scale();
         rx.iter_mut().for_each(|x| *x *= s[0]);
         ry[..n].iter_mut().for_each(|x| *x *= s[1]);
+    }
+}
+
+/// The leaf of an `in_box` family at one co-parameter: the two rows pi(q) - theta, from one
+/// forward-kinematics pass (see [`FrameInBox::leaf`]). Allocation-free.
+#[derive(Debug, Clone, Copy)]
+pub struct FrameInBoxLeaf<'a> {
+    map: &'a FrameInBox,
+    theta: [f64; 2],
+}
+
+impl Constraint for FrameInBoxLeaf<'_> {
+    fn ambient_dim(&self) -> usize {
+        self.map.ambient_dim()
+    }
+    fn codim(&self) -> usize {
+        2
+    }
+    fn function(&self, q: &[f64], out: &mut [f64]) {
+        let v = self.map.values(q);
+        out[0] = v[0] - self.theta[0];
+        out[1] = v[1] - self.theta[1];
+    }
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        self.map.jacobian(q, out);
     }
 }

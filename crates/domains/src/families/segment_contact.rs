@@ -135,6 +135,61 @@ impl SegmentContact {
     }
 }
 
+impl SegmentContact {
+    /// The family rows at the contact point `l` (1 or 2 values into `out`).
+    fn row_values(&self, f: &Frames, l: &Local, out: &mut [f64]) {
+        let rel = sub(l.w, self.spec.from);
+        out[0] = dot(self.normal, rel) - self.spec.offset;
+        if let Some(a) = self.spec.angle {
+            out[1] = self.relative_angle(f) - a;
+        }
+    }
+
+    /// The co-parameter at the contact point `l`.
+    fn coparameter_value(&self, l: &Local) -> f64 {
+        dot(self.dir, sub(l.w, self.spec.from)) / self.len
+    }
+
+    /// One Jacobian row `scale * axis . d(local point)/dq` into `out` (length n).
+    fn axis_row(l: &Local, axis: Vec2, scale: f64, out: &mut [f64]) {
+        for ((o, x), y) in out.iter_mut().zip(&l.jx).zip(&l.jy) {
+            *o = (axis[0] * x + axis[1] * y) * scale;
+        }
+    }
+
+    /// The Jacobian of the family rows into `out` (rows x n, row major).
+    fn rows_jacobian(&self, l: &Local, n: usize, out: &mut [f64]) {
+        Self::axis_row(l, self.normal, 1.0, &mut out[..n]);
+        if self.spec.angle.is_some() {
+            let mut pa = [0.0; MAX_DOF];
+            let mut pb = [0.0; MAX_DOF];
+            self.tree.angle_jacobian(self.spec.point_body, &mut pa[..n]);
+            if let Some(b) = self.spec.segment_body {
+                self.tree.angle_jacobian(b, &mut pb[..n]);
+            }
+            for ((o, a), b) in out[n..2 * n].iter_mut().zip(&pa[..n]).zip(&pb[..n]) {
+                *o = a - b;
+            }
+        }
+    }
+
+    /// The Jacobian row of the co-parameter into `out` (length n).
+    fn coparameter_jacobian(&self, l: &Local, out: &mut [f64]) {
+        Self::axis_row(l, self.dir, 1.0 / self.len, out);
+    }
+
+    /// The fused leaf [family rows; co-parameter - `theta`] of this contact (either part
+    /// gives the same leaf): one forward-kinematics pass and one contact point per
+    /// evaluation, with the same values, bit for bit, as the family constraint stacked
+    /// over the co-parameter map minus `theta`.
+    pub fn leaf(&self, theta: f64) -> SegmentContactLeaf<'_> {
+        SegmentContactLeaf {
+            contact: self,
+            theta,
+        }
+    }
+}
+
 impl Constraint for SegmentContact {
     fn ambient_dim(&self) -> usize {
         self.tree.dof()
@@ -150,15 +205,9 @@ impl Constraint for SegmentContact {
     fn function(&self, q: &[f64], out: &mut [f64]) {
         let f = self.tree.forward(q);
         let l = self.local(&f, false);
-        let rel = sub(l.w, self.spec.from);
         match self.part {
-            ContactPart::Rows => {
-                out[0] = dot(self.normal, rel) - self.spec.offset;
-                if let Some(a) = self.spec.angle {
-                    out[1] = self.relative_angle(&f) - a;
-                }
-            }
-            ContactPart::Coparameter => out[0] = dot(self.dir, rel) / self.len,
+            ContactPart::Rows => self.row_values(&f, &l, out),
+            ContactPart::Coparameter => out[0] = self.coparameter_value(&l),
         }
     }
 
@@ -166,24 +215,49 @@ impl Constraint for SegmentContact {
         let n = self.tree.dof().min(MAX_DOF);
         let f = self.tree.forward(q);
         let l = self.local(&f, true);
-        let (axis, scale) = match self.part {
-            ContactPart::Rows => (self.normal, 1.0),
-            ContactPart::Coparameter => (self.dir, 1.0 / self.len),
-        };
-        for ((o, x), y) in out[..n].iter_mut().zip(&l.jx[..n]).zip(&l.jy[..n]) {
-            *o = (axis[0] * x + axis[1] * y) * scale;
+        match self.part {
+            ContactPart::Rows => self.rows_jacobian(&l, n, out),
+            ContactPart::Coparameter => self.coparameter_jacobian(&l, &mut out[..n]),
         }
-        if self.part == ContactPart::Rows && self.spec.angle.is_some() {
-            let mut pa = [0.0; MAX_DOF];
-            let mut pb = [0.0; MAX_DOF];
-            self.tree.angle_jacobian(self.spec.point_body, &mut pa[..n]);
-            if let Some(b) = self.spec.segment_body {
-                self.tree.angle_jacobian(b, &mut pb[..n]);
-            }
-            for ((o, a), b) in out[n..2 * n].iter_mut().zip(&pa[..n]).zip(&pb[..n]) {
-                *o = a - b;
-            }
-        }
+    }
+}
+
+/// The leaf of a segment-contact family at one co-parameter: the rows
+/// [family rows; co-parameter - theta] (2 or 3 rows), evaluated from one forward-kinematics
+/// pass and one contact point (see [`SegmentContact::leaf`]). Allocation-free.
+#[derive(Debug, Clone, Copy)]
+pub struct SegmentContactLeaf<'a> {
+    contact: &'a SegmentContact,
+    theta: f64,
+}
+
+impl Constraint for SegmentContactLeaf<'_> {
+    fn ambient_dim(&self) -> usize {
+        self.contact.tree.dof()
+    }
+
+    fn codim(&self) -> usize {
+        self.contact.rows() + 1
+    }
+
+    fn function(&self, q: &[f64], out: &mut [f64]) {
+        let c = self.contact;
+        let k = c.rows();
+        let f = c.tree.forward(q);
+        let l = c.local(&f, false);
+        c.row_values(&f, &l, &mut out[..k]);
+        out[k] = c.coparameter_value(&l) - self.theta;
+    }
+
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let c = self.contact;
+        let k = c.rows();
+        let n = c.tree.dof().min(MAX_DOF);
+        let f = c.tree.forward(q);
+        let l = c.local(&f, true);
+        let (rows, cop) = out.split_at_mut(k * n);
+        c.rows_jacobian(&l, n, rows);
+        c.coparameter_jacobian(&l, &mut cop[..n]);
     }
 }
 

@@ -11,7 +11,9 @@ use crate::collision::{BodyShape, Collider, MAX_SHAPES};
 use crate::families::{FrameInBox, NoRows, SegmentContact, SegmentContactSpec};
 use crate::geometry::{Aabb, Pose, length, sub};
 use crate::kinematics::{BodySpec, Joint, JointKind, KinematicTree};
-use crate::problem::{EndEffector, Family, FamilyKind, NamedSegment, Scene, SharedConstraint};
+use crate::problem::{
+    EndEffector, Family, FamilyKind, FusedLeaf, NamedSegment, Scene, SharedConstraint,
+};
 use crate::shapes::{Collidable, ShapeSpec};
 use crate::shipped::{shipped_scene_text, shipped_scenes};
 use constraint_manifold::{Bounds, Constraint, Projector, norm};
@@ -78,6 +80,7 @@ struct FamilyBuild {
     kind: FamilyKind,
     rows: SharedConstraint,
     map: SharedConstraint,
+    fused: FusedLeaf,
     cells: Option<u32>,
     exempt: Vec<(usize, usize)>,
     rule: RuleInfo,
@@ -368,14 +371,16 @@ impl Builder<'_> {
         };
         let contact = |spec: SegmentContactSpec| {
             let (r, m) = SegmentContact::pair(tree.clone(), spec);
+            let fused = FusedLeaf::Contact(r.clone());
             (
                 Box::new(r) as SharedConstraint,
                 Box::new(m) as SharedConstraint,
+                fused,
             )
         };
         let grasp_bar = |name: &str, e: usize, bar: &NamedSegment, cells| {
             let eff = &end_effectors[e];
-            let (rows, map) = contact(SegmentContactSpec {
+            let (rows, map, fused) = contact(SegmentContactSpec {
                 point_body: eff.body,
                 point: eff.point,
                 segment_body: None,
@@ -392,6 +397,7 @@ impl Builder<'_> {
                 },
                 rows,
                 map,
+                fused,
                 cells,
                 exempt: vec![],
                 rule: RuleInfo::Bar {
@@ -435,6 +441,7 @@ impl Builder<'_> {
                     if !(min[0] < max[0] && min[1] < max[1]) {
                         return Err(self.err(&item, "empty box (need min < max in x and y)"));
                     }
+                    let in_box = FrameInBox::new(tree.clone(), b, *point, *min, *max);
                     FamilyBuild {
                         name: name.clone(),
                         kind: FamilyKind::InBox {
@@ -443,7 +450,8 @@ impl Builder<'_> {
                             max: *max,
                         },
                         rows: Box::new(NoRows { n }),
-                        map: Box::new(FrameInBox::new(tree.clone(), b, *point, *min, *max)),
+                        map: Box::new(in_box.clone()),
+                        fused: FusedLeaf::InBox(in_box),
                         cells: *cells,
                         exempt: vec![],
                         rule: RuleInfo::Box(Aabb {
@@ -469,7 +477,7 @@ impl Builder<'_> {
                         "point, offset and angle",
                         &[point[0], point[1], *offset, *angle],
                     )?;
-                    let (rows, map) = contact(SegmentContactSpec {
+                    let (rows, map, fused) = contact(SegmentContactSpec {
                         point_body: o,
                         point: *point,
                         segment_body: None,
@@ -486,6 +494,7 @@ impl Builder<'_> {
                         },
                         rows,
                         map,
+                        fused,
                         cells: *cells,
                         exempt: vec![],
                         rule: RuleInfo::Surface { object: o },
@@ -519,7 +528,7 @@ impl Builder<'_> {
                     if eff.body == o {
                         return Err(self.err(&item, "an object cannot hold itself"));
                     }
-                    let (rows, map) = contact(SegmentContactSpec {
+                    let (rows, map, fused) = contact(SegmentContactSpec {
                         point_body: eff.body,
                         point: eff.point,
                         segment_body: Some(o),
@@ -536,6 +545,7 @@ impl Builder<'_> {
                         },
                         rows,
                         map,
+                        fused,
                         cells: *cells,
                         exempt: vec![(eff.body, o)],
                         rule: RuleInfo::Held { ee: e, object: o },
@@ -627,6 +637,7 @@ impl Builder<'_> {
                 kind: f.kind,
                 rows: f.rows,
                 map: f.map,
+                fused: f.fused,
             })
             .collect();
 
@@ -760,6 +771,7 @@ impl Builder<'_> {
             },
             rows: Box::new(NoRows { n }),
             map: Box::new(NoRows { n }),
+            fused: FusedLeaf::None,
             pairs: vec![],
         };
         let scene = Scene {
