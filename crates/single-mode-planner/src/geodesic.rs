@@ -2,7 +2,7 @@
 //! projecting every step onto the manifold and checking it, so that the states walked form
 //! a path that passes [`check_path`](crate::check_path) in either direction.
 
-use crate::space::Space;
+use crate::space::{SegmentPoints, Space};
 use crate::stats::WorkCounters;
 use crate::validity::StateValidity;
 use constraint_manifold::{Constraint, Projector};
@@ -285,7 +285,9 @@ impl Geodesic {
 }
 
 /// Whether the interior points of the straight segment `a`-`b` (of length `len`), spaced at
-/// most `resolution` apart, are valid. The endpoints are not checked.
+/// most `resolution` apart, are valid. The endpoints are not checked. The points are those
+/// of [`SegmentPoints`] (interpolated from the lexicographically smaller endpoint), so
+/// `b`-`a` checks bit-identical points; they are visited from `a`.
 #[allow(clippy::too_many_arguments)]
 #[inline]
 pub(crate) fn segment_valid<V: StateValidity + ?Sized>(
@@ -303,8 +305,9 @@ pub(crate) fn segment_valid<V: StateValidity + ?Sized>(
         return true;
     }
     let pieces = pieces.min(1e6) as usize;
+    let segment = SegmentPoints::new(a, b, pieces);
     for i in 1..pieces {
-        space.interpolate(a, b, i as f64 / pieces as f64, mid);
+        space.segment_point(&segment, i, mid);
         work.validity_checks += 1;
         if !validity.is_valid(mid) {
             return false;
@@ -539,5 +542,100 @@ mod tests {
             .validate()
             .is_err()
         );
+    }
+
+    /// Bit patterns of every point the validity checker sees.
+    fn recorded<F: FnOnce(&dyn StateValidity)>(run: F) -> Vec<Vec<u64>> {
+        let seen = std::cell::RefCell::new(Vec::new());
+        let record = |q: &[f64]| {
+            seen.borrow_mut()
+                .push(q.iter().map(|x| x.to_bits()).collect::<Vec<u64>>());
+            true
+        };
+        run(&record);
+        seen.into_inner()
+    }
+
+    /// Segments whose interior points round differently from the two ends (so that
+    /// `a + t (b - a)` and `b + (1 - t)(a - b)` disagree in the last bit somewhere), and
+    /// ties in the leading coordinates.
+    fn awkward_segments() -> Vec<([f64; 3], [f64; 3])> {
+        vec![
+            ([0.1, 0.7, -0.3], [0.43, -0.2, 0.9]),
+            ([0.3, 0.1, 1.0 / 3.0], [0.3, -0.7, 0.2]),
+            ([-1.0 / 7.0, 2.0 / 3.0, 0.1], [-1.0 / 7.0, 2.0 / 3.0, -0.35]),
+            ([1e-3, 1.9, -1.7], [0.177, -1.3, 1.1]),
+        ]
+    }
+
+    #[test]
+    fn a_segment_and_its_reverse_check_bit_identical_points() {
+        let space = cube3();
+        let mut differs = false;
+        for (a, b) in awkward_segments() {
+            let len = space.distance(&a, &b);
+            assert_eq!(len.to_bits(), space.distance(&b, &a).to_bits());
+            let check = |from: &[f64], to: &[f64]| {
+                recorded(|v| {
+                    let mut mid = [0.0; 3];
+                    let mut work = WorkCounters::default();
+                    assert!(segment_valid(
+                        v, &space, from, to, len, 0.025, &mut mid, &mut work
+                    ));
+                    assert_eq!(work.validity_checks as f64, (len / 0.025).ceil() - 1.0);
+                })
+            };
+            let forward = check(&a, &b);
+            let mut backward = check(&b, &a);
+            assert!(forward.len() > 10);
+            backward.reverse();
+            assert_eq!(forward, backward, "{a:?} -> {b:?}");
+            // The naive interpolation from the walk direction would not have been
+            // symmetric for at least one of these segments.
+            let m = forward.len() + 1;
+            for i in 1..m {
+                let t = i as f64 / m as f64;
+                let mut x = [0.0; 3];
+                let mut y = [0.0; 3];
+                space.interpolate(&a, &b, t, &mut x);
+                space.interpolate(&b, &a, (m - i) as f64 / m as f64, &mut y);
+                differs |= x.iter().zip(&y).any(|(p, q)| p.to_bits() != q.to_bits());
+            }
+        }
+        assert!(
+            differs,
+            "the test segments do not exercise rounding asymmetry"
+        );
+    }
+
+    #[test]
+    fn a_segment_checks_the_same_points_in_the_geodesic_and_in_check_path() {
+        let space = cube3();
+        let check = PathCheck {
+            tolerance: f64::INFINITY,
+            max_step: f64::INFINITY,
+            resolution: 0.025,
+        };
+        let planes = Planes(1e9);
+        for (a, b) in awkward_segments() {
+            let len = space.distance(&a, &b);
+            let geodesic = recorded(|v| {
+                let mut mid = [0.0; 3];
+                let mut work = WorkCounters::default();
+                segment_valid(v, &space, &a, &b, len, 0.025, &mut mid, &mut work);
+            });
+            for path in [[a, b], [b, a]] {
+                let mut seen = recorded(|v| {
+                    assert_eq!(check_path(&planes, v, &space, &check, &path), Ok(()));
+                });
+                // check_path checks state 0 and state 1 before the segment between them.
+                let ends: Vec<Vec<u64>> = seen.drain(..2).collect();
+                assert_eq!(ends[1], path[1].map(f64::to_bits).to_vec());
+                if path[0] != a {
+                    seen.reverse();
+                }
+                assert_eq!(seen, geodesic, "{path:?}");
+            }
+        }
     }
 }

@@ -40,6 +40,6 @@ pub use path_check::{PathCheck, PathViolation, check_path};
 pub use prm::{Prm, PrmConfig};
 pub use roadmap::Roadmap;
 pub use rrt_connect::{RrtConnect, RrtConnectConfig};
-pub use space::{Space, SpaceError};
+pub use space::{SegmentPoints, Space, SpaceError};
 pub use stats::{PlanStats, SingleModePath, WorkCounters};
 pub use validity::{AlwaysValid, StateValidity};

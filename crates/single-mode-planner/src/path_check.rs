@@ -2,7 +2,7 @@
 //! geodesic code (it evaluates the constraint and the validity checker itself).
 
 use crate::geodesic::GeodesicConfig;
-use crate::space::Space;
+use crate::space::{SegmentPoints, Space};
 use crate::validity::StateValidity;
 use constraint_manifold::Constraint;
 use thiserror::Error;
@@ -101,7 +101,8 @@ pub enum PathViolation {
 /// Checks `path` in path order: every state has the constraint's dimension, is finite, on
 /// the manifold within `check.tolerance`, in bounds and valid; consecutive states are at most
 /// `check.max_step` apart and the straight segment between them is valid at
-/// `check.resolution`. Returns the first violation.
+/// `check.resolution` (at the points of [`SegmentPoints`](crate::SegmentPoints), the same
+/// whichever way the segment runs). Returns the first violation.
 pub fn check_path<C, V, P>(
     constraint: &C,
     validity: &V,
@@ -158,13 +159,19 @@ where
         let pieces = (length / check.resolution).ceil();
         if pieces > 1.0 {
             let pieces = pieces.min(1e6) as usize;
+            // Interpolated from the lexicographically smaller endpoint: a reversed path
+            // checks bit-identical points.
+            let segment = SegmentPoints::new(p, q, pieces);
             for i in 1..pieces {
-                let t = i as f64 / pieces as f64;
-                for ((o, a), b) in point.iter_mut().zip(p).zip(q) {
-                    *o = a + t * (b - a);
+                let (lo, hi, s) = segment.from_lower(i);
+                for ((o, a), b) in point.iter_mut().zip(lo).zip(hi) {
+                    *o = a + s * (b - a);
                 }
                 if !validity.is_valid(&point) {
-                    return Err(PathViolation::SegmentInvalid { index, at: t });
+                    return Err(PathViolation::SegmentInvalid {
+                        index,
+                        at: segment.fraction(i),
+                    });
                 }
             }
         }

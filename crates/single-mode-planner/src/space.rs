@@ -112,10 +112,79 @@ impl Space {
         }
     }
 
+    /// Writes interior point `i` of `pieces` of the straight segment from `a` to `b` (the
+    /// point `i / pieces` of the way from `a`) into `out`; see [`SegmentPoints`].
+    #[inline]
+    pub fn segment_point(&self, segment: &SegmentPoints<'_>, i: usize, out: &mut [f64]) {
+        let (lo, hi, s) = segment.from_lower(i);
+        self.interpolate(lo, hi, s, out);
+    }
+
     /// Length of the box's diagonal under this distance (OMPL's "maximum extent").
     pub fn extent(&self) -> f64 {
         self.distance(self.bounds.lower(), self.bounds.upper())
     }
+}
+
+/// The check points of a straight segment `a`-`b` cut into `pieces` equal pieces, computed
+/// the same way whichever way the segment is walked: every point is interpolated from the
+/// lexicographically smaller endpoint (coordinates compared in order, the first that
+/// differs decides; on equality `a`), as `lo + s (hi - lo)` with `s = j / pieces`. Walking
+/// `a -> b` or `b -> a` therefore checks bit-identical points (in opposite orders), so a
+/// roadmap edge traversed backwards passes or fails exactly as forwards.
+#[derive(Debug, Clone, Copy)]
+pub struct SegmentPoints<'a> {
+    lo: &'a [f64],
+    hi: &'a [f64],
+    /// Whether `b` is the smaller endpoint (the walk runs from `hi` to `lo`).
+    reversed: bool,
+    pieces: usize,
+}
+
+impl<'a> SegmentPoints<'a> {
+    /// The segment from `a` to `b` in `pieces` pieces (its interior points are `1..pieces`).
+    pub fn new(a: &'a [f64], b: &'a [f64], pieces: usize) -> Self {
+        let reversed = lexicographically_less(b, a);
+        let (lo, hi) = if reversed { (b, a) } else { (a, b) };
+        Self {
+            lo,
+            hi,
+            reversed,
+            pieces,
+        }
+    }
+
+    /// Number of pieces.
+    pub fn pieces(&self) -> usize {
+        self.pieces
+    }
+
+    /// The fraction of the way from `a` of interior point `i` (`i / pieces`).
+    pub fn fraction(&self, i: usize) -> f64 {
+        i as f64 / self.pieces as f64
+    }
+
+    /// (smaller endpoint, larger endpoint, fraction from the smaller) of interior point `i`
+    /// counted from `a`.
+    #[inline]
+    pub fn from_lower(&self, i: usize) -> (&'a [f64], &'a [f64], f64) {
+        let j = if self.reversed { self.pieces - i } else { i };
+        (self.lo, self.hi, j as f64 / self.pieces as f64)
+    }
+}
+
+/// Whether `a` comes strictly before `b`, coordinate by coordinate (the first coordinate
+/// where one is smaller decides; incomparable or equal coordinates pass to the next).
+fn lexicographically_less(a: &[f64], b: &[f64]) -> bool {
+    for (x, y) in a.iter().zip(b) {
+        if x < y {
+            return true;
+        }
+        if y < x {
+            return false;
+        }
+    }
+    false
 }
 
 #[cfg(test)]
@@ -137,5 +206,24 @@ mod tests {
         let unit =
             Space::with_weights(Bounds::cube(2, -1.0, 1.0).unwrap(), vec![1.0, 1.0]).unwrap();
         assert!(unit.weights().is_none());
+    }
+
+    #[test]
+    fn segment_points_start_from_the_lexicographically_smaller_end() {
+        let s = Space::new(Bounds::cube(2, -1.0, 1.0).unwrap());
+        let (a, b) = ([0.5, -0.25], [0.5, 0.75]);
+        let mut m = [0.0; 2];
+        // Tie in x: y decides, a is smaller; reversed, b is smaller and the fraction runs
+        // from it.
+        assert_eq!(SegmentPoints::new(&a, &b, 4).from_lower(1).2, 0.25);
+        assert_eq!(SegmentPoints::new(&b, &a, 4).from_lower(1).2, 0.75);
+        s.segment_point(&SegmentPoints::new(&b, &a, 4), 1, &mut m);
+        assert_eq!(m, [0.5, 0.5]);
+        assert_eq!(SegmentPoints::new(&b, &a, 4).fraction(1), 0.25);
+        // Equal endpoints (0.0 == -0.0): a is kept.
+        let (p, q) = ([0.0, 1.0], [-0.0, 1.0]);
+        let seg = SegmentPoints::new(&p, &q, 2);
+        assert_eq!(seg.from_lower(1).0[0].to_bits(), 0.0f64.to_bits());
+        assert_eq!(seg.pieces(), 2);
     }
 }
