@@ -1,6 +1,7 @@
 //! [`Budget`] (what a query may spend) and [`PlanFailure`] (why it returned no path).
 
-use std::time::Duration;
+use crate::stats::WorkCounters;
+use std::time::{Duration, Instant};
 use thiserror::Error;
 
 /// What one query may spend. Counts are the primary limits, so that a seed gives the same
@@ -35,6 +36,31 @@ impl Budget {
             max_samples,
             ..Self::default()
         }
+    }
+
+    /// Whether the count limits are spent by `work`: `max_samples` sampling attempts, or
+    /// `max_extensions` geodesic walks when that limit is set.
+    pub fn exhausted(&self, work: &WorkCounters) -> bool {
+        work.samples >= self.max_samples
+            || self
+                .max_extensions
+                .is_some_and(|m| work.geodesic_calls >= m)
+    }
+
+    /// Whether a query that started at `started` and has done `work` may go on: the count
+    /// limits first ([`PlanFailure::BudgetExhausted`]), then the wall-clock cap
+    /// ([`PlanFailure::TimeLimit`]).
+    pub fn check(&self, work: &WorkCounters, started: Instant) -> Result<(), PlanFailure> {
+        if self.exhausted(work) {
+            return Err(PlanFailure::BudgetExhausted {
+                samples: work.samples,
+                extensions: work.geodesic_calls,
+            });
+        }
+        if let Some(limit) = self.time_limit.filter(|l| started.elapsed() >= *l) {
+            return Err(PlanFailure::TimeLimit { limit });
+        }
+        Ok(())
     }
 }
 
@@ -114,4 +140,47 @@ pub enum PlanFailure {
     /// The planner's configuration is unusable.
     #[error("bad planner configuration: {0}")]
     Config(String),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exhausted_by_samples_or_extensions_and_counts_before_time() {
+        let work = |samples, geodesic_calls| WorkCounters {
+            samples,
+            geodesic_calls,
+            ..WorkCounters::default()
+        };
+        let b = Budget::samples(5);
+        assert!(!b.exhausted(&work(4, 1000)));
+        assert!(b.exhausted(&work(5, 0)));
+        let e = Budget {
+            max_extensions: Some(3),
+            ..Budget::samples(5)
+        };
+        assert!(!e.exhausted(&work(0, 2)));
+        assert!(e.exhausted(&work(0, 3)));
+        let now = Instant::now();
+        assert_eq!(b.check(&work(4, 0), now), Ok(()));
+        // Counts are checked before the clock, and report the work done.
+        let timed = Budget {
+            time_limit: Some(Duration::ZERO),
+            ..e
+        };
+        assert_eq!(
+            timed.check(&work(1, 3), now),
+            Err(PlanFailure::BudgetExhausted {
+                samples: 1,
+                extensions: 3
+            })
+        );
+        assert_eq!(
+            timed.check(&work(1, 2), now),
+            Err(PlanFailure::TimeLimit {
+                limit: Duration::ZERO
+            })
+        );
+    }
 }

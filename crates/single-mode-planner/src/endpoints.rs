@@ -1,11 +1,76 @@
 //! Checks shared by the planners before a query starts: dimensions agree, and start and goal
-//! are finite, in bounds, on the manifold and valid.
+//! are finite, in bounds, on the manifold and valid ([`begin_query`]); and the query's
+//! bookkeeping (start time, projector counters, work) from which its [`PlanStats`] follow.
 
 use crate::budget::{Endpoint, EndpointFault, PlanFailure};
 use crate::space::Space;
-use crate::stats::WorkCounters;
+use crate::stats::{PlanStats, WorkCounters};
 use crate::validity::StateValidity;
-use constraint_manifold::{Constraint, Projector};
+use constraint_manifold::{Constraint, ProjectionStats, Projector};
+use std::time::Instant;
+
+/// A query under way: when it started, the projector's counters at that moment, the work
+/// done since, and the common dimension.
+pub(crate) struct Query {
+    /// When the query started (for the wall-clock cap and `elapsed`).
+    pub started: Instant,
+    /// The projector's counters when the query started.
+    before: ProjectionStats,
+    /// Work done by the query so far.
+    pub work: WorkCounters,
+    /// The common dimension of constraint, space, start and goal.
+    pub dim: usize,
+}
+
+impl Query {
+    /// The query's stats so far, with the given roadmap (or trees) size.
+    pub fn stats(&self, projector: &Projector, nodes: usize, edges: usize) -> PlanStats {
+        let p = projector.stats();
+        PlanStats {
+            samples: self.work.samples,
+            projections: p.projections - self.before.projections,
+            newton_steps: p.newton_steps - self.before.newton_steps,
+            validity_checks: self.work.validity_checks,
+            geodesic_calls: self.work.geodesic_calls,
+            nn_queries: self.work.nn_queries,
+            roadmap_nodes: nodes,
+            roadmap_edges: edges,
+        }
+    }
+}
+
+/// Starts a query: records the time and the projector's counters, then checks that the
+/// dimensions agree ([`common_dim`], with the planner's own dimension if it has one) and
+/// that start and goal are good ([`check_endpoint`], start first). The endpoint checks'
+/// validity calls are counted in the query's work.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn begin_query<C, V>(
+    constraint: &C,
+    validity: &V,
+    space: &Space,
+    projector: &mut Projector,
+    start: &[f64],
+    goal: &[f64],
+    planner: Option<usize>,
+) -> Result<Query, PlanFailure>
+where
+    C: Constraint + ?Sized,
+    V: StateValidity + ?Sized,
+{
+    let started = Instant::now();
+    let before = projector.stats();
+    let mut work = WorkCounters::default();
+    let dim = common_dim(constraint, space, start, goal, planner)?;
+    for (q, which) in [(start, Endpoint::Start), (goal, Endpoint::Goal)] {
+        check_endpoint(constraint, validity, space, projector, q, which, &mut work)?;
+    }
+    Ok(Query {
+        started,
+        before,
+        work,
+        dim,
+    })
+}
 
 /// The common dimension of constraint, space, start and goal (and the planner's, if set).
 pub(crate) fn common_dim<C: Constraint + ?Sized>(

@@ -11,6 +11,8 @@
 //! than the distance to a splitting plane when the query is far from the data, as RRT
 //! samples usually are). Small sets are one bucket: a linear scan.
 
+use crate::space::weighted_distance_sq;
+
 fn empty_box(dim: usize) -> impl Iterator<Item = f64> {
     std::iter::repeat_n(f64::INFINITY, dim).chain(std::iter::repeat_n(f64::NEG_INFINITY, dim))
 }
@@ -128,16 +130,7 @@ impl KdTree {
 
     #[inline]
     fn dist_sq(&self, a: &[f64], i: u32) -> f64 {
-        let b = self.point(i as usize);
-        match &self.weights {
-            None => a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum(),
-            Some(w) => a
-                .iter()
-                .zip(b)
-                .zip(w)
-                .map(|((x, y), w)| w * (x - y) * (x - y))
-                .sum(),
-        }
+        weighted_distance_sq(a, self.point(i as usize), self.weights.as_deref())
     }
 
     #[inline]
@@ -377,5 +370,32 @@ mod tests {
         t.insert(&[0.0, 2.0]);
         assert_eq!(t.nearest(&[0.0, 0.0]).unwrap().0, 1);
         assert!(KdTree::new(2, None).nearest(&[0.0, 0.0]).is_none());
+    }
+
+    #[test]
+    fn distances_are_the_space_distances_bit_for_bit() {
+        use crate::Space;
+        use constraint_manifold::Bounds;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let bounds = Bounds::cube(3, -2.0, 2.0).unwrap();
+        for weights in [None, Some(vec![0.3, 1.0, 7.0])] {
+            let space = match &weights {
+                None => Space::new(bounds.clone()),
+                Some(w) => Space::with_weights(bounds.clone(), w.clone()).unwrap(),
+            };
+            let mut t = KdTree::new(3, space.weights());
+            for _ in 0..100 {
+                let p: Vec<f64> = (0..3).map(|_| rng.random_range(-2.0..2.0)).collect();
+                t.insert(&p);
+            }
+            let q: Vec<f64> = (0..3).map(|_| rng.random_range(-2.0..2.0)).collect();
+            let mut out = Vec::new();
+            t.k_nearest(&q, 20, &mut out);
+            let (i, d) = t.nearest(&q).unwrap();
+            out.push((i, d));
+            for (i, d) in out {
+                assert_eq!(d.to_bits(), space.distance_sq(&q, t.point(i)).to_bits());
+            }
+        }
     }
 }

@@ -3,8 +3,8 @@
 //! their k nearest neighbours, and grows the same roadmap with samples on the manifold until
 //! they are in one component or this query's budget runs out.
 
-use crate::budget::{Budget, Endpoint, PlanFailure};
-use crate::endpoints::{check_endpoint, common_dim, sample_once};
+use crate::budget::{Budget, PlanFailure};
+use crate::endpoints::{begin_query, sample_once};
 use crate::geodesic::{Geodesic, GeodesicConfig, WalkEnd};
 use crate::roadmap::Roadmap;
 use crate::rrt_connect::path_length;
@@ -12,7 +12,6 @@ use crate::space::Space;
 use crate::stats::{PlanStats, SingleModePath, WorkCounters};
 use crate::validity::StateValidity;
 use constraint_manifold::{Constraint, Projector};
-use std::time::Instant;
 
 /// Settings of [`Prm`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -116,34 +115,17 @@ impl Prm {
         V: StateValidity + ?Sized,
         R: rand::Rng + ?Sized,
     {
-        let t0 = Instant::now();
-        let before = projector.stats();
-        let mut work = WorkCounters::default();
-        let n = common_dim(
+        let mut query = begin_query(
             constraint,
+            validity,
             space,
+            projector,
             start,
             goal,
             self.roadmap.as_ref().map(Roadmap::dim),
         )?;
-        check_endpoint(
-            constraint,
-            validity,
-            space,
-            projector,
-            start,
-            Endpoint::Start,
-            &mut work,
-        )?;
-        check_endpoint(
-            constraint,
-            validity,
-            space,
-            projector,
-            goal,
-            Endpoint::Goal,
-            &mut work,
-        )?;
+        let n = query.dim;
+        let work = &mut query.work;
         self.sample.resize(n, 0.0);
         let mut grower = Grower {
             config: &self.config,
@@ -154,8 +136,8 @@ impl Prm {
             walk: &mut self.walk,
             neighbours: &mut self.neighbours,
         };
-        let s = grower.find_or_add(constraint, validity, space, projector, start, &mut work);
-        let g = grower.find_or_add(constraint, validity, space, projector, goal, &mut work);
+        let s = grower.find_or_add(constraint, validity, space, projector, start, work);
+        let g = grower.find_or_add(constraint, validity, space, projector, goal, work);
         let result = loop {
             if grower.roadmap.connected(s, g) {
                 let states = grower
@@ -164,69 +146,30 @@ impl Prm {
                     .ok_or_else(|| PlanFailure::Config("roadmap inconsistent".into()))?;
                 break Ok(states);
             }
-            if work.samples >= budget.max_samples
-                || budget
-                    .max_extensions
-                    .is_some_and(|m| work.geodesic_calls >= m)
-            {
-                break Err(PlanFailure::BudgetExhausted {
-                    samples: work.samples,
-                    extensions: work.geodesic_calls,
-                });
+            if let Err(e) = budget.check(work, query.started) {
+                break Err(e);
             }
-            if let Some(limit) = budget.time_limit.filter(|l| t0.elapsed() >= *l) {
-                break Err(PlanFailure::TimeLimit { limit });
-            }
-            if !sample_once(
-                constraint,
-                space,
-                projector,
-                rng,
-                &mut self.sample,
-                &mut work,
-            ) {
+            if !sample_once(constraint, space, projector, rng, &mut self.sample, work) {
                 continue;
             }
             work.validity_checks += 1;
             if !validity.is_valid(&self.sample) {
                 continue;
             }
-            grower.add_milestone(
-                constraint,
-                validity,
-                space,
-                projector,
-                &self.sample,
-                &mut work,
-            );
+            grower.add_milestone(constraint, validity, space, projector, &self.sample, work);
         };
-        let p = projector.stats();
-        let stats = PlanStats {
-            samples: work.samples,
-            projections: p.projections - before.projections,
-            newton_steps: p.newton_steps - before.newton_steps,
-            validity_checks: work.validity_checks,
-            geodesic_calls: work.geodesic_calls,
-            nn_queries: work.nn_queries,
-            roadmap_nodes: grower.roadmap.node_count(),
-            roadmap_edges: grower.roadmap.edge_count(),
-        };
-        self.total = PlanStats {
-            samples: self.total.samples + stats.samples,
-            projections: self.total.projections + stats.projections,
-            newton_steps: self.total.newton_steps + stats.newton_steps,
-            validity_checks: self.total.validity_checks + stats.validity_checks,
-            geodesic_calls: self.total.geodesic_calls + stats.geodesic_calls,
-            nn_queries: self.total.nn_queries + stats.nn_queries,
-            roadmap_nodes: stats.roadmap_nodes,
-            roadmap_edges: stats.roadmap_edges,
-        };
+        let stats = query.stats(
+            projector,
+            grower.roadmap.node_count(),
+            grower.roadmap.edge_count(),
+        );
+        self.total += stats;
         let states = result?;
         Ok(SingleModePath {
             length: path_length(space, &states),
             states,
             stats,
-            elapsed: t0.elapsed(),
+            elapsed: query.started.elapsed(),
         })
     }
 }

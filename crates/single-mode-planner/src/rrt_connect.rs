@@ -6,15 +6,14 @@
 //! from the other tree's nearest node toward the new node as far as it can (OMPL's "connect",
 //! in one walk); reaching it joins the trees. Then the trees swap roles.
 
-use crate::budget::{Budget, Endpoint, PlanFailure};
-use crate::endpoints::{check_endpoint, common_dim, sample_once};
+use crate::budget::{Budget, PlanFailure};
+use crate::endpoints::{begin_query, sample_once};
 use crate::geodesic::{Geodesic, GeodesicConfig, WalkEnd};
 use crate::space::Space;
-use crate::stats::{PlanStats, SingleModePath, WorkCounters};
+use crate::stats::SingleModePath;
 use crate::tree::Tree;
 use crate::validity::StateValidity;
 use constraint_manifold::{Constraint, Projector};
-use std::time::Instant;
 
 /// Settings of [`RrtConnect`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -80,28 +79,8 @@ impl RrtConnect {
         V: StateValidity + ?Sized,
         R: rand::Rng + ?Sized,
     {
-        let t0 = Instant::now();
-        let before = projector.stats();
-        let mut work = WorkCounters::default();
-        let n = common_dim(constraint, space, start, goal, None)?;
-        check_endpoint(
-            constraint,
-            validity,
-            space,
-            projector,
-            start,
-            Endpoint::Start,
-            &mut work,
-        )?;
-        check_endpoint(
-            constraint,
-            validity,
-            space,
-            projector,
-            goal,
-            Endpoint::Goal,
-            &mut work,
-        )?;
+        let mut query = begin_query(constraint, validity, space, projector, start, goal, None)?;
+        let n = query.dim;
         let range = self.config.range.unwrap_or(0.2 * space.extent());
         let trees = match &mut self.trees {
             Some(t) if t[0].nn.dim() == n && t[0].nn.weights() == space.weights() => t,
@@ -111,49 +90,23 @@ impl RrtConnect {
         trees[1].reset(goal);
         self.sample.resize(n, 0.0);
         let mut a = 0usize;
-        let stats = |work: &WorkCounters, projector: &Projector, trees: &[Tree; 2]| {
-            let p = projector.stats();
-            let nodes = trees[0].len() + trees[1].len();
-            PlanStats {
-                samples: work.samples,
-                projections: p.projections - before.projections,
-                newton_steps: p.newton_steps - before.newton_steps,
-                validity_checks: work.validity_checks,
-                geodesic_calls: work.geodesic_calls,
-                nn_queries: work.nn_queries,
-                roadmap_nodes: nodes,
-                roadmap_edges: nodes - 2,
-            }
-        };
         loop {
-            if work.samples >= budget.max_samples
-                || budget
-                    .max_extensions
-                    .is_some_and(|m| work.geodesic_calls >= m)
-            {
-                return Err(PlanFailure::BudgetExhausted {
-                    samples: work.samples,
-                    extensions: work.geodesic_calls,
-                });
-            }
-            if let Some(limit) = budget.time_limit.filter(|l| t0.elapsed() >= *l) {
-                return Err(PlanFailure::TimeLimit { limit });
-            }
+            budget.check(&query.work, query.started)?;
             if !sample_once(
                 constraint,
                 space,
                 projector,
                 rng,
                 &mut self.sample,
-                &mut work,
+                &mut query.work,
             ) {
                 continue;
             }
             let b = 1 - a;
-            let [t0_, t1_] = trees;
-            let (ta, tb) = if a == 0 { (t0_, t1_) } else { (t1_, t0_) };
+            let [t0, t1] = trees;
+            let (ta, tb) = if a == 0 { (t0, t1) } else { (t1, t0) };
             // Extend tree a toward the sample.
-            work.nn_queries += 1;
+            query.work.nn_queries += 1;
             let Some((near, _)) = ta.nn.nearest(&self.sample) else {
                 unreachable!("trees always hold their root")
             };
@@ -167,12 +120,12 @@ impl RrtConnect {
                 &self.sample,
                 range,
                 &mut self.walk,
-                &mut work,
+                &mut query.work,
             );
             if w.states > 0 {
                 let x = ta.add(near, &self.walk);
                 // Connect tree b toward the new node.
-                work.nn_queries += 1;
+                query.work.nn_queries += 1;
                 let Some((near_b, _)) = tb.nn.nearest(ta.nn.point(x)) else {
                     unreachable!("trees always hold their root")
                 };
@@ -186,16 +139,17 @@ impl RrtConnect {
                     ta.nn.point(x),
                     f64::INFINITY,
                     &mut self.walk,
-                    &mut work,
+                    &mut query.work,
                 );
                 if w.end == WalkEnd::Reached {
                     let states = read_path(trees, a, x, near_b, &self.walk, n);
                     let length = path_length(space, &states);
+                    let nodes = trees[0].len() + trees[1].len();
                     return Ok(SingleModePath {
                         states,
                         length,
-                        stats: stats(&work, projector, trees),
-                        elapsed: t0.elapsed(),
+                        stats: query.stats(projector, nodes, nodes - 2),
+                        elapsed: query.started.elapsed(),
                     });
                 }
                 if w.states > 0 {

@@ -87,15 +87,7 @@ impl Space {
     /// Squared distance between `a` and `b` (same length assumed).
     #[inline]
     pub fn distance_sq(&self, a: &[f64], b: &[f64]) -> f64 {
-        match &self.weights {
-            None => a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum(),
-            Some(w) => a
-                .iter()
-                .zip(b)
-                .zip(w)
-                .map(|((x, y), w)| w * (x - y) * (x - y))
-                .sum(),
-        }
+        weighted_distance_sq(a, b, self.weights.as_deref())
     }
 
     /// Distance between `a` and `b`.
@@ -123,6 +115,22 @@ impl Space {
     /// Length of the box's diagonal under this distance (OMPL's "maximum extent").
     pub fn extent(&self) -> f64 {
         self.distance(self.bounds.lower(), self.bounds.upper())
+    }
+}
+
+/// `sum_i w_i (a_i - b_i)^2` (all `w_i = 1` for `None`): the squared distance of a
+/// [`Space`] and of the [`KdTree`](crate::KdTree), one definition so that both agree bit for
+/// bit.
+#[inline]
+pub(crate) fn weighted_distance_sq(a: &[f64], b: &[f64], weights: Option<&[f64]>) -> f64 {
+    match weights {
+        None => a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum(),
+        Some(w) => a
+            .iter()
+            .zip(b)
+            .zip(w)
+            .map(|((x, y), w)| w * (x - y) * (x - y))
+            .sum(),
     }
 }
 

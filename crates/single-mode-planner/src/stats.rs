@@ -1,6 +1,7 @@
 //! Work counters and the result type of a single-mode query: [`WorkCounters`],
 //! [`PlanStats`] and [`SingleModePath`].
 
+use std::ops::AddAssign;
 use std::time::Duration;
 
 /// Counters that the geodesic and the planners bump as they work (projections are
@@ -38,6 +39,21 @@ pub struct PlanStats {
     pub roadmap_edges: usize,
 }
 
+impl AddAssign for PlanStats {
+    /// Accumulates a later query's stats: the work counts are added; the roadmap sizes are
+    /// sizes, not work, so they become the later query's (the roadmap as it is now).
+    fn add_assign(&mut self, later: Self) {
+        self.samples += later.samples;
+        self.projections += later.projections;
+        self.newton_steps += later.newton_steps;
+        self.validity_checks += later.validity_checks;
+        self.geodesic_calls += later.geodesic_calls;
+        self.nn_queries += later.nn_queries;
+        self.roadmap_nodes = later.roadmap_nodes;
+        self.roadmap_edges = later.roadmap_edges;
+    }
+}
+
 /// A path on one leaf, from the query's start to its goal.
 ///
 /// Consecutive states are at most `lambda * delta` apart, every state satisfies the
@@ -55,4 +71,51 @@ pub struct SingleModePath {
     pub stats: PlanStats,
     /// Wall-clock time of the query (not deterministic; not part of the work counts).
     pub elapsed: Duration,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn add_assign_adds_work_and_keeps_the_later_roadmap_size() {
+        let first = PlanStats {
+            samples: 1,
+            projections: 2,
+            newton_steps: 3,
+            validity_checks: 4,
+            geodesic_calls: 5,
+            nn_queries: 6,
+            roadmap_nodes: 7,
+            roadmap_edges: 8,
+        };
+        let later = PlanStats {
+            samples: 10,
+            projections: 20,
+            newton_steps: 30,
+            validity_checks: 40,
+            geodesic_calls: 50,
+            nn_queries: 60,
+            roadmap_nodes: 9,
+            roadmap_edges: 11,
+        };
+        let mut total = first;
+        total += later;
+        assert_eq!(
+            total,
+            PlanStats {
+                samples: 11,
+                projections: 22,
+                newton_steps: 33,
+                validity_checks: 44,
+                geodesic_calls: 55,
+                nn_queries: 66,
+                roadmap_nodes: 9,
+                roadmap_edges: 11,
+            }
+        );
+        let mut zero = PlanStats::default();
+        zero += first;
+        assert_eq!(zero, first);
+    }
 }

@@ -7,7 +7,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use single_mode_planner::parity::{self, ParityProblem};
 use single_mode_planner::{
-    Budget, Endpoint, EndpointFault, PathCheck, PlanFailure, Prm, PrmConfig, RrtConnect,
+    Budget, Endpoint, EndpointFault, PathCheck, PlanFailure, PlanStats, Prm, PrmConfig, RrtConnect,
     RrtConnectConfig, SingleModePath, StateValidity, check_path,
 };
 
@@ -177,6 +177,14 @@ fn prm_second_query_grows_the_same_roadmap() {
         total.samples,
         first.stats.samples + again.stats.samples + third.stats.samples
     );
+    let sum = |f: fn(&PlanStats) -> u64| f(&first.stats) + f(&again.stats) + f(&third.stats);
+    assert_eq!(total.projections, sum(|s| s.projections));
+    assert_eq!(total.newton_steps, sum(|s| s.newton_steps));
+    assert_eq!(total.validity_checks, sum(|s| s.validity_checks));
+    assert_eq!(total.geodesic_calls, sum(|s| s.geodesic_calls));
+    assert_eq!(total.nn_queries, sum(|s| s.nn_queries));
+    assert_eq!(total.roadmap_nodes, roadmap.node_count());
+    assert_eq!(total.roadmap_edges, roadmap.edge_count());
 }
 
 #[test]
@@ -250,6 +258,17 @@ fn bad_queries_are_typed_failures() {
     let (a, b) = run(&p.start, &p.goal, &tiny);
     for e in [a, b] {
         assert!(matches!(e, PlanFailure::BudgetExhausted { samples: 3, .. }));
+    }
+    let walks = Budget {
+        max_extensions: Some(2),
+        ..Budget::default()
+    };
+    let (a, b) = run(&p.start, &p.goal, &walks);
+    for e in [a, b] {
+        assert!(
+            matches!(e, PlanFailure::BudgetExhausted { extensions, .. } if extensions >= 2),
+            "{e:?}"
+        );
     }
     assert!(
         Prm::new(PrmConfig {
