@@ -30,10 +30,11 @@ use trial::TrialRecord;
 /// Trials per (scene, planner), as in the paper.
 pub const DEFAULT_TRIALS: u32 = 30;
 
-/// Wall-clock limit of one trial in seconds. Chosen so the full protocol (720 trials on
-/// two threads) stays under 20 minutes even if every Uniform trial of the five hard
-/// scenes hits it: see `docs/RESULTS.md` and the README for the arithmetic.
-pub const DEFAULT_TIME_LIMIT_S: f64 = 10.0;
+/// Wall-clock limit of one trial in seconds. Chosen from measured trial times so that the
+/// slow tail of lateral-monkey-3 (medians near 8 s) is not cut off while the full protocol
+/// (720 trials on two threads) stays under 20 minutes: see the README for the arithmetic
+/// and `docs/RESULTS.md` for the last run.
+pub const DEFAULT_TIME_LIMIT_S: f64 = 20.0;
 
 /// The default output directory: `target/figures` of the workspace.
 #[must_use]

@@ -29,6 +29,11 @@ pub struct PlannerConfig {
     /// Sampling attempts of one single-mode query (default 100). The leaf's roadmap keeps
     /// what it learnt, so later queries in the same leaf continue where this one stopped.
     pub single_mode_samples: u64,
+    /// Neighbours a new roadmap node tries to connect to (default 10, as OMPL's PRM).
+    pub roadmap_neighbours: usize,
+    /// Roadmap neighbours farther than this (weighted distance) are not tried (default
+    /// `None`: no limit, as OMPL).
+    pub roadmap_max_edge: Option<f64>,
     /// Ambient step of the discrete geodesic (default 0.05).
     pub delta: f64,
     /// Geodesic slack factor, > 1 (default 2.0).
@@ -59,6 +64,8 @@ impl Default for PlannerConfig {
             transition_near_probability: 0.5,
             transition_near_radius: 1.0,
             single_mode_samples: 100,
+            roadmap_neighbours: 10,
+            roadmap_max_edge: None,
             delta: 0.05,
             lambda: 2.0,
             tolerance: 1e-4,
@@ -155,6 +162,10 @@ impl PlannerConfig {
         count("transition_attempts", u64::from(self.transition_attempts))?;
         positive("transition_near_radius", self.transition_near_radius)?;
         count("single_mode_samples", self.single_mode_samples)?;
+        count("roadmap_neighbours", self.roadmap_neighbours as u64)?;
+        if let Some(e) = self.roadmap_max_edge {
+            positive("roadmap_max_edge", e)?;
+        }
         positive("delta", self.delta)?;
         if !(self.lambda.is_finite() && self.lambda > 1.0) {
             return Err(ConfigError::Lambda(self.lambda));
@@ -204,6 +215,8 @@ mod tests {
             (|c| c.weights.success_penalty = -3.0, "weights"),
             (|c| c.delta = 5e-324, "geodesic"),
             (|c| c.cells_per_dim = Some(0), "cells_per_dim"),
+            (|c| c.roadmap_neighbours = 0, "roadmap_neighbours"),
+            (|c| c.roadmap_max_edge = Some(-1.0), "roadmap_max_edge"),
         ];
         for (mutate, field) in cases {
             let mut c = PlannerConfig::default();

@@ -46,6 +46,8 @@ impl LeafPlanners {
         Self {
             roadmaps: HashMap::new(),
             prm: PrmConfig {
+                k: config.roadmap_neighbours,
+                max_edge_length: config.roadmap_max_edge.unwrap_or(f64::INFINITY),
                 geodesic: config.geodesic(),
                 ..PrmConfig::default()
             },
