@@ -7,29 +7,20 @@ use criterion::{Criterion, criterion_group, criterion_main};
 mod projection {
     //! Projection and Newton-step benchmarks (constraint-manifold).
     use constraint_manifold::example_constraints::{ChainTarget, PlanarChain, Sphere};
-    use constraint_manifold::{Constraint, Projector, minimum_norm_step};
+    use constraint_manifold::{Projector, StepMethod, minimum_norm_step};
     use criterion::Criterion;
     use std::hint::black_box;
 
-    /// A k x n Jacobian of a smooth, well-conditioned system (rows of a 9- or 15-link chain
-    /// with different tip targets), with a residual, for timing one linear-algebra step.
+    /// A well-conditioned k x n Jacobian (a diagonally dominant deterministic pattern, full
+    /// row rank) and a residual, for timing one linear-algebra step on the fast path.
     fn system(k: usize, n: usize) -> (Vec<f64>, Vec<f64>) {
-        let mut jac = vec![0.0; k * n];
-        let q: Vec<f64> = (0..n).map(|i| 0.3 * ((i * 7) % 5) as f64 - 0.5).collect();
-        for r in 0..k.div_ceil(2) {
-            let c = PlanarChain::new(n, 0.1 + 0.05 * r as f64, ChainTarget::AtPoint(0.3, 0.1))
-                .expect("valid chain");
-            let mut j2 = vec![0.0; 2 * n];
-            c.jacobian(&q, &mut j2);
-            let rows = (k - 2 * r).min(2);
-            jac[2 * r * n..(2 * r + rows) * n].copy_from_slice(&j2[..rows * n]);
-            // Make the blocks independent: shift each block's weight along the chain.
-            for j in 0..n {
-                for row in 0..rows {
-                    jac[(2 * r + row) * n + j] *= 1.0 + (j * (r + 1)) as f64 * 0.1;
-                }
-            }
-        }
+        let jac = (0..k * n)
+            .map(|idx| {
+                let (i, j) = (idx / n, idx % n);
+                let base = ((i * 7 + j * 3) as f64).sin() * 0.5;
+                if i == j { base + 2.0 } else { base }
+            })
+            .collect();
         let f = (0..k).map(|i| 0.01 * (i as f64 + 1.0)).collect();
         (jac, f)
     }
@@ -39,6 +30,11 @@ mod projection {
         for (k, n) in [(2, 9), (6, 15)] {
             let (jac, f) = system(k, n);
             let mut step = vec![0.0; n];
+            assert_eq!(
+                minimum_norm_step(k, n, &jac, &f, &mut step),
+                StepMethod::Cholesky,
+                "the benchmark system must take the fast path"
+            );
             g.bench_function(format!("newton_step_{k}x{n}"), |b| {
                 b.iter(|| {
                     minimum_norm_step(k, n, black_box(&jac), black_box(&f), &mut step);

@@ -53,10 +53,47 @@ pub fn minimum_norm_step(
         step.fill(0.0);
         return StepMethod::Cholesky;
     }
-    if k <= SMALL_CODIM && cholesky_step(k, n, jac, f, step) {
+    if k == 2 && two_row_step(n, jac, f, step) {
+        return StepMethod::Cholesky;
+    }
+    if k != 2 && k <= SMALL_CODIM && cholesky_step(k, n, jac, f, step) {
         return StepMethod::Cholesky;
     }
     svd_step(k, n, jac, f, step)
+}
+
+/// The k = 2 case of [`cholesky_step`] in closed form (the monkey's grasp leaves and many
+/// transitions have two rows): the same damping and pivot test, unrolled.
+fn two_row_step(n: usize, jac: &[f64], f: &[f64], step: &mut [f64]) -> bool {
+    let (r0, r1) = jac.split_at(n);
+    let (mut a, mut b, mut c) = (0.0, 0.0, 0.0);
+    for (x, y) in r0.iter().zip(r1) {
+        a += x * x;
+        b += x * y;
+        c += y * y;
+    }
+    let max_diag = a.max(c);
+    if !(max_diag.is_finite() && max_diag > 0.0) {
+        return false;
+    }
+    let mu = DAMPING * max_diag;
+    let floor = PIVOT_FLOOR * max_diag;
+    let d0 = a + mu;
+    if d0.is_nan() || d0 <= floor {
+        return false;
+    }
+    let l10 = b / d0.sqrt();
+    let d1 = c + mu - l10 * l10;
+    if d1.is_nan() || d1 <= floor {
+        return false;
+    }
+    // Solve [[d0, b], [b, c + mu]] y = f (its Cholesky factor is [[sqrt d0, 0], [l10, sqrt d1]]).
+    let y1 = (f[1] - b / d0 * f[0]) / d1;
+    let y0 = (f[0] - b * y1) / d0;
+    for ((s, x), y) in step.iter_mut().zip(r0).zip(r1) {
+        *s = x * y0 + y * y1;
+    }
+    true
 }
 
 /// Fast path: step = J^T (J J^T + mu I)^-1 F with a hand-written Cholesky. Returns false
@@ -194,6 +231,24 @@ mod tests {
         ));
         for (a, b) in x.iter().zip(y) {
             assert!((a - b).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn two_row_closed_form_matches_general_cholesky() {
+        let n = 9;
+        let jac: Vec<f64> = (0..2 * n)
+            .map(|i| ((i * 5 + 1) as f64).sin() + if i % (n + 1) == 0 { 1.5 } else { 0.0 })
+            .collect();
+        let f = [0.3, -0.7];
+        let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+        assert!(two_row_step(n, &jac, &f, &mut a));
+        assert!(cholesky_step(2, n, &jac, &f, &mut b));
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x - y).abs() < 1e-12, "{x} vs {y}");
+        }
+        for r in residual(2, n, &jac, &f, &a) {
+            assert!(r.abs() < 1e-9);
         }
     }
 
