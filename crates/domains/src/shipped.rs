@@ -45,14 +45,14 @@ pub fn shipped_scenes() -> &'static [(&'static str, &'static str)] {
 /// The file text of shipped scene `name`.
 pub fn shipped_scene_text(name: &str) -> Option<&'static str> {
     Some(match name {
-        "simple-monkey" => include_str!("../../../domains/simple-monkey.toml"),
-        "long-monkey-6" => include_str!("../../../domains/long-monkey-6.toml"),
-        "long-monkey-9" => include_str!("../../../domains/long-monkey-9.toml"),
-        "long-monkey-12" => include_str!("../../../domains/long-monkey-12.toml"),
-        "lateral-monkey-1" => include_str!("../../../domains/lateral-monkey-1.toml"),
-        "lateral-monkey-2" => include_str!("../../../domains/lateral-monkey-2.toml"),
-        "lateral-monkey-3" => include_str!("../../../domains/lateral-monkey-3.toml"),
-        "tall-handoff" => include_str!("../../../domains/tall-handoff.toml"),
+        "simple-monkey" => include_str!("../scenes/simple-monkey.toml"),
+        "long-monkey-6" => include_str!("../scenes/long-monkey-6.toml"),
+        "long-monkey-9" => include_str!("../scenes/long-monkey-9.toml"),
+        "long-monkey-12" => include_str!("../scenes/long-monkey-12.toml"),
+        "lateral-monkey-1" => include_str!("../scenes/lateral-monkey-1.toml"),
+        "lateral-monkey-2" => include_str!("../scenes/lateral-monkey-2.toml"),
+        "lateral-monkey-3" => include_str!("../scenes/lateral-monkey-3.toml"),
+        "tall-handoff" => include_str!("../scenes/tall-handoff.toml"),
         _ => return None,
     })
 }
