@@ -15,6 +15,7 @@ mod planner;
 mod preflight;
 mod problem;
 mod report;
+pub mod toy;
 mod transition;
 mod tree;
 mod validate;

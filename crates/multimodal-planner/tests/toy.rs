@@ -4,7 +4,6 @@
 
 mod common;
 
-use common::Lines;
 use lead_planner::{Augmented, LeadStrategy};
 use multimodal_planner::{
     MultiModalProblem, Planner, PlannerConfig, ProblemError, StrategyKind, ValidatorConfig,
@@ -22,7 +21,7 @@ fn config() -> PlannerConfig {
 
 #[test]
 fn every_strategy_solves_and_paths_validate() {
-    let p = Lines::new();
+    let p = common::lines();
     for kind in StrategyKind::ALL {
         let planner = Planner::new(&p, config(), kind).unwrap();
         for seed in 0..5 {
@@ -51,7 +50,7 @@ fn every_strategy_solves_and_paths_validate() {
 
 #[test]
 fn same_seed_same_run_different_seed_different_run() {
-    let p = Lines::new();
+    let p = common::lines();
     let planner = Planner::new(&p, config(), StrategyKind::Augmented).unwrap();
     let a = planner.solve(42);
     let b = planner.solve(42);
@@ -73,7 +72,7 @@ fn same_seed_same_run_different_seed_different_run() {
 fn a_transition_that_failed_many_times_is_still_taken() {
     // Without the wall the direct route H(0.1) -> V(goal) is one transition. Penalise every
     // V cell heavily from the start's H cell: the lead must still come back to it.
-    let mut p = Lines::new();
+    let mut p = common::lines();
     p.wall = false;
     let planner = Planner::new(&p, config(), StrategyKind::Augmented).unwrap();
     let graph = planner.graph();
@@ -99,26 +98,26 @@ fn a_transition_that_failed_many_times_is_still_taken() {
 
 #[test]
 fn bad_start_and_unreachable_goal_fail_before_search() {
-    let mut p = Lines::new();
+    let mut p = common::lines();
     p.start = vec![0.5, 0.5];
     p.start_mode.theta = vec![0.5];
     assert!(matches!(
         Planner::new(&p, config(), StrategyKind::Uniform),
         Err(ProblemError::StartInvalid)
     ));
-    let mut p = Lines::new();
+    let mut p = common::lines();
     p.start_mode.theta = vec![0.3];
     assert!(matches!(
         Planner::new(&p, config(), StrategyKind::Uniform),
         Err(ProblemError::StartOffLeaf { .. })
     ));
-    let mut p = Lines::new();
+    let mut p = common::lines();
     p.start = vec![0.1, 1.5];
     assert!(matches!(
         Planner::new(&p, config(), StrategyKind::Uniform),
         Err(ProblemError::StartMalformed(_))
     ));
-    let mut p = Lines::new();
+    let mut p = common::lines();
     p.goal.theta_lower = vec![0.9];
     p.goal.theta_upper = vec![0.8];
     assert!(matches!(
@@ -126,7 +125,7 @@ fn bad_start_and_unreachable_goal_fail_before_search() {
         Err(ProblemError::Goal(_))
     ));
     // A graph without the edge V <- H: the goal family is unreachable.
-    let mut p = Lines::new();
+    let mut p = common::lines();
     let mut g = transition_graph::TransitionGraph::new();
     p.h = g.add_family("H", 1).unwrap();
     p.v = g.add_family("V", 1).unwrap();
@@ -142,7 +141,7 @@ fn bad_start_and_unreachable_goal_fail_before_search() {
 
 #[test]
 fn iteration_budget_is_reported() {
-    let p = Lines::new();
+    let p = common::lines();
     let cfg = PlannerConfig {
         max_iterations: 1,
         ..config()
@@ -160,7 +159,7 @@ fn iteration_budget_is_reported() {
 
 #[test]
 fn a_goal_configuration_is_reached_exactly() {
-    let mut p = Lines::new();
+    let mut p = common::lines();
     p.goal.configuration = Some(vec![0.9, 0.8]);
     for kind in StrategyKind::ALL {
         let planner = Planner::new(&p, config(), kind).unwrap();
@@ -185,7 +184,7 @@ fn a_goal_configuration_is_reached_exactly() {
 
 #[test]
 fn cells_can_be_overridden() {
-    let p = Lines::new();
+    let p = common::lines();
     let keep = Planner::new(&p, config(), StrategyKind::Augmented).unwrap();
     assert_eq!(keep.graph().family(p.h).unwrap().cell_count(), 10);
     let cfg = PlannerConfig {

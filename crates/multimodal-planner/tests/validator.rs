@@ -3,14 +3,14 @@
 
 mod common;
 
-use common::Lines;
+use multimodal_planner::toy::Lines;
 use multimodal_planner::{
     Mode, MultiModalPath, Planner, PlannerConfig, StrategyKind, ValidatorConfig, Violation,
     validate,
 };
 
 fn solved() -> (Lines, MultiModalPath, ValidatorConfig) {
-    let p = Lines::new();
+    let p = common::lines();
     let cfg = PlannerConfig::default();
     let path = Planner::new(&p, cfg.clone(), StrategyKind::Augmented)
         .unwrap()
