@@ -85,50 +85,27 @@ fn fd_into<C: Constraint + ?Sized>(
     }
 }
 
-impl<T: Constraint + ?Sized> Constraint for &T {
-    fn ambient_dim(&self) -> usize {
-        (**self).ambient_dim()
-    }
-    fn codim(&self) -> usize {
-        (**self).codim()
-    }
-    fn function(&self, q: &[f64], out: &mut [f64]) {
-        (**self).function(q, out);
-    }
-    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        (**self).jacobian(q, out);
-    }
+/// Forwards every method of [`Constraint`] through a pointer type.
+macro_rules! forward_constraint {
+    ($($ptr:ty),*) => {$(
+        impl<T: Constraint + ?Sized> Constraint for $ptr {
+            fn ambient_dim(&self) -> usize {
+                (**self).ambient_dim()
+            }
+            fn codim(&self) -> usize {
+                (**self).codim()
+            }
+            fn function(&self, q: &[f64], out: &mut [f64]) {
+                (**self).function(q, out);
+            }
+            fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+                (**self).jacobian(q, out);
+            }
+        }
+    )*};
 }
 
-impl<T: Constraint + ?Sized> Constraint for Box<T> {
-    fn ambient_dim(&self) -> usize {
-        (**self).ambient_dim()
-    }
-    fn codim(&self) -> usize {
-        (**self).codim()
-    }
-    fn function(&self, q: &[f64], out: &mut [f64]) {
-        (**self).function(q, out);
-    }
-    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        (**self).jacobian(q, out);
-    }
-}
-
-impl<T: Constraint + ?Sized> Constraint for Arc<T> {
-    fn ambient_dim(&self) -> usize {
-        (**self).ambient_dim()
-    }
-    fn codim(&self) -> usize {
-        (**self).codim()
-    }
-    fn function(&self, q: &[f64], out: &mut [f64]) {
-        (**self).function(q, out);
-    }
-    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        (**self).jacobian(q, out);
-    }
-}
+forward_constraint!(&T, Box<T>, Arc<T>);
 
 /// Euclidean norm of a vector.
 pub fn norm(v: &[f64]) -> f64 {
