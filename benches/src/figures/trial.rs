@@ -4,8 +4,8 @@
 
 use crate::profile::CollisionTimer;
 use multimodal_planner::{
-    MultiModalProblem, Planner, PlannerConfig, SearchFailure, StrategyKind, ValidatorConfig,
-    validate,
+    MultiModalProblem, PlanOutcome, Planner, PlannerConfig, SearchFailure, StrategyKind,
+    ValidatorConfig, validate,
 };
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -14,12 +14,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 /// index only, so the three planners of one trial index start from the same seed.
 #[must_use]
 pub fn seed_for(scene: &str, trial: u32) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in scene.bytes() {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    let mut z = h ^ u64::from(trial);
+    let mut z = transition_graph::fnv1a64(scene.as_bytes()) ^ u64::from(trial);
     z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
@@ -197,8 +192,8 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
     rec.transition_s = s.transition_time.as_secs_f64();
     rec.single_mode_s = s.single_mode_time.as_secs_f64();
     rec.collision_s = timed.time().as_secs_f64();
-    match &report.path {
-        Some(path) => {
+    match &report.outcome {
+        PlanOutcome::Solved(path) => {
             rec.solved = true;
             rec.time_s = s.total_time.as_secs_f64();
             // Validate against the unwrapped problem: the validator sees the scene itself.
@@ -210,13 +205,13 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
                 }
             }
         }
-        None => {
+        PlanOutcome::Failed(failure) => {
             rec.time_s = spec.time_limit_s;
-            rec.failure = match &report.failure {
-                Some(SearchFailure::TimeLimit { .. }) => "time_limit".to_owned(),
-                Some(SearchFailure::IterationBudget { .. }) => "iteration_budget".to_owned(),
-                Some(SearchFailure::Internal(m)) => format!("internal: {m}"),
-                None => "unknown".to_owned(),
+            rec.failure = match failure {
+                SearchFailure::TimeLimit { .. } => "time_limit".to_owned(),
+                SearchFailure::IterationBudget { .. } => "iteration_budget".to_owned(),
+                SearchFailure::Internal(m) => format!("internal: {m}"),
+                SearchFailure::InvalidPlan { violation } => format!("invalid_plan: {violation}"),
             };
         }
     }

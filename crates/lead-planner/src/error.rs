@@ -37,6 +37,9 @@ pub enum LeadError {
         /// The layout of the weights given.
         got: CellLayout,
     },
+    /// Weights were handed to a strategy that learns none (Uniform).
+    #[error("the {0} strategy learns no weights, so it cannot start from given ones")]
+    NoWeightsToLoad(crate::StrategyKind),
 }
 
 impl LeadError {

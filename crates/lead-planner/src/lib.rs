@@ -24,6 +24,8 @@ pub use augmented::Augmented;
 pub use dijkstra::Dijkstra;
 pub use error::LeadError;
 pub use lead::{Lead, LeadStep, Target};
-pub use strategy::{LeadStrategy, StrategyKind, UnknownStrategy, build_strategy};
+pub use strategy::{
+    LeadStrategy, StrategyKind, UnknownStrategy, build_strategy, strategy_with_weights,
+};
 pub use transition_graph::{CellIndex, FamilyId, Outcome};
 pub use uniform::Uniform;

@@ -128,6 +128,25 @@ pub fn build_strategy(
     })
 }
 
+/// A strategy of the given kind that starts from `weights` (learnt before, e.g. loaded from
+/// a saved file) instead of the base weight: a prior.
+///
+/// # Errors
+/// [`LeadError::NoWeightsToLoad`] for Uniform; [`LeadError::WrongLayout`] when the weights
+/// are per cell and the kind is per family or the other way round;
+/// [`LeadError::GraphMismatch`] when they were learnt on another graph.
+pub fn strategy_with_weights(
+    kind: StrategyKind,
+    graph: &TransitionGraph,
+    weights: TransitionWeights,
+) -> Result<Box<dyn LeadStrategy>, LeadError> {
+    Ok(match kind {
+        StrategyKind::Uniform => return Err(LeadError::NoWeightsToLoad(kind)),
+        StrategyKind::Dijkstra => Box::new(Dijkstra::with_weights(graph, weights)?),
+        StrategyKind::Augmented => Box::new(Augmented::with_weights(graph, weights)?),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -161,5 +180,29 @@ mod tests {
             ..Default::default()
         };
         assert!(build_strategy(StrategyKind::Augmented, &g, bad).is_err());
+    }
+
+    #[test]
+    fn priors_keep_their_weights_and_refuse_the_wrong_kind() {
+        let mut g = TransitionGraph::new();
+        let a = g.add_family("A", 1).unwrap();
+        let b = g.add_family("B", 0).unwrap();
+        g.add_edge(a, b).unwrap();
+        let mut learnt =
+            build_strategy(StrategyKind::Augmented, &g, WeightConfig::default()).unwrap();
+        learnt
+            .record(&g, a, &[0.5], b, None, Outcome::NoTransition)
+            .unwrap();
+        let weights = learnt.weights().unwrap().clone();
+        let prior = strategy_with_weights(StrategyKind::Augmented, &g, weights.clone()).unwrap();
+        assert_eq!(prior.weights(), Some(&weights));
+        assert!(matches!(
+            strategy_with_weights(StrategyKind::Uniform, &g, weights.clone()),
+            Err(LeadError::NoWeightsToLoad(StrategyKind::Uniform))
+        ));
+        assert!(matches!(
+            strategy_with_weights(StrategyKind::Dijkstra, &g, weights),
+            Err(LeadError::WrongLayout { .. })
+        ));
     }
 }

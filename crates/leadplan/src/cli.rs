@@ -39,26 +39,12 @@ pub enum Command {
     Scenes,
 }
 
-/// Which lead strategy to plan with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum PlannerChoice {
-    /// Family and co-parameter cell leads over learnt weights (the paper's method).
-    Augmented,
-    /// Family-level leads (co-parameters not chosen by the lead).
-    Dijkstra,
-    /// No lead: a uniformly random neighbouring family.
-    Uniform,
-}
-
-impl PlannerChoice {
-    /// The planner crate's strategy kind.
-    pub fn kind(self) -> StrategyKind {
-        match self {
-            PlannerChoice::Augmented => StrategyKind::Augmented,
-            PlannerChoice::Dijkstra => StrategyKind::Dijkstra,
-            PlannerChoice::Uniform => StrategyKind::Uniform,
-        }
-    }
+/// The `--planner` values: the lead strategies' own names, parsed by [`StrategyKind`]'s
+/// `FromStr` (the one strategy parser of the workspace).
+fn strategy_parser() -> impl clap::builder::TypedValueParser<Value = StrategyKind> {
+    use clap::builder::TypedValueParser as _;
+    clap::builder::PossibleValuesParser::new(StrategyKind::ALL.map(StrategyKind::name))
+        .try_map(|name| name.parse::<StrategyKind>())
 }
 
 /// `leadplan solve`.
@@ -67,9 +53,10 @@ impl PlannerChoice {
 pub struct SolveArgs {
     /// A shipped scene name (see `leadplan scenes`) or the path of a scene TOML file.
     pub scene: String,
-    /// Lead strategy.
-    #[arg(long, value_enum, default_value_t = PlannerChoice::Augmented)]
-    pub planner: PlannerChoice,
+    /// Lead strategy: augmented (family and co-parameter cell leads over learnt weights,
+    /// the paper's method), dijkstra (family-level leads) or uniform (no lead).
+    #[arg(long, default_value = "augmented", value_parser = strategy_parser())]
+    pub planner: StrategyKind,
     /// Random seed: the same seed replays the same run (unless the time limit cuts it).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -91,6 +78,10 @@ pub struct SolveArgs {
     /// Write the learnt transition weights (JSON) here (augmented and dijkstra only).
     #[arg(long, value_name = "weights.json")]
     pub weights: Option<PathBuf>,
+    /// Start from transition weights learnt before (a file written by `--weights` for this
+    /// scene and planner) instead of the base weight.
+    #[arg(long, value_name = "weights.json")]
+    pub prior: Option<PathBuf>,
     /// Show a progress line on standard error (shown anyway on a terminal after a second).
     #[arg(long)]
     pub progress: bool,

@@ -1,4 +1,4 @@
-//! [`CliError`]: every way a command can fail before or around its real work, each with
+//! [`Error`]: every way a command can fail before or around its real work, each with
 //! what went wrong, where, and how to fix it, mapped to an [`ExitCode`].
 
 use std::fmt;
@@ -27,7 +27,7 @@ impl ExitCode {
 
 /// Why a command could not do its work, as one readable report.
 #[derive(Debug, Clone, PartialEq)]
-pub enum CliError {
+pub enum Error {
     /// The scene could not be found, read or parsed.
     Scene {
         /// The scene argument as given.
@@ -100,10 +100,10 @@ pub enum CliError {
     },
 }
 
-impl CliError {
+impl Error {
     /// A read error for `path`.
     pub fn read(what: &'static str, path: &Path, e: &std::io::Error) -> Self {
-        CliError::Read {
+        Error::Read {
             what,
             path: path.display().to_string(),
             message: e.to_string(),
@@ -112,7 +112,7 @@ impl CliError {
 
     /// A write error for `path`.
     pub fn write(what: &'static str, path: &Path, e: &std::io::Error) -> Self {
-        CliError::Write {
+        Error::Write {
             what,
             path: path.display().to_string(),
             message: e.to_string(),
@@ -122,7 +122,7 @@ impl CliError {
     /// The exit code this error ends the process with.
     pub fn exit_code(&self) -> ExitCode {
         match self {
-            CliError::Internal { .. } => ExitCode::Internal,
+            Error::Internal { .. } => ExitCode::Internal,
             _ => ExitCode::BadInput,
         }
     }
@@ -130,10 +130,10 @@ impl CliError {
     /// One line: what went wrong.
     pub fn what(&self) -> String {
         match self {
-            CliError::Scene { scene, .. } => format!("cannot load scene '{scene}'"),
-            CliError::Read { what, .. } => format!("cannot read the {what}"),
-            CliError::Malformed { what, .. } => format!("the {what} is malformed"),
-            CliError::WrongScene {
+            Error::Scene { scene, .. } => format!("cannot load scene '{scene}'"),
+            Error::Read { what, .. } => format!("cannot read the {what}"),
+            Error::Malformed { what, .. } => format!("the {what} is malformed"),
+            Error::WrongScene {
                 plan_scene,
                 given_scene,
                 ..
@@ -144,34 +144,34 @@ impl CliError {
                     format!("the plan was made for scene '{plan_scene}', not for '{given_scene}'")
                 }
             }
-            CliError::Write { what, .. } => format!("cannot write the {what}"),
-            CliError::Usage { message, .. } => message.clone(),
-            CliError::Problem { scene, .. } => format!("scene '{scene}' cannot be planned on"),
-            CliError::Internal { .. } => "internal error".to_string(),
+            Error::Write { what, .. } => format!("cannot write the {what}"),
+            Error::Usage { message, .. } => message.clone(),
+            Error::Problem { scene, .. } => format!("scene '{scene}' cannot be planned on"),
+            Error::Internal { .. } => "internal error".to_string(),
         }
     }
 
     /// Where: the file, item or scene concerned.
     pub fn location(&self) -> Option<String> {
         match self {
-            CliError::Scene { .. } | CliError::Usage { .. } | CliError::Internal { .. } => None,
-            CliError::Read { path, .. } | CliError::Write { path, .. } => Some(path.clone()),
-            CliError::Malformed { location, .. } => Some(location.clone()),
-            CliError::WrongScene { plan, .. } => Some(plan.clone()),
-            CliError::Problem { scene, .. } => Some(scene.clone()),
+            Error::Scene { .. } | Error::Usage { .. } | Error::Internal { .. } => None,
+            Error::Read { path, .. } | Error::Write { path, .. } => Some(path.clone()),
+            Error::Malformed { location, .. } => Some(location.clone()),
+            Error::WrongScene { plan, .. } => Some(plan.clone()),
+            Error::Problem { scene, .. } => Some(scene.clone()),
         }
     }
 
     /// The detail: the underlying message.
     pub fn cause(&self) -> Option<String> {
         match self {
-            CliError::Scene { message, .. }
-            | CliError::Read { message, .. }
-            | CliError::Malformed { message, .. }
-            | CliError::Write { message, .. }
-            | CliError::Problem { message, .. }
-            | CliError::Internal { message } => Some(message.clone()),
-            CliError::WrongScene {
+            Error::Scene { message, .. }
+            | Error::Read { message, .. }
+            | Error::Malformed { message, .. }
+            | Error::Write { message, .. }
+            | Error::Problem { message, .. }
+            | Error::Internal { message } => Some(message.clone()),
+            Error::WrongScene {
                 plan_scene,
                 plan_digest,
                 given_scene,
@@ -181,37 +181,35 @@ impl CliError {
                 "plan: scene '{plan_scene}', digest {plan_digest}; given: scene \
                  '{given_scene}', digest {given_digest}"
             )),
-            CliError::Usage { .. } => None,
+            Error::Usage { .. } => None,
         }
     }
 
     /// How to fix it.
     pub fn fix(&self) -> String {
         match self {
-            CliError::Scene { .. } => {
-                "give a shipped scene name (`leadplan scenes` lists them) or \
+            Error::Scene { .. } => "give a shipped scene name (`leadplan scenes` lists them) or \
                  the path of a scene TOML file; see domains/README.md for the format"
-                    .to_string()
-            }
-            CliError::Read { .. } => "check that the path exists and is readable".to_string(),
-            CliError::Malformed { fix, .. } | CliError::Usage { fix, .. } => fix.clone(),
-            CliError::WrongScene { .. } => "validate against the scene the plan was solved on, or \
+                .to_string(),
+            Error::Read { .. } => "check that the path exists and is readable".to_string(),
+            Error::Malformed { fix, .. } | Error::Usage { fix, .. } => fix.clone(),
+            Error::WrongScene { .. } => "validate against the scene the plan was solved on, or \
                  solve this scene again with `leadplan solve <scene> --plan FILE`"
                 .to_string(),
-            CliError::Write { .. } => {
+            Error::Write { .. } => {
                 "check that the folder exists and is writable, or choose another path".to_string()
             }
-            CliError::Problem { .. } => "fix the scene's start or goal, or the planner settings \
+            Error::Problem { .. } => "fix the scene's start or goal, or the planner settings \
                  named above (see `leadplan solve --help`)"
                 .to_string(),
-            CliError::Internal { .. } => "this is a bug in leadplan: please report it with the \
+            Error::Internal { .. } => "this is a bug in leadplan: please report it with the \
                  command line that caused it"
                 .to_string(),
         }
     }
 }
 
-impl fmt::Display for CliError {
+impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "error: {}", self.what())?;
         if let Some(at) = self.location() {
@@ -230,4 +228,4 @@ impl fmt::Display for CliError {
     }
 }
 
-impl std::error::Error for CliError {}
+impl std::error::Error for Error {}

@@ -1,26 +1,21 @@
-//! The `leadplan` binary: parses the command line, runs the command, prints any error as
-//! one report (what, where, how to fix) and exits with the documented code: 0 solved /
-//! valid, 1 not solved / invalid, 2 bad input, 3 internal error.
+//! The `leadplan` binary: parses the command line, runs the command through the library
+//! ([`leadplan::run`]), prints any error as one report (what, where, how to fix) and exits
+//! with the documented code: 0 solved / valid, 1 not solved / invalid, 2 bad input,
+//! 3 internal error (a panic is caught and reported as one).
 
 use clap::Parser;
-use leadplan::{Cli, CliError, ExitCode};
+use leadplan::{Cli, Error, ExitCode};
 use std::io::Write;
 
 fn main() -> std::process::ExitCode {
-    // A panic is a bug: report it as an internal error, not as a backtrace dump.
+    // A panic is a bug: its location goes into the report, not a backtrace dump.
     std::panic::set_hook(Box::new(|info| {
-        let message = info
-            .payload()
-            .downcast_ref::<&str>()
-            .map(|s| (*s).to_string())
-            .or_else(|| info.payload().downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "unknown panic".to_string());
         let at = info
             .location()
             .map(|l| format!(" at {}:{}", l.file(), l.line()))
             .unwrap_or_default();
-        let e = CliError::Internal {
-            message: format!("panic{at}: {message}"),
+        let e = Error::Internal {
+            message: format!("panic{at}: {}", leadplan::panic::message(info.payload())),
         };
         let _ = writeln!(std::io::stderr(), "{e}");
     }));
@@ -36,19 +31,14 @@ fn main() -> std::process::ExitCode {
             });
         }
     };
-    let code = match std::panic::catch_unwind(|| {
-        // Lets the end-to-end tests check that a bug ends as exit code 3 with a report.
-        if std::env::var_os("LEADPLAN_TEST_PANIC").is_some() {
-            panic!("LEADPLAN_TEST_PANIC is set");
-        }
-        leadplan::run(cli)
-    }) {
-        Ok(Ok(code)) => code,
-        Ok(Err(e)) => {
+    let code = match leadplan::panic::catch(|| leadplan::run(cli)) {
+        Ok(code) => code,
+        // The hook has already reported a panic.
+        Err(Error::Internal { message }) if message.starts_with("panic: ") => ExitCode::Internal,
+        Err(e) => {
             let _ = writeln!(std::io::stderr(), "{e}");
             e.exit_code()
         }
-        Err(_) => ExitCode::Internal,
     };
     std::process::ExitCode::from(code.code())
 }

@@ -29,9 +29,9 @@
 //! printed by `solve`, not saved), so the same scene, planner, settings and seed write a
 //! byte-identical file. One configuration per line keeps it readable and diffable.
 
-use crate::error::CliError;
+use crate::error::Error;
 use crate::scene::LoadedScene;
-use multimodal_planner::{Mode, MultiModalPath, PathSegment, PlanReport, ValidatorConfig};
+use multimodal_planner::{Mode, MultiModalPath, PathSegment, PlanReport, Query, ValidatorConfig};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -63,6 +63,11 @@ pub struct PlanFile {
     pub validator: ValidatorConfig,
     /// The path (absent when unsolved).
     pub path: Option<Vec<SegmentRecord>>,
+    /// The start and goal solved for, when they are not the scene's own
+    /// ([`Setup::solve_query`](crate::Setup::solve_query)); absent (and not written) for
+    /// the scene's own query, so such files are those of earlier versions.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub query: Option<Query>,
 }
 
 /// The deterministic counts of a solve (no times: they would break byte identity).
@@ -113,7 +118,7 @@ impl PlanFile {
             planner: planner.to_string(),
             seed: report.seed,
             solved: report.solved(),
-            failure: report.failure.as_ref().map(ToString::to_string),
+            failure: report.failure().map(ToString::to_string),
             stats: StatsSummary {
                 iterations: s.iterations,
                 tree_nodes: s.tree_nodes,
@@ -124,7 +129,7 @@ impl PlanFile {
                 mode_changes: s.mode_changes,
             },
             validator,
-            path: report.path.as_ref().map(|p| {
+            path: report.path().map(|p| {
                 p.segments
                     .iter()
                     .map(|seg| SegmentRecord {
@@ -134,7 +139,15 @@ impl PlanFile {
                     })
                     .collect()
             }),
+            query: None,
         }
+    }
+
+    /// This plan with `query` recorded, unless it is the scene's own.
+    #[must_use]
+    pub fn with_query(mut self, query: &Query) -> Self {
+        self.query = (!query.is_default()).then(|| query.clone());
+        self
     }
 
     /// The file text: pretty JSON with one configuration per line, ending in a newline.
@@ -154,6 +167,9 @@ impl PlanFile {
         let _ = writeln!(o, "  \"failure\": {},", j(&self.failure));
         let _ = writeln!(o, "  \"stats\": {},", j(&self.stats));
         let _ = writeln!(o, "  \"validator\": {},", j(&self.validator));
+        if let Some(query) = &self.query {
+            let _ = writeln!(o, "  \"query\": {},", j(query));
+        }
         match &self.path {
             None => {
                 let _ = writeln!(o, "  \"path\": null");
@@ -185,8 +201,8 @@ impl PlanFile {
     }
 
     /// Parses plan-file text; `file` names it in errors.
-    pub fn parse(text: &str, file: &str) -> Result<Self, CliError> {
-        let plan: PlanFile = serde_json::from_str(text).map_err(|e| CliError::Malformed {
+    pub fn parse(text: &str, file: &str) -> Result<Self, Error> {
+        let plan: PlanFile = serde_json::from_str(text).map_err(|e| Error::Malformed {
             what: "plan file",
             location: if e.line() > 0 {
                 format!("{file}:{}:{}", e.line(), e.column())
@@ -197,7 +213,7 @@ impl PlanFile {
             fix: "give a file written by `leadplan solve <scene> --plan FILE`".to_string(),
         })?;
         if plan.format_version != FORMAT_VERSION {
-            return Err(CliError::Malformed {
+            return Err(Error::Malformed {
                 what: "plan file",
                 location: file.to_string(),
                 message: format!(
@@ -212,18 +228,17 @@ impl PlanFile {
     }
 
     /// Reads and parses the plan file at `path`.
-    pub fn read(path: &Path) -> Result<Self, CliError> {
-        let text =
-            std::fs::read_to_string(path).map_err(|e| CliError::read("plan file", path, &e))?;
+    pub fn read(path: &Path) -> Result<Self, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::read("plan file", path, &e))?;
         Self::parse(&text, &path.display().to_string())
     }
 
     /// Checks that this plan was made for `scene` (same name and file digest).
-    pub fn check_scene(&self, scene: &LoadedScene, file: &str) -> Result<(), CliError> {
+    pub fn check_scene(&self, scene: &LoadedScene, file: &str) -> Result<(), Error> {
         if self.scene == scene.name && self.scene_digest == scene.digest {
             Ok(())
         } else {
-            Err(CliError::WrongScene {
+            Err(Error::WrongScene {
                 plan: file.to_string(),
                 plan_scene: self.scene.clone(),
                 plan_digest: self.scene_digest.clone(),
@@ -239,7 +254,7 @@ impl PlanFile {
         &self,
         scene: &LoadedScene,
         file: &str,
-    ) -> Result<Option<MultiModalPath>, CliError> {
+    ) -> Result<Option<MultiModalPath>, Error> {
         let Some(segments) = &self.path else {
             return Ok(None);
         };
@@ -247,7 +262,7 @@ impl PlanFile {
         for (i, seg) in segments.iter().enumerate() {
             let family = scene
                 .family_id(&seg.family)
-                .ok_or_else(|| CliError::Malformed {
+                .ok_or_else(|| Error::Malformed {
                     what: "plan file",
                     location: format!("{file}: path segment {i}"),
                     message: format!(
@@ -291,6 +306,7 @@ mod tests {
             },
             validator: ValidatorConfig::default(),
             path,
+            query: None,
         }
     }
 

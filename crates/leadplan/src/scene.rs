@@ -2,7 +2,7 @@
 //! digest of its file), the shipped scene list, and the scene's drawable geometry turned
 //! into this crate's plain [`Item`]s so that the pictures never see a domain type.
 
-use crate::error::CliError;
+use crate::error::Error;
 use domains::{DrawRole, DrawShape, Scene};
 use multimodal_planner::{Mode, MultiModalProblem};
 use std::path::Path;
@@ -21,22 +21,18 @@ pub struct LoadedScene {
     pub digest: String,
 }
 
-/// The digest of a scene file: FNV-1a 64 over its bytes, as `fnv1a64:` and 16 hex digits.
+/// The digest of a scene file: FNV-1a 64 over its bytes ([`transition_graph::fnv1a64`]),
+/// as `fnv1a64:` and 16 hex digits.
 ///
 /// It guards against validating a plan against the wrong scene by accident, not against
-/// forgery, so a small stable hash written here is enough (no dependency).
+/// forgery, so a small stable hash is enough.
 pub fn digest(bytes: &[u8]) -> String {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        h ^= u64::from(*b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    format!("fnv1a64:{h:016x}")
+    format!("fnv1a64:{:016x}", transition_graph::fnv1a64(bytes))
 }
 
 /// Loads `arg`: a shipped scene name first, else a path to a scene TOML file.
-pub fn load(arg: &str) -> Result<LoadedScene, CliError> {
-    let err = |message: String, unknown: bool| CliError::Scene {
+pub fn load(arg: &str) -> Result<LoadedScene, Error> {
+    let err = |message: String, unknown: bool| Error::Scene {
         scene: arg.to_string(),
         message,
         unknown,
@@ -49,7 +45,7 @@ pub fn load(arg: &str) -> Result<LoadedScene, CliError> {
         )
     } else if Path::new(arg).exists() {
         let text = std::fs::read_to_string(arg)
-            .map_err(|e| CliError::read("scene file", Path::new(arg), &e))?;
+            .map_err(|e| Error::read("scene file", Path::new(arg), &e))?;
         (text, arg.to_string(), arg.to_string())
     } else {
         // Not shipped, no such file: the loader's own message lists the shipped names.
@@ -61,7 +57,20 @@ pub fn load(arg: &str) -> Result<LoadedScene, CliError> {
             ),
         });
     };
-    let scene = domains::parse_scene(&text, &file).map_err(|e| err(e.to_string(), false))?;
+    from_text(&text, &file, source).map_err(|e| match e {
+        Error::Scene { message, .. } => err(message, false),
+        other => other,
+    })
+}
+
+/// Parses scene text (TOML); `file` names it in errors and `source` says where it came from
+/// in reports.
+pub fn from_text(text: &str, file: &str, source: String) -> Result<LoadedScene, Error> {
+    let scene = domains::parse_scene(text, file).map_err(|e| Error::Scene {
+        scene: file.to_string(),
+        message: e.to_string(),
+        unknown: false,
+    })?;
     Ok(LoadedScene {
         name: scene.name().to_string(),
         digest: digest(text.as_bytes()),

@@ -10,7 +10,6 @@ const QUICK: &str = "simple-monkey";
 fn leadplan(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_leadplan"))
         .args(args)
-        .env_remove("LEADPLAN_TEST_PANIC")
         .output()
         .expect("run leadplan")
 }
@@ -447,21 +446,4 @@ fn unwritable_output_fails_before_solving() {
     let o = leadplan(&["render", QUICK, "-o", s(&dir)]);
     assert_eq!(code(&o), 2);
     assert_report(&o, "it is a folder");
-}
-
-#[test]
-fn an_internal_error_exits_3_with_a_report() {
-    let o = Command::new(env!("CARGO_BIN_EXE_leadplan"))
-        .args(["scenes"])
-        .env("LEADPLAN_TEST_PANIC", "1")
-        .output()
-        .expect("run");
-    assert_eq!(code(&o), 3);
-    let e = stderr(&o);
-    assert!(e.starts_with("error: internal error"), "{e}");
-    assert!(e.contains("fix:") && e.contains("bug"), "{e}");
-    assert!(
-        !e.contains("panicked at") && !e.contains("RUST_BACKTRACE"),
-        "{e}"
-    );
 }

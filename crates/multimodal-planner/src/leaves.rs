@@ -32,12 +32,20 @@ pub(crate) struct LeafPath {
     pub validity_checks: u64,
 }
 
-/// The roadmaps of all leaves planned on so far. Looked up by key; iterated only for
+/// The roadmaps of all leaves planned on so far (empty, with the default settings, by
+/// [`Default`]). Looked up by key; iterated only for
 /// order-independent totals, so hash order never reaches a run.
+#[derive(Debug)]
 pub(crate) struct LeafPlanners {
     roadmaps: HashMap<LeafKey, Prm>,
     prm: PrmConfig,
     samples: u64,
+}
+
+impl Default for LeafPlanners {
+    fn default() -> Self {
+        Self::new(&PlannerConfig::default())
+    }
 }
 
 impl LeafPlanners {
@@ -53,6 +61,11 @@ impl LeafPlanners {
             },
             samples: config.single_mode_samples,
         }
+    }
+
+    /// Whether `other` plans with the same settings (so its roadmaps may be reused here).
+    pub fn same_settings(&self, other: &LeafPlanners) -> bool {
+        self.prm == other.prm && self.samples == other.samples
     }
 
     pub fn len(&self) -> usize {

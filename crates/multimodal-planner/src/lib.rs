@@ -8,12 +8,14 @@
 #![doc = include_str!("../README.md")]
 
 mod config;
+mod experience;
 mod leaf;
 mod leaves;
 mod mode;
 mod planner;
 mod preflight;
 mod problem;
+mod query;
 mod report;
 pub mod toy;
 mod transition;
@@ -21,10 +23,12 @@ mod tree;
 mod validate;
 
 pub use config::{ConfigError, PlannerConfig};
+pub use experience::Experience;
 pub use lead_planner::StrategyKind;
 pub use leaf::{GenericLeaf, coparameter_of, leaf_of};
 pub use mode::{Goal, Mode, MultiModalPath, PathSegment};
 pub use planner::Planner;
 pub use problem::MultiModalProblem;
-pub use report::{PlanReport, ProblemError, SearchFailure, SearchStats};
+pub use query::{Query, QueryStart, WithQuery};
+pub use report::{PlanOutcome, PlanReport, ProblemError, SearchFailure, SearchStats};
 pub use validate::{PathLocation, ValidatorConfig, Violation, validate};

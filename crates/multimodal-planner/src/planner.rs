@@ -2,28 +2,35 @@
 //! lead strategy (Uniform, Dijkstra or Augmented).
 
 use crate::config::PlannerConfig;
+use crate::experience::Experience;
 use crate::leaf::{coparameter_of, leaf_of};
 use crate::leaves::LeafPlanners;
-use crate::mode::MultiModalPath;
+use crate::mode::{Mode, MultiModalPath};
 use crate::preflight::check_problem;
 use crate::problem::MultiModalProblem;
-use crate::report::{PlanReport, ProblemError, SearchFailure, SearchStats};
+use crate::report::{PlanOutcome, PlanReport, ProblemError, SearchFailure, SearchStats};
 use crate::transition::{
-    ThetaSource, TransitionRequest, TransitionSettings, TransitionWork, sample_transition,
+    ThetaSource, Transition, TransitionRequest, TransitionSettings, TransitionWork,
+    sample_transition,
 };
 use crate::tree::{NodeEnd, SearchTree};
 use crate::validate::{ValidatorConfig, validate};
-use constraint_manifold::{ProjectionConfig, Projector};
-use lead_planner::{LeadError, LeadStrategy, StrategyKind, Target, build_strategy};
+use constraint_manifold::{Constraint, ProjectionConfig, Projector};
+use lead_planner::{
+    Lead, LeadError, LeadStep, LeadStrategy, StrategyKind, Target, build_strategy,
+    strategy_with_weights,
+};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use single_mode_planner::Space;
 use std::time::{Duration, Instant};
-use transition_graph::{CellIndex, FamilyId, Outcome, TransitionGraph};
+use transition_graph::{CellIndex, FamilyId, Outcome, TransitionGraph, TransitionWeights};
 
 /// The multi-modal planner for one problem: checks the problem once, then solves it for
 /// any number of seeds. Each [`solve`](Self::solve) starts from scratch (fresh tree, fresh
-/// weights, fresh roadmaps), so the same seed always gives the same run.
+/// weights, fresh roadmaps), so the same seed always gives the same run;
+/// [`solve_with_experience`](Self::solve_with_experience) keeps weights and roadmaps
+/// between queries.
 pub struct Planner<'p, P: MultiModalProblem + ?Sized> {
     problem: &'p P,
     graph: TransitionGraph,
@@ -94,67 +101,104 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
         &self.graph
     }
 
-    /// Solves with a fresh strategy of the planner's kind, seeded with `seed`.
+    /// Solves from scratch (fresh tree, fresh weights, fresh roadmaps) with a strategy of
+    /// the planner's kind, seeded with `seed`: the same seed replays the same run.
     pub fn solve(&self, seed: u64) -> PlanReport {
         match build_strategy(self.kind, &self.graph, self.config.weights) {
             Ok(mut s) => self.solve_with(seed, s.as_mut()),
-            Err(e) => PlanReport {
-                path: None,
-                failure: Some(SearchFailure::Internal(e.to_string())),
-                stats: SearchStats::default(),
-                weights: None,
-                seed,
-            },
+            Err(e) => PlanReport::failed(SearchFailure::Internal(e.to_string()), seed),
         }
     }
 
     /// Solves with the given strategy (which keeps what it learns: pass one that was used
-    /// before to start from its weights).
+    /// before to start from its weights) and fresh roadmaps.
     pub fn solve_with(&self, seed: u64, strategy: &mut dyn LeadStrategy) -> PlanReport {
-        let mut run = Run::new(self, seed);
+        let mut leaves = LeafPlanners::new(&self.config);
+        self.run(seed, strategy, &mut leaves)
+    }
+
+    /// Solves on top of `experience`: its learnt weights and the roadmaps of every leaf it
+    /// planned on, which this solve extends. Use one experience for several queries (other
+    /// seeds, or other starts and goals of the same scene through
+    /// [`WithQuery`](crate::WithQuery)); a fresh one ([`Planner::experience`]) replays
+    /// [`solve`](Self::solve) bit for bit.
+    ///
+    /// # Errors
+    /// [`ProblemError::Experience`] when the experience was made for another strategy,
+    /// graph or single-mode settings.
+    pub fn solve_with_experience(
+        &self,
+        seed: u64,
+        experience: &mut Experience,
+    ) -> Result<PlanReport, ProblemError> {
+        experience.check_fits(self.kind, &self.graph, &LeafPlanners::new(&self.config))?;
+        let report = experience.run_query(|strategy, leaves| self.run(seed, strategy, leaves));
+        Ok(report)
+    }
+
+    /// A fresh experience for this planner: base weights, no roadmaps.
+    ///
+    /// # Errors
+    /// [`ProblemError::Strategy`] when the strategy cannot be built.
+    pub fn experience(&self) -> Result<Experience, ProblemError> {
+        let strategy = build_strategy(self.kind, &self.graph, self.config.weights)
+            .map_err(|e| ProblemError::Strategy(e.to_string()))?;
+        Ok(Experience::new(strategy, LeafPlanners::new(&self.config)))
+    }
+
+    /// An experience that starts from `prior` (weights learnt before, e.g. loaded from a
+    /// saved file) and no roadmaps.
+    ///
+    /// # Errors
+    /// [`ProblemError::Experience`] when the weights do not fit this planner's graph or
+    /// strategy (Uniform learns no weights).
+    pub fn experience_from_prior(
+        &self,
+        prior: TransitionWeights,
+    ) -> Result<Experience, ProblemError> {
+        let strategy = strategy_with_weights(self.kind, &self.graph, prior)
+            .map_err(|e| ProblemError::Experience(format!("the prior weights: {e}")))?;
+        Ok(Experience::new(strategy, LeafPlanners::new(&self.config)))
+    }
+
+    /// One search with `strategy` and `leaves`, then the planner's own validation of the
+    /// path it found.
+    fn run(
+        &self,
+        seed: u64,
+        strategy: &mut dyn LeadStrategy,
+        leaves: &mut LeafPlanners,
+    ) -> PlanReport {
+        let mut run = Run::new(self, seed, std::mem::take(leaves));
         let outcome = run.search(strategy);
-        let mut stats = run.stats;
-        stats.projections = run.projector.stats().projections;
-        stats.newton_steps = run.projector.stats().newton_steps;
-        stats.roadmaps = run.leaves.len() as u64;
-        stats.roadmap_nodes = run.leaves.total_nodes() as u64;
-        stats.tree_nodes = run.tree.len() as u64;
-        stats.total_time = run.started.elapsed();
-        let weights = strategy.weights().cloned();
-        match outcome {
-            Ok(path) => {
-                stats.mode_changes = path.mode_changes() as u64;
-                // The planner's own guarantee, checked independently before returning.
-                if let Err(v) = validate(
-                    self.problem,
-                    &path,
-                    &ValidatorConfig::for_planner(&self.config),
-                ) {
-                    return PlanReport {
-                        path: None,
-                        failure: Some(SearchFailure::Internal(format!(
-                            "planned path failed validation: {v}"
-                        ))),
-                        stats,
-                        weights,
-                        seed,
-                    };
-                }
-                PlanReport {
-                    path: Some(path),
-                    failure: None,
-                    stats,
-                    weights,
-                    seed,
-                }
-            }
-            Err(failure) => PlanReport {
-                path: None,
-                failure: Some(failure),
-                stats,
-                weights,
-                seed,
-            },
+        let stats = run.finish_stats();
+        *leaves = run.leaves;
+        let outcome = match outcome {
+            Ok(path) => self.self_validated(path),
+            Err(failure) => PlanOutcome::Failed(failure),
+        };
+        let mut stats = stats;
+        if let PlanOutcome::Solved(path) = &outcome {
+            stats.mode_changes = path.mode_changes() as u64;
+        }
+        PlanReport {
+            outcome,
+            stats,
+            weights: strategy.weights().cloned(),
+            seed,
+        }
+    }
+
+    /// The planner's own guarantee: a found path is checked independently before it is
+    /// returned, and a rejected one keeps the validator's typed [`Violation`](crate::Violation).
+    fn self_validated(&self, path: MultiModalPath) -> PlanOutcome {
+        match validate(
+            self.problem,
+            &path,
+            &ValidatorConfig::for_planner(&self.config),
+        ) {
+            Ok(()) => PlanOutcome::Solved(path),
+            Err(violation) => PlanOutcome::Failed(SearchFailure::InvalidPlan { violation }),
         }
     }
 }
@@ -185,8 +229,16 @@ struct Run<'a, 'p, P: MultiModalProblem + ?Sized> {
     deadline: Option<Instant>,
 }
 
+/// How following one lead step ended.
+enum StepEnd {
+    /// A new tree node (its index).
+    Reached(usize),
+    /// The step failed (recorded with the strategy); the lead stops here.
+    Failed,
+}
+
 impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
-    fn new(planner: &'a Planner<'p, P>, seed: u64) -> Self {
+    fn new(planner: &'a Planner<'p, P>, seed: u64, leaves: LeafPlanners) -> Self {
         let c = &planner.config;
         let projector = planner.projector.clone();
         let started = Instant::now();
@@ -199,11 +251,23 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
                 problem.start_configuration().to_vec(),
                 problem.start_mode().clone(),
             ),
-            leaves: LeafPlanners::new(c),
+            leaves,
             stats: SearchStats::default(),
             started,
             deadline: c.time_limit_s.map(|s| started + Duration::from_secs_f64(s)),
         }
+    }
+
+    /// The run's statistics with the totals that are read off its parts at the end.
+    fn finish_stats(&mut self) -> SearchStats {
+        let mut stats = std::mem::take(&mut self.stats);
+        stats.projections = self.projector.stats().projections;
+        stats.newton_steps = self.projector.stats().newton_steps;
+        stats.roadmaps = self.leaves.len() as u64;
+        stats.roadmap_nodes = self.leaves.total_nodes() as u64;
+        stats.tree_nodes = self.tree.len() as u64;
+        stats.total_time = self.started.elapsed();
+        stats
     }
 
     fn out_of_time(&self) -> bool {
@@ -237,44 +301,17 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
     /// Step 1 of an iteration: the goal with probability goal_bias, else a random family
     /// and co-parameter; always a configuration to select the nearest node by.
     fn sample_destination(&mut self) -> Destination {
+        if self.rng.random::<f64>() < self.planner.config.goal_bias {
+            return self.sample_goal_destination();
+        }
         let problem = self.planner.problem;
         let graph = &self.planner.graph;
-        let bounds = problem.bounds();
-        let mut q = vec![0.0; bounds.dim()];
-        if self.rng.random::<f64>() < self.planner.config.goal_bias {
-            let goal = problem.goal();
-            let theta = match &goal.configuration {
-                Some(gq) => {
-                    q.copy_from_slice(gq);
-                    coparameter_of(problem, goal.family, gq)
-                }
-                None => {
-                    bounds.sample_uniform(&mut self.rng, &mut q);
-                    goal.theta_lower
-                        .iter()
-                        .zip(&goal.theta_upper)
-                        .map(|(l, u)| {
-                            if l < u {
-                                self.rng.random_range(*l..=*u)
-                            } else {
-                                *l
-                            }
-                        })
-                        .collect()
-                }
-            };
-            return Destination {
-                is_goal: true,
-                family: goal.family,
-                theta,
-                q,
-            };
-        }
+        let mut q = vec![0.0; problem.bounds().dim()];
         let count = graph.family_count() as u32;
         let family = FamilyId(self.rng.random_range(0..count));
         let d = graph.family(family).map(|f| f.dim()).unwrap_or(0);
         let theta = (0..d).map(|_| self.rng.random::<f64>()).collect();
-        bounds.sample_uniform(&mut self.rng, &mut q);
+        problem.bounds().sample_uniform(&mut self.rng, &mut q);
         Destination {
             is_goal: false,
             family,
@@ -283,152 +320,68 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         }
     }
 
-    /// Steps 3-5: ask for a lead from `node` and follow it.
+    /// The goal as a destination: its configuration and leaf when it has one, else a
+    /// random configuration and a co-parameter uniform in the goal box.
+    fn sample_goal_destination(&mut self) -> Destination {
+        let problem = self.planner.problem;
+        let goal = problem.goal();
+        let mut q = vec![0.0; problem.bounds().dim()];
+        let theta = match &goal.configuration {
+            Some(gq) => {
+                q.copy_from_slice(gq);
+                coparameter_of(problem, goal.family, gq)
+            }
+            None => {
+                problem.bounds().sample_uniform(&mut self.rng, &mut q);
+                goal.theta_lower
+                    .iter()
+                    .zip(&goal.theta_upper)
+                    .map(|(l, u)| {
+                        if l < u {
+                            self.rng.random_range(*l..=*u)
+                        } else {
+                            *l
+                        }
+                    })
+                    .collect()
+            }
+        };
+        Destination {
+            is_goal: true,
+            family: goal.family,
+            theta,
+            q,
+        }
+    }
+
+    /// Steps 3-5: ask for a lead from `node` and follow it step by step until a step
+    /// fails, the lead ends, or a node reaches the goal.
     fn expand(
         &mut self,
         node: usize,
         dest: &Destination,
         strategy: &mut dyn LeadStrategy,
     ) -> Result<Option<MultiModalPath>, SearchFailure> {
-        let graph = &self.planner.graph;
-        let problem = self.planner.problem;
-        let cfg = &self.planner.config;
-        let t0 = Instant::now();
-        self.stats.lead_queries += 1;
-        let from = self.tree.node(node);
-        let lead = strategy.lead(
-            graph,
-            from.mode.family,
-            &from.mode.theta,
-            dest.family,
-            Target::Theta(&dest.theta),
-            &mut self.rng,
-        );
-        self.stats.lead_time += t0.elapsed();
-        let lead = match lead {
-            Ok(l) => l,
-            Err(e) if e.is_no_lead() => {
-                self.stats.no_leads += 1;
-                return Ok(None);
-            }
-            Err(e) => return Err(internal(e)),
+        let Some(lead) = self.ask_lead(node, dest, strategy)? else {
+            return Ok(None);
         };
+        let cfg = &self.planner.config;
         let limit = if cfg.max_lead_steps == 0 {
             usize::MAX
         } else {
             cfg.max_lead_steps
         };
-        let settings = TransitionSettings {
-            attempts: cfg.transition_attempts,
-            near_probability: cfg.transition_near_probability,
-            near_radius: cfg.transition_near_radius,
-        };
-        let mut current = node;
         let last = lead.steps.len().min(limit).saturating_sub(1);
+        let mut current = node;
         for (k, step) in lead.steps.iter().take(limit).enumerate() {
             if self.out_of_time() {
                 break;
             }
-            // Only the configuration and mode: the node's path from its parent stays put.
-            let from = self.tree.node(current).endpoint();
-            let Some(theta_source) = ThetaSource::for_step(
-                problem,
-                graph,
-                step.family,
-                step.cell,
-                dest.is_goal && k == last,
-            ) else {
-                return Err(SearchFailure::Internal(format!(
-                    "lead step into unknown family {}",
-                    step.family
-                )));
-            };
-            let Some(from_leaf) = leaf_of(problem, &from.mode) else {
-                return Err(SearchFailure::Internal(
-                    "node mode has a malformed co-parameter".into(),
-                ));
-            };
-            // Transition sampling (§3.3).
-            let t1 = Instant::now();
-            self.stats.transitions_attempted += 1;
-            let mut work = TransitionWork::default();
-            let request = TransitionRequest {
-                from_q: &from.q,
-                from_mode: &from.mode,
-                to_family: step.family,
-                theta: theta_source,
-            };
-            let found = sample_transition(
-                problem,
-                from_leaf.as_ref(),
-                &request,
-                &settings,
-                &mut self.projector,
-                &mut self.rng,
-                &mut work,
-            );
-            self.stats.transition_samples += work.attempts;
-            self.stats.validity_checks += work.validity_checks;
-            self.stats.transition_time += t1.elapsed();
-            let Some(transition) = found else {
-                record(
-                    strategy,
-                    graph,
-                    &from,
-                    step.family,
-                    step.cell,
-                    Outcome::NoTransition,
-                )?;
-                return Ok(None);
-            };
-            self.stats.transitions_found += 1;
-            let to_cell = match step.cell {
-                Some(c) => Some(c),
-                None => graph.cell_of(step.family, &transition.mode.theta).ok(),
-            };
-            // Single-mode planning on the current leaf (§3.6 step 4).
-            let t2 = Instant::now();
-            self.stats.single_mode_attempted += 1;
-            let planned = self.leaves.plan(
-                problem,
-                &self.planner.space,
-                &from.mode,
-                from_leaf.as_ref(),
-                &from.q,
-                &transition.q,
-                &mut self.projector,
-                &mut self.rng,
-                self.deadline,
-            );
-            self.stats.single_mode_time += t2.elapsed();
-            let path = match planned {
-                Ok(p) => {
-                    self.stats.validity_checks += p.validity_checks;
-                    p.states
-                }
-                Err(checks) => {
-                    self.stats.validity_checks += checks;
-                    record(
-                        strategy,
-                        graph,
-                        &from,
-                        step.family,
-                        to_cell,
-                        Outcome::PlanningFailed,
-                    )?;
-                    return Ok(None);
-                }
-            };
-            self.stats.single_mode_succeeded += 1;
-            record(
-                strategy,
-                graph,
-                &from,
-                step.family,
-                to_cell,
-                Outcome::Success,
-            )?;
-            current = self.tree.add(current, transition.q, transition.mode, path);
+            let aims_at_goal = dest.is_goal && k == last;
+            match self.follow_step(current, step, aims_at_goal, strategy)? {
+                StepEnd::Reached(next) => current = next,
+                StepEnd::Failed => return Ok(None),
+            }
             if let Some(path) = self.try_finish(current) {
                 return Ok(Some(path));
             }
@@ -436,8 +389,179 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         Ok(None)
     }
 
-    /// If node `i` is in the goal, the path to it (planning the last stretch to the goal
-    /// configuration on its leaf when one is given).
+    /// Step 3: the strategy's lead from `node`'s mode to the destination; `None` when the
+    /// destination is unreachable from there.
+    fn ask_lead(
+        &mut self,
+        node: usize,
+        dest: &Destination,
+        strategy: &mut dyn LeadStrategy,
+    ) -> Result<Option<Lead>, SearchFailure> {
+        let started = Instant::now();
+        self.stats.lead_queries += 1;
+        let from = &self.tree.node(node).mode;
+        let lead = strategy.lead(
+            &self.planner.graph,
+            from.family,
+            &from.theta,
+            dest.family,
+            Target::Theta(&dest.theta),
+            &mut self.rng,
+        );
+        self.stats.lead_time += started.elapsed();
+        match lead {
+            Ok(l) => Ok(Some(l)),
+            Err(e) if e.is_no_lead() => {
+                self.stats.no_leads += 1;
+                Ok(None)
+            }
+            Err(e) => Err(internal(e)),
+        }
+    }
+
+    /// Step 4 for one lead step from tree node `current`: sample a transition into the
+    /// step's family, plan to it on the current leaf, record the outcome with the strategy
+    /// (3 / 5 / 10) and add the new node.
+    fn follow_step(
+        &mut self,
+        current: usize,
+        step: &LeadStep,
+        aims_at_goal: bool,
+        strategy: &mut dyn LeadStrategy,
+    ) -> Result<StepEnd, SearchFailure> {
+        let problem = self.planner.problem;
+        let graph = &self.planner.graph;
+        // Only the configuration and mode: the node's path from its parent stays put.
+        let from = self.tree.node(current).endpoint();
+        let Some(theta_source) =
+            ThetaSource::for_step(problem, graph, step.family, step.cell, aims_at_goal)
+        else {
+            return Err(SearchFailure::Internal(format!(
+                "lead step into unknown family {}",
+                step.family
+            )));
+        };
+        let Some(from_leaf) = leaf_of(problem, &from.mode) else {
+            return Err(SearchFailure::Internal(
+                "node mode has a malformed co-parameter".into(),
+            ));
+        };
+        let request = TransitionRequest {
+            from_q: &from.q,
+            from_mode: &from.mode,
+            to_family: step.family,
+            theta: theta_source,
+        };
+        let Some(transition) = self.find_transition(from_leaf.as_ref(), &request) else {
+            record(
+                strategy,
+                graph,
+                &from,
+                step.family,
+                step.cell,
+                Outcome::NoTransition,
+            )?;
+            return Ok(StepEnd::Failed);
+        };
+        let to_cell = match step.cell {
+            Some(c) => Some(c),
+            None => graph.cell_of(step.family, &transition.mode.theta).ok(),
+        };
+        let Some(path) = self.plan_on_leaf(&from.mode, from_leaf.as_ref(), &from.q, &transition.q)
+        else {
+            record(
+                strategy,
+                graph,
+                &from,
+                step.family,
+                to_cell,
+                Outcome::PlanningFailed,
+            )?;
+            return Ok(StepEnd::Failed);
+        };
+        record(
+            strategy,
+            graph,
+            &from,
+            step.family,
+            to_cell,
+            Outcome::Success,
+        )?;
+        let next = self.tree.add(current, transition.q, transition.mode, path);
+        Ok(StepEnd::Reached(next))
+    }
+
+    /// Transition sampling (paper §3.3), timed and counted.
+    fn find_transition(
+        &mut self,
+        from_leaf: &dyn Constraint,
+        request: &TransitionRequest<'_>,
+    ) -> Option<Transition> {
+        let cfg = &self.planner.config;
+        let settings = TransitionSettings {
+            attempts: cfg.transition_attempts,
+            near_probability: cfg.transition_near_probability,
+            near_radius: cfg.transition_near_radius,
+        };
+        let started = Instant::now();
+        self.stats.transitions_attempted += 1;
+        let mut work = TransitionWork::default();
+        let found = sample_transition(
+            self.planner.problem,
+            from_leaf,
+            request,
+            &settings,
+            &mut self.projector,
+            &mut self.rng,
+            &mut work,
+        );
+        self.stats.transition_samples += work.attempts;
+        self.stats.validity_checks += work.validity_checks;
+        self.stats.transition_time += started.elapsed();
+        if found.is_some() {
+            self.stats.transitions_found += 1;
+        }
+        found
+    }
+
+    /// Single-mode planning on the leaf of `mode` from `start` to `goal` with that leaf's
+    /// persistent planner, timed and counted; `None` when it fails within its budget.
+    fn plan_on_leaf(
+        &mut self,
+        mode: &Mode,
+        leaf: &dyn Constraint,
+        start: &[f64],
+        goal: &[f64],
+    ) -> Option<Vec<Vec<f64>>> {
+        let started = Instant::now();
+        self.stats.single_mode_attempted += 1;
+        let planned = self.leaves.plan(
+            self.planner.problem,
+            &self.planner.space,
+            mode,
+            leaf,
+            start,
+            goal,
+            &mut self.projector,
+            &mut self.rng,
+            self.deadline,
+        );
+        self.stats.single_mode_time += started.elapsed();
+        match planned {
+            Ok(p) => {
+                self.stats.validity_checks += p.validity_checks;
+                self.stats.single_mode_succeeded += 1;
+                Some(p.states)
+            }
+            Err(checks) => {
+                self.stats.validity_checks += checks;
+                None
+            }
+        }
+    }
+
+    /// Step 5: if node `i` is in the goal, the path to it (planning the last stretch to the
+    /// goal configuration on its leaf when one is given).
     fn try_finish(&mut self, i: usize) -> Option<MultiModalPath> {
         let problem = self.planner.problem;
         let goal = problem.goal();
@@ -457,31 +581,8 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             return None;
         }
         let leaf = leaf_of(problem, &node.mode)?;
-        self.stats.single_mode_attempted += 1;
-        let t = Instant::now();
-        let planned = self.leaves.plan(
-            problem,
-            &self.planner.space,
-            &node.mode,
-            leaf.as_ref(),
-            &node.q,
-            gq,
-            &mut self.projector,
-            &mut self.rng,
-            self.deadline,
-        );
-        self.stats.single_mode_time += t.elapsed();
-        match planned {
-            Ok(p) => {
-                self.stats.validity_checks += p.validity_checks;
-                self.stats.single_mode_succeeded += 1;
-                Some(self.tree.path_to(i, p.states))
-            }
-            Err(checks) => {
-                self.stats.validity_checks += checks;
-                None
-            }
-        }
+        let tail = self.plan_on_leaf(&node.mode, leaf.as_ref(), &node.q, gq)?;
+        Some(self.tree.path_to(i, tail))
     }
 }
 

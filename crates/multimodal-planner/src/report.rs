@@ -1,7 +1,9 @@
-//! What a solve returns: the [`PlanReport`] with the path or the reason for failure, and
-//! the [`SearchStats`] of the run; and the [`ProblemError`]s found before search starts.
+//! What a solve returns: the [`PlanReport`] with its [`PlanOutcome`] (the path, or the
+//! reason there is none) and the [`SearchStats`] of the run; and the [`ProblemError`]s
+//! found before search starts.
 
 use crate::mode::MultiModalPath;
+use crate::validate::Violation;
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
 use thiserror::Error;
@@ -70,16 +72,38 @@ pub enum SearchFailure {
     /// The discrete layer reported an inconsistency (a bug, not a property of the problem).
     #[error("internal error in the discrete layer: {0}")]
     Internal(String),
+    /// The planner found a path that its own independent validator rejected (a bug in the
+    /// planner or an inconsistent problem, never a property of the scene).
+    #[error("planned path failed validation: {violation}")]
+    InvalidPlan {
+        /// What the validator found.
+        violation: Violation,
+    },
+}
+
+impl SearchFailure {
+    /// Whether this failure is a bug (internal error or a self-rejected plan) rather than
+    /// a budget running out.
+    pub fn is_internal(&self) -> bool {
+        matches!(self, Self::Internal(_) | Self::InvalidPlan { .. })
+    }
+}
+
+/// How a solve ended: with a validated path or with the reason there is none.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PlanOutcome {
+    /// A path that passed [`validate`](crate::validate) with the planner's own validator
+    /// config before being returned.
+    Solved(MultiModalPath),
+    /// Why there is no path.
+    Failed(SearchFailure),
 }
 
 /// The outcome of one solve.
 #[derive(Debug, Clone)]
 pub struct PlanReport {
-    /// The path, when solved; it passed [`validate`](crate::validate) with the planner's
-    /// own validator config before being returned.
-    pub path: Option<MultiModalPath>,
-    /// Why there is no path.
-    pub failure: Option<SearchFailure>,
+    /// The validated path, or why there is none.
+    pub outcome: PlanOutcome,
     /// Work and time.
     pub stats: SearchStats,
     /// The learnt transition weights at the end (None for Uniform).
@@ -91,7 +115,33 @@ pub struct PlanReport {
 impl PlanReport {
     /// Whether a path was found.
     pub fn solved(&self) -> bool {
-        self.path.is_some()
+        matches!(self.outcome, PlanOutcome::Solved(_))
+    }
+
+    /// The report of a solve that failed before any work (empty stats, no weights).
+    pub fn failed(failure: SearchFailure, seed: u64) -> Self {
+        Self {
+            outcome: PlanOutcome::Failed(failure),
+            stats: SearchStats::default(),
+            weights: None,
+            seed,
+        }
+    }
+
+    /// The path, when solved.
+    pub fn path(&self) -> Option<&MultiModalPath> {
+        match &self.outcome {
+            PlanOutcome::Solved(path) => Some(path),
+            PlanOutcome::Failed(_) => None,
+        }
+    }
+
+    /// Why there is no path, when unsolved.
+    pub fn failure(&self) -> Option<&SearchFailure> {
+        match &self.outcome {
+            PlanOutcome::Solved(_) => None,
+            PlanOutcome::Failed(failure) => Some(failure),
+        }
     }
 }
 
@@ -142,4 +192,8 @@ pub enum ProblemError {
     /// The lead strategy could not be built.
     #[error("lead strategy: {0}")]
     Strategy(String),
+    /// Kept experience (or a prior) does not fit this planner: another graph, strategy or
+    /// single-mode settings.
+    #[error("experience: {0}")]
+    Experience(String),
 }

@@ -13,7 +13,8 @@ use petgraph::graph::{DiGraph, NodeIndex};
 use rand::Rng;
 
 use crate::{
-    CellGrid, CellIndex, DEFAULT_CELLS_PER_DIM, EdgeId, FamilyId, GraphError, GridError, ModeFamily,
+    CellGrid, CellIndex, DEFAULT_CELLS_PER_DIM, EdgeId, FamilyId, Fnv1a64, GraphError, GridError,
+    ModeFamily,
 };
 
 /// The mode transition graph: families and the directed edges between them.
@@ -34,14 +35,8 @@ impl Default for TransitionGraph {
     }
 }
 
-const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
-const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
-
 fn mix(hash: u64, value: u64) -> u64 {
-    value
-        .to_le_bytes()
-        .iter()
-        .fold(hash, |h, &b| (h ^ u64::from(b)).wrapping_mul(FNV_PRIME))
+    Fnv1a64::resume(hash).write_u64(value).finish()
 }
 
 impl TransitionGraph {
@@ -56,7 +51,7 @@ impl TransitionGraph {
             out: Vec::new(),
             endpoints: Vec::new(),
             default_cells_per_dim: DEFAULT_CELLS_PER_DIM,
-            shape: FNV_OFFSET,
+            shape: Fnv1a64::OFFSET,
         }
     }
 

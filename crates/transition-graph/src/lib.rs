@@ -13,6 +13,7 @@
 //! - [`error`]: the error types.
 
 pub mod config;
+pub mod digest;
 mod dropoff;
 pub mod error;
 pub mod family;
@@ -25,6 +26,7 @@ pub mod persist;
 pub mod weights;
 
 pub use config::{DEFAULT_CELLS_PER_DIM, WeightConfig};
+pub use digest::{Fnv1a64, fnv1a64};
 pub use error::{ConfigError, GraphError, GridError, LoadError, WeightError};
 pub use family::ModeFamily;
 pub use graph::TransitionGraph;

@@ -1,9 +1,9 @@
 //! `leadplan scenes`: the shipped scenes, one line each.
 
-use crate::error::{CliError, ExitCode};
+use crate::error::{Error, ExitCode};
 
 /// Lists the shipped scenes.
-pub fn run() -> Result<ExitCode, CliError> {
+pub fn run() -> Result<ExitCode, Error> {
     let scenes = crate::scene::shipped();
     let width = scenes.iter().map(|(n, _)| n.len()).max().unwrap_or(0);
     let mut out = String::new();

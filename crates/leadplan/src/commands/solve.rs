@@ -1,24 +1,85 @@
-//! `leadplan solve`: solve a scene, print the report, write what was asked, and exit 0
-//! only when solved.
+//! `leadplan solve`: solve a scene through [`Setup`], print the report, write what was
+//! asked, and exit 0 only when solved.
 
-use super::{check_writable, print, read_config, write_output};
-use crate::cli::{PlannerChoice, SolveArgs};
-use crate::error::{CliError, ExitCode};
-use crate::plan_file::PlanFile;
-use multimodal_planner::{Planner, PlannerConfig, SearchFailure, ValidatorConfig};
-use std::time::Instant;
+use super::{check_writable, print, write_output};
+use crate::cli::SolveArgs;
+use crate::error::{Error, ExitCode};
+use crate::setup::Setup;
+use multimodal_planner::StrategyKind;
 
 /// Runs `leadplan solve`.
-pub fn run(args: &SolveArgs) -> Result<ExitCode, CliError> {
-    if args.weights.is_some() && args.planner == PlannerChoice::Uniform {
-        return Err(CliError::Usage {
-            message: "--weights needs a planner that learns weights".to_string(),
-            fix: "use --planner augmented or --planner dijkstra, or drop --weights".to_string(),
+pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
+    check_arguments(args)?;
+    let mut setup = Setup::new(&args.scene)?;
+    if let Some(p) = &args.config {
+        setup.read_config(p)?;
+    }
+    if let Some(t) = args.time_limit {
+        setup.set_time_limit(t)?;
+    }
+    setup.set_strategy(args.planner);
+    if let Some(p) = &args.prior {
+        setup.load_prior(p)?;
+    }
+    let label = format!(
+        "solving {} ({}, seed {})",
+        setup.name(),
+        args.planner,
+        args.seed
+    );
+    let solution =
+        crate::progress::with_progress(args.progress, &label, || setup.solve(args.seed))?;
+    print(&crate::report::solve_report(
+        &solution.plan,
+        &setup.scene().source,
+        solution.time,
+        setup.scene().min_transitions(),
+    ));
+    let mut wrote = Vec::new();
+    if let Some(p) = &args.plan {
+        write_output("plan file", p, &solution.plan.to_json())?;
+        wrote.push(p.display().to_string());
+    }
+    if let Some(p) = &args.svg {
+        write_output("SVG picture", p, &setup.svg(Some(&solution.plan)))?;
+        wrote.push(p.display().to_string());
+    }
+    if let Some(p) = &args.html {
+        write_output("HTML page", p, &setup.html(&solution.plan))?;
+        wrote.push(p.display().to_string());
+    }
+    if let Some(p) = &args.weights {
+        write_output("weights file", p, &setup.weights_json(&solution)?)?;
+        wrote.push(p.display().to_string());
+    }
+    if !wrote.is_empty() {
+        print(&format!("wrote        {}\n", wrote.join(", ")));
+    }
+    Ok(if solution.solved() {
+        ExitCode::Success
+    } else {
+        ExitCode::Failure
+    })
+}
+
+/// The checks that need no work: arguments that do not fit together, a bad time limit,
+/// outputs that cannot be written.
+fn check_arguments(args: &SolveArgs) -> Result<(), Error> {
+    let learns = args.planner != StrategyKind::Uniform;
+    if !learns && (args.weights.is_some() || args.prior.is_some()) {
+        let flag = if args.weights.is_some() {
+            "--weights"
+        } else {
+            "--prior"
+        };
+        return Err(Error::Usage {
+            message: format!("{flag} needs a planner that learns weights"),
+            fix: format!("use --planner augmented or --planner dijkstra, or drop {flag}"),
         });
     }
     if let Some(t) = args.time_limit {
         if !(t.is_finite() && t > 0.0) {
-            return Err(CliError::Usage {
+            return Err(Error::Usage {
                 message: format!("--time-limit must be a positive number of seconds, got {t}"),
                 fix: "e.g. --time-limit 30".to_string(),
             });
@@ -35,69 +96,5 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, CliError> {
             check_writable(what, p)?;
         }
     }
-    let scene = crate::scene::load(&args.scene)?;
-    let mut config = match &args.config {
-        Some(p) => read_config(p)?,
-        None => PlannerConfig::default(),
-    };
-    if let Some(t) = args.time_limit {
-        config.time_limit_s = Some(t);
-    }
-    let kind = args.planner.kind();
-    let planner = Planner::new(&scene.scene, config, kind).map_err(|e| CliError::Problem {
-        scene: scene.name.clone(),
-        message: e.to_string(),
-    })?;
-    let label = format!("solving {} ({}, seed {})", scene.name, kind, args.seed);
-    let started = Instant::now();
-    let report = crate::progress::with_progress(args.progress, &label, || planner.solve(args.seed));
-    let time = started.elapsed();
-    let validator = ValidatorConfig::for_planner(planner.config());
-    let plan = PlanFile::from_report(&scene, kind.name(), &report, validator);
-    print(&crate::report::solve_report(
-        &plan,
-        &scene.source,
-        time,
-        scene.min_transitions(),
-    ));
-    if let Some(SearchFailure::Internal(message)) = &report.failure {
-        return Err(CliError::Internal {
-            message: message.clone(),
-        });
-    }
-    let mut wrote = Vec::new();
-    if let Some(p) = &args.plan {
-        write_output("plan file", p, &plan.to_json())?;
-        wrote.push(p.display().to_string());
-    }
-    if let Some(p) = &args.svg {
-        write_output("SVG picture", p, &crate::svg::plan::render(&scene, &plan))?;
-        wrote.push(p.display().to_string());
-    }
-    if let Some(p) = &args.html {
-        write_output("HTML page", p, &crate::html::render(&scene, &plan))?;
-        wrote.push(p.display().to_string());
-    }
-    if let Some(p) = &args.weights {
-        let json = match &report.weights {
-            Some(w) => w.to_json(planner.graph()).map_err(|e| CliError::Internal {
-                message: format!("saving the learnt weights: {e}"),
-            })?,
-            None => {
-                return Err(CliError::Internal {
-                    message: format!("planner {kind} returned no weights"),
-                });
-            }
-        };
-        write_output("weights file", p, &json)?;
-        wrote.push(p.display().to_string());
-    }
-    if !wrote.is_empty() {
-        print(&format!("wrote        {}\n", wrote.join(", ")));
-    }
-    Ok(if plan.solved {
-        ExitCode::Success
-    } else {
-        ExitCode::Failure
-    })
+    Ok(())
 }

@@ -1,41 +1,40 @@
 //! `leadplan validate`: the independent validator on a plan file, after checking that the
 //! plan was made for the scene given.
 
-use super::{print, read_config};
+use super::print;
 use crate::cli::ValidateArgs;
-use crate::error::{CliError, ExitCode};
-use crate::plan_file::PlanFile;
-use multimodal_planner::{ValidatorConfig, validate};
+use crate::error::{Error, ExitCode};
+use crate::setup::{Invalid, Setup};
+use multimodal_planner::ValidatorConfig;
 
 /// Runs `leadplan validate`.
-pub fn run(args: &ValidateArgs) -> Result<ExitCode, CliError> {
-    let scene = crate::scene::load(&args.scene)?;
+pub fn run(args: &ValidateArgs) -> Result<ExitCode, Error> {
+    let setup = Setup::new(&args.scene)?;
     let file = args.plan.display().to_string();
-    let plan = PlanFile::read(&args.plan)?;
-    plan.check_scene(&scene, &file)?;
+    let plan = setup.read_plan(&args.plan)?;
     let validator = match &args.config {
-        Some(p) => ValidatorConfig::for_planner(&read_config(p)?),
+        Some(p) => ValidatorConfig::for_planner(&crate::config_file::read(p)?),
         None => ValidatorConfig::default(),
     };
-    let Some(path) = plan.to_path(&scene, &file)? else {
-        print(&format!(
-            "invalid: {file} holds no path (the solve failed: {})\n",
-            plan.failure.as_deref().unwrap_or("no reason recorded")
-        ));
-        return Ok(ExitCode::Failure);
-    };
-    match validate(&scene.scene, &path, &validator) {
-        Ok(()) => {
+    match setup.validate(&plan, &validator)? {
+        Ok(valid) => {
+            let path = &valid.path;
             print(&format!(
                 "valid: {} segments, {} configurations, {} mode changes on scene {}\n",
                 path.segments.len(),
                 path.configuration_count(),
                 path.mode_changes(),
-                scene.name
+                setup.name()
             ));
             Ok(ExitCode::Success)
         }
-        Err(v) => {
+        Err(Invalid::NoPath(reason)) => {
+            print(&format!(
+                "invalid: {file} holds no path (the solve failed: {reason})\n"
+            ));
+            Ok(ExitCode::Failure)
+        }
+        Err(Invalid::Violation(v)) => {
             print(&format!("invalid: {v}\n"));
             Ok(ExitCode::Failure)
         }

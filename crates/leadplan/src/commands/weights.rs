@@ -3,15 +3,15 @@
 
 use super::{check_writable, print, write_output};
 use crate::cli::WeightsArgs;
-use crate::error::{CliError, ExitCode};
+use crate::error::{Error, ExitCode};
 use transition_graph::SavedWeights;
 
 /// Runs `leadplan weights`.
-pub fn run(args: &WeightsArgs) -> Result<ExitCode, CliError> {
+pub fn run(args: &WeightsArgs) -> Result<ExitCode, Error> {
     let file = args.weights.display().to_string();
     let text = std::fs::read_to_string(&args.weights)
-        .map_err(|e| CliError::read("weights file", &args.weights, &e))?;
-    let saved: SavedWeights = serde_json::from_str(&text).map_err(|e| CliError::Malformed {
+        .map_err(|e| Error::read("weights file", &args.weights, &e))?;
+    let saved: SavedWeights = serde_json::from_str(&text).map_err(|e| Error::Malformed {
         what: "weights file",
         location: format!("{file}:{}:{}", e.line(), e.column()),
         message: e.to_string(),
@@ -19,7 +19,7 @@ pub fn run(args: &WeightsArgs) -> Result<ExitCode, CliError> {
     })?;
     let Some(edge_name) = &args.edge else {
         if args.output.is_some() {
-            return Err(CliError::Usage {
+            return Err(Error::Usage {
                 message: "--output needs --edge: which edge's table to draw".to_string(),
                 fix: format!("run `leadplan weights {file}` to list the edges"),
             });
@@ -36,7 +36,7 @@ pub fn run(args: &WeightsArgs) -> Result<ExitCode, CliError> {
         return Ok(ExitCode::Success);
     };
     let Some(output) = &args.output else {
-        return Err(CliError::Usage {
+        return Err(Error::Usage {
             message: "--edge needs --output: where to write the heat map".to_string(),
             fix: "add -o weights.svg".to_string(),
         });
@@ -45,7 +45,7 @@ pub fn run(args: &WeightsArgs) -> Result<ExitCode, CliError> {
     let (from, to) = edge_name
         .split_once("->")
         .map(|(a, b)| (a.trim(), b.trim()))
-        .ok_or_else(|| CliError::Usage {
+        .ok_or_else(|| Error::Usage {
             message: format!("--edge '{edge_name}' is not of the form FROM->TO"),
             fix: "e.g. --edge \"Right_Bar1->Left_Bar2\"".to_string(),
         })?;
@@ -53,7 +53,7 @@ pub fn run(args: &WeightsArgs) -> Result<ExitCode, CliError> {
         .edges
         .iter()
         .find(|e| e.from == from && e.to == to)
-        .ok_or_else(|| CliError::Usage {
+        .ok_or_else(|| Error::Usage {
             message: format!("{file} has no edge {from}->{to}"),
             fix: format!("run `leadplan weights {file}` to list the edges"),
         })?;

@@ -1,0 +1,419 @@
+//! [`Setup`]: the library's front door (the role of OMPL's `SimpleSetup`). One value owns a
+//! loaded scene (with the digest of its file), the planner settings, the lead strategy and,
+//! when asked to, the experience kept between queries; it solves, validates, reads and
+//! writes plan files, saves and loads weights, and hands out the drawable geometry and the
+//! pictures. The command, the benchmarks, the integration tests and the examples all go
+//! through it.
+
+use crate::error::Error;
+use crate::plan_file::PlanFile;
+use crate::scene::{self, Item, LoadedScene};
+use multimodal_planner::{
+    Experience, MultiModalPath, PlanReport, Planner, PlannerConfig, Query, StrategyKind,
+    ValidatorConfig, WithQuery, validate,
+};
+use std::path::Path;
+use std::time::{Duration, Instant};
+use transition_graph::TransitionWeights;
+
+/// A scene ready to be solved: see the [module documentation](self).
+///
+/// By default every [`solve`](Self::solve) starts from scratch, so a seed replays bit for
+/// bit. With [`keep_experience`](Self::keep_experience) on, the learnt transition weights
+/// and the per-leaf roadmaps carry over from one query to the next; with a
+/// [prior](Self::set_prior), every solve (or the first, when experience is kept) starts
+/// from weights learnt before.
+#[derive(Debug)]
+pub struct Setup {
+    scene: LoadedScene,
+    config: PlannerConfig,
+    strategy: StrategyKind,
+    keep_experience: bool,
+    prior: Option<TransitionWeights>,
+    experience: Option<Experience>,
+}
+
+/// What one solve returned: the planner's report, the plan file made of it, and the
+/// wall-clock time of the solve.
+#[derive(Debug, Clone)]
+pub struct Solution {
+    /// The planner's report: outcome, work counts, learnt weights.
+    pub report: PlanReport,
+    /// The plan file of this solve (written by [`PlanFile::to_json`]).
+    pub plan: PlanFile,
+    /// Wall-clock time of the solve.
+    pub time: Duration,
+}
+
+impl Solution {
+    /// Whether a path was found.
+    pub fn solved(&self) -> bool {
+        self.report.solved()
+    }
+
+    /// The path, when solved.
+    pub fn path(&self) -> Option<&MultiModalPath> {
+        self.report.path()
+    }
+}
+
+/// A plan that passed the independent validator.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ValidPlan {
+    /// The path, in the planner's types.
+    pub path: MultiModalPath,
+}
+
+/// Why a plan is not valid for its scene (a plan of the right scene, read without error).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Invalid {
+    /// The plan holds no path (its solve failed).
+    #[error("the plan holds no path (the solve failed: {0})")]
+    NoPath(String),
+    /// The validator's first violation.
+    #[error("{0}")]
+    Violation(multimodal_planner::Violation),
+}
+
+impl Setup {
+    /// Loads a shipped scene by name (`leadplan::scene::shipped()` lists them) or else the
+    /// scene TOML file at that path, with the default planner settings and the Augmented
+    /// strategy.
+    ///
+    /// # Errors
+    /// [`Error::Scene`] (unknown, unreadable or malformed scene) or [`Error::Read`].
+    pub fn new(scene: &str) -> Result<Self, Error> {
+        Ok(Self::from_loaded(scene::load(scene)?))
+    }
+
+    /// A scene given as TOML text; `file` names it in errors (e.g. `"my-scene.toml"`).
+    ///
+    /// # Errors
+    /// [`Error::Scene`] with the file, line and column or the item.
+    pub fn from_toml(text: &str, file: &str) -> Result<Self, Error> {
+        Ok(Self::from_loaded(scene::from_text(
+            text,
+            file,
+            file.to_string(),
+        )?))
+    }
+
+    /// A setup of an already loaded scene.
+    pub fn from_loaded(scene: LoadedScene) -> Self {
+        Self {
+            scene,
+            config: PlannerConfig::default(),
+            strategy: StrategyKind::Augmented,
+            keep_experience: false,
+            prior: None,
+            experience: None,
+        }
+    }
+
+    /// The loaded scene (problem, name, source and digest).
+    pub fn scene(&self) -> &LoadedScene {
+        &self.scene
+    }
+
+    /// The scene's name.
+    pub fn name(&self) -> &str {
+        &self.scene.name
+    }
+
+    /// The digest of the scene file, as plan files record it.
+    pub fn digest(&self) -> &str {
+        &self.scene.digest
+    }
+
+    /// The planner settings.
+    pub fn config(&self) -> &PlannerConfig {
+        &self.config
+    }
+
+    /// Replaces the planner settings after checking them; drops kept experience (it was
+    /// grown with the old settings).
+    ///
+    /// # Errors
+    /// [`Error::Usage`] naming the bad field.
+    pub fn set_config(&mut self, config: PlannerConfig) -> Result<(), Error> {
+        config.validate().map_err(|e| Error::Usage {
+            message: format!("planner settings: {e}"),
+            fix: "change the value named above".to_string(),
+        })?;
+        self.config = config;
+        self.experience = None;
+        Ok(())
+    }
+
+    /// Reads the planner settings from a TOML file (the fields of [`PlannerConfig`], all
+    /// optional, unknown keys rejected).
+    ///
+    /// # Errors
+    /// [`Error::Read`] or [`Error::Malformed`] with the line and column.
+    pub fn read_config(&mut self, path: &Path) -> Result<(), Error> {
+        let config = crate::config_file::read(path)?;
+        self.config = config;
+        self.experience = None;
+        Ok(())
+    }
+
+    /// Sets the wall-clock limit of each solve, in seconds.
+    ///
+    /// # Errors
+    /// [`Error::Usage`] unless `seconds` is finite and positive.
+    pub fn set_time_limit(&mut self, seconds: f64) -> Result<(), Error> {
+        if !(seconds.is_finite() && seconds > 0.0) {
+            return Err(Error::Usage {
+                message: format!(
+                    "the time limit must be a positive number of seconds, got {seconds}"
+                ),
+                fix: "e.g. --time-limit 30".to_string(),
+            });
+        }
+        self.config.time_limit_s = Some(seconds);
+        Ok(())
+    }
+
+    /// The lead strategy.
+    pub fn strategy(&self) -> StrategyKind {
+        self.strategy
+    }
+
+    /// Chooses the lead strategy; drops kept experience learnt by another one.
+    pub fn set_strategy(&mut self, strategy: StrategyKind) {
+        if strategy != self.strategy {
+            self.experience = None;
+        }
+        self.strategy = strategy;
+    }
+
+    /// Whether solves keep what they learnt (weights and roadmaps) for the next query.
+    /// Off by default, so that a seed replays bit for bit; turning it off drops what was
+    /// kept.
+    pub fn keep_experience(&mut self, keep: bool) {
+        self.keep_experience = keep;
+        if !keep {
+            self.experience = None;
+        }
+    }
+
+    /// The experience kept so far (with [`keep_experience`](Self::keep_experience) on).
+    pub fn experience(&self) -> Option<&Experience> {
+        self.experience.as_ref()
+    }
+
+    /// Starts solves from `weights` (learnt before) instead of the base weight.
+    ///
+    /// # Errors
+    /// [`Error::Usage`] when the weights do not fit the scene's graph or the strategy.
+    pub fn set_prior(&mut self, weights: TransitionWeights) -> Result<(), Error> {
+        let planner = self.planner()?;
+        planner
+            .experience_from_prior(weights.clone())
+            .map_err(|e| Error::Usage {
+                message: e.to_string(),
+                fix: "give weights saved by `leadplan solve` on this scene with the same \
+                      --planner (augmented or dijkstra)"
+                    .to_string(),
+            })?;
+        self.prior = Some(weights);
+        self.experience = None;
+        Ok(())
+    }
+
+    /// Reads a weights file (written by [`save_weights`](Self::save_weights)) as the prior.
+    ///
+    /// # Errors
+    /// [`Error::Read`], [`Error::Malformed`] (not a weights file of this scene's graph) or
+    /// [`Error::Usage`] (weights of another strategy).
+    pub fn load_prior(&mut self, path: &Path) -> Result<(), Error> {
+        let weights = self.read_weights(path)?;
+        self.set_prior(weights)
+    }
+
+    /// Reads a weights file learnt on this scene.
+    ///
+    /// # Errors
+    /// [`Error::Read`] or [`Error::Malformed`].
+    pub fn read_weights(&self, path: &Path) -> Result<TransitionWeights, Error> {
+        let text =
+            std::fs::read_to_string(path).map_err(|e| Error::read("weights file", path, &e))?;
+        let graph = self.planner()?.graph().clone();
+        TransitionWeights::from_json(&graph, &text).map_err(|e| Error::Malformed {
+            what: "weights file",
+            location: path.display().to_string(),
+            message: e.to_string(),
+            fix: format!(
+                "give a file written by `leadplan solve {} --weights FILE`",
+                self.scene.name
+            ),
+        })
+    }
+
+    /// The weights learnt by `solution` as the text of a weights file.
+    ///
+    /// # Errors
+    /// [`Error::Usage`] for a Uniform solve (it learns no weights).
+    pub fn weights_json(&self, solution: &Solution) -> Result<String, Error> {
+        let Some(weights) = &solution.report.weights else {
+            return Err(Error::Usage {
+                message: format!("the {} strategy learns no weights", solution.plan.planner),
+                fix: "use --planner augmented or --planner dijkstra".to_string(),
+            });
+        };
+        let graph = self.planner()?.graph().clone();
+        weights.to_json(&graph).map_err(|e| Error::Internal {
+            message: format!("saving the learnt weights: {e}"),
+        })
+    }
+
+    /// Writes the weights learnt by `solution` to `path`.
+    ///
+    /// # Errors
+    /// As [`weights_json`](Self::weights_json), or [`Error::Write`].
+    pub fn save_weights(&self, solution: &Solution, path: &Path) -> Result<(), Error> {
+        let json = self.weights_json(solution)?;
+        std::fs::write(path, json).map_err(|e| Error::write("weights file", path, &e))
+    }
+
+    /// Solves the scene's own query with `seed`.
+    ///
+    /// # Errors
+    /// [`Error::Problem`] when the scene cannot be planned on with these settings (bad
+    /// start or goal, unusable settings), [`Error::Internal`] for a bug. Not being solved
+    /// in time is not an error: see [`Solution::solved`].
+    pub fn solve(&mut self, seed: u64) -> Result<Solution, Error> {
+        self.solve_query(&Query::default(), seed)
+    }
+
+    /// Solves another start and/or goal of the same scene with `seed`; with experience
+    /// kept, on top of what earlier queries learnt.
+    ///
+    /// # Errors
+    /// As [`solve`](Self::solve); a bad start or goal of the query is [`Error::Problem`].
+    pub fn solve_query(&mut self, query: &Query, seed: u64) -> Result<Solution, Error> {
+        let started = Instant::now();
+        let report = self.run_query(query, seed)?;
+        let time = started.elapsed();
+        if let Some(failure) = report.failure().filter(|f| f.is_internal()) {
+            return Err(Error::Internal {
+                message: failure.to_string(),
+            });
+        }
+        let validator = ValidatorConfig::for_planner(&self.config);
+        let plan = PlanFile::from_report(&self.scene, self.strategy.name(), &report, validator)
+            .with_query(query);
+        Ok(Solution { report, plan, time })
+    }
+
+    /// One planner run for `query`: fresh, from the prior, or on the kept experience.
+    fn run_query(&mut self, query: &Query, seed: u64) -> Result<PlanReport, Error> {
+        let problem = WithQuery::new(&self.scene.scene, query);
+        let planner = Planner::new(&problem, self.config.clone(), self.strategy)
+            .map_err(|e| self.problem_error(e))?;
+        if !self.keep_experience && self.prior.is_none() {
+            return Ok(planner.solve(seed));
+        }
+        let mut experience = match self.experience.take() {
+            Some(kept) => kept,
+            None => match &self.prior {
+                Some(prior) => planner.experience_from_prior(prior.clone()),
+                None => planner.experience(),
+            }
+            .map_err(|e| self.problem_error(e))?,
+        };
+        let report = planner
+            .solve_with_experience(seed, &mut experience)
+            .map_err(|e| self.problem_error(e))?;
+        if self.keep_experience {
+            self.experience = Some(experience);
+        }
+        Ok(report)
+    }
+
+    /// A planner of the scene's own query with the current settings (its graph carries
+    /// the configured cells).
+    fn planner(&self) -> Result<Planner<'_, domains::Scene>, Error> {
+        Planner::new(&self.scene.scene, self.config.clone(), self.strategy)
+            .map_err(|e| self.problem_error(e))
+    }
+
+    fn problem_error(&self, e: impl std::fmt::Display) -> Error {
+        Error::Problem {
+            scene: self.scene.name.clone(),
+            message: e.to_string(),
+        }
+    }
+
+    /// Reads the plan file at `path` and checks that it was made for this scene (name and
+    /// digest) and that its families are the scene's.
+    ///
+    /// # Errors
+    /// [`Error::Read`], [`Error::Malformed`], [`Error::WrongScene`].
+    pub fn read_plan(&self, path: &Path) -> Result<PlanFile, Error> {
+        let plan = PlanFile::read(path)?;
+        let file = path.display().to_string();
+        plan.check_scene(&self.scene, &file)?;
+        plan.to_path(&self.scene, &file)?;
+        Ok(plan)
+    }
+
+    /// Writes `plan` to `path`.
+    ///
+    /// # Errors
+    /// [`Error::Write`].
+    pub fn write_plan(&self, plan: &PlanFile, path: &Path) -> Result<(), Error> {
+        std::fs::write(path, plan.to_json()).map_err(|e| Error::write("plan file", path, &e))
+    }
+
+    /// Runs the independent validator on `plan` with `validator`'s tolerances (the plan's
+    /// own query, if it has one). The outer error is bad input (another scene, unknown
+    /// families); the inner one is the verdict.
+    ///
+    /// # Errors
+    /// [`Error::WrongScene`] or [`Error::Malformed`].
+    pub fn validate(
+        &self,
+        plan: &PlanFile,
+        validator: &ValidatorConfig,
+    ) -> Result<Result<ValidPlan, Invalid>, Error> {
+        let file = format!("plan of scene '{}'", plan.scene);
+        plan.check_scene(&self.scene, &file)?;
+        let Some(path) = plan.to_path(&self.scene, &file)? else {
+            return Ok(Err(Invalid::NoPath(
+                plan.failure
+                    .clone()
+                    .unwrap_or_else(|| "no reason recorded".to_string()),
+            )));
+        };
+        let query = plan.query.clone().unwrap_or_default();
+        let problem = WithQuery::new(&self.scene.scene, &query);
+        Ok(match validate(&problem, &path, validator) {
+            Ok(()) => Ok(ValidPlan { path }),
+            Err(v) => Err(Invalid::Violation(v)),
+        })
+    }
+
+    /// Obstacles, bars, surfaces and regions, in world coordinates.
+    pub fn static_items(&self) -> Vec<Item> {
+        self.scene.static_items()
+    }
+
+    /// Robot and object shapes and end-effector points at configuration `q`.
+    pub fn shapes_at(&self, q: &[f64]) -> Vec<Item> {
+        self.scene.shapes_at(q)
+    }
+
+    /// The SVG picture of `plan` (of the scene alone with `None`).
+    pub fn svg(&self, plan: Option<&PlanFile>) -> String {
+        match plan {
+            Some(plan) => crate::svg::plan::render(&self.scene, plan),
+            None => crate::svg::scene::render(&self.scene),
+        }
+    }
+
+    /// The self-contained HTML page animating `plan`.
+    pub fn html(&self, plan: &PlanFile) -> String {
+        crate::html::render(&self.scene, plan)
+    }
+}
