@@ -5,10 +5,8 @@
 //! Meant to run in release (`cargo test --release`), as CI does; the time limits below are
 //! generous for that.
 
-use domains::{Scene, load_scene, shipped_scenes};
-use multimodal_planner::{
-    MultiModalProblem, Planner, PlannerConfig, StrategyKind, ValidatorConfig, validate,
-};
+use leadplan::{PlannerConfig, Setup, StrategyKind, ValidatorConfig};
+use multimodal_planner::MultiModalProblem;
 
 /// (scene, seed, time limit in seconds).
 const RUNS: &[(&str, u64, f64)] = &[
@@ -23,22 +21,28 @@ const RUNS: &[(&str, u64, f64)] = &[
 ];
 
 fn solve(name: &str, seed: u64, seconds: f64) {
-    let scene: Scene = load_scene(name).unwrap_or_else(|e| panic!("{name}: {e}"));
-    let config = PlannerConfig {
-        time_limit_s: Some(seconds),
-        max_iterations: 1_000_000,
-        ..PlannerConfig::default()
-    };
-    let planner = Planner::new(&scene, config.clone(), StrategyKind::Augmented)
+    let mut setup = Setup::new(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+    setup
+        .set_config(PlannerConfig {
+            time_limit_s: Some(seconds),
+            max_iterations: 1_000_000,
+            ..PlannerConfig::default()
+        })
         .unwrap_or_else(|e| panic!("{name}: {e}"));
-    let report = planner.solve(seed);
-    let path = report
-        .path
-        .as_ref()
-        .unwrap_or_else(|| panic!("{name} seed {seed}: not solved: {:?}", report.failure));
-    if let Err(v) = validate(&scene, path, &ValidatorConfig::for_planner(&config)) {
-        panic!("{name} seed {seed}: invalid path: {v:?}");
+    setup.set_strategy(StrategyKind::Augmented);
+    let solution = setup.solve(seed).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let Some(path) = solution.path() else {
+        panic!(
+            "{name} seed {seed}: not solved: {:?}",
+            solution.report.failure()
+        );
+    };
+    let validator = ValidatorConfig::for_planner(setup.config());
+    match setup.validate(&solution.plan, &validator) {
+        Ok(Ok(_)) => {}
+        other => panic!("{name} seed {seed}: invalid path: {other:?}"),
     }
+    let scene = &setup.scene().scene;
     assert!(
         path.mode_changes() >= scene.min_transitions(),
         "{name}: {} mode changes, the file says at least {} are needed",
@@ -56,7 +60,7 @@ fn solve(name: &str, seed: u64, seconds: f64) {
 #[test]
 fn every_shipped_scene_has_a_run() {
     let mut listed: Vec<&str> = RUNS.iter().map(|r| r.0).collect();
-    let mut shipped: Vec<&str> = shipped_scenes().iter().map(|s| s.0).collect();
+    let mut shipped: Vec<&str> = leadplan::scene::shipped().iter().map(|s| s.0).collect();
     listed.sort_unstable();
     shipped.sort_unstable();
     assert_eq!(listed, shipped);

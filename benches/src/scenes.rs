@@ -1,6 +1,7 @@
-//! The one place that knows the `domains` crate: loading a scene by name, the list of
-//! shipped scenes, and which figure of the paper each scene belongs to. Everything else in
-//! the harness sees a scene only as a shared [`MultiModalProblem`].
+//! The harness's scene list: the shipped scenes (loaded through the library door,
+//! [`leadplan::scene::load`]) and the built-in toy, and which figure of the paper each
+//! scene belongs to. Everything else in the harness sees a scene only as a shared
+//! [`MultiModalProblem`].
 
 use multimodal_planner::MultiModalProblem;
 use std::sync::Arc;
@@ -136,18 +137,18 @@ pub fn load(name: &str) -> Result<Scene, SceneError> {
 
 /// (name, description) of the shipped scenes of the `domains` crate.
 fn domain_scenes() -> Vec<(String, String)> {
-    domains::shipped_scenes()
-        .iter()
-        .map(|(n, d)| ((*n).to_owned(), (*d).to_owned()))
+    leadplan::scene::shipped()
+        .into_iter()
+        .map(|(n, d)| (n.to_owned(), d.to_owned()))
         .collect()
 }
 
-/// Loads a shipped scene of the `domains` crate.
+/// Loads a shipped scene through the library door.
 fn load_domain_scene(name: &str) -> Result<(SharedProblem, Option<usize>), SceneError> {
-    match domains::load_scene(name) {
-        Ok(scene) => {
-            let min = Some(scene.min_transitions()).filter(|m| *m > 0);
-            Ok((Arc::new(scene), min))
+    match leadplan::scene::load(name) {
+        Ok(loaded) => {
+            let min = Some(loaded.min_transitions()).filter(|m| *m > 0);
+            Ok((Arc::new(loaded.scene), min))
         }
         Err(e) => Err(SceneError::Load {
             name: name.to_owned(),

@@ -141,11 +141,7 @@ pub fn run_trial<P: MultiModalProblem + ?Sized>(problem: &P, spec: &TrialSpec<'_
         solve_and_check(problem, spec, &mut rec)
     }));
     if let Err(panic) = outcome {
-        let msg = panic
-            .downcast_ref::<&str>()
-            .map(|s| (*s).to_owned())
-            .or_else(|| panic.downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "unknown panic".to_owned());
+        let msg = leadplan::panic::message(panic.as_ref());
         let mut failed = TrialRecord::failed(
             spec.scene,
             spec.planner,
