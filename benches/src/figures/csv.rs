@@ -1,12 +1,14 @@
 //! `trials.csv`: one row per finished trial, in a fixed column order. The writer appends
 //! and flushes each row as it arrives, so an interrupted run keeps every finished trial;
 //! the reader loads an existing file (dropping a torn last line) so a rerun can skip what
-//! is done.
+//! is done. Quoting, splitting and the typed cells are the `csv` crate's (with serde); the
+//! cut of a torn last line is ours, as the crate only reads.
 
 use super::trial::TrialRecord;
 use multimodal_planner::StrategyKind;
+use serde::{Deserialize, Serialize, Serializer};
 use std::fs::{File, OpenOptions};
-use std::io::{self, BufWriter, Write};
+use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -68,106 +70,126 @@ pub enum CsvError {
     },
 }
 
-/// Quotes a field when it holds a comma, a quote or a line break.
-fn field(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\"").replace(['\n', '\r'], " "))
-    } else {
-        s.to_owned()
+/// `trials.csv`'s view of a [`TrialRecord`], through serde's remote derive (the record
+/// lives in `trial.rs` without serde impls, and this keeps the file format in this file).
+/// Field order is column order; seconds are written with six decimals and the time limit
+/// in its shortest form (`20`, `0.5`), as the file has always been written. Text cells are
+/// kept on one line (a line break becomes a space), so one row is one line and a torn row
+/// is always the last line.
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "TrialRecord")]
+struct Row {
+    #[serde(serialize_with = "one_line")]
+    scene: String,
+    planner: StrategyKind,
+    trial: u32,
+    seed: u64,
+    solved: bool,
+    valid: bool,
+    #[serde(serialize_with = "six_decimals")]
+    time_s: f64,
+    iterations: u64,
+    nodes: u64,
+    transitions_in_path: u64,
+    projections: u64,
+    validity_checks: u64,
+    newton_steps: u64,
+    transitions_attempted: u64,
+    transitions_found: u64,
+    single_mode_attempted: u64,
+    single_mode_succeeded: u64,
+    #[serde(serialize_with = "six_decimals")]
+    lead_s: f64,
+    #[serde(serialize_with = "six_decimals")]
+    transition_s: f64,
+    #[serde(serialize_with = "six_decimals")]
+    single_mode_s: f64,
+    #[serde(serialize_with = "six_decimals")]
+    collision_s: f64,
+    #[serde(serialize_with = "shortest")]
+    time_limit_s: f64,
+    #[serde(serialize_with = "one_line")]
+    failure: String,
+}
+
+fn six_decimals<S: Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
+    s.collect_str(&format_args!("{x:.6}"))
+}
+
+fn shortest<S: Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
+    s.collect_str(x)
+}
+
+fn one_line<S: Serializer>(x: &str, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(&x.replace(['\n', '\r'], " "))
+}
+
+/// A record to serialize as one row.
+struct RowOut<'a>(&'a TrialRecord);
+
+impl Serialize for RowOut<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        Row::serialize(self.0, s)
     }
 }
 
-/// Splits one CSV line (RFC 4180 quoting, no embedded line breaks).
-fn split_line(line: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut cur = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                cur.push('"');
-                chars.next();
+/// A record deserialized from one row.
+#[derive(Deserialize)]
+struct RowIn(#[serde(with = "Row")] TrialRecord);
+
+/// The csv writer of `trials.csv`: no header of its own (the header is written once, by
+/// [`TrialWriter::open`], when the file is new), quoting only where needed.
+fn csv_writer<W: Write>(out: W) -> ::csv::Writer<W> {
+    ::csv::WriterBuilder::new()
+        .has_headers(false)
+        .quote_style(::csv::QuoteStyle::Necessary)
+        .from_writer(out)
+}
+
+/// Why a row did not parse, without the position (the caller reports the line).
+fn row_reason(e: &::csv::Error) -> String {
+    match e.kind() {
+        ::csv::ErrorKind::Deserialize { err, .. } => {
+            let column = err
+                .field()
+                .and_then(|i| COLUMNS.get(usize::try_from(i).ok()?));
+            match column {
+                Some(c) => format!("{c}: {}", err.kind()),
+                None => err.kind().to_string(),
             }
-            ('"', true) => quoted = false,
-            ('"', false) if cur.is_empty() => quoted = true,
-            (',', false) => out.push(std::mem::take(&mut cur)),
-            _ => cur.push(c),
         }
+        ::csv::ErrorKind::UnequalLengths {
+            expected_len, len, ..
+        } => format!("{len} cells, expected {expected_len}"),
+        _ => e.to_string(),
     }
-    out.push(cur);
-    out
 }
 
-/// The CSV line of a record (no line break).
-#[must_use]
-pub fn to_line(r: &TrialRecord) -> String {
-    let cells = [
-        field(&r.scene),
-        r.planner.name().to_owned(),
-        r.trial.to_string(),
-        r.seed.to_string(),
-        r.solved.to_string(),
-        r.valid.to_string(),
-        format!("{:.6}", r.time_s),
-        r.iterations.to_string(),
-        r.nodes.to_string(),
-        r.transitions_in_path.to_string(),
-        r.projections.to_string(),
-        r.validity_checks.to_string(),
-        r.newton_steps.to_string(),
-        r.transitions_attempted.to_string(),
-        r.transitions_found.to_string(),
-        r.single_mode_attempted.to_string(),
-        r.single_mode_succeeded.to_string(),
-        format!("{:.6}", r.lead_s),
-        format!("{:.6}", r.transition_s),
-        format!("{:.6}", r.single_mode_s),
-        format!("{:.6}", r.collision_s),
-        format!("{}", r.time_limit_s),
-        field(&r.failure),
-    ];
-    cells.join(",")
-}
-
-/// Parses one data line.
-///
-/// # Errors
-/// A description of the first bad cell.
-pub fn from_line(line: &str) -> Result<TrialRecord, String> {
-    let c = split_line(line);
-    if c.len() != COLUMNS.len() {
-        return Err(format!("{} cells, expected {}", c.len(), COLUMNS.len()));
+/// Parses the complete lines of a `trials.csv` (header first). Empty lines are skipped.
+fn parse(path: &Path, complete: &[u8]) -> Result<Vec<TrialRecord>, CsvError> {
+    let mut rdr = ::csv::ReaderBuilder::new().from_reader(complete);
+    let header = rdr.headers().map_err(|e| CsvError::Row {
+        path: path.to_owned(),
+        line: 1,
+        reason: e.to_string(),
+    })?;
+    if header.is_empty() {
+        return Ok(Vec::new());
     }
-    fn num<T: std::str::FromStr>(c: &[String], i: usize) -> Result<T, String> {
-        c[i].parse()
-            .map_err(|_| format!("{}: cannot parse {:?}", COLUMNS[i], c[i]))
+    if !header.iter().eq(COLUMNS) {
+        return Err(CsvError::Header {
+            path: path.to_owned(),
+        });
     }
-    Ok(TrialRecord {
-        scene: c[0].clone(),
-        planner: c[1].parse().map_err(|e| format!("planner: {e}"))?,
-        trial: num(&c, 2)?,
-        seed: num(&c, 3)?,
-        solved: num(&c, 4)?,
-        valid: num(&c, 5)?,
-        time_s: num(&c, 6)?,
-        iterations: num(&c, 7)?,
-        nodes: num(&c, 8)?,
-        transitions_in_path: num(&c, 9)?,
-        projections: num(&c, 10)?,
-        validity_checks: num(&c, 11)?,
-        newton_steps: num(&c, 12)?,
-        transitions_attempted: num(&c, 13)?,
-        transitions_found: num(&c, 14)?,
-        single_mode_attempted: num(&c, 15)?,
-        single_mode_succeeded: num(&c, 16)?,
-        lead_s: num(&c, 17)?,
-        transition_s: num(&c, 18)?,
-        single_mode_s: num(&c, 19)?,
-        collision_s: num(&c, 20)?,
-        time_limit_s: num(&c, 21)?,
-        failure: c[22].clone(),
-    })
+    rdr.deserialize::<RowIn>()
+        .map(|row| {
+            row.map(|RowIn(r)| r).map_err(|e| CsvError::Row {
+                path: path.to_owned(),
+                line: e.position().map_or(0, |p| p.line() as usize),
+                reason: row_reason(&e),
+            })
+        })
+        .collect()
 }
 
 /// Reads the records of an existing `trials.csv` (an empty list when it does not exist).
@@ -181,47 +203,26 @@ pub fn read_existing(path: &Path) -> Result<Vec<TrialRecord>, CsvError> {
         path: path.to_owned(),
         source,
     };
-    let text = match std::fs::read_to_string(path) {
-        Ok(t) => t,
+    let bytes = match std::fs::read(path) {
+        Ok(b) => b,
         Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(Vec::new()),
         Err(e) => return Err(io(e)),
     };
-    let complete = match text.rfind('\n') {
-        Some(i) => &text[..=i],
-        None => "",
-    };
-    if complete.len() != text.len() {
+    let complete = bytes
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(&bytes[..0], |i| &bytes[..=i]);
+    if complete.len() != bytes.len() {
         let f = OpenOptions::new().write(true).open(path).map_err(io)?;
         f.set_len(complete.len() as u64).map_err(io)?;
     }
-    let mut lines = complete.lines();
-    match lines.next() {
-        None => return Ok(Vec::new()),
-        Some(h) if h == COLUMNS.join(",") => {}
-        Some(_) => {
-            return Err(CsvError::Header {
-                path: path.to_owned(),
-            });
-        }
-    }
-    let mut out = Vec::new();
-    for (i, line) in lines.enumerate() {
-        if line.trim().is_empty() {
-            continue;
-        }
-        out.push(from_line(line).map_err(|reason| CsvError::Row {
-            path: path.to_owned(),
-            line: i + 2,
-            reason,
-        })?);
-    }
-    Ok(out)
+    parse(path, complete)
 }
 
 /// Appends rows to `trials.csv`, writing the header first when the file is new or empty.
 pub struct TrialWriter {
     path: PathBuf,
-    out: BufWriter<File>,
+    out: ::csv::Writer<File>,
 }
 
 impl TrialWriter {
@@ -242,20 +243,25 @@ impl TrialWriter {
         let empty = f.metadata().map_err(io)?.len() == 0;
         let mut w = Self {
             path: path.to_owned(),
-            out: BufWriter::new(f),
+            out: csv_writer(f),
         };
         if empty {
-            w.write_raw(&COLUMNS.join(","))?;
+            let r = w.out.write_record(COLUMNS);
+            w.flushed(r)?;
         }
         Ok(w)
     }
 
-    fn write_raw(&mut self, line: &str) -> Result<(), CsvError> {
-        let r = writeln!(self.out, "{line}").and_then(|()| self.out.flush());
-        r.map_err(|source| CsvError::Io {
-            path: self.path.clone(),
-            source,
-        })
+    /// Flushes the row just written (so a killed run keeps it) and reports an error of
+    /// either step.
+    fn flushed(&mut self, written: Result<(), ::csv::Error>) -> Result<(), CsvError> {
+        written
+            .map_err(io::Error::from)
+            .and_then(|()| self.out.flush())
+            .map_err(|source| CsvError::Io {
+                path: self.path.clone(),
+                source,
+            })
     }
 
     /// Appends one record and flushes it to the file.
@@ -263,7 +269,8 @@ impl TrialWriter {
     /// # Errors
     /// [`CsvError::Io`].
     pub fn append(&mut self, r: &TrialRecord) -> Result<(), CsvError> {
-        self.write_raw(&to_line(r))
+        let written = self.out.serialize(RowOut(r));
+        self.flushed(written)
     }
 }
 
@@ -315,13 +322,126 @@ mod tests {
     use super::tests_support::record;
     use super::*;
 
+    /// The rows of `records` as [`TrialWriter`] writes them (no header).
+    fn rows(records: &[TrialRecord]) -> String {
+        let mut w = csv_writer(Vec::new());
+        for r in records {
+            w.serialize(RowOut(r)).expect("serializes");
+        }
+        String::from_utf8(w.into_inner().expect("flushes")).expect("utf-8")
+    }
+
+    fn header_line() -> String {
+        COLUMNS.join(",") + "\n"
+    }
+
     #[test]
-    fn line_round_trips_with_quoting() {
+    fn rows_are_written_as_before_the_csv_crate() {
+        // Lines written by the hand-made writer this one replaced (quoting only where a
+        // cell holds a comma or a quote, six decimals, the limit in its shortest form).
+        let cases = [
+            (
+                "a",
+                "",
+                0.0,
+                20.0,
+                "a,uniform,0,17,true,true,0.000000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,",
+            ),
+            (
+                "a",
+                "time_limit",
+                1.0 / 3.0,
+                0.5,
+                "a,uniform,0,17,true,true,0.333333,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,0.5,time_limit",
+            ),
+            (
+                "a",
+                "internal: bad, \"very\" bad",
+                0.25,
+                20.0,
+                "a,uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,\"internal: bad, \"\"very\"\" bad\"",
+            ),
+            (
+                "s,c",
+                "a\"b",
+                0.25,
+                20.0,
+                "\"s,c\",uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,\"a\"\"b\"",
+            ),
+            (
+                "a",
+                " spaced ",
+                0.25,
+                20.0,
+                "a,uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20, spaced ",
+            ),
+            (
+                "a",
+                "\"lead",
+                0.25,
+                20.0,
+                "a,uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,\"\"\"lead\"",
+            ),
+        ];
+        for (scene, failure, time_s, limit, line) in cases {
+            let mut r = record(scene, StrategyKind::Uniform, 0);
+            r.failure = failure.into();
+            r.time_s = time_s;
+            r.time_limit_s = limit;
+            r.lead_s = 1e-9;
+            assert_eq!(rows(std::slice::from_ref(&r)), format!("{line}\n"));
+            let back = parse(Path::new("t"), (header_line() + line + "\n").as_bytes());
+            let back = back.expect("parses");
+            assert_eq!((&back[0].scene, &back[0].failure), (&r.scene, &r.failure));
+            assert_eq!(rows(&back), format!("{line}\n"));
+        }
+        // A line break would end the row early: it is written as a space.
         let mut r = record("a", StrategyKind::Dijkstra, 3);
-        r.failure = "internal: bad, \"very\" bad".into();
-        let back = from_line(&to_line(&r)).expect("parses");
-        assert_eq!(back, r);
-        assert!(from_line("a,b").is_err());
+        r.failure = "panic: x\ny,\r\nz".into();
+        let line = rows(std::slice::from_ref(&r));
+        assert!(line.ends_with(",\"panic: x y,  z\"\n"), "{line}");
+    }
+
+    #[test]
+    fn the_committed_results_read_back_and_rewrite_byte_for_byte() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/trials.csv");
+        let text = std::fs::read_to_string(&path).expect("benches/results/trials.csv");
+        let records = parse(&path, text.as_bytes()).expect("parses");
+        assert_eq!(records.len(), text.lines().count() - 1);
+        assert_eq!(header_line() + &rows(&records), text);
+    }
+
+    #[test]
+    fn columns_are_the_serde_field_names() {
+        let mut w = ::csv::Writer::from_writer(Vec::new());
+        w.serialize(RowOut(&record("a", StrategyKind::Augmented, 1)))
+            .expect("serializes");
+        let text = String::from_utf8(w.into_inner().expect("flushes")).expect("utf-8");
+        assert!(text.starts_with(&header_line()), "{text}");
+    }
+
+    #[test]
+    fn bad_rows_name_their_line_and_cell() {
+        let p = Path::new("t");
+        let bad = |row: &str| {
+            let text = header_line() + &rows(&[record("a", StrategyKind::Uniform, 0)]) + row;
+            match parse(p, text.as_bytes()) {
+                Err(CsvError::Row { line, reason, .. }) => (line, reason),
+                other => panic!("{other:?}"),
+            }
+        };
+        assert_eq!(bad("a,b\n"), (3, "2 cells, expected 23".to_owned()));
+        let (line, reason) = bad("a,uniform,x,17,true,true,0,1,1,1,1,1,1,1,1,1,1,0,0,0,0,20,\n");
+        assert_eq!(line, 3);
+        assert!(reason.starts_with("trial: "), "{reason}");
+        let (_, reason) = bad("a,rrt,0,17,true,true,0,1,1,1,1,1,1,1,1,1,1,0,0,0,0,20,\n");
+        assert!(
+            reason.contains("`rrt`") && reason.contains("augmented"),
+            "{reason}"
+        );
+        // Empty lines are skipped.
+        let text = header_line() + "\n" + &rows(&[record("a", StrategyKind::Uniform, 0)]);
+        assert_eq!(parse(p, text.as_bytes()).expect("parses").len(), 1);
     }
 
     #[test]
