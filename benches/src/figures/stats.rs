@@ -3,7 +3,12 @@
 //! Quantiles interpolate linearly between order statistics (R's type 7, NumPy's default).
 //! The U test is two-sided, with the normal approximation, the tie correction of the
 //! variance and a continuity correction of 0.5 (as SciPy's `mannwhitneyu` with
-//! `method="asymptotic", use_continuity=True`).
+//! `method="asymptotic", use_continuity=True`); its tail probability is `libm`'s erfc (the
+//! FreeBSD/musl one, accurate to about an ulp). The quantiles and the rank sum stay ours:
+//! `statrs`, the statistics crate, interpolates quantiles by R's type 8 (changing the
+//! definition would change every reported quartile) and has no Mann-Whitney test.
+
+use libm::erfc;
 
 /// The q-quantile (0 <= q <= 1) of `xs`, or `None` when `xs` is empty. NaNs sort last.
 #[must_use]
@@ -79,24 +84,6 @@ pub fn mann_whitney(x: &[f64], y: &[f64]) -> Option<MannWhitney> {
     Some(MannWhitney { u, z, p })
 }
 
-/// The complementary error function (Numerical Recipes' Chebyshev fit, relative error
-/// below 1.2e-7 everywhere).
-#[must_use]
-pub fn erfc(x: f64) -> f64 {
-    let z = x.abs();
-    let t = 1.0 / (1.0 + 0.5 * z);
-    let poly = -z * z - 1.265_512_23
-        + t * (1.000_023_68
-            + t * (0.374_091_96
-                + t * (0.096_784_18
-                    + t * (-0.186_288_06
-                        + t * (0.278_868_07
-                            + t * (-1.135_203_98
-                                + t * (1.488_515_87 + t * (-0.822_152_23 + t * 0.170_872_77))))))));
-    let r = t * poly.exp();
-    if x >= 0.0 { r } else { 2.0 - r }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -118,11 +105,24 @@ mod tests {
     }
 
     #[test]
-    fn erfc_known_values() {
-        assert!(close(erfc(0.0), 1.0, 1e-7));
-        assert!(close(erfc(1.0), 0.157_299_207, 1e-7));
-        assert!(close(erfc(-1.0), 1.842_700_793, 1e-7));
-        assert!(close(erfc(2.0), 0.004_677_735, 1e-8));
+    fn erfc_matches_published_values() {
+        // Reference values to 16 significant digits (the tables of Abramowitz & Stegun 7.1
+        // agree to their 10); the hand-written fit this replaced was good to 1.2e-7.
+        for (x, want) in [
+            (0.0, 1.0),
+            (0.5, 0.479_500_122_186_953_5),
+            (1.0, 0.157_299_207_050_285_1),
+            (-1.0, 1.842_700_792_949_715),
+            (2.0, 4.677_734_981_047_266e-3),
+            (3.0, 2.209_049_699_858_544e-5),
+            (5.0, 1.537_459_794_428_035e-12),
+        ] {
+            assert!(
+                (erfc(x) - want).abs() <= 1e-15 * want,
+                "erfc({x}) = {}",
+                erfc(x)
+            );
+        }
     }
 
     #[test]
