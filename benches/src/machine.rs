@@ -1,8 +1,9 @@
 //! What a benchmark report says about where and when it ran: host name, CPU model, core
-//! count and the current UTC time, read without extra dependencies (Linux `/proc` where
-//! available, "unknown" elsewhere).
+//! count (Linux `/proc` where available, "unknown" elsewhere) and the current UTC time
+//! (formatted by the `time` crate).
 
-use std::time::{SystemTime, UNIX_EPOCH};
+use time::OffsetDateTime;
+use time::format_description::BorrowedFormatItem;
 
 /// The host name, or "unknown".
 #[must_use]
@@ -41,36 +42,32 @@ pub fn describe() -> String {
     format!("{} ({}, {} cores)", hostname(), cpu_model(), cores())
 }
 
-/// `secs` since the Unix epoch as `YYYY-MM-DD HH:MM:SS UTC`.
-#[must_use]
-pub fn utc_string(secs: u64) -> String {
-    let days = (secs / 86_400) as i64;
-    let rem = secs % 86_400;
-    // Civil-from-days (H. Hinnant's algorithm).
-    let z = days + 719_468;
-    let era = z.div_euclid(146_097);
-    let doe = z.rem_euclid(146_097);
-    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    let mp = (5 * doy + 2) / 153;
-    let d = doy - (153 * mp + 2) / 5 + 1;
-    let m = if mp < 10 { mp + 3 } else { mp - 9 };
-    let y = yoe + era * 400 + i64::from(m <= 2);
-    format!(
-        "{y:04}-{m:02}-{d:02} {:02}:{:02}:{:02} UTC",
-        rem / 3600,
-        rem % 3600 / 60,
-        rem % 60
-    )
+/// The format of [`utc_string`] and [`now_utc`], in `time`'s format description syntax.
+const UTC_FORMAT: &str = "[year]-[month]-[day] [hour]:[minute]:[second] UTC";
+
+/// `t` as `YYYY-MM-DD HH:MM:SS UTC` (`None` only if formatting fails, which a valid time
+/// and the constant format rule out).
+fn format_utc(t: OffsetDateTime) -> Option<String> {
+    let items: Vec<BorrowedFormatItem<'_>> = time::format_description::parse(UTC_FORMAT).ok()?;
+    t.to_offset(time::UtcOffset::UTC).format(&items).ok()
 }
 
-/// The current time as [`utc_string`].
+/// `secs` since the Unix epoch as `YYYY-MM-DD HH:MM:SS UTC`; past the year 9999 (which
+/// the format cannot hold) as `<secs> s after the Unix epoch`.
+#[must_use]
+pub fn utc_string(secs: u64) -> String {
+    i64::try_from(secs)
+        .ok()
+        .and_then(|s| OffsetDateTime::from_unix_timestamp(s).ok())
+        .and_then(format_utc)
+        .unwrap_or_else(|| format!("{secs} s after the Unix epoch"))
+}
+
+/// The current time as [`utc_string`] (whole seconds, rounded down).
 #[must_use]
 pub fn now_utc() -> String {
-    let secs = SystemTime::now()
-        .duration_since(UNIX_EPOCH)
-        .map_or(0, |d| d.as_secs());
-    utc_string(secs)
+    let now = OffsetDateTime::now_utc();
+    format_utc(now).unwrap_or_else(|| format!("{} s after the Unix epoch", now.unix_timestamp()))
 }
 
 #[cfg(test)]
@@ -78,10 +75,18 @@ mod tests {
     use super::*;
 
     #[test]
-    fn dates() {
-        assert_eq!(utc_string(0), "1970-01-01 00:00:00 UTC");
-        assert_eq!(utc_string(951_782_400), "2000-02-29 00:00:00 UTC");
-        assert_eq!(utc_string(1_700_000_000), "2023-11-14 22:13:20 UTC");
+    fn dates_keep_their_reference_values() {
+        for (secs, want) in [
+            (0, "1970-01-01 00:00:00 UTC"),
+            (951_782_400, "2000-02-29 00:00:00 UTC"),
+            (1_700_000_000, "2023-11-14 22:13:20 UTC"),
+            (253_402_300_799, "9999-12-31 23:59:59 UTC"),
+            (253_402_300_800, "253402300800 s after the Unix epoch"),
+        ] {
+            assert_eq!(utc_string(secs), want);
+        }
+        let now = now_utc();
+        assert!(now.len() == 23 && now.ends_with(" UTC") && now > utc_string(1_700_000_000));
         assert!(!describe().is_empty());
     }
 }
