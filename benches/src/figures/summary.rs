@@ -40,6 +40,28 @@ fn group<'a>(recs: &'a [TrialRecord], scene: &str, planner: StrategyKind) -> Vec
     g
 }
 
+/// The non-empty groups of `scenes` x `planners`, scene-major, each sorted by trial.
+fn groups<'a>(
+    recs: &'a [TrialRecord],
+    scenes: &'a [String],
+    planners: &'a [StrategyKind],
+) -> impl Iterator<Item = (&'a str, StrategyKind, Vec<&'a TrialRecord>)> {
+    scenes
+        .iter()
+        .flat_map(move |scene| {
+            planners
+                .iter()
+                .map(move |&p| (scene.as_str(), p, group(recs, scene, p)))
+        })
+        .filter(|(_, _, g)| !g.is_empty())
+}
+
+/// A Markdown table's head: the column names and the separator row.
+fn table_head(s: &mut String, columns: &[&str]) {
+    let _ = writeln!(s, "| {} |", columns.join(" | "));
+    let _ = writeln!(s, "|{}", "---|".repeat(columns.len()));
+}
+
 /// Times, with failures (unsolved or invalid) at their time limit.
 fn times(g: &[&TrialRecord]) -> Vec<f64> {
     g.iter()
@@ -77,6 +99,19 @@ pub fn speed_up(
         ratio: median(&s)? / median(&f)?,
         p: mw.p,
     })
+}
+
+/// [`speed_up`] on each of `scenes`, in order.
+fn speed_ups(
+    recs: &[TrialRecord],
+    scenes: &[&str],
+    fast: StrategyKind,
+    slow: StrategyKind,
+) -> Vec<Option<SpeedUp>> {
+    scenes
+        .iter()
+        .map(|s| speed_up(recs, s, fast, slow))
+        .collect()
 }
 
 fn fmt_time(t: Option<f64>) -> String {
@@ -140,33 +175,37 @@ pub fn render(
          [first quartile, third quartile] over all trials, failures counted at the limit. \
          Work columns are medians.\n"
     );
-    let _ = writeln!(
-        s,
-        "| scene | planner | success | invalid | median time | [Q1, Q3] | iterations | projections | validity checks | transitions in path |"
+    table_head(
+        &mut s,
+        &[
+            "scene",
+            "planner",
+            "success",
+            "invalid",
+            "median time",
+            "[Q1, Q3]",
+            "iterations",
+            "projections",
+            "validity checks",
+            "transitions in path",
+        ],
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
-    for scene in scenes {
-        for &p in planners {
-            let g = group(recs, scene, p);
-            if g.is_empty() {
-                continue;
-            }
-            let t = times(&g);
-            let ok = g.iter().filter(|r| r.success()).count();
-            let invalid = g.iter().filter(|r| r.solved && !r.valid).count();
-            let _ = writeln!(
-                s,
-                "| {scene} | {p} | {ok}/{} | {invalid} | {} | [{}, {}] | {} | {} | {} | {} |",
-                g.len(),
-                fmt_time(median(&t)),
-                fmt_time(quantile(&t, 0.25)),
-                fmt_time(quantile(&t, 0.75)),
-                median_of(&g, |r| r.iterations),
-                median_of(&g, |r| r.projections),
-                median_of(&g, |r| r.validity_checks),
-                median_of(&g, |r| r.transitions_in_path),
-            );
-        }
+    for (scene, p, g) in groups(recs, scenes, planners) {
+        let t = times(&g);
+        let ok = g.iter().filter(|r| r.success()).count();
+        let invalid = g.iter().filter(|r| r.solved && !r.valid).count();
+        let _ = writeln!(
+            s,
+            "| {scene} | {p} | {ok}/{} | {invalid} | {} | [{}, {}] | {} | {} | {} | {} |",
+            g.len(),
+            fmt_time(median(&t)),
+            fmt_time(quantile(&t, 0.25)),
+            fmt_time(quantile(&t, 0.75)),
+            median_of(&g, |r| r.iterations),
+            median_of(&g, |r| r.projections),
+            median_of(&g, |r| r.validity_checks),
+            median_of(&g, |r| r.transitions_in_path),
+        );
     }
 
     let _ = writeln!(s, "\n## Speed-ups\n");
@@ -175,11 +214,15 @@ pub fn render(
         "Ratio of median times (> 1: the first planner is faster), two-sided Mann-Whitney U \
          p-value (normal approximation, tie and continuity corrected).\n"
     );
-    let _ = writeln!(
-        s,
-        "| scene | dijkstra over uniform | augmented over uniform | augmented over dijkstra |"
+    table_head(
+        &mut s,
+        &[
+            "scene",
+            "dijkstra over uniform",
+            "augmented over uniform",
+            "augmented over dijkstra",
+        ],
     );
-    let _ = writeln!(s, "|---|---|---|---|");
     use StrategyKind::{Augmented, Dijkstra, Uniform};
     for scene in scenes {
         let _ = writeln!(
@@ -201,38 +244,40 @@ pub fn render(
          the rest (nearest-node selection, destination sampling, path assembly, final \
          validation).\n"
     );
-    let _ = writeln!(
-        s,
-        "| scene | planner | total | lead queries | transition sampling | single-mode planning | other | of which collision checks |"
+    table_head(
+        &mut s,
+        &[
+            "scene",
+            "planner",
+            "total",
+            "lead queries",
+            "transition sampling",
+            "single-mode planning",
+            "other",
+            "of which collision checks",
+        ],
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
-    for scene in scenes {
-        for &p in planners {
-            let g = group(recs, scene, p);
-            if g.is_empty() {
-                continue;
-            }
-            // Measured time of the solve (failed trials: their stats, not the limit).
-            let sum = |f: &dyn Fn(&TrialRecord) -> f64| g.iter().map(|r| f(r)).sum::<f64>();
-            let lead = sum(&|r| r.lead_s);
-            let tr = sum(&|r| r.transition_s);
-            let sm = sum(&|r| r.single_mode_s);
-            let col = sum(&|r| r.collision_s);
-            let total = sum(&|r| r.time_s.max(r.lead_s + r.transition_s + r.single_mode_s));
-            if total <= 0.0 {
-                continue;
-            }
-            let pc = |x: f64| format!("{:.1}%", 100.0 * x / total);
-            let _ = writeln!(
-                s,
-                "| {scene} | {p} | {total:.1} s | {} | {} | {} | {} | {} |",
-                pc(lead),
-                pc(tr),
-                pc(sm),
-                pc((total - lead - tr - sm).max(0.0)),
-                pc(col)
-            );
+    for (scene, p, g) in groups(recs, scenes, planners) {
+        // Measured time of the solve (failed trials: their stats, not the limit).
+        let sum = |f: &dyn Fn(&TrialRecord) -> f64| g.iter().map(|r| f(r)).sum::<f64>();
+        let lead = sum(&|r| r.lead_s);
+        let tr = sum(&|r| r.transition_s);
+        let sm = sum(&|r| r.single_mode_s);
+        let col = sum(&|r| r.collision_s);
+        let total = sum(&|r| r.time_s.max(r.lead_s + r.transition_s + r.single_mode_s));
+        if total <= 0.0 {
+            continue;
         }
+        let pc = |x: f64| format!("{:.1}%", 100.0 * x / total);
+        let _ = writeln!(
+            s,
+            "| {scene} | {p} | {total:.1} s | {} | {} | {} | {} | {} |",
+            pc(lead),
+            pc(tr),
+            pc(sm),
+            pc((total - lead - tr - sm).max(0.0)),
+            pc(col)
+        );
     }
 
     let _ = writeln!(s, "\n## The paper's claims on our scenes\n");
@@ -277,14 +322,8 @@ pub fn claims(
     // Fig. 3.
     let f3 = Figure::Fig3.scenes();
     if f3.iter().all(|s| present(s)) {
-        let d: Vec<_> = f3
-            .iter()
-            .map(|s| speed_up(recs, s, Dijkstra, Uniform))
-            .collect();
-        let a: Vec<_> = f3
-            .iter()
-            .map(|s| speed_up(recs, s, Augmented, Uniform))
-            .collect();
+        let d = speed_ups(recs, f3, Dijkstra, Uniform);
+        let a = speed_ups(recs, f3, Augmented, Uniform);
         let beat = all_some(&d.iter().chain(&a).map(|s| wins(*s)).collect::<Vec<_>>());
         // Growing means a larger speed-up on 12 bars than on 6, and a real win on 12.
         let grows = match (d[0], d[2], a[0], a[2]) {
@@ -319,10 +358,7 @@ pub fn claims(
     // Fig. 4.
     let f4 = Figure::Fig4.scenes();
     if f4.iter().all(|s| present(s)) {
-        let ad: Vec<_> = f4
-            .iter()
-            .map(|s| speed_up(recs, s, Augmented, Dijkstra))
-            .collect();
+        let ad = speed_ups(recs, f4, Augmented, Dijkstra);
         let beat = all_some(&ad.iter().map(|s| wins(*s)).collect::<Vec<_>>());
         // Growing means a larger speed-up on clutter 3 than on 1, and a real win on 3.
         let grows = match (ad[0], ad[2]) {
@@ -427,33 +463,17 @@ pub fn claims(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::figures::csv::tests_support::record;
 
     fn rec(scene: &str, planner: StrategyKind, trial: u32, time_s: f64, ok: bool) -> TrialRecord {
-        TrialRecord {
-            scene: scene.into(),
-            planner,
-            trial,
-            seed: u64::from(trial),
-            solved: ok,
-            valid: ok,
-            time_s,
-            iterations: 10,
-            nodes: 5,
-            transitions_in_path: if ok { 3 } else { 0 },
-            projections: 100,
-            validity_checks: 200,
-            newton_steps: 300,
-            transitions_attempted: 4,
-            transitions_found: 3,
-            single_mode_attempted: 3,
-            single_mode_succeeded: 3,
-            lead_s: 0.1 * time_s,
-            transition_s: 0.4 * time_s,
-            single_mode_s: 0.4 * time_s,
-            collision_s: 0.5 * time_s,
-            time_limit_s: 10.0,
-            failure: String::new(),
-        }
+        let mut r = record(scene, planner, trial);
+        (r.solved, r.valid, r.time_s) = (ok, ok, time_s);
+        r.transitions_in_path = if ok { 3 } else { 0 };
+        r.lead_s = 0.1 * time_s;
+        r.transition_s = 0.4 * time_s;
+        r.single_mode_s = 0.4 * time_s;
+        r.collision_s = 0.5 * time_s;
+        r
     }
 
     #[test]
