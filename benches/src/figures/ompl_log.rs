@@ -8,6 +8,7 @@
 //! timeout at the time limit, abort when the iteration budget ran out, invalid start when
 //! the problem was refused, crash for a caught panic, unknown otherwise (an invalid plan).
 
+use super::summary::{group, ranked_time};
 use super::trial::TrialRecord;
 use multimodal_planner::StrategyKind;
 use std::fmt::Write;
@@ -63,11 +64,7 @@ fn status(r: &TrialRecord) -> usize {
 
 fn run_line(r: &TrialRecord) -> String {
     let b = |x: bool| if x { "1" } else { "0" };
-    let time = if r.success() {
-        r.time_s
-    } else {
-        r.time_limit_s
-    };
+    let time = ranked_time(r);
     let values = [
         format!("{:.6}", r.collision_s),
         r.nodes.to_string(),
@@ -120,13 +117,7 @@ pub fn render(exp: &Experiment<'_>, planners: &[(String, Vec<&TrialRecord>)]) ->
     let total: f64 = planners
         .iter()
         .flat_map(|(_, rs)| rs.iter())
-        .map(|r| {
-            if r.success() {
-                r.time_s
-            } else {
-                r.time_limit_s
-            }
-        })
+        .map(|r| ranked_time(r))
         .sum();
     let _ = writeln!(s, "leadplan version {}", env!("CARGO_PKG_VERSION"));
     let _ = writeln!(s, "Experiment {}", exp.name);
@@ -173,14 +164,10 @@ pub fn planners_of<'a>(
         .filter(|s| scene.is_none_or(|x| x == s.as_str()))
     {
         for &p in planners {
-            let mut runs: Vec<&TrialRecord> = recs
-                .iter()
-                .filter(|r| &r.scene == sc && r.planner == p)
-                .collect();
+            let runs = group(recs, sc, p);
             if runs.is_empty() {
                 continue;
             }
-            runs.sort_by_key(|r| r.trial);
             let name = match scene {
                 Some(_) => p.name().to_owned(),
                 None => format!("{sc}/{p}"),

@@ -30,8 +30,13 @@ pub struct RunInfo {
     pub wall_s: f64,
 }
 
-/// The records of one (scene, planner).
-fn group<'a>(recs: &'a [TrialRecord], scene: &str, planner: StrategyKind) -> Vec<&'a TrialRecord> {
+/// The records of one (scene, planner), sorted by trial.
+#[must_use]
+pub fn group<'a>(
+    recs: &'a [TrialRecord],
+    scene: &str,
+    planner: StrategyKind,
+) -> Vec<&'a TrialRecord> {
     let mut g: Vec<&TrialRecord> = recs
         .iter()
         .filter(|r| r.scene == scene && r.planner == planner)
@@ -62,17 +67,20 @@ fn table_head(s: &mut String, columns: &[&str]) {
     let _ = writeln!(s, "|{}", "---|".repeat(columns.len()));
 }
 
-/// Times, with failures (unsolved or invalid) at their time limit.
+/// The time a trial is ranked, plotted and logged at: its planning time on success, its
+/// time limit on failure (unsolved or invalid), as the paper counts failures.
+#[must_use]
+pub fn ranked_time(r: &TrialRecord) -> f64 {
+    if r.success() {
+        r.time_s
+    } else {
+        r.time_limit_s
+    }
+}
+
+/// The [`ranked_time`]s of a group.
 fn times(g: &[&TrialRecord]) -> Vec<f64> {
-    g.iter()
-        .map(|r| {
-            if r.success() {
-                r.time_s
-            } else {
-                r.time_limit_s
-            }
-        })
-        .collect()
+    g.iter().map(|r| ranked_time(r)).collect()
 }
 
 /// A speed-up of `fast` over `slow` (ratio of median times) with its p-value.

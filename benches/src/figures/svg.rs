@@ -4,6 +4,7 @@
 //! planner's median. Written as plain SVG text.
 
 use super::stats::median;
+use super::summary::ranked_time;
 use super::trial::TrialRecord;
 use multimodal_planner::StrategyKind;
 use std::fmt::Write;
@@ -50,14 +51,7 @@ fn jitter(i: u32) -> f64 {
 /// One panel: `scene` with a column per planner, origin at (`x0`, 0).
 fn panel(s: &mut String, x0: f64, scene: &str, recs: &[TrialRecord], planners: &[StrategyKind]) {
     let rows: Vec<&TrialRecord> = recs.iter().filter(|r| r.scene == scene).collect();
-    let time_of = |r: &TrialRecord| {
-        if r.success() {
-            r.time_s
-        } else {
-            r.time_limit_s
-        }
-    };
-    let positive = rows.iter().map(|r| time_of(r)).filter(|t| *t > 0.0);
+    let positive = rows.iter().map(|r| ranked_time(r)).filter(|t| *t > 0.0);
     let (lo, hi) = positive.fold((f64::INFINITY, 0.0f64), |(lo, hi), t| {
         (lo.min(t), hi.max(t))
     });
@@ -134,7 +128,7 @@ fn panel(s: &mut String, x0: f64, scene: &str, recs: &[TrialRecord], planners: &
         let failures = mine.iter().filter(|r| !r.success()).count();
         for r in &mine {
             let x = cx + jitter(r.trial) * col_w * 0.3;
-            let y = y_of(time_of(r));
+            let y = y_of(ranked_time(r));
             let fill = if r.success() { colour(p) } else { "#000" };
             let _ = writeln!(
                 s,
@@ -149,7 +143,7 @@ fn panel(s: &mut String, x0: f64, scene: &str, recs: &[TrialRecord], planners: &
                 }
             );
         }
-        let ts: Vec<f64> = mine.iter().map(|r| time_of(r)).collect();
+        let ts: Vec<f64> = mine.iter().map(|r| ranked_time(r)).collect();
         if let Some(m) = median(&ts) {
             let y = y_of(m);
             let _ = writeln!(
