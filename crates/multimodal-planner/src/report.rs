@@ -136,6 +136,14 @@ impl PlanReport {
         }
     }
 
+    /// The path, when solved, taking it out of the report.
+    pub fn into_path(self) -> Option<MultiModalPath> {
+        match self.outcome {
+            PlanOutcome::Solved(path) => Some(path),
+            PlanOutcome::Failed(_) => None,
+        }
+    }
+
     /// Why there is no path, when unsolved.
     pub fn failure(&self) -> Option<&SearchFailure> {
         match &self.outcome {

@@ -27,9 +27,8 @@ fn every_strategy_solves_and_paths_validate() {
         for seed in 0..5 {
             let r = planner.solve(seed);
             let path = r
-                .path
-                .as_ref()
-                .unwrap_or_else(|| panic!("{kind} seed {seed}: {:?}", r.failure));
+                .path()
+                .unwrap_or_else(|| panic!("{kind} seed {seed}: {:?}", r.failure()));
             validate(&p, path, &ValidatorConfig::for_planner(&config())).unwrap();
             assert!(
                 path.mode_changes() >= 3,
@@ -55,7 +54,7 @@ fn same_seed_same_run_different_seed_different_run() {
     let a = planner.solve(42);
     let b = planner.solve(42);
     let c = planner.solve(43);
-    assert_eq!(a.path, b.path);
+    assert_eq!(a.path(), b.path());
     let strip = |s: &multimodal_planner::SearchStats| {
         let mut s = s.clone();
         s.lead_time = Default::default();
@@ -65,7 +64,7 @@ fn same_seed_same_run_different_seed_different_run() {
         s
     };
     assert_eq!(strip(&a.stats), strip(&b.stats));
-    assert_ne!(a.path, c.path);
+    assert_ne!(a.path(), c.path());
 }
 
 #[test]
@@ -92,7 +91,7 @@ fn a_transition_that_failed_many_times_is_still_taken() {
         }
     }
     let r = planner.solve_with(7, &mut strategy);
-    let path = r.path.expect("still solves");
+    let path = r.into_path().expect("still solves");
     validate(&p, &path, &ValidatorConfig::default()).unwrap();
 }
 
@@ -151,8 +150,8 @@ fn iteration_budget_is_reported() {
         .solve(0);
     assert!(!r.solved());
     assert_eq!(
-        r.failure,
-        Some(multimodal_planner::SearchFailure::IterationBudget { iterations: 1 })
+        r.failure(),
+        Some(&multimodal_planner::SearchFailure::IterationBudget { iterations: 1 })
     );
     assert_eq!(r.stats.iterations, 1);
 }
@@ -164,7 +163,10 @@ fn a_goal_configuration_is_reached_exactly() {
     for kind in StrategyKind::ALL {
         let planner = Planner::new(&p, config(), kind).unwrap();
         let r = planner.solve(11);
-        let path = r.path.unwrap_or_else(|| panic!("{kind}: {:?}", r.failure));
+        let path = r
+            .path()
+            .cloned()
+            .unwrap_or_else(|| panic!("{kind}: {:?}", r.failure()));
         let end = path.segments.last().unwrap();
         assert_eq!(end.configurations.last().unwrap(), &vec![0.9, 0.8]);
         assert_eq!(

@@ -15,7 +15,7 @@ fn solved() -> (Lines, MultiModalPath, ValidatorConfig) {
     let path = Planner::new(&p, cfg.clone(), StrategyKind::Augmented)
         .unwrap()
         .solve(3)
-        .path
+        .into_path()
         .expect("solves");
     (p, path, ValidatorConfig::for_planner(&cfg))
 }
