@@ -3,6 +3,7 @@
 //! ([`single_mode`]), and their helpers. The binary `leadplan-bench` and the bench targets
 //! are thin fronts over these modules.
 
+pub mod experience;
 pub mod figures;
 pub mod gate;
 pub mod machine;

@@ -3,6 +3,7 @@
 //! [`Command`].
 
 use clap::{Parser, Subcommand};
+use leadplan_bench::experience::{self, ExperienceArgs};
 use leadplan_bench::figures::{self, FiguresArgs};
 use leadplan_bench::gate::{self, GateArgs};
 use leadplan_bench::single_mode::{self, SingleModeArgs};
@@ -25,6 +26,8 @@ enum Command {
     Figures(FiguresArgs),
     /// CI regression gate: fixed-seed work counts against benches/baseline.toml.
     Gate(GateArgs),
+    /// Second-query speed-up of kept experience (weights and roadmaps) on seeded pairs.
+    Experience(ExperienceArgs),
 }
 
 fn main() -> ExitCode {
@@ -33,6 +36,7 @@ fn main() -> ExitCode {
         Command::SingleMode(args) => single_mode::run(args),
         Command::Figures(args) => figures::run(args).map_err(|e| e.to_string()),
         Command::Gate(args) => gate::run(args).map_err(|e| e.to_string()),
+        Command::Experience(args) => experience::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
