@@ -8,7 +8,7 @@
 
 use crate::geometry::{Aabb, Pose, segment_segment_distance};
 use crate::kinematics::{Frames, KinematicTree};
-use crate::shapes::{Collidable, ShapeSpec};
+use crate::shapes::{Collidable, Shape};
 use parry2d::query::intersection_test;
 
 /// Most shapes (over all bodies) a robot may have.
@@ -167,16 +167,16 @@ impl Placed {
 
     fn new(shape: &Collidable, frame: &Pose) -> Self {
         let core = match *shape.spec() {
-            ShapeSpec::Capsule { from, to, radius } => Some((
+            Shape::Capsule { from, to, radius } => Some((
                 frame.transform_point(from),
                 frame.transform_point(to),
                 radius,
             )),
-            ShapeSpec::Ball { center, radius } => {
+            Shape::Ball { center, radius } => {
                 let c = frame.transform_point(center);
                 Some((c, c, radius))
             }
-            ShapeSpec::Cuboid { .. } => None,
+            _ => None,
         };
         Self {
             aabb: shape.aabb(frame),
@@ -198,11 +198,10 @@ fn narrow(a: &Collidable, pa: &Placed, b: &Collidable, pb: &Placed) -> bool {
 impl Collider {
     /// A checker for `shapes` (at most [`MAX_SHAPES`]; extra shapes are ignored, which the
     /// scene loader prevents) among the world-fixed `obstacles`.
-    pub fn new(shapes: Vec<BodyShape>, obstacles: &[ShapeSpec]) -> Self {
+    pub fn new(shapes: Vec<BodyShape>, obstacles: Vec<Collidable>) -> Self {
         let obstacles: Vec<Obstacle> = obstacles
-            .iter()
-            .map(|s| {
-                let shape = Collidable::new(*s);
+            .into_iter()
+            .map(|shape| {
                 let placed = Placed::new(&shape, &Pose::IDENTITY);
                 Obstacle { shape, placed }
             })
@@ -368,27 +367,29 @@ mod tests {
     }
 
     fn capsule() -> Collidable {
-        Collidable::new(ShapeSpec::Capsule {
+        Collidable::new(Shape::Capsule {
             from: [0.0, 0.0],
             to: [0.5, 0.0],
             radius: 0.05,
         })
+        .unwrap()
     }
 
-    fn collider(obstacles: &[ShapeSpec]) -> Collider {
+    fn collider(obstacles: &[Shape]) -> Collider {
         let shapes = (0..3)
             .map(|body| BodyShape {
                 body,
                 shape: capsule(),
             })
             .collect();
-        Collider::new(shapes, obstacles)
+        let obstacles = obstacles.iter().map(|s| Collidable::new(*s).unwrap());
+        Collider::new(shapes, obstacles.collect())
     }
 
     #[test]
     fn obstacles_hit_and_miss() {
         let t = one_body();
-        let ball = ShapeSpec::Ball {
+        let ball = Shape::Ball {
             center: [1.0, 0.3],
             radius: 0.2,
         };
@@ -421,8 +422,8 @@ mod tests {
     #[test]
     fn grid_finds_every_obstacle_once() {
         // Many obstacles: a check against each must agree with brute force.
-        let obstacles: Vec<ShapeSpec> = (0..60)
-            .map(|i| ShapeSpec::Cuboid {
+        let obstacles: Vec<Shape> = (0..60)
+            .map(|i| Shape::Cuboid {
                 center: [(i % 10) as f64 * 0.7 - 3.0, (i / 10) as f64 * 0.7 - 2.0],
                 half_extents: [0.1 + 0.02 * (i % 3) as f64, 0.15],
                 angle: 0.1 * i as f64,

@@ -3,13 +3,14 @@
 //!
 //! - [`kinematics`]: trees of bodies joined by revolute, prismatic, planar or fixed joints;
 //!   forward kinematics and analytic Jacobians.
-//! - [`shapes`] and [`collision`]: capsules, cuboids and balls; a grid broad phase and
-//!   parry2d's narrow phase.
+//! - [`shapes`]: the one shape type, [`Shape`], from the scene file to the pictures, and
+//!   the parry2d form of its solids; [`collision`]: a grid broad phase and parry2d's
+//!   narrow phase.
 //! - [`families`]: the family primitives (a point on a segment, a point in a box), each a
 //!   family constraint and a co-parameter map with analytic Jacobians.
 //! - [`scene`]: the file format, the loader and its errors; [`Scene`] implements
 //!   [`MultiModalProblem`](multimodal_planner::MultiModalProblem).
-//! - [`draw`]: world-space shape lists for renderers.
+//! - [`draw`]: world-space item lists ([`DrawItem`], [`Role`]) for renderers.
 //!
 //! No sampler or planner lives here: a scene supplies constraints, co-parameter maps,
 //! validity and the transition graph, and the planner's generic projection does the rest.
@@ -30,7 +31,8 @@ pub mod scene;
 pub mod shapes;
 mod shipped;
 
-pub use draw::{DrawItem, DrawRole, DrawShape};
+pub use draw::{DrawItem, Role};
 pub use problem::{EndEffector, FamilyKind, NamedSegment, Scene};
 pub use scene::{SceneError, load_scene, load_scene_file, parse_scene};
+pub use shapes::Shape;
 pub use shipped::{shipped_scene_text, shipped_scenes};

@@ -7,7 +7,7 @@ use crate::collision::Collider;
 use crate::families::{FrameInBox, SegmentContact};
 use crate::geometry::Vec2;
 use crate::kinematics::KinematicTree;
-use crate::shapes::ShapeSpec;
+use crate::shapes::Shape;
 use constraint_manifold::{Bounds, Constraint};
 use multimodal_planner::{Goal, Mode, MultiModalProblem};
 use std::sync::Arc;
@@ -122,7 +122,7 @@ pub struct Scene {
     pub(crate) start: Vec<f64>,
     pub(crate) start_mode: Mode,
     pub(crate) goal: Goal,
-    pub(crate) obstacles: Vec<(String, ShapeSpec)>,
+    pub(crate) obstacles: Vec<(String, Shape)>,
     pub(crate) bars: Vec<NamedSegment>,
     pub(crate) surfaces: Vec<NamedSegment>,
     pub(crate) fallback: Family,
@@ -187,7 +187,7 @@ impl Scene {
     }
 
     /// The static obstacles with their names.
-    pub fn obstacles(&self) -> &[(String, ShapeSpec)] {
+    pub fn obstacles(&self) -> &[(String, Shape)] {
         &self.obstacles
     }
 

@@ -1,12 +1,19 @@
-//! Collision shapes: capsules (links), cuboids and balls, given in f64 in a local frame and
-//! turned into parry2d shapes with a local pose; world-space bounding boxes without parry.
+//! The crate's one shape vocabulary, from the scene file to the pictures: [`Shape`] — the
+//! solids that bodies and obstacles carry (capsules, cuboids, balls) and the flat marks
+//! that pictures add (segments, regions, points) — its world-space placement and bounding
+//! box, and [`Collidable`], the parry2d form of a solid.
 
 use crate::geometry::{Aabb, Pose, Vec2};
-use parry2d::shape::{Ball, Capsule, Cuboid, Shape};
+use parry2d::shape::{Ball, Capsule, Cuboid};
+use thiserror::Error;
 
-/// A shape in a local frame (a body's, or the world's for an obstacle).
+/// A shape in some frame (a body's, or the world's for obstacles and drawn items).
+///
+/// Capsules, cuboids and balls are solids: what bodies and obstacles are made of and what
+/// collision checks. Segments, regions and points have no area; they mark bars, surfaces,
+/// goal boxes and end-effectors in pictures.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ShapeSpec {
+pub enum Shape {
     /// The set of points within `radius` of the segment `[from, to]`.
     Capsule {
         /// One end of the core segment.
@@ -32,12 +39,142 @@ pub enum ShapeSpec {
         /// Radius (> 0).
         radius: f64,
     },
+    /// A line segment (bars, surfaces).
+    Segment {
+        /// Start.
+        from: Vec2,
+        /// End.
+        to: Vec2,
+    },
+    /// An axis-aligned region (the boxes of `in_box` families, e.g. goal regions).
+    Region {
+        /// Lower corner.
+        min: Vec2,
+        /// Upper corner.
+        max: Vec2,
+    },
+    /// A point (end-effectors).
+    Point {
+        /// Position.
+        at: Vec2,
+    },
 }
 
-/// A parry2d shape with the pose of its own frame in the local frame it was given in.
+/// A shape without area was given where a solid (capsule, cuboid or ball) is needed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
+#[error("a {kind} is not a solid: only capsules, cuboids and balls collide")]
+pub struct NotSolid {
+    /// The kind that was given (see [`Shape::kind_name`]).
+    pub kind: &'static str,
+}
+
+impl Shape {
+    /// The kind in lower case, as a scene file writes it: "capsule", "cuboid", "ball",
+    /// "segment", "region" or "point".
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            Shape::Capsule { .. } => "capsule",
+            Shape::Cuboid { .. } => "cuboid",
+            Shape::Ball { .. } => "ball",
+            Shape::Segment { .. } => "segment",
+            Shape::Region { .. } => "region",
+            Shape::Point { .. } => "point",
+        }
+    }
+
+    /// Whether the shape is a solid (capsule, cuboid or ball), i.e. one that collides.
+    pub fn is_solid(&self) -> bool {
+        matches!(
+            self,
+            Shape::Capsule { .. } | Shape::Cuboid { .. } | Shape::Ball { .. }
+        )
+    }
+
+    /// The same shape in the outer frame when its own frame is at `frame` there. A region
+    /// stays axis-aligned: it becomes the box around its moved corners (exact for a frame
+    /// without rotation).
+    pub fn placed(&self, frame: &Pose) -> Shape {
+        let p = |v: Vec2| frame.transform_point(v);
+        match *self {
+            Shape::Capsule { from, to, radius } => Shape::Capsule {
+                from: p(from),
+                to: p(to),
+                radius,
+            },
+            Shape::Cuboid {
+                center,
+                half_extents,
+                angle,
+            } => Shape::Cuboid {
+                center: p(center),
+                half_extents,
+                angle: frame.angle + angle,
+            },
+            Shape::Ball { center, radius } => Shape::Ball {
+                center: p(center),
+                radius,
+            },
+            Shape::Segment { from, to } => Shape::Segment {
+                from: p(from),
+                to: p(to),
+            },
+            Shape::Region { .. } => {
+                let b = self.aabb(frame);
+                Shape::Region {
+                    min: b.min,
+                    max: b.max,
+                }
+            }
+            Shape::Point { at } => Shape::Point { at: p(at) },
+        }
+    }
+
+    /// The bounding box in the outer frame when the shape's frame is at `frame` there.
+    pub fn aabb(&self, frame: &Pose) -> Aabb {
+        let around_segment = |from: Vec2, to: Vec2, radius: f64| {
+            let a = frame.transform_point(from);
+            let b = frame.transform_point(to);
+            Aabb {
+                min: [a[0].min(b[0]) - radius, a[1].min(b[1]) - radius],
+                max: [a[0].max(b[0]) + radius, a[1].max(b[1]) + radius],
+            }
+        };
+        match *self {
+            Shape::Capsule { from, to, radius } => around_segment(from, to, radius),
+            Shape::Cuboid {
+                center,
+                half_extents,
+                angle,
+            } => {
+                let p = frame.compose(&Pose::new(center[0], center[1], angle));
+                let (c, s) = (p.cos.abs(), p.sin.abs());
+                Aabb::around(
+                    p.origin(),
+                    [
+                        c * half_extents[0] + s * half_extents[1],
+                        s * half_extents[0] + c * half_extents[1],
+                    ],
+                )
+            }
+            Shape::Ball { center, radius } => {
+                Aabb::around(frame.transform_point(center), [radius, radius])
+            }
+            Shape::Segment { from, to } => around_segment(from, to, 0.0),
+            Shape::Region { min, max } => around_segment(min, max, 0.0).union(&around_segment(
+                [min[0], max[1]],
+                [max[0], min[1]],
+                0.0,
+            )),
+            Shape::Point { at } => Aabb::around(frame.transform_point(at), [0.0, 0.0]),
+        }
+    }
+}
+
+/// A solid [`Shape`] with its parry2d form and the pose of the parry shape's own frame in
+/// the frame the shape was given in.
 #[derive(Debug, Clone)]
 pub struct Collidable {
-    spec: ShapeSpec,
+    shape: Shape,
     local: Pose,
     geom: Geom,
 }
@@ -50,15 +187,15 @@ enum Geom {
 }
 
 impl Collidable {
-    /// The parry2d form of `spec`.
-    pub fn new(spec: ShapeSpec) -> Self {
+    /// The parry2d form of a solid `shape`; [`NotSolid`] for a segment, region or point.
+    pub fn new(shape: Shape) -> Result<Self, NotSolid> {
         let v = |p: Vec2| parry2d::math::Vector::new(p[0] as f32, p[1] as f32);
-        let (local, geom) = match spec {
-            ShapeSpec::Capsule { from, to, radius } => (
+        let (local, geom) = match shape {
+            Shape::Capsule { from, to, radius } => (
                 Pose::IDENTITY,
                 Geom::Capsule(Capsule::new(v(from), v(to), radius as f32)),
             ),
-            ShapeSpec::Cuboid {
+            Shape::Cuboid {
                 center,
                 half_extents,
                 angle,
@@ -66,21 +203,26 @@ impl Collidable {
                 Pose::new(center[0], center[1], angle),
                 Geom::Cuboid(Cuboid::new(v(half_extents))),
             ),
-            ShapeSpec::Ball { center, radius } => (
+            Shape::Ball { center, radius } => (
                 Pose::new(center[0], center[1], 0.0),
                 Geom::Ball(Ball::new(radius as f32)),
             ),
+            Shape::Segment { .. } | Shape::Region { .. } | Shape::Point { .. } => {
+                return Err(NotSolid {
+                    kind: shape.kind_name(),
+                });
+            }
         };
-        Self { spec, local, geom }
+        Ok(Self { shape, local, geom })
     }
 
-    /// The shape as given.
-    pub fn spec(&self) -> &ShapeSpec {
-        &self.spec
+    /// The shape as given (always a solid).
+    pub fn spec(&self) -> &Shape {
+        &self.shape
     }
 
     /// The parry2d shape (in its own frame; see [`Collidable::pose_in`]).
-    pub fn shape(&self) -> &dyn Shape {
+    pub fn shape(&self) -> &dyn parry2d::shape::Shape {
         match &self.geom {
             Geom::Capsule(c) => c,
             Geom::Cuboid(c) => c,
@@ -95,30 +237,7 @@ impl Collidable {
 
     /// The world-space bounding box when the local frame is at `frame`.
     pub fn aabb(&self, frame: &Pose) -> Aabb {
-        match self.spec {
-            ShapeSpec::Capsule { from, to, radius } => {
-                let a = frame.transform_point(from);
-                let b = frame.transform_point(to);
-                Aabb {
-                    min: [a[0].min(b[0]) - radius, a[1].min(b[1]) - radius],
-                    max: [a[0].max(b[0]) + radius, a[1].max(b[1]) + radius],
-                }
-            }
-            ShapeSpec::Cuboid { half_extents, .. } => {
-                let p = frame.compose(&self.local);
-                let (c, s) = (p.cos.abs(), p.sin.abs());
-                Aabb::around(
-                    p.origin(),
-                    [
-                        c * half_extents[0] + s * half_extents[1],
-                        s * half_extents[0] + c * half_extents[1],
-                    ],
-                )
-            }
-            ShapeSpec::Ball { center, radius } => {
-                Aabb::around(frame.transform_point(center), [radius, radius])
-            }
-        }
+        self.shape.aabb(frame)
     }
 }
 
@@ -128,19 +247,63 @@ mod tests {
 
     #[test]
     fn aabbs() {
-        let c = Collidable::new(ShapeSpec::Cuboid {
+        let c = Collidable::new(Shape::Cuboid {
             center: [1.0, 0.0],
             half_extents: [1.0, 0.5],
             angle: std::f64::consts::FRAC_PI_2,
-        });
+        })
+        .unwrap();
         let b = c.aabb(&Pose::IDENTITY);
         assert!((b.min[0] - 0.5).abs() < 1e-12 && (b.max[1] - 1.0).abs() < 1e-12);
-        let cap = Collidable::new(ShapeSpec::Capsule {
+        let cap = Collidable::new(Shape::Capsule {
             from: [0.0, 0.0],
             to: [1.0, 0.0],
             radius: 0.1,
-        });
+        })
+        .unwrap();
         let b = cap.aabb(&Pose::new(0.0, 0.0, std::f64::consts::FRAC_PI_2));
         assert!((b.max[1] - 1.1).abs() < 1e-12 && (b.min[0] + 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn only_solids_collide() {
+        let flat = [
+            Shape::Segment {
+                from: [0.0, 0.0],
+                to: [1.0, 0.0],
+            },
+            Shape::Region {
+                min: [0.0, 0.0],
+                max: [1.0, 1.0],
+            },
+            Shape::Point { at: [0.0, 0.0] },
+        ];
+        for s in flat {
+            assert!(!s.is_solid());
+            assert_eq!(
+                Collidable::new(s).unwrap_err(),
+                NotSolid {
+                    kind: s.kind_name()
+                }
+            );
+        }
+    }
+
+    #[test]
+    fn placing_moves_every_kind() {
+        let quarter = Pose::new(1.0, 0.0, std::f64::consts::FRAC_PI_2);
+        let Shape::Region { min, max } = (Shape::Region {
+            min: [0.0, 0.0],
+            max: [2.0, 1.0],
+        })
+        .placed(&quarter) else {
+            panic!("a region stays a region");
+        };
+        assert!((min[0] - 0.0).abs() < 1e-12 && (max[0] - 1.0).abs() < 1e-12);
+        assert!((min[1] - 0.0).abs() < 1e-12 && (max[1] - 2.0).abs() < 1e-12);
+        let Shape::Point { at } = (Shape::Point { at: [1.0, 0.0] }).placed(&quarter) else {
+            panic!("a point stays a point");
+        };
+        assert!((at[0] - 1.0).abs() < 1e-12 && (at[1] - 1.0).abs() < 1e-12);
     }
 }

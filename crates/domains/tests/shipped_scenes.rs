@@ -136,27 +136,27 @@ fn every_family_has_correct_jacobians_and_coparameters_in_range_on_leaves() {
 
 #[test]
 fn drawing_lists_cover_the_scene() {
-    use domains::DrawRole;
+    use domains::Role;
     for s in all() {
         let stat = s.static_geometry();
         assert_eq!(
-            stat.iter().filter(|d| d.role == DrawRole::Obstacle).count(),
+            stat.iter().filter(|d| d.role == Role::Obstacle).count(),
             s.obstacles().len()
         );
         assert!(
             stat.iter()
-                .any(|d| matches!(d.role, DrawRole::Bar | DrawRole::Surface))
+                .any(|d| matches!(d.role, Role::Bar | Role::Surface))
         );
         let at = s.shapes_at(s.start_configuration());
         assert_eq!(
             at.iter()
-                .filter(|d| matches!(d.role, DrawRole::Robot | DrawRole::Object))
+                .filter(|d| matches!(d.role, Role::Robot | Role::Object))
                 .count(),
             s.collider().shapes().len()
         );
         assert_eq!(
             at.iter()
-                .filter(|d| d.role == DrawRole::EndEffector)
+                .filter(|d| d.role == Role::EndEffector)
                 .count(),
             s.end_effectors().len()
         );

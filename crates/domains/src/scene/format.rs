@@ -2,8 +2,11 @@
 //! `deny_unknown_fields`, so that a misspelt key is an error and not a silent default.
 //! Meaning and checks live in the loader (`build.rs`); see `domains/README.md` for a guide.
 
-use serde::Deserialize;
+use crate::shapes::Shape;
+use serde::de::{self, MapAccess, Visitor};
+use serde::{Deserialize, Deserializer};
 use std::collections::BTreeMap;
+use std::fmt;
 
 /// A whole scene file.
 #[derive(Debug, Clone, Deserialize)]
@@ -106,46 +109,127 @@ pub enum JointFile {
     },
 }
 
-/// A shape: `{ type = "capsule" | "cuboid" | "ball", ... }`; `name` is optional (used in
-/// messages and pictures).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
-pub enum ShapeFile {
-    /// Points within `radius` of the segment `[from, to]`.
-    Capsule {
-        /// Optional name.
-        #[serde(default)]
-        name: Option<String>,
-        /// One end.
-        from: [f64; 2],
-        /// The other end.
-        to: [f64; 2],
-        /// Radius.
-        radius: f64,
-    },
-    /// A rectangle.
-    Cuboid {
-        /// Optional name.
-        #[serde(default)]
-        name: Option<String>,
-        /// Centre.
-        center: [f64; 2],
-        /// Half-widths.
-        half_extents: [f64; 2],
-        /// Rotation (default 0).
-        #[serde(default)]
-        angle: f64,
-    },
-    /// A disc.
-    Ball {
-        /// Optional name.
-        #[serde(default)]
-        name: Option<String>,
-        /// Centre.
-        center: [f64; 2],
-        /// Radius.
-        radius: f64,
-    },
+/// A solid as a scene file writes it: `{ type = "capsule" | "cuboid" | "ball", name = ...,
+/// <the fields of that [`Shape`]> }`. `name` is optional (used in messages and pictures), a
+/// cuboid's `angle` defaults to 0, and any other key is an error.
+///
+/// The shape itself is the crate's one [`Shape`]; only the file's syntax lives here, in
+/// [`ShapeFile`]'s `Deserialize`, which reads the table the way serde's derive reads an
+/// internally tagged enum (so errors keep the same locations and messages).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShapeFile {
+    /// Optional name.
+    pub name: Option<String>,
+    /// The solid (a capsule, cuboid or ball).
+    pub shape: Shape,
+}
+
+/// The `type`s a file may give a shape (only solids), and the keys each one takes.
+const SOLIDS: &[(&str, &[&str])] = &[
+    ("capsule", &["name", "from", "to", "radius"]),
+    ("cuboid", &["name", "center", "half_extents", "angle"]),
+    ("ball", &["name", "center", "radius"]),
+];
+const SOLID_NAMES: &[&str] = &["capsule", "cuboid", "ball"];
+
+/// The value of a shape's `type` key: an index into [`SOLIDS`].
+struct SolidKind(usize);
+
+impl<'de> Deserialize<'de> for SolidKind {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Kind;
+        impl Visitor<'_> for Kind {
+            type Value = SolidKind;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("variant identifier")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<SolidKind, E> {
+                SOLID_NAMES
+                    .iter()
+                    .position(|k| *k == v)
+                    .map(SolidKind)
+                    .ok_or_else(|| E::unknown_variant(v, SOLID_NAMES))
+            }
+        }
+        d.deserialize_identifier(Kind)
+    }
+}
+
+impl<'de> Deserialize<'de> for ShapeFile {
+    /// Like serde's derive for an internally tagged enum: the table is collected first (an
+    /// error in `type`, or its absence, is located inside the table), then read as the
+    /// kind it names (an error there is located where the table stands).
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let Tagged { kind, entries } = d.deserialize_any(TaggedVisitor)?;
+        let (_, keys) = SOLIDS[kind];
+        // Every kind's keys are `name`, one or two points, then one number.
+        let mut name = None;
+        let mut points: [Option<[f64; 2]>; 2] = [None; 2];
+        let mut number = None;
+        for (key, value) in entries {
+            let Some(k) = keys.iter().position(|k| *k == key) else {
+                return Err(de::Error::unknown_field(&key, keys));
+            };
+            match key.as_str() {
+                "name" => name = Some(value_as::<String, D::Error>(value)?),
+                "radius" | "angle" => number = Some(value_as(value)?),
+                _ => points[k - 1] = Some(value_as(value)?),
+            }
+        }
+        let need = |i: usize| de::Error::missing_field(keys[i]);
+        let shape = match kind {
+            0 => Shape::Capsule {
+                from: points[0].ok_or_else(|| need(1))?,
+                to: points[1].ok_or_else(|| need(2))?,
+                radius: number.ok_or_else(|| need(3))?,
+            },
+            1 => Shape::Cuboid {
+                center: points[0].ok_or_else(|| need(1))?,
+                half_extents: points[1].ok_or_else(|| need(2))?,
+                angle: number.unwrap_or(0.0),
+            },
+            _ => Shape::Ball {
+                center: points[0].ok_or_else(|| need(1))?,
+                radius: number.ok_or_else(|| need(2))?,
+            },
+        };
+        Ok(ShapeFile { name, shape })
+    }
+}
+
+/// A shape table as collected: its kind and its other entries in file order.
+struct Tagged {
+    kind: usize,
+    entries: Vec<(String, toml::Value)>,
+}
+
+struct TaggedVisitor;
+
+impl<'de> Visitor<'de> for TaggedVisitor {
+    type Value = Tagged;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("internally tagged enum ShapeFile")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Tagged, A::Error> {
+        let mut kind = None;
+        let mut entries = Vec::new();
+        while let Some(key) = map.next_key::<String>()? {
+            if key == "type" {
+                kind = Some(map.next_value::<SolidKind>()?.0);
+            } else {
+                entries.push((key, map.next_value()?));
+            }
+        }
+        let kind = kind.ok_or_else(|| de::Error::missing_field("type"))?;
+        Ok(Tagged { kind, entries })
+    }
+}
+
+/// `value` as a `T`, with the parser's message (the caller's deserializer adds the place).
+fn value_as<T: serde::de::DeserializeOwned, E: de::Error>(value: toml::Value) -> Result<T, E> {
+    T::deserialize(value).map_err(|e| E::custom(e.message()))
 }
 
 /// A named point of a body.
@@ -249,6 +333,18 @@ pub enum FamilyFile {
         #[serde(default)]
         cells: Option<u32>,
     },
+}
+
+impl FamilyFile {
+    /// The family's name.
+    pub fn name(&self) -> &str {
+        match self {
+            FamilyFile::GraspBar { name, .. }
+            | FamilyFile::InBox { name, .. }
+            | FamilyFile::OnSurface { name, .. }
+            | FamilyFile::Held { name, .. } => name,
+        }
+    }
 }
 
 /// One `grasp_bar` family per bar for an end-effector, named `prefix + bar name`.

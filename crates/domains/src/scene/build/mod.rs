@@ -1,0 +1,177 @@
+//! The loader: TOML text -> checked [`Scene`], in named steps, each in its own file:
+//!
+//! 1. [`robot`]: bodies and joints -> the kinematic tree, body shapes and bounds; the
+//!    end-effectors.
+//! 2. [`world`]: obstacles -> their solids; bars and surfaces.
+//! 3. [`families`]: the file's families and the grasp rules' families.
+//! 4. [`graph`]: families and edge rules -> the transition graph.
+//! 5. [`start_goal`]: the goal box; the start, projected onto its leaf (small errors are
+//!    corrected, large ones reported) and checked for bounds.
+//! 6. here: the scene, its start checked for collisions and its goal for reachability.
+//!
+//! Every semantic check names the item it is about ([`checks`]); the steps run in the
+//! order above, so the first error of a file is always the same one.
+
+mod checks;
+mod families;
+mod graph;
+mod robot;
+mod start_goal;
+mod world;
+
+use super::error::{SceneError, line_column};
+use super::format::SceneFile;
+use crate::collision::Collider;
+use crate::families::NoRows;
+use crate::problem::{Family, FamilyKind, FusedLeaf, Scene};
+use crate::shipped::{shipped_scene_text, shipped_scenes};
+use std::path::Path;
+
+/// Loads a shipped scene by name (e.g. `"long-monkey-6"`), or else the file at that path.
+pub fn load_scene(name_or_path: &str) -> Result<Scene, SceneError> {
+    if let Some(text) = shipped_scene_text(name_or_path) {
+        return parse_scene(text, &format!("{name_or_path}.toml"));
+    }
+    let path = Path::new(name_or_path);
+    if path.exists() {
+        return load_scene_file(path);
+    }
+    Err(SceneError::UnknownScene {
+        name: name_or_path.to_string(),
+        available: shipped_scenes()
+            .iter()
+            .map(|(n, _)| *n)
+            .collect::<Vec<_>>()
+            .join(", "),
+    })
+}
+
+/// Loads the scene file at `path`.
+pub fn load_scene_file(path: &Path) -> Result<Scene, SceneError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
+        file: file.clone(),
+        message: e.to_string(),
+    })?;
+    parse_scene(&text, &file)
+}
+
+/// Parses and checks scene text; `file` names it in errors.
+pub fn parse_scene(text: &str, file: &str) -> Result<Scene, SceneError> {
+    let raw: SceneFile = toml::from_str(text).map_err(|e| {
+        let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
+        SceneError::Parse {
+            file: file.to_string(),
+            line,
+            column,
+            message: e.message().trim().to_string(),
+        }
+    })?;
+    Builder { file }.build(raw)
+}
+
+/// Builds a scene from a parsed file; `file` names it in errors.
+struct Builder<'a> {
+    file: &'a str,
+}
+
+impl Builder<'_> {
+    /// The steps in order.
+    fn build(&self, raw: SceneFile) -> Result<Scene, SceneError> {
+        let robot = self.robot(&raw.robot.body)?;
+        let end_effectors = self.end_effectors(&robot, &raw.robot.end_effector)?;
+        let obstacles = self.obstacles(&raw.obstacle)?;
+        let bars = self.segments("bar", &raw.bar)?;
+        let surfaces = self.segments("surface", &raw.surface)?;
+        let families = self.families(
+            &families::Context {
+                builder: self,
+                robot: &robot,
+                end_effectors: &end_effectors,
+                bars: &bars,
+                surfaces: &surfaces,
+            },
+            &raw.family,
+            &raw.grasp_rule,
+        )?;
+        let collider = Collider::new(
+            robot.shapes.clone(),
+            obstacles.iter().map(|(_, s)| s.clone()).collect(),
+        );
+        let graph = self.graph(raw.cells, &raw.edges, &families)?;
+        let families: Vec<Family> = families
+            .into_iter()
+            .map(|f| f.into_family(&collider, &robot.tree))
+            .collect();
+        let goal = self.goal(&raw.goal, &graph, &families)?;
+        let (start, start_mode) = self.start(&raw.start, &robot, &graph, &families)?;
+        let n = robot.tree.dof();
+        let scene = Scene {
+            name: raw.name,
+            description: raw.description,
+            min_transitions: raw.min_transitions as usize,
+            tree: robot.tree,
+            end_effectors,
+            objects: robot.objects,
+            collider,
+            families,
+            graph,
+            bounds: robot.bounds,
+            start,
+            start_mode,
+            goal,
+            obstacles: obstacles
+                .into_iter()
+                .map(|(name, s)| (name, *s.spec()))
+                .collect(),
+            bars,
+            surfaces,
+            fallback: fallback_family(n),
+        };
+        self.check_start_and_goal(&scene, &raw.start.family, &raw.goal.family)?;
+        Ok(scene)
+    }
+
+    /// The start must be collision-free in its mode, and the goal family reachable from
+    /// the start family in the graph.
+    fn check_start_and_goal(
+        &self,
+        scene: &Scene,
+        start_family: &str,
+        goal_family: &str,
+    ) -> Result<(), SceneError> {
+        if !scene.is_collision_free(&scene.start, scene.start_mode.family) {
+            let why = scene.collision_report(&scene.start, scene.start_mode.family);
+            return Err(self.err("start", format!("in collision: {}", why.join("; "))));
+        }
+        let reachable = scene
+            .graph
+            .is_reachable(scene.start_mode.family, scene.goal.family)
+            .unwrap_or(false);
+        if !reachable {
+            return Err(self.err(
+                "goal",
+                format!(
+                    "family '{goal_family}' cannot be reached from the start family '{start_family}' in the transition graph"
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The family a scene answers for an id outside its graph: no rows, no fused leaf, no pairs.
+fn fallback_family(n: usize) -> Family {
+    Family {
+        name: String::new(),
+        kind: FamilyKind::InBox {
+            body: String::new(),
+            min: [0.0; 2],
+            max: [1.0; 2],
+        },
+        rows: Box::new(NoRows { n }),
+        map: Box::new(NoRows { n }),
+        fused: FusedLeaf::None,
+        pairs: vec![],
+    }
+}
