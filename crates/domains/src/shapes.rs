@@ -60,28 +60,13 @@ pub enum Shape {
     },
 }
 
-/// A shape without area was given where a solid (capsule, cuboid or ball) is needed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
-#[error("a {kind} is not a solid: only capsules, cuboids and balls collide")]
-pub struct NotSolid {
-    /// The kind that was given (see [`Shape::kind_name`]).
-    pub kind: &'static str,
-}
+/// A shape without area (a segment, region or point) was given where a solid (capsule,
+/// cuboid or ball) is needed.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+#[error("{0:?} is not a solid: only capsules, cuboids and balls collide")]
+pub struct NotSolid(pub Shape);
 
 impl Shape {
-    /// The kind in lower case, as a scene file writes it: "capsule", "cuboid", "ball",
-    /// "segment", "region" or "point".
-    pub fn kind_name(&self) -> &'static str {
-        match self {
-            Shape::Capsule { .. } => "capsule",
-            Shape::Cuboid { .. } => "cuboid",
-            Shape::Ball { .. } => "ball",
-            Shape::Segment { .. } => "segment",
-            Shape::Region { .. } => "region",
-            Shape::Point { .. } => "point",
-        }
-    }
-
     /// Whether the shape is a solid (capsule, cuboid or ball), i.e. one that collides.
     pub fn is_solid(&self) -> bool {
         matches!(
@@ -208,9 +193,7 @@ impl Collidable {
                 Geom::Ball(Ball::new(radius as f32)),
             ),
             Shape::Segment { .. } | Shape::Region { .. } | Shape::Point { .. } => {
-                return Err(NotSolid {
-                    kind: shape.kind_name(),
-                });
+                return Err(NotSolid(shape));
             }
         };
         Ok(Self { shape, local, geom })
@@ -280,12 +263,7 @@ mod tests {
         ];
         for s in flat {
             assert!(!s.is_solid());
-            assert_eq!(
-                Collidable::new(s).unwrap_err(),
-                NotSolid {
-                    kind: s.kind_name()
-                }
-            );
+            assert_eq!(Collidable::new(s).unwrap_err(), NotSolid(s));
         }
     }
 

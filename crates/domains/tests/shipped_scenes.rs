@@ -155,9 +155,7 @@ fn drawing_lists_cover_the_scene() {
             s.collider().shapes().len()
         );
         assert_eq!(
-            at.iter()
-                .filter(|d| d.role == Role::EndEffector)
-                .count(),
+            at.iter().filter(|d| d.role == Role::EndEffector).count(),
             s.end_effectors().len()
         );
     }

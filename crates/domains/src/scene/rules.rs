@@ -91,29 +91,22 @@ pub(crate) fn pick_place_handoff(info: &[RuleInfo]) -> Vec<(usize, usize)> {
 mod tests {
     use super::*;
 
+    /// A bar from (0, y) to (1, y) for end-effector `ee`.
+    fn bar(ee: usize, y: f64) -> RuleInfo {
+        RuleInfo::Bar {
+            ee,
+            from: [0.0, y],
+            to: [1.0, y],
+        }
+    }
+
     #[test]
     fn reach_rule() {
         let info = vec![
-            RuleInfo::Bar {
-                ee: 0,
-                from: [0.0, 0.0],
-                to: [1.0, 0.0],
-            },
-            RuleInfo::Bar {
-                ee: 1,
-                from: [0.0, 0.0],
-                to: [1.0, 0.0],
-            },
-            RuleInfo::Bar {
-                ee: 0,
-                from: [0.0, 2.0],
-                to: [1.0, 2.0],
-            },
-            RuleInfo::Bar {
-                ee: 1,
-                from: [0.0, 2.0],
-                to: [1.0, 2.0],
-            },
+            bar(0, 0.0),
+            bar(1, 0.0),
+            bar(0, 2.0),
+            bar(1, 2.0),
             RuleInfo::Box(Aabb {
                 min: [0.0, 2.5],
                 max: [1.0, 3.0],

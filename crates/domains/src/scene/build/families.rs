@@ -81,11 +81,7 @@ impl Context<'_> {
                 end_effector,
                 bar,
                 cells,
-            } => {
-                let e = self.end_effector(&item, end_effector)?;
-                let b = self.find(&item, "bar", self.bars, bar)?;
-                Ok(self.grasp_bar(name, e, &b, *cells))
-            }
+            } => self.listed_grasp_bar(&item, name, end_effector, bar, *cells),
             FamilyFile::InBox {
                 name,
                 body,
@@ -186,6 +182,20 @@ impl Context<'_> {
                 })
             }
         }
+    }
+
+    /// A listed `grasp_bar` family: a known end-effector on a known bar.
+    fn listed_grasp_bar(
+        &self,
+        item: &str,
+        name: &str,
+        end_effector: &str,
+        bar: &str,
+        cells: Option<u32>,
+    ) -> Result<FamilyBuild, SceneError> {
+        let e = self.end_effector(item, end_effector)?;
+        let b = self.find(item, "bar", self.bars, bar)?;
+        Ok(self.grasp_bar(name, e, &b, cells))
     }
 
     /// An `in_box` family: a point of `body` in the box `[min, max]`.
