@@ -1,4 +1,4 @@
-//! Scene files: the TOML format ([`format`]), the loader that checks and builds a
+//! Scene files: the TOML format ([`format`](mod@format)), the loader that checks and builds a
 //! [`Scene`](crate::Scene) from one (`build`), the edge rules (`rules`) and the errors
 //! ([`SceneError`]).
 
