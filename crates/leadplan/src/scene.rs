@@ -1,9 +1,10 @@
-//! The one module that knows the `domains` crate: loading a scene by name or path (with the
-//! digest of its file), the shipped scene list, and the scene's drawable geometry turned
-//! into this crate's plain [`Item`]s so that the pictures never see a domain type.
+//! Loading a scene by name or path (with the digest of its file), the shipped scene list,
+//! and the scene's drawable geometry (`domains`' one shape vocabulary, [`DrawItem`] of a
+//! [`Role`](domains::Role) and a [`Shape`](domains::Shape), from the scene file to the
+//! pictures).
 
 use crate::error::Error;
-use domains::{DrawRole, DrawShape, Scene};
+use domains::{DrawItem, Scene};
 use multimodal_planner::{Mode, MultiModalProblem};
 use std::path::Path;
 use transition_graph::FamilyId;
@@ -119,129 +120,13 @@ impl LoadedScene {
     }
 
     /// Obstacles, bars, surfaces and regions, in world coordinates.
-    pub fn static_items(&self) -> Vec<Item> {
-        self.scene
-            .static_geometry()
-            .into_iter()
-            .map(convert)
-            .collect()
+    pub fn static_items(&self) -> Vec<DrawItem> {
+        self.scene.static_geometry()
     }
 
     /// Robot and object shapes and end-effector points at configuration `q`.
-    pub fn shapes_at(&self, q: &[f64]) -> Vec<Item> {
-        self.scene.shapes_at(q).into_iter().map(convert).collect()
-    }
-}
-
-/// What a drawn item is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Role {
-    /// A static obstacle.
-    Obstacle,
-    /// A graspable bar.
-    Bar,
-    /// A surface objects rest on.
-    Surface,
-    /// A region (the box of an `in_box` family, e.g. the goal).
-    Region,
-    /// A robot body.
-    Robot,
-    /// A movable object.
-    Object,
-    /// An end-effector point.
-    EndEffector,
-}
-
-/// A world-space shape (y up).
-#[derive(Debug, Clone, PartialEq)]
-pub enum Shape {
-    /// Points within `radius` of the segment `[from, to]`.
-    Capsule {
-        /// One end.
-        from: [f64; 2],
-        /// The other end.
-        to: [f64; 2],
-        /// Radius.
-        radius: f64,
-    },
-    /// A rectangle rotated by `angle` (radians) about its centre.
-    Rect {
-        /// Centre.
-        center: [f64; 2],
-        /// Half-widths along its own axes.
-        half: [f64; 2],
-        /// Rotation in radians.
-        angle: f64,
-    },
-    /// A disc.
-    Disc {
-        /// Centre.
-        center: [f64; 2],
-        /// Radius.
-        radius: f64,
-    },
-    /// A line segment.
-    Segment {
-        /// Start.
-        from: [f64; 2],
-        /// End.
-        to: [f64; 2],
-    },
-    /// An axis-aligned box.
-    Region {
-        /// Lower corner.
-        min: [f64; 2],
-        /// Upper corner.
-        max: [f64; 2],
-    },
-    /// A point.
-    Point {
-        /// Position.
-        at: [f64; 2],
-    },
-}
-
-/// One drawable item.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Item {
-    /// What it is.
-    pub role: Role,
-    /// Its name.
-    pub name: String,
-    /// Where it is.
-    pub shape: Shape,
-}
-
-fn convert(d: domains::DrawItem) -> Item {
-    let role = match d.role {
-        DrawRole::Obstacle => Role::Obstacle,
-        DrawRole::Bar => Role::Bar,
-        DrawRole::Surface => Role::Surface,
-        DrawRole::Region => Role::Region,
-        DrawRole::Robot => Role::Robot,
-        DrawRole::Object => Role::Object,
-        DrawRole::EndEffector => Role::EndEffector,
-    };
-    let shape = match d.shape {
-        DrawShape::Capsule { from, to, radius } => Shape::Capsule { from, to, radius },
-        DrawShape::Cuboid {
-            center,
-            half_extents,
-            angle,
-        } => Shape::Rect {
-            center,
-            half: half_extents,
-            angle,
-        },
-        DrawShape::Ball { center, radius } => Shape::Disc { center, radius },
-        DrawShape::Segment { from, to } => Shape::Segment { from, to },
-        DrawShape::Region { min, max } => Shape::Region { min, max },
-        DrawShape::Point { at } => Shape::Point { at },
-    };
-    Item {
-        role,
-        name: d.name,
-        shape,
+    pub fn shapes_at(&self, q: &[f64]) -> Vec<DrawItem> {
+        self.scene.shapes_at(q)
     }
 }
 

@@ -7,7 +7,8 @@
 
 use crate::error::Error;
 use crate::plan_file::PlanFile;
-use crate::scene::{self, Item, LoadedScene};
+use crate::scene::{self, LoadedScene};
+use domains::DrawItem;
 use multimodal_planner::{
     Experience, MultiModalPath, PlanReport, Planner, PlannerConfig, Query, StrategyKind,
     ValidatorConfig, WithQuery, validate,
@@ -395,12 +396,12 @@ impl Setup {
     }
 
     /// Obstacles, bars, surfaces and regions, in world coordinates.
-    pub fn static_items(&self) -> Vec<Item> {
+    pub fn static_items(&self) -> Vec<DrawItem> {
         self.scene.static_items()
     }
 
     /// Robot and object shapes and end-effector points at configuration `q`.
-    pub fn shapes_at(&self, q: &[f64]) -> Vec<Item> {
+    pub fn shapes_at(&self, q: &[f64]) -> Vec<DrawItem> {
         self.scene.shapes_at(q)
     }
 

@@ -10,7 +10,7 @@ pub mod plan;
 pub mod scene;
 pub mod weights;
 
-use crate::scene::{Item, Shape};
+use domains::{DrawItem, Shape};
 use std::fmt::Write as _;
 
 /// A number with two decimals, never `-0.00`.
@@ -65,14 +65,18 @@ impl Bbox {
     }
 
     /// Grows the box to contain `item`.
-    pub fn add_item(&mut self, item: &Item) {
+    pub fn add_item(&mut self, item: &DrawItem) {
         match item.shape {
             Shape::Capsule { from, to, radius } => {
                 self.add(from, radius);
                 self.add(to, radius);
             }
-            Shape::Rect { center, half, .. } => self.add(center, half[0].hypot(half[1])),
-            Shape::Disc { center, radius } => self.add(center, radius),
+            Shape::Cuboid {
+                center,
+                half_extents: half,
+                ..
+            } => self.add(center, half[0].hypot(half[1])),
+            Shape::Ball { center, radius } => self.add(center, radius),
             Shape::Segment { from, to } | Shape::Region { min: from, max: to } => {
                 self.add(from, 0.0);
                 self.add(to, 0.0);
@@ -299,9 +303,9 @@ impl Svg {
                 }
                 self.line(p(from), p(to), &a);
             }
-            Shape::Rect {
+            Shape::Cuboid {
                 center,
-                half,
+                half_extents: half,
                 angle,
             } => {
                 let c = p(center);
@@ -319,7 +323,7 @@ impl Svg {
                 }
                 self.rect(c[0] - w / 2.0, c[1] - h / 2.0, w, h, &a);
             }
-            Shape::Disc { center, radius } => {
+            Shape::Ball { center, radius } => {
                 self.circle(p(center), canvas.len(radius), &style.attrs());
             }
             Shape::Segment { from, to } => {

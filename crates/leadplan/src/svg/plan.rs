@@ -9,7 +9,8 @@ use super::scene::{
 };
 use super::{Bbox, Canvas, Svg, num, segment_colour};
 use crate::plan_file::{PlanFile, SegmentRecord};
-use crate::scene::{Item, LoadedScene, Role};
+use crate::scene::LoadedScene;
+use domains::{DrawItem, Role};
 
 /// At most this many translucent states are drawn per segment.
 pub const STATES_PER_SEGMENT: usize = 24;
@@ -58,11 +59,11 @@ pub struct PlanLayers {
     /// The canvas (fits the scene and every drawn state).
     pub canvas: Canvas,
     /// The static scene items.
-    pub items: Vec<Item>,
+    pub items: Vec<DrawItem>,
     /// Per segment, the shapes of its sub-sampled states.
-    pub swept: Vec<Vec<Vec<Item>>>,
+    pub swept: Vec<Vec<Vec<DrawItem>>>,
     /// The shapes of the transition configurations with the segment colour index.
-    pub solid: Vec<(usize, Vec<Item>)>,
+    pub solid: Vec<(usize, Vec<DrawItem>)>,
     /// The legend title.
     pub title: String,
     /// The legend lines (the mode sequence).
@@ -82,12 +83,12 @@ impl PlanLayers {
         scene: &LoadedScene,
         plan: &PlanFile,
         segments: &[SegmentRecord],
-        extra: &[Vec<Item>],
+        extra: &[Vec<DrawItem>],
     ) -> Self {
         let items = scene.static_items();
         let per_segment = (STATES_TOTAL / segments.len().max(1))
             .clamp(MIN_STATES_PER_SEGMENT, STATES_PER_SEGMENT);
-        let swept: Vec<Vec<Vec<Item>>> = segments
+        let swept: Vec<Vec<Vec<DrawItem>>> = segments
             .iter()
             .map(|seg| {
                 subsample(seg.configurations.len(), per_segment)
@@ -96,7 +97,7 @@ impl PlanLayers {
                     .collect()
             })
             .collect();
-        let mut solid: Vec<(usize, Vec<Item>)> = transitions(segments)
+        let mut solid: Vec<(usize, Vec<DrawItem>)> = transitions(segments)
             .into_iter()
             .map(|(i, q)| (i, scene.shapes_at(q)))
             .collect();

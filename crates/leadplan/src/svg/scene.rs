@@ -3,7 +3,8 @@
 //! layers are public so that [`super::plan`] and the HTML page draw the same scene.
 
 use super::{Bbox, Canvas, Style, Svg, escape};
-use crate::scene::{Item, LoadedScene, Role};
+use crate::scene::LoadedScene;
+use domains::{DrawItem, Role};
 
 /// The longest side of the world area in pixels.
 pub const WORLD_PX: f64 = 760.0;
@@ -26,7 +27,7 @@ pub const OBJECT: &str = "#8e44ad";
 pub const END_EFFECTOR: &str = "#c0392b";
 
 /// The bounding box of `items`.
-pub fn bounds_of<'a>(items: impl IntoIterator<Item = &'a Item>) -> Bbox {
+pub fn bounds_of<'a>(items: impl IntoIterator<Item = &'a DrawItem>) -> Bbox {
     let mut b = Bbox::EMPTY;
     for i in items {
         b.add_item(i);
@@ -36,7 +37,7 @@ pub fn bounds_of<'a>(items: impl IntoIterator<Item = &'a Item>) -> Bbox {
 
 /// Draws the static geometry: regions, obstacles, surfaces, bars, then (when `labels`) the
 /// names of bars, surfaces and regions; `group` holds the attributes of the enclosing `<g>`.
-pub fn draw_static(svg: &mut Svg, canvas: &Canvas, items: &[Item], labels: bool, group: &str) {
+pub fn draw_static(svg: &mut Svg, canvas: &Canvas, items: &[DrawItem], labels: bool, group: &str) {
     svg.open_group(group);
     let with_role = |r: Role| items.iter().filter(move |i| i.role == r);
     let region = Style::outlined(REGION, 0.25, REGION, 1.5);
@@ -58,14 +59,14 @@ pub fn draw_static(svg: &mut Svg, canvas: &Canvas, items: &[Item], labels: bool,
     }
     for i in items.iter().filter(|_| labels) {
         let (at, colour) = match (&i.role, &i.shape) {
-            (Role::Bar | Role::Surface, crate::scene::Shape::Segment { from, to }) => (
+            (Role::Bar | Role::Surface, domains::Shape::Segment { from, to }) => (
                 [
                     canvas.x(0.5 * (from[0] + to[0])),
                     canvas.y(0.5 * (from[1] + to[1])) - 5.0,
                 ],
                 SURFACE,
             ),
-            (Role::Region, crate::scene::Shape::Region { min, max }) => (
+            (Role::Region, domains::Shape::Region { min, max }) => (
                 [
                     canvas.x(min[0].min(max[0])) + 3.0,
                     canvas.y(min[1].max(max[1])) + 11.0,
@@ -94,7 +95,7 @@ pub fn draw_static(svg: &mut Svg, canvas: &Canvas, items: &[Item], labels: bool,
 pub fn draw_state(
     svg: &mut Svg,
     canvas: &Canvas,
-    shapes: &[Item],
+    shapes: &[DrawItem],
     robot: &str,
     object: &str,
     opacity: f64,
