@@ -27,5 +27,5 @@ pub use min_norm::{SMALL_CODIM, StepMethod, minimum_norm_step};
 pub use projection::{
     Projected, ProjectionConfig, ProjectionConfigError, ProjectionError, ProjectionStats, Projector,
 };
-pub use sampling::{SamplingError, sample_near_on_manifold, sample_on_manifold};
+pub use sampling::{Neighbourhood, SamplingError, sample_near_on_manifold, sample_on_manifold};
 pub use tangent::{TangentBasis, TangentError, tangent_basis};

@@ -64,29 +64,38 @@ pub fn sample_on_manifold<C: Constraint + ?Sized, R: Rng + ?Sized>(
     Err(SamplingError::Exhausted { attempts })
 }
 
-/// Samples uniformly in the box of half-width `radius` around `center` (clipped to
-/// `bounds`) and projects onto `c`, up to `attempts` times.
-#[allow(clippy::too_many_arguments)]
+/// Where near samples come from: the box of half-width `radius` (per coordinate) around
+/// `center`, clipped to the bounds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Neighbourhood<'a> {
+    /// The point the samples are drawn around.
+    pub center: &'a [f64],
+    /// Half-width of the box, per coordinate.
+    pub radius: f64,
+}
+
+/// Samples uniformly in the `near` box (clipped to `bounds`) and projects onto `c`, up to
+/// `attempts` times; on success `out` holds a configuration on the manifold inside the
+/// bounds and the number of attempts used is returned.
 pub fn sample_near_on_manifold<C: Constraint + ?Sized, R: Rng + ?Sized>(
     c: &C,
     projector: &mut Projector,
     bounds: &Bounds,
-    center: &[f64],
-    radius: f64,
+    near: Neighbourhood<'_>,
     rng: &mut R,
     attempts: usize,
     out: &mut [f64],
 ) -> Result<usize, SamplingError> {
     check_dims(c, bounds, out)?;
-    if center.len() != bounds.dim() {
+    if near.center.len() != bounds.dim() {
         return Err(SamplingError::DimensionMismatch {
             constraint: c.ambient_dim(),
             bounds: bounds.dim(),
-            output: center.len(),
+            output: near.center.len(),
         });
     }
     for attempt in 1..=attempts {
-        bounds.sample_near(rng, center, radius, out);
+        bounds.sample_near(rng, near.center, near.radius, out);
         if projector.project(c, out).is_ok() && bounds.contains(out) {
             return Ok(attempt);
         }
@@ -111,7 +120,11 @@ mod tests {
             sample_on_manifold(&s, &mut p, &b, &mut rng, 10, &mut q).unwrap();
             assert!(p.satisfies(&s, &q) && b.contains(&q));
             let c = q;
-            sample_near_on_manifold(&s, &mut p, &b, &c, 0.1, &mut rng, 10, &mut q).unwrap();
+            let near = Neighbourhood {
+                center: &c,
+                radius: 0.1,
+            };
+            sample_near_on_manifold(&s, &mut p, &b, near, &mut rng, 10, &mut q).unwrap();
             assert!(p.satisfies(&s, &q));
             let d: f64 = c
                 .iter()
