@@ -69,7 +69,7 @@ mod geodesic {
     use criterion::Criterion;
     use rand::{Rng, SeedableRng};
     use single_mode_planner::{
-        AlwaysValid, Geodesic, GeodesicConfig, KdTree, WalkEnd, WorkCounters, parity,
+        AlwaysValid, Geodesic, GeodesicConfig, KdTree, LeafContext, WalkEnd, WorkCounters, parity,
     };
     use std::hint::black_box;
 
@@ -86,10 +86,12 @@ mod geodesic {
             bch.iter(|| {
                 out.clear();
                 let w = walker.walk(
-                    &sphere.constraint,
-                    &sphere.validity,
-                    &sphere.space,
-                    &mut p,
+                    &mut LeafContext::new(
+                        &sphere.constraint,
+                        &sphere.validity,
+                        &sphere.space,
+                        &mut p,
+                    ),
                     black_box(&a),
                     black_box(&b),
                     1e-9,
@@ -107,10 +109,7 @@ mod geodesic {
             bch.iter(|| {
                 out.clear();
                 black_box(walker.walk(
-                    &chain.constraint,
-                    &chain.validity,
-                    &chain.space,
-                    &mut p,
+                    &mut LeafContext::new(&chain.constraint, &chain.validity, &chain.space, &mut p),
                     black_box(&ca),
                     black_box(&cb),
                     1e-9,
@@ -123,10 +122,7 @@ mod geodesic {
             bch.iter(|| {
                 out.clear();
                 black_box(walker.walk(
-                    &sphere.constraint,
-                    &AlwaysValid,
-                    &sphere.space,
-                    &mut p,
+                    &mut LeafContext::new(&sphere.constraint, &AlwaysValid, &sphere.space, &mut p),
                     black_box(&a),
                     black_box(&b),
                     f64::INFINITY,

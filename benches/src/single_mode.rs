@@ -6,8 +6,8 @@ use constraint_manifold::{Constraint, Projector};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use single_mode_planner::{
-    Budget, PathCheck, PlanFailure, Prm, PrmConfig, RrtConnect, RrtConnectConfig, SingleModePath,
-    StateValidity, check_path, parity,
+    Budget, LeafContext, PathCheck, PlanFailure, Prm, PrmConfig, RrtConnect, RrtConnectConfig,
+    SingleModePath, SingleModePlanner, StateValidity, check_path, parity,
 };
 use std::time::Duration;
 
@@ -132,11 +132,8 @@ where
         let outcome = match args.planner {
             Planner::RrtConnect => RrtConnect::new(RrtConnectConfig::default())
                 .map_err(|e| e.to_string())?
-                .query(
-                    &p.constraint,
-                    &p.validity,
-                    &p.space,
-                    &mut projector,
+                .plan(
+                    &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
                     &p.start,
                     &p.goal,
                     budget,
@@ -144,11 +141,8 @@ where
                 ),
             Planner::Prm => Prm::new(PrmConfig::default())
                 .map_err(|e| e.to_string())?
-                .query(
-                    &p.constraint,
-                    &p.validity,
-                    &p.space,
-                    &mut projector,
+                .plan(
+                    &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
                     &p.start,
                     &p.goal,
                     budget,

@@ -6,6 +6,20 @@ use single_mode_planner::GeodesicConfig;
 use thiserror::Error;
 use transition_graph::WeightConfig;
 
+/// Which single-mode planner plans on each leaf ([`PlannerConfig::leaf_planner`]); serde
+/// names `"prm"` and `"rrt-connect"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LeafPlannerKind {
+    /// The persistent constrained PRM: one roadmap per leaf, grown across the queries in
+    /// that leaf (the paper's choice, the default).
+    #[default]
+    Prm,
+    /// Constrained RRT-Connect: one planner per leaf whose trees are rebuilt for every
+    /// query (nothing is learnt across queries).
+    RrtConnect,
+}
+
 /// All settings of the multi-modal planner. Budgets are counts so that a seed replays a
 /// run bit for bit; `time_limit_s` only bounds the whole solve from outside.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -26,6 +40,10 @@ pub struct PlannerConfig {
     /// Half-width (per coordinate) of the box around the node that near seeds come from
     /// (default 1.0).
     pub transition_near_radius: f64,
+    /// The single-mode planner of every leaf (default `"prm"`; `"rrt-connect"` for
+    /// constrained RRT-Connect). With the PRM, `roadmap_neighbours` and `roadmap_max_edge`
+    /// apply; both planners use `single_mode_samples`, `delta` and `lambda`.
+    pub leaf_planner: LeafPlannerKind,
     /// Sampling attempts of one single-mode query (default 100). The leaf's roadmap keeps
     /// what it learnt, so later queries in the same leaf continue where this one stopped.
     pub single_mode_samples: u64,
@@ -63,6 +81,7 @@ impl Default for PlannerConfig {
             transition_attempts: 20,
             transition_near_probability: 0.5,
             transition_near_radius: 1.0,
+            leaf_planner: LeafPlannerKind::Prm,
             single_mode_samples: 100,
             roadmap_neighbours: 10,
             roadmap_max_edge: None,
@@ -198,6 +217,24 @@ mod tests {
         assert_eq!(partial.goal_bias, 0.2);
         assert_eq!(partial.delta, 0.05);
         assert!(serde_json::from_str::<PlannerConfig>(r#"{"goal_bais": 0.2}"#).is_err());
+    }
+
+    #[test]
+    fn leaf_planner_names() {
+        assert_eq!(PlannerConfig::default().leaf_planner, LeafPlannerKind::Prm);
+        for (name, kind) in [
+            ("prm", LeafPlannerKind::Prm),
+            ("rrt-connect", LeafPlannerKind::RrtConnect),
+        ] {
+            let text = format!(r#"{{"leaf_planner": "{name}"}}"#);
+            let c: PlannerConfig = serde_json::from_str(&text).unwrap();
+            assert_eq!(c.leaf_planner, kind);
+            assert_eq!(
+                serde_json::to_string(&kind).unwrap(),
+                format!(r#""{name}""#)
+            );
+        }
+        assert!(serde_json::from_str::<PlannerConfig>(r#"{"leaf_planner": "rrt"}"#).is_err());
     }
 
     #[test]

@@ -1,11 +1,18 @@
-//! One persistent PRM per leaf (per mode), reused by every expansion that plans on that
-//! leaf; the planner's single-mode layer.
+//! The single-mode planners of all leaves planned on so far, one per leaf (per mode), of
+//! the kind [`PlannerConfig::leaf_planner`] chooses, each reused by every expansion that
+//! plans on its leaf: the planner's single-mode layer. They are held as
+//! [`SingleModePlanner`] trait objects; the PRM keeps its roadmap across the queries in its
+//! leaf, RRT-Connect rebuilds its trees per query.
 
-use crate::config::PlannerConfig;
+use crate::config::{LeafPlannerKind, PlannerConfig};
 use crate::mode::Mode;
 use crate::problem::MultiModalProblem;
 use constraint_manifold::{Constraint, Projector};
-use single_mode_planner::{Budget, Prm, PrmConfig, Space};
+use rand::RngCore;
+use single_mode_planner::{
+    Budget, LeafContext, PlanFailure, Prm, PrmConfig, RrtConnect, RrtConnectConfig,
+    SingleModePlanner, Space, StateValidity,
+};
 use std::collections::HashMap;
 use std::collections::hash_map::Entry;
 use std::time::Instant;
@@ -32,70 +39,123 @@ pub(crate) struct LeafPath {
     pub validity_checks: u64,
 }
 
-/// The roadmaps of all leaves planned on so far. Looked up by key; iterated only for
+/// One single-mode query of the planner: from `start` to `goal` on `leaf`, the leaf of
+/// `mode` in `problem`, in `space`.
+pub(crate) struct LeafQuery<'a, P: ?Sized> {
+    /// The problem (its validity in `mode` is the query's state validity).
+    pub problem: &'a P,
+    /// The ambient space.
+    pub space: &'a Space,
+    /// The mode planned in (its family and co-parameter identify the leaf).
+    pub mode: &'a Mode,
+    /// The leaf's constraint.
+    pub leaf: &'a dyn Constraint,
+    /// Start configuration, on the leaf.
+    pub start: &'a [f64],
+    /// Goal configuration, on the leaf.
+    pub goal: &'a [f64],
+}
+
+/// A leaf's planner: any single-mode planner over the planner's `dyn` leaf types (for any
+/// lifetime of the leaf and validity borrowed per query).
+type LeafPlanner =
+    Box<dyn for<'q> SingleModePlanner<dyn Constraint + 'q, dyn StateValidity + 'q> + Send>;
+
+/// What a new leaf planner is built from: the kind and its validated settings.
+struct LeafPlannerSettings {
+    kind: LeafPlannerKind,
+    prm: PrmConfig,
+    rrt_connect: RrtConnectConfig,
+}
+
+impl LeafPlannerSettings {
+    /// A fresh planner of the configured kind.
+    fn build(&self) -> Result<LeafPlanner, PlanFailure> {
+        Ok(match self.kind {
+            LeafPlannerKind::Prm => Box::new(Prm::new(self.prm)?),
+            LeafPlannerKind::RrtConnect => Box::new(RrtConnect::new(self.rrt_connect)?),
+        })
+    }
+}
+
+/// The planners of all leaves planned on so far. Looked up by key; iterated only for
 /// order-independent totals, so hash order never reaches a run.
 pub(crate) struct LeafPlanners {
-    roadmaps: HashMap<LeafKey, Prm>,
-    prm: PrmConfig,
+    planners: HashMap<LeafKey, LeafPlanner>,
+    settings: LeafPlannerSettings,
     samples: u64,
 }
 
 impl LeafPlanners {
-    /// Roadmap settings from a validated planner config.
+    /// Leaf-planner settings from a validated planner config.
     pub fn new(config: &PlannerConfig) -> Self {
         Self {
-            roadmaps: HashMap::new(),
-            prm: PrmConfig {
-                k: config.roadmap_neighbours,
-                max_edge_length: config.roadmap_max_edge.unwrap_or(f64::INFINITY),
-                geodesic: config.geodesic(),
-                ..PrmConfig::default()
+            planners: HashMap::new(),
+            settings: LeafPlannerSettings {
+                kind: config.leaf_planner,
+                prm: PrmConfig {
+                    k: config.roadmap_neighbours,
+                    max_edge_length: config.roadmap_max_edge.unwrap_or(f64::INFINITY),
+                    geodesic: config.geodesic(),
+                    ..PrmConfig::default()
+                },
+                rrt_connect: RrtConnectConfig {
+                    geodesic: config.geodesic(),
+                    ..RrtConnectConfig::default()
+                },
             },
             samples: config.single_mode_samples,
         }
     }
 
+    /// Leaves planned on so far (one planner each).
     pub fn len(&self) -> usize {
-        self.roadmaps.len()
+        self.planners.len()
     }
 
+    /// Nodes the leaf planners hold now (roadmap nodes; for RRT-Connect the trees of each
+    /// leaf's last query).
     pub fn total_nodes(&self) -> usize {
-        self.roadmaps
+        self.planners
             .values()
-            .map(|p| p.roadmap().map_or(0, |r| r.node_count()))
+            .map(|p| p.total_stats().roadmap_nodes)
             .sum()
     }
 
-    /// Plans on the leaf of `mode` from `start` to `goal`, growing that leaf's roadmap. On
-    /// failure returns the validity checks spent.
-    #[allow(clippy::too_many_arguments)]
-    pub fn plan<P: MultiModalProblem + ?Sized, R: rand::Rng + ?Sized>(
+    /// Runs `query` with the planner of its leaf (created on first use), which for the PRM
+    /// grows that leaf's roadmap. On failure returns the validity checks spent.
+    pub fn plan<P: MultiModalProblem + ?Sized>(
         &mut self,
-        problem: &P,
-        space: &Space,
-        mode: &Mode,
-        leaf: &dyn Constraint,
-        start: &[f64],
-        goal: &[f64],
+        query: LeafQuery<'_, P>,
         projector: &mut Projector,
-        rng: &mut R,
+        rng: &mut dyn RngCore,
         deadline: Option<Instant>,
     ) -> Result<LeafPath, u64> {
-        let prm = match self.roadmaps.entry(LeafKey::of(mode)) {
+        let LeafQuery {
+            problem,
+            space,
+            mode,
+            leaf,
+            start,
+            goal,
+        } = query;
+        let planner = match self.planners.entry(LeafKey::of(mode)) {
             Entry::Occupied(e) => e.into_mut(),
             // Settings come from a validated PlannerConfig, so this cannot fail; if it
             // did, the leaf simply cannot be planned on.
-            Entry::Vacant(e) => e.insert(Prm::new(self.prm).map_err(|_| 0u64)?),
+            Entry::Vacant(e) => e.insert(self.settings.build().map_err(|_| 0u64)?),
         };
         let budget = Budget {
             max_samples: self.samples,
             max_extensions: None,
             time_limit: deadline.map(|d| d.saturating_duration_since(Instant::now())),
         };
-        let before = prm.total_stats().validity_checks;
+        let before = planner.total_stats().validity_checks;
         let validity = |q: &[f64]| problem.is_valid(q, mode);
-        let out = prm.query(leaf, &validity, space, projector, start, goal, &budget, rng);
-        let checks = prm.total_stats().validity_checks - before;
+        let validity: &dyn StateValidity = &validity;
+        let mut context = LeafContext::new(leaf, validity, space, projector);
+        let out = planner.plan(&mut context, start, goal, &budget, rng);
+        let checks = planner.total_stats().validity_checks - before;
         match out {
             Ok(p) => Ok(LeafPath {
                 states: p.states,

@@ -20,7 +20,7 @@ mod transition;
 mod tree;
 mod validate;
 
-pub use config::{ConfigError, PlannerConfig};
+pub use config::{ConfigError, LeafPlannerKind, PlannerConfig};
 pub use lead_planner::StrategyKind;
 pub use leaf::{GenericLeaf, coparameter_of, leaf_of};
 pub use mode::{Goal, Mode, MultiModalPath, PathSegment};

@@ -390,12 +390,14 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             let t2 = Instant::now();
             self.stats.single_mode_attempted += 1;
             let planned = self.leaves.plan(
-                problem,
-                &self.planner.space,
-                &from.mode,
-                from_leaf.as_ref(),
-                &from.q,
-                &transition.q,
+                crate::leaves::LeafQuery {
+                    problem,
+                    space: &self.planner.space,
+                    mode: &from.mode,
+                    leaf: from_leaf.as_ref(),
+                    start: &from.q,
+                    goal: &transition.q,
+                },
                 &mut self.projector,
                 &mut self.rng,
                 self.deadline,
@@ -460,12 +462,14 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         self.stats.single_mode_attempted += 1;
         let t = Instant::now();
         let planned = self.leaves.plan(
-            problem,
-            &self.planner.space,
-            &node.mode,
-            leaf.as_ref(),
-            &node.q,
-            gq,
+            crate::leaves::LeafQuery {
+                problem,
+                space: &self.planner.space,
+                mode: &node.mode,
+                leaf: leaf.as_ref(),
+                start: &node.q,
+                goal: gq,
+            },
             &mut self.projector,
             &mut self.rng,
             self.deadline,

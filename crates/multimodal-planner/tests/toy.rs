@@ -6,8 +6,8 @@ mod common;
 
 use lead_planner::{Augmented, LeadStrategy};
 use multimodal_planner::{
-    MultiModalProblem, Planner, PlannerConfig, ProblemError, StrategyKind, ValidatorConfig,
-    validate,
+    LeafPlannerKind, MultiModalProblem, Planner, PlannerConfig, ProblemError, StrategyKind,
+    ValidatorConfig, validate,
 };
 use transition_graph::Outcome;
 
@@ -45,6 +45,27 @@ fn every_strategy_solves_and_paths_validate() {
                 }
             }
         }
+    }
+}
+
+#[test]
+fn rrt_connect_leaf_planner_solves_and_paths_validate() {
+    let p = common::lines();
+    let config = PlannerConfig {
+        leaf_planner: LeafPlannerKind::RrtConnect,
+        ..config()
+    };
+    let planner = Planner::new(&p, config.clone(), StrategyKind::Augmented).unwrap();
+    for seed in 0..5 {
+        let r = planner.solve(seed);
+        let path = r
+            .path
+            .as_ref()
+            .unwrap_or_else(|| panic!("rrt-connect seed {seed}: {:?}", r.failure));
+        validate(&p, path, &ValidatorConfig::for_planner(&config)).unwrap();
+        assert!(path.mode_changes() >= 3);
+        assert!(r.stats.single_mode_succeeded > 0);
+        assert_eq!(planner.solve(seed).path, r.path, "seed {seed} replays");
     }
 }
 

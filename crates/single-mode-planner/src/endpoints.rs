@@ -3,6 +3,7 @@
 //! bookkeeping (start time, projector counters, work) from which its [`PlanStats`] follow.
 
 use crate::budget::{Endpoint, EndpointFault, PlanFailure};
+use crate::context::LeafContext;
 use crate::space::Space;
 use crate::stats::{PlanStats, WorkCounters};
 use crate::validity::StateValidity;
@@ -43,12 +44,8 @@ impl Query {
 /// dimensions agree ([`common_dim`], with the planner's own dimension if it has one) and
 /// that start and goal are good ([`check_endpoint`], start first). The endpoint checks'
 /// validity calls are counted in the query's work.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn begin_query<C, V>(
-    constraint: &C,
-    validity: &V,
-    space: &Space,
-    projector: &mut Projector,
+pub(crate) fn begin_query<C, V, M>(
+    context: &mut LeafContext<'_, C, V, M>,
     start: &[f64],
     goal: &[f64],
     planner: Option<usize>,
@@ -58,11 +55,11 @@ where
     V: StateValidity + ?Sized,
 {
     let started = Instant::now();
-    let before = projector.stats();
+    let before = context.projector.stats();
     let mut work = WorkCounters::default();
-    let dim = common_dim(constraint, space, start, goal, planner)?;
+    let dim = common_dim(context.constraint, context.space, start, goal, planner)?;
     for (q, which) in [(start, Endpoint::Start), (goal, Endpoint::Goal)] {
-        check_endpoint(constraint, validity, space, projector, q, which, &mut work)?;
+        check_endpoint(context, q, which, &mut work)?;
     }
     Ok(Query {
         started,
@@ -102,11 +99,8 @@ pub(crate) fn common_dim<C: Constraint + ?Sized>(
 }
 
 /// Checks one endpoint: finite, in bounds, on the manifold, valid.
-pub(crate) fn check_endpoint<C, V>(
-    constraint: &C,
-    validity: &V,
-    space: &Space,
-    projector: &mut Projector,
+pub(crate) fn check_endpoint<C, V, M>(
+    context: &mut LeafContext<'_, C, V, M>,
     q: &[f64],
     which: Endpoint,
     work: &mut WorkCounters,
@@ -119,15 +113,15 @@ where
     if q.iter().any(|x| !x.is_finite()) {
         return fail(EndpointFault::NonFinite);
     }
-    if !space.contains(q) {
+    if !context.space.contains(q) {
         return fail(EndpointFault::OutOfBounds);
     }
-    let residual = projector.residual_norm(constraint, q);
-    if !(residual <= projector.config().tolerance) {
+    let residual = context.projector.residual_norm(context.constraint, q);
+    if !(residual <= context.projector.config().tolerance) {
         return fail(EndpointFault::OffManifold { residual });
     }
     work.validity_checks += 1;
-    if !validity.is_valid(q) {
+    if !context.validity.is_valid(q) {
         return fail(EndpointFault::Invalid);
     }
     Ok(())
@@ -135,19 +129,18 @@ where
 
 /// Fills `out` with a sample on the manifold inside the bounds (one attempt: uniform in the
 /// box, then projection). Counts the attempt.
-pub(crate) fn sample_once<C, R>(
-    constraint: &C,
-    space: &Space,
-    projector: &mut Projector,
+pub(crate) fn sample_once<C, V, M, R>(
+    context: &mut LeafContext<'_, C, V, M>,
     rng: &mut R,
     out: &mut [f64],
     work: &mut WorkCounters,
 ) -> bool
 where
     C: Constraint + ?Sized,
+    V: ?Sized,
     R: rand::Rng + ?Sized,
 {
     work.samples += 1;
-    space.bounds().sample_uniform(rng, out);
-    projector.project(constraint, out).is_ok() && space.contains(out)
+    context.space.bounds().sample_uniform(rng, out);
+    context.projector.project(context.constraint, out).is_ok() && context.space.contains(out)
 }

@@ -2,10 +2,15 @@
 //! projecting every step onto the manifold and checking it, so that the states walked form
 //! a path that passes [`check_path`](crate::check_path) in either direction.
 
-use crate::space::{SegmentPoints, Space};
+//!
+//! The walk works in a [`LeafContext`]: it projects with the context's projector and checks
+//! each hop with the context's [`MotionValidator`](crate::MotionValidator).
+
+use crate::context::LeafContext;
+use crate::motion::MotionValidator;
 use crate::stats::WorkCounters;
 use crate::validity::StateValidity;
-use constraint_manifold::{Constraint, Projector};
+use constraint_manifold::Constraint;
 use thiserror::Error;
 
 /// Settings of the discrete geodesic.
@@ -131,7 +136,6 @@ pub struct Geodesic {
     config: GeodesicConfig,
     prev: Vec<f64>,
     next: Vec<f64>,
-    mid: Vec<f64>,
 }
 
 impl Geodesic {
@@ -156,15 +160,12 @@ impl Geodesic {
     ///
     /// `from` is taken as good (on the manifold, valid, in bounds): it is a node the caller
     /// already checked. Every appended state is on the manifold, in bounds and valid, at
-    /// most `lambda * delta` from its predecessor, and the straight segment to it is
-    /// valid at `resolution`. Dimensions must agree (`from`, `to`, space and constraint).
-    #[allow(clippy::too_many_arguments)]
-    pub fn walk<C, V>(
+    /// most `lambda * delta` from its predecessor, and the motion to it passes the
+    /// context's motion validator at `resolution`. Dimensions must agree (`from`, `to`,
+    /// space and constraint).
+    pub fn walk<C, V, M>(
         &mut self,
-        constraint: &C,
-        validity: &V,
-        space: &Space,
-        projector: &mut Projector,
+        context: &mut LeafContext<'_, C, V, M>,
         from: &[f64],
         to: &[f64],
         max_length: f64,
@@ -174,6 +175,7 @@ impl Geodesic {
     where
         C: Constraint + ?Sized,
         V: StateValidity + ?Sized,
+        M: MotionValidator,
     {
         work.geodesic_calls += 1;
         let GeodesicConfig {
@@ -185,7 +187,7 @@ impl Geodesic {
         self.prev.clear();
         self.prev.extend_from_slice(from);
         self.next.resize(n, 0.0);
-        self.mid.resize(n, 0.0);
+        let space = context.space;
         let d_ab = space.distance(from, to);
         let max_total = lambda * d_ab;
         let max_step = lambda * delta;
@@ -207,24 +209,15 @@ impl Geodesic {
         loop {
             if dist <= delta {
                 // Final hop onto the target itself, checked like every other hop.
-                if !projector.satisfies(constraint, to) {
+                if !context.projector.satisfies(context.constraint, to) {
                     return stop(GeodesicStop::TargetOffManifold, states, total);
                 }
                 if !space.contains(to) {
                     return stop(GeodesicStop::OutOfBounds, states, total);
                 }
                 work.validity_checks += 1;
-                if !validity.is_valid(to)
-                    || !segment_valid(
-                        validity,
-                        space,
-                        &self.prev,
-                        to,
-                        dist,
-                        resolution,
-                        &mut self.mid,
-                        work,
-                    )
+                if !context.validity.is_valid(to)
+                    || !context.motion_valid(&self.prev, to, dist, resolution, work)
                 {
                     return stop(GeodesicStop::Invalid, states, total);
                 }
@@ -243,7 +236,11 @@ impl Geodesic {
                 };
             }
             space.interpolate(&self.prev, to, delta / dist, &mut self.next);
-            if projector.project(constraint, &mut self.next).is_err() {
+            if context
+                .projector
+                .project(context.constraint, &mut self.next)
+                .is_err()
+            {
                 return stop(GeodesicStop::ProjectionFailed, states, total);
             }
             if !space.contains(&self.next) {
@@ -261,17 +258,8 @@ impl Geodesic {
                 return stop(GeodesicStop::NoProgress, states, total);
             }
             work.validity_checks += 1;
-            if !validity.is_valid(&self.next)
-                || !segment_valid(
-                    validity,
-                    space,
-                    &self.prev,
-                    &self.next,
-                    step,
-                    resolution,
-                    &mut self.mid,
-                    work,
-                )
+            if !context.validity.is_valid(&self.next)
+                || !context.motion_valid(&self.prev, &self.next, step, resolution, work)
             {
                 return stop(GeodesicStop::Invalid, states, total);
             }
@@ -284,45 +272,10 @@ impl Geodesic {
     }
 }
 
-/// Whether the interior points of the straight segment `a`-`b` (of length `len`), spaced at
-/// most `resolution` apart, are valid. The endpoints are not checked. The points are those
-/// of [`SegmentPoints`] (interpolated from the lexicographically smaller endpoint), so
-/// `b`-`a` checks bit-identical points; they are visited from `a`.
-#[allow(clippy::too_many_arguments)]
-#[inline]
-pub(crate) fn segment_valid<V: StateValidity + ?Sized>(
-    validity: &V,
-    space: &Space,
-    a: &[f64],
-    b: &[f64],
-    len: f64,
-    resolution: f64,
-    mid: &mut [f64],
-    work: &mut WorkCounters,
-) -> bool {
-    let pieces = (len / resolution).ceil();
-    if !(pieces > 1.0) {
-        return true;
-    }
-    let pieces = pieces.min(1e6) as usize;
-    let segment = SegmentPoints::new(a, b, pieces);
-    for i in 1..pieces {
-        space.segment_point(&segment, i, mid);
-        work.validity_checks += 1;
-        if !validity.is_valid(mid) {
-            return false;
-        }
-    }
-    true
-}
-
 /// Convenience wrapper: the full discrete geodesic from `a` to `b`, `a` and `b` included,
 /// or the states walked before it stopped. `a` is assumed good (see [`Geodesic::walk`]).
-pub fn discrete_geodesic<C, V>(
-    constraint: &C,
-    validity: &V,
-    space: &Space,
-    projector: &mut Projector,
+pub fn discrete_geodesic<C, V, M>(
+    context: &mut LeafContext<'_, C, V, M>,
     config: GeodesicConfig,
     a: &[f64],
     b: &[f64],
@@ -330,6 +283,7 @@ pub fn discrete_geodesic<C, V>(
 where
     C: Constraint + ?Sized,
     V: StateValidity + ?Sized,
+    M: MotionValidator,
 {
     let mut g = Geodesic {
         config,
@@ -337,17 +291,7 @@ where
     };
     let mut flat = Vec::new();
     let mut work = WorkCounters::default();
-    let walk = g.walk(
-        constraint,
-        validity,
-        space,
-        projector,
-        a,
-        b,
-        f64::INFINITY,
-        &mut flat,
-        &mut work,
-    );
+    let walk = g.walk(context, a, b, f64::INFINITY, &mut flat, &mut work);
     let n = a.len().max(1);
     let mut states = vec![a.to_vec()];
     states.extend(flat.chunks(n).map(<[f64]>::to_vec));
@@ -369,10 +313,12 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::motion::{DiscreteMotionValidator, Motion};
     use crate::path_check::{PathCheck, check_path};
+    use crate::space::Space;
     use crate::validity::AlwaysValid;
-    use constraint_manifold::Bounds;
     use constraint_manifold::example_constraints::Sphere;
+    use constraint_manifold::{Bounds, Projector};
 
     fn cube3() -> Space {
         Space::new(Bounds::cube(3, -2.0, 2.0).unwrap())
@@ -405,7 +351,9 @@ mod tests {
         let cfg = GeodesicConfig::default();
         let a = [1.0, 0.0, 0.0];
         let b = [0.0, 0.6, 0.8];
-        let path = discrete_geodesic(&s, &AlwaysValid, &cube3(), &mut p, cfg, &a, &b).unwrap();
+        let space = cube3();
+        let mut context = LeafContext::new(&s, &AlwaysValid, &space, &mut p);
+        let path = discrete_geodesic(&mut context, cfg, &a, &b).unwrap();
         assert_eq!(path.first().unwrap(), &a.to_vec());
         assert_eq!(path.last().unwrap(), &b.to_vec());
         assert!(path.len() > 20);
@@ -433,10 +381,7 @@ mod tests {
         let a = [1.0, 0.0, 0.0];
         let b = [0.0, 1.0, 0.0];
         let e = discrete_geodesic(
-            &s,
-            &wall,
-            &cube3(),
-            &mut p,
+            &mut LeafContext::new(&s, &wall, &cube3(), &mut p),
             GeodesicConfig::default(),
             &a,
             &b,
@@ -460,10 +405,7 @@ mod tests {
             ..GeodesicConfig::default()
         };
         let e = discrete_geodesic(
-            &planes,
-            &AlwaysValid,
-            &cube3(),
-            &mut p,
+            &mut LeafContext::new(&planes, &AlwaysValid, &cube3(), &mut p),
             cfg,
             &[0.0, 0.0, 0.0],
             &[0.0, 0.0, 0.27],
@@ -480,10 +422,7 @@ mod tests {
         let cfg = GeodesicConfig::default();
         // Antipodes: the straight line passes through the centre; steps project back.
         let e = discrete_geodesic(
-            &s,
-            &AlwaysValid,
-            &cube3(),
-            &mut p,
+            &mut LeafContext::new(&s, &AlwaysValid, &cube3(), &mut p),
             cfg,
             &[0.0, 0.0, -1.0],
             &[0.0, 0.0, 1.0],
@@ -491,10 +430,7 @@ mod tests {
         .unwrap_err();
         assert_eq!(e.reason, GeodesicStop::NoProgress);
         let e = discrete_geodesic(
-            &s,
-            &AlwaysValid,
-            &cube3(),
-            &mut p,
+            &mut LeafContext::new(&s, &AlwaysValid, &cube3(), &mut p),
             cfg,
             &[1.0, 0.0, 0.0],
             &[1.0, 0.04, 0.0],
@@ -510,11 +446,9 @@ mod tests {
         let mut g = Geodesic::new(GeodesicConfig::default()).unwrap();
         let mut out = Vec::new();
         let mut work = WorkCounters::default();
+        let space = cube3();
         let w = g.walk(
-            &s,
-            &AlwaysValid,
-            &cube3(),
-            &mut p,
+            &mut LeafContext::new(&s, &AlwaysValid, &space, &mut p),
             &[1.0, 0.0, 0.0],
             &[-0.6, 0.8, 0.0],
             0.3,
@@ -542,6 +476,24 @@ mod tests {
             .validate()
             .is_err()
         );
+    }
+
+    /// The default motion check of the segment `from`-`to` at resolution 0.025.
+    fn discrete_check(
+        validity: &dyn StateValidity,
+        space: &Space,
+        from: &[f64],
+        to: &[f64],
+        length: f64,
+        work: &mut WorkCounters,
+    ) -> bool {
+        let motion = Motion {
+            from,
+            to,
+            length,
+            resolution: 0.025,
+        };
+        DiscreteMotionValidator::new().check_motion(validity, space, motion, work)
     }
 
     /// Bit patterns of every point the validity checker sees.
@@ -577,11 +529,8 @@ mod tests {
             assert_eq!(len.to_bits(), space.distance(&b, &a).to_bits());
             let check = |from: &[f64], to: &[f64]| {
                 recorded(|v| {
-                    let mut mid = [0.0; 3];
                     let mut work = WorkCounters::default();
-                    assert!(segment_valid(
-                        v, &space, from, to, len, 0.025, &mut mid, &mut work
-                    ));
+                    assert!(discrete_check(v, &space, from, to, len, &mut work));
                     assert_eq!(work.validity_checks as f64, (len / 0.025).ceil() - 1.0);
                 })
             };
@@ -620,9 +569,8 @@ mod tests {
         for (a, b) in awkward_segments() {
             let len = space.distance(&a, &b);
             let geodesic = recorded(|v| {
-                let mut mid = [0.0; 3];
                 let mut work = WorkCounters::default();
-                segment_valid(v, &space, &a, &b, len, 0.025, &mut mid, &mut work);
+                discrete_check(v, &space, &a, &b, len, &mut work);
             });
             for path in [[a, b], [b, a]] {
                 let mut seen = recorded(|v| {

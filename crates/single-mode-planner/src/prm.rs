@@ -1,17 +1,21 @@
 //! [`Prm`]: the persistent constrained PRM of one leaf. It keeps its [`Roadmap`] between
 //! queries: a query inserts its start and goal (or reuses identical nodes), connects them to
 //! their k nearest neighbours, and grows the same roadmap with samples on the manifold until
-//! they are in one component or this query's budget runs out.
+//! they are in one component or this query's budget runs out. Queries go through
+//! [`SingleModePlanner`].
 
 use crate::budget::{Budget, PlanFailure};
+use crate::context::LeafContext;
 use crate::endpoints::{begin_query, sample_once};
 use crate::geodesic::{Geodesic, GeodesicConfig, WalkEnd};
+use crate::motion::MotionValidator;
 use crate::roadmap::Roadmap;
 use crate::rrt_connect::path_length;
-use crate::space::Space;
+use crate::single_mode::SingleModePlanner;
 use crate::stats::{PlanStats, SingleModePath, WorkCounters};
 use crate::validity::StateValidity;
-use constraint_manifold::{Constraint, Projector};
+use constraint_manifold::Constraint;
+use rand::RngCore;
 
 /// Settings of [`Prm`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,8 +45,8 @@ impl Default for PrmConfig {
 }
 
 /// A persistent constrained PRM: one per leaf, reused across queries. It stores only states
-/// and edges; the leaf's constraint and validity are passed to every query (they must be
-/// the same leaf each time).
+/// and edges; the leaf's [`LeafContext`] is passed to every query through
+/// [`SingleModePlanner::plan`] (it must be the same leaf each time).
 #[derive(Debug, Clone)]
 pub struct Prm {
     config: PrmConfig,
@@ -89,37 +93,32 @@ impl Prm {
         self.roadmap.as_ref()
     }
 
-    /// Work of all queries so far, added up (roadmap sizes are the current ones).
+    /// Work of all queries so far, added up (roadmap sizes are the current ones); the
+    /// same as [`SingleModePlanner::total_stats`], callable without naming the leaf types.
     pub fn total_stats(&self) -> PlanStats {
         self.total
     }
+}
 
-    /// Plans from `start` to `goal` on the leaf `constraint` by growing the roadmap; both
-    /// must be on the leaf, in bounds and valid, and may be new to the roadmap. Failed
+impl<C, V, M> SingleModePlanner<C, V, M> for Prm
+where
+    C: Constraint + ?Sized,
+    V: StateValidity + ?Sized,
+    M: MotionValidator,
+{
+    /// Plans by growing the roadmap; start and goal may be new to the roadmap. Failed
     /// queries keep what they added. Deterministic for a given roadmap and `rng` state
     /// unless `budget.time_limit` stops it.
-    #[allow(clippy::too_many_arguments)]
-    pub fn query<C, V, R>(
+    fn plan(
         &mut self,
-        constraint: &C,
-        validity: &V,
-        space: &Space,
-        projector: &mut Projector,
+        context: &mut LeafContext<'_, C, V, M>,
         start: &[f64],
         goal: &[f64],
         budget: &Budget,
-        rng: &mut R,
-    ) -> Result<SingleModePath, PlanFailure>
-    where
-        C: Constraint + ?Sized,
-        V: StateValidity + ?Sized,
-        R: rand::Rng + ?Sized,
-    {
+        rng: &mut dyn RngCore,
+    ) -> Result<SingleModePath, PlanFailure> {
         let mut query = begin_query(
-            constraint,
-            validity,
-            space,
-            projector,
+            context,
             start,
             goal,
             self.roadmap.as_ref().map(Roadmap::dim),
@@ -127,6 +126,7 @@ impl Prm {
         let n = query.dim;
         let work = &mut query.work;
         self.sample.resize(n, 0.0);
+        let space = context.space;
         let mut grower = Grower {
             config: &self.config,
             geodesic: &mut self.geodesic,
@@ -136,8 +136,8 @@ impl Prm {
             walk: &mut self.walk,
             neighbours: &mut self.neighbours,
         };
-        let s = grower.find_or_add(constraint, validity, space, projector, start, work);
-        let g = grower.find_or_add(constraint, validity, space, projector, goal, work);
+        let s = grower.find_or_add(context, start, work);
+        let g = grower.find_or_add(context, goal, work);
         let result = loop {
             if grower.roadmap.connected(s, g) {
                 let states = grower
@@ -149,17 +149,17 @@ impl Prm {
             if let Err(e) = budget.check(work, query.started) {
                 break Err(e);
             }
-            if !sample_once(constraint, space, projector, rng, &mut self.sample, work) {
+            if !sample_once(context, rng, &mut self.sample, work) {
                 continue;
             }
             work.validity_checks += 1;
-            if !validity.is_valid(&self.sample) {
+            if !context.validity.is_valid(&self.sample) {
                 continue;
             }
-            grower.add_milestone(constraint, validity, space, projector, &self.sample, work);
+            grower.add_milestone(context, &self.sample, work);
         };
         let stats = query.stats(
-            projector,
+            context.projector,
             grower.roadmap.node_count(),
             grower.roadmap.edge_count(),
         );
@@ -171,6 +171,11 @@ impl Prm {
             stats,
             elapsed: query.started.elapsed(),
         })
+    }
+
+    /// Work of all queries so far, added up (roadmap sizes are the current ones).
+    fn total_stats(&self) -> PlanStats {
+        self.total
     }
 }
 
@@ -185,18 +190,16 @@ struct Grower<'a> {
 
 impl Grower<'_> {
     /// The node identical to `q`, or a new node for it connected to its neighbours.
-    fn find_or_add<C, V>(
+    fn find_or_add<C, V, M>(
         &mut self,
-        constraint: &C,
-        validity: &V,
-        space: &Space,
-        projector: &mut Projector,
+        context: &mut LeafContext<'_, C, V, M>,
         q: &[f64],
         work: &mut WorkCounters,
     ) -> usize
     where
         C: Constraint + ?Sized,
         V: StateValidity + ?Sized,
+        M: MotionValidator,
     {
         work.nn_queries += 1;
         if let Some((i, _)) = self
@@ -207,23 +210,21 @@ impl Grower<'_> {
         {
             return i;
         }
-        self.add_milestone(constraint, validity, space, projector, q, work)
+        self.add_milestone(context, q, work)
     }
 
     /// Adds `q` (good: on the leaf, in bounds, valid) and connects it to its k nearest
     /// neighbours by geodesic walks from `q`.
-    fn add_milestone<C, V>(
+    fn add_milestone<C, V, M>(
         &mut self,
-        constraint: &C,
-        validity: &V,
-        space: &Space,
-        projector: &mut Projector,
+        context: &mut LeafContext<'_, C, V, M>,
         q: &[f64],
         work: &mut WorkCounters,
     ) -> usize
     where
         C: Constraint + ?Sized,
         V: StateValidity + ?Sized,
+        M: MotionValidator,
     {
         work.nn_queries += 1;
         self.roadmap.nn.k_nearest(q, self.config.k, self.neighbours);
@@ -238,10 +239,7 @@ impl Grower<'_> {
             }
             self.walk.clear();
             let w = self.geodesic.walk(
-                constraint,
-                validity,
-                space,
-                projector,
+                context,
                 q,
                 self.roadmap.node(j),
                 f64::INFINITY,

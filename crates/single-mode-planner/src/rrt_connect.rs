@@ -4,16 +4,21 @@
 //! extends the current tree from its nearest node toward it by at most `range` of walked
 //! length (keeping every good state walked, the last one becoming the new node), then walks
 //! from the other tree's nearest node toward the new node as far as it can (OMPL's "connect",
-//! in one walk); reaching it joins the trees. Then the trees swap roles.
+//! in one walk); reaching it joins the trees. Then the trees swap roles. Queries go through
+//! [`SingleModePlanner`].
 
 use crate::budget::{Budget, PlanFailure};
-use crate::endpoints::{begin_query, sample_once};
+use crate::context::LeafContext;
+use crate::endpoints::{Query, begin_query, sample_once};
 use crate::geodesic::{Geodesic, GeodesicConfig, WalkEnd};
+use crate::motion::MotionValidator;
+use crate::single_mode::SingleModePlanner;
 use crate::space::Space;
-use crate::stats::SingleModePath;
+use crate::stats::{PlanStats, SingleModePath};
 use crate::tree::Tree;
 use crate::validity::StateValidity;
-use constraint_manifold::{Constraint, Projector};
+use constraint_manifold::Constraint;
+use rand::RngCore;
 
 /// Settings of [`RrtConnect`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -26,7 +31,7 @@ pub struct RrtConnectConfig {
 }
 
 /// Constrained RRT-Connect; reuse one value across queries to reuse its buffers (its trees
-/// are rebuilt for every query).
+/// are rebuilt for every query). Plans through [`SingleModePlanner::plan`].
 #[derive(Debug, Clone)]
 pub struct RrtConnect {
     config: RrtConnectConfig,
@@ -34,6 +39,7 @@ pub struct RrtConnect {
     trees: Option<[Tree; 2]>,
     sample: Vec<f64>,
     walk: Vec<f64>,
+    total: PlanStats,
 }
 
 impl RrtConnect {
@@ -52,6 +58,7 @@ impl RrtConnect {
             trees: None,
             sample: Vec::new(),
             walk: Vec::new(),
+            total: PlanStats::default(),
         })
     }
 
@@ -60,27 +67,66 @@ impl RrtConnect {
         &self.config
     }
 
-    /// Plans from `start` to `goal` on the leaf `constraint`, both on the leaf, in bounds and
-    /// valid. Deterministic for a given `rng` state unless `budget.time_limit` stops it.
-    #[allow(clippy::too_many_arguments)]
-    pub fn query<C, V, R>(
+    /// Work of all queries so far, added up (tree sizes are those of the last query); the
+    /// same as [`SingleModePlanner::total_stats`], callable without naming the leaf types.
+    pub fn total_stats(&self) -> PlanStats {
+        self.total
+    }
+}
+
+impl<C, V, M> SingleModePlanner<C, V, M> for RrtConnect
+where
+    C: Constraint + ?Sized,
+    V: StateValidity + ?Sized,
+    M: MotionValidator,
+{
+    /// Grows a tree from each end until they meet (the trees of earlier queries are
+    /// discarded). Failed queries add their work to [`total_stats`](Self::total_stats).
+    fn plan(
         &mut self,
-        constraint: &C,
-        validity: &V,
-        space: &Space,
-        projector: &mut Projector,
+        context: &mut LeafContext<'_, C, V, M>,
         start: &[f64],
         goal: &[f64],
         budget: &Budget,
-        rng: &mut R,
-    ) -> Result<SingleModePath, PlanFailure>
+        rng: &mut dyn RngCore,
+    ) -> Result<SingleModePath, PlanFailure> {
+        let mut query = begin_query(context, start, goal, None)?;
+        let result = self.grow(context, &mut query, [start, goal], budget, rng);
+        let nodes = self.trees.as_ref().map_or(0, |t| t[0].len() + t[1].len());
+        let stats = query.stats(context.projector, nodes, nodes.saturating_sub(2));
+        self.total += stats;
+        let states = result?;
+        Ok(SingleModePath {
+            length: path_length(context.space, &states),
+            states,
+            stats,
+            elapsed: query.started.elapsed(),
+        })
+    }
+
+    fn total_stats(&self) -> PlanStats {
+        self.total
+    }
+}
+
+impl RrtConnect {
+    /// The RRT-Connect loop of one query whose endpoints (`[start, goal]`) `begin_query`
+    /// accepted: the path's states once the trees meet, or why the budget stopped it.
+    fn grow<C, V, M>(
+        &mut self,
+        context: &mut LeafContext<'_, C, V, M>,
+        query: &mut Query,
+        [start, goal]: [&[f64]; 2],
+        budget: &Budget,
+        rng: &mut dyn RngCore,
+    ) -> Result<Vec<Vec<f64>>, PlanFailure>
     where
         C: Constraint + ?Sized,
         V: StateValidity + ?Sized,
-        R: rand::Rng + ?Sized,
+        M: MotionValidator,
     {
-        let mut query = begin_query(constraint, validity, space, projector, start, goal, None)?;
         let n = query.dim;
+        let space = context.space;
         let range = self.config.range.unwrap_or(0.2 * space.extent());
         let trees = match &mut self.trees {
             Some(t) if t[0].nn.dim() == n && t[0].nn.weights() == space.weights() => t,
@@ -89,68 +135,48 @@ impl RrtConnect {
         trees[0].reset(start);
         trees[1].reset(goal);
         self.sample.resize(n, 0.0);
+        let work = &mut query.work;
         let mut a = 0usize;
         loop {
-            budget.check(&query.work, query.started)?;
-            if !sample_once(
-                constraint,
-                space,
-                projector,
-                rng,
-                &mut self.sample,
-                &mut query.work,
-            ) {
+            budget.check(work, query.started)?;
+            if !sample_once(context, rng, &mut self.sample, work) {
                 continue;
             }
             let b = 1 - a;
-            let [t0, t1] = trees;
+            let [t0, t1] = &mut *trees;
             let (ta, tb) = if a == 0 { (t0, t1) } else { (t1, t0) };
             // Extend tree a toward the sample.
-            query.work.nn_queries += 1;
+            work.nn_queries += 1;
             let Some((near, _)) = ta.nn.nearest(&self.sample) else {
                 unreachable!("trees always hold their root")
             };
             self.walk.clear();
             let w = self.geodesic.walk(
-                constraint,
-                validity,
-                space,
-                projector,
+                context,
                 ta.nn.point(near),
                 &self.sample,
                 range,
                 &mut self.walk,
-                &mut query.work,
+                work,
             );
             if w.states > 0 {
                 let x = ta.add(near, &self.walk);
                 // Connect tree b toward the new node.
-                query.work.nn_queries += 1;
+                work.nn_queries += 1;
                 let Some((near_b, _)) = tb.nn.nearest(ta.nn.point(x)) else {
                     unreachable!("trees always hold their root")
                 };
                 self.walk.clear();
                 let w = self.geodesic.walk(
-                    constraint,
-                    validity,
-                    space,
-                    projector,
+                    context,
                     tb.nn.point(near_b),
                     ta.nn.point(x),
                     f64::INFINITY,
                     &mut self.walk,
-                    &mut query.work,
+                    work,
                 );
                 if w.end == WalkEnd::Reached {
-                    let states = read_path(trees, a, x, near_b, &self.walk, n);
-                    let length = path_length(space, &states);
-                    let nodes = trees[0].len() + trees[1].len();
-                    return Ok(SingleModePath {
-                        states,
-                        length,
-                        stats: query.stats(projector, nodes, nodes - 2),
-                        elapsed: query.started.elapsed(),
-                    });
+                    return Ok(read_path(trees, a, x, near_b, &self.walk, n));
                 }
                 if w.states > 0 {
                     tb.add(near_b, &self.walk);

@@ -6,7 +6,8 @@ use constraint_manifold::example_constraints::Sphere;
 use constraint_manifold::{Constraint, Projector};
 use proptest::prelude::*;
 use single_mode_planner::{
-    AlwaysValid, GeodesicConfig, PathCheck, StateValidity, check_path, discrete_geodesic, parity,
+    AlwaysValid, GeodesicConfig, LeafContext, PathCheck, StateValidity, check_path,
+    discrete_geodesic, parity,
 };
 
 fn unit(v: [f64; 3]) -> Option<[f64; 3]> {
@@ -46,9 +47,9 @@ proptest! {
         let cfg = GeodesicConfig::default();
         let result = if walls {
             if !problem.validity.is_valid(&a) { return Ok(()); }
-            discrete_geodesic(&s, &problem.validity, &problem.space, &mut p, cfg, &a, &b)
+            discrete_geodesic(&mut LeafContext::new(&s, &problem.validity, &problem.space, &mut p), cfg, &a, &b)
         } else {
-            discrete_geodesic(&s, &AlwaysValid, &problem.space, &mut p, cfg, &a, &b)
+            discrete_geodesic(&mut LeafContext::new(&s, &AlwaysValid, &problem.space, &mut p), cfg, &a, &b)
         };
         let states = match result {
             Ok(states) => {
@@ -81,7 +82,7 @@ proptest! {
             return Ok(());
         }
         let states = match discrete_geodesic(
-            &problem.constraint, &problem.validity, &problem.space, &mut p,
+            &mut LeafContext::new(&problem.constraint, &problem.validity, &problem.space, &mut p),
             GeodesicConfig::default(), &a, &b,
         ) {
             Ok(s) => s,

@@ -7,19 +7,22 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use single_mode_planner::parity::{self, ParityProblem};
 use single_mode_planner::{
-    Budget, Endpoint, EndpointFault, PathCheck, PlanFailure, PlanStats, Prm, PrmConfig, RrtConnect,
-    RrtConnectConfig, SingleModePath, StateValidity, check_path,
+    Budget, Endpoint, EndpointFault, LeafContext, PathCheck, PlanFailure, PlanStats, Prm,
+    PrmConfig, RrtConnect, RrtConnectConfig, SingleModePath, SingleModePlanner, StateValidity,
+    check_path,
 };
 
 fn rrt<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, seed: u64) -> SingleModePath {
     let mut planner = RrtConnect::new(RrtConnectConfig::default()).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     planner
-        .query(
-            &p.constraint,
-            &p.validity,
-            &p.space,
-            &mut Projector::default(),
+        .plan(
+            &mut LeafContext::new(
+                &p.constraint,
+                &p.validity,
+                &p.space,
+                &mut Projector::default(),
+            ),
             &p.start,
             &p.goal,
             &Budget::default(),
@@ -32,11 +35,13 @@ fn prm<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, seed: u64) -> S
     let mut planner = Prm::new(PrmConfig::default()).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     planner
-        .query(
-            &p.constraint,
-            &p.validity,
-            &p.space,
-            &mut Projector::default(),
+        .plan(
+            &mut LeafContext::new(
+                &p.constraint,
+                &p.validity,
+                &p.space,
+                &mut Projector::default(),
+            ),
             &p.start,
             &p.goal,
             &Budget::default(),
@@ -107,11 +112,8 @@ fn prm_second_query_grows_the_same_roadmap() {
     let mut projector = Projector::default();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let first = planner
-        .query(
-            &p.constraint,
-            &p.validity,
-            &p.space,
-            &mut projector,
+        .plan(
+            &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
             &p.start,
             &p.goal,
             &Budget::default(),
@@ -127,11 +129,8 @@ fn prm_second_query_grows_the_same_roadmap() {
 
     // Same endpoints: answered from the roadmap, no sampling.
     let again = planner
-        .query(
-            &p.constraint,
-            &p.validity,
-            &p.space,
-            &mut projector,
+        .plan(
+            &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
             &p.goal,
             &p.start,
             &Budget::default(),
@@ -152,11 +151,8 @@ fn prm_second_query_grows_the_same_roadmap() {
         }
     }
     let third = planner
-        .query(
-            &p.constraint,
-            &p.validity,
-            &p.space,
-            &mut projector,
+        .plan(
+            &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
             &new_ends[0],
             &new_ends[1],
             &Budget::default(),
@@ -197,21 +193,15 @@ fn bad_queries_are_typed_failures() {
     let budget = Budget::default();
     let validity: &dyn StateValidity = &p.validity;
     let mut run = |start: &[f64], goal: &[f64], budget: &Budget| {
-        let a = planner.query(
-            &p.constraint,
-            validity,
-            &p.space,
-            &mut projector,
+        let a = planner.plan(
+            &mut LeafContext::new(&p.constraint, validity, &p.space, &mut projector),
             start,
             goal,
             budget,
             &mut rng,
         );
-        let b = prm.query(
-            &p.constraint,
-            validity,
-            &p.space,
-            &mut projector,
+        let b = prm.plan(
+            &mut LeafContext::new(&p.constraint, validity, &p.space, &mut projector),
             start,
             goal,
             budget,
@@ -284,4 +274,41 @@ fn bad_queries_are_typed_failures() {
         })
         .is_err()
     );
+}
+
+/// Both planners behind one `Box<dyn SingleModePlanner>` over `dyn` leaf types: the same
+/// paths and work as the monomorphised calls, and both total_stats agree.
+#[test]
+fn planners_work_as_trait_objects() {
+    let p = parity::sphere();
+    let constraint: &dyn Constraint = &p.constraint;
+    let validity: &dyn StateValidity = &p.validity;
+    type DynPlanner = Box<dyn SingleModePlanner<dyn Constraint, dyn StateValidity>>;
+    let planners: Vec<(DynPlanner, SingleModePath)> = vec![
+        (
+            Box::new(RrtConnect::new(RrtConnectConfig::default()).unwrap()),
+            rrt(&p, 4),
+        ),
+        (
+            Box::new(Prm::new(PrmConfig::default()).unwrap()),
+            prm(&p, 4),
+        ),
+    ];
+    for (mut planner, expected) in planners {
+        let mut projector = Projector::default();
+        let mut context = LeafContext::new(constraint, validity, &p.space, &mut projector);
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let path = planner
+            .plan(
+                &mut context,
+                &p.start,
+                &p.goal,
+                &Budget::default(),
+                &mut rng,
+            )
+            .unwrap();
+        assert_eq!(path.states, expected.states);
+        assert_eq!(path.stats, expected.stats);
+        assert_eq!(planner.total_stats(), path.stats);
+    }
 }
