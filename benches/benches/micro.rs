@@ -165,6 +165,68 @@ mod geodesic {
     }
 }
 
+mod roadmap {
+    //! The PRM's roadmap (single-mode-planner): a query answered from a grown roadmap (two
+    //! nearest-neighbour lookups, the component check and A* with the path read back), and
+    //! a fresh PRM query on OMPL's sphere.
+    use constraint_manifold::{Projector, sample_on_manifold};
+    use criterion::Criterion;
+    use rand::SeedableRng;
+    use single_mode_planner::{
+        Budget, LeafContext, Prm, PrmConfig, SingleModePlanner, StateValidity, parity,
+    };
+    use std::hint::black_box;
+
+    pub fn bench(c: &mut Criterion) {
+        let mut g = c.benchmark_group("roadmap");
+        let p = parity::sphere();
+        let mut projector = Projector::default();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        // A roadmap with cycles, grown by queries between random valid points.
+        let config = PrmConfig {
+            connect_within_component: true,
+            ..PrmConfig::default()
+        };
+        let mut prm = Prm::new(config).expect("valid config");
+        let mut ends = vec![p.start.clone(), p.goal.clone()];
+        let mut q = vec![0.0; 3];
+        while ends.len() < 40 {
+            let bounds = p.space.bounds();
+            if sample_on_manifold(&p.constraint, &mut projector, bounds, &mut rng, 10, &mut q)
+                .is_ok()
+                && p.validity.is_valid(&q)
+            {
+                ends.push(q.clone());
+            }
+        }
+        let mut leaf = LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector);
+        for pair in ends.chunks(2) {
+            prm.plan(&mut leaf, &pair[0], &pair[1], &Budget::default(), &mut rng)
+                .expect("the sphere is connected");
+        }
+        g.bench_function("query_from_grown_roadmap_sphere", |b| {
+            b.iter(|| {
+                let path = prm
+                    .plan(&mut leaf, &p.start, &p.goal, &Budget::default(), &mut rng)
+                    .expect("answered from the roadmap");
+                debug_assert_eq!(path.stats.samples, 0);
+                black_box(path.states.len())
+            })
+        });
+        g.bench_function("fresh_prm_query_sphere", |b| {
+            b.iter(|| {
+                let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+                let mut fresh = Prm::new(PrmConfig::default()).expect("valid config");
+                let path = fresh
+                    .plan(&mut leaf, &p.start, &p.goal, &Budget::default(), &mut rng)
+                    .expect("solves");
+                black_box(path.states.len())
+            })
+        });
+        g.finish();
+    }
+}
+
 mod multimodal {
     //! The multi-modal layers on the monkey of `long-monkey-12`: the Jacobian of a leaf
     //! constraint, one transition-sampling attempt, a lead query per strategy, and one
@@ -371,6 +433,7 @@ mod collision {
 fn all(c: &mut Criterion) {
     projection::bench(c);
     geodesic::bench(c);
+    roadmap::bench(c);
     multimodal::bench(c);
     collision::bench(c);
 }
