@@ -69,7 +69,7 @@ mod geodesic {
     use criterion::Criterion;
     use rand::{Rng, SeedableRng};
     use single_mode_planner::{
-        AlwaysValid, Geodesic, GeodesicConfig, KdTree, WalkEnd, WorkCounters, parity,
+        AlwaysValid, Geodesic, GeodesicConfig, KdTree, LeafContext, WalkEnd, WorkCounters, parity,
     };
     use std::hint::black_box;
 
@@ -86,10 +86,12 @@ mod geodesic {
             bch.iter(|| {
                 out.clear();
                 let w = walker.walk(
-                    &sphere.constraint,
-                    &sphere.validity,
-                    &sphere.space,
-                    &mut p,
+                    &mut LeafContext::new(
+                        &sphere.constraint,
+                        &sphere.validity,
+                        &sphere.space,
+                        &mut p,
+                    ),
                     black_box(&a),
                     black_box(&b),
                     1e-9,
@@ -107,10 +109,7 @@ mod geodesic {
             bch.iter(|| {
                 out.clear();
                 black_box(walker.walk(
-                    &chain.constraint,
-                    &chain.validity,
-                    &chain.space,
-                    &mut p,
+                    &mut LeafContext::new(&chain.constraint, &chain.validity, &chain.space, &mut p),
                     black_box(&ca),
                     black_box(&cb),
                     1e-9,
@@ -123,10 +122,7 @@ mod geodesic {
             bch.iter(|| {
                 out.clear();
                 black_box(walker.walk(
-                    &sphere.constraint,
-                    &AlwaysValid,
-                    &sphere.space,
-                    &mut p,
+                    &mut LeafContext::new(&sphere.constraint, &AlwaysValid, &sphere.space, &mut p),
                     black_box(&a),
                     black_box(&b),
                     f64::INFINITY,
@@ -165,6 +161,68 @@ mod geodesic {
                 })
             });
         }
+        g.finish();
+    }
+}
+
+mod roadmap {
+    //! The PRM's roadmap (single-mode-planner): a query answered from a grown roadmap (two
+    //! nearest-neighbour lookups, the component check and A* with the path read back), and
+    //! a fresh PRM query on OMPL's sphere.
+    use constraint_manifold::{Projector, sample_on_manifold};
+    use criterion::Criterion;
+    use rand::SeedableRng;
+    use single_mode_planner::{
+        Budget, LeafContext, Prm, PrmConfig, SingleModePlanner, StateValidity, parity,
+    };
+    use std::hint::black_box;
+
+    pub fn bench(c: &mut Criterion) {
+        let mut g = c.benchmark_group("roadmap");
+        let p = parity::sphere();
+        let mut projector = Projector::default();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        // A roadmap with cycles, grown by queries between random valid points.
+        let config = PrmConfig {
+            connect_within_component: true,
+            ..PrmConfig::default()
+        };
+        let mut prm = Prm::new(config).expect("valid config");
+        let mut ends = vec![p.start.clone(), p.goal.clone()];
+        let mut q = vec![0.0; 3];
+        while ends.len() < 40 {
+            let bounds = p.space.bounds();
+            if sample_on_manifold(&p.constraint, &mut projector, bounds, &mut rng, 10, &mut q)
+                .is_ok()
+                && p.validity.is_valid(&q)
+            {
+                ends.push(q.clone());
+            }
+        }
+        let mut leaf = LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector);
+        for pair in ends.chunks(2) {
+            prm.plan(&mut leaf, &pair[0], &pair[1], &Budget::default(), &mut rng)
+                .expect("the sphere is connected");
+        }
+        g.bench_function("query_from_grown_roadmap_sphere", |b| {
+            b.iter(|| {
+                let path = prm
+                    .plan(&mut leaf, &p.start, &p.goal, &Budget::default(), &mut rng)
+                    .expect("answered from the roadmap");
+                debug_assert_eq!(path.stats.samples, 0);
+                black_box(path.states.len())
+            })
+        });
+        g.bench_function("fresh_prm_query_sphere", |b| {
+            b.iter(|| {
+                let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+                let mut fresh = Prm::new(PrmConfig::default()).expect("valid config");
+                let path = fresh
+                    .plan(&mut leaf, &p.start, &p.goal, &Budget::default(), &mut rng)
+                    .expect("solves");
+                black_box(path.states.len())
+            })
+        });
         g.finish();
     }
 }
@@ -375,6 +433,7 @@ mod collision {
 fn all(c: &mut Criterion) {
     projection::bench(c);
     geodesic::bench(c);
+    roadmap::bench(c);
     multimodal::bench(c);
     collision::bench(c);
 }

@@ -536,12 +536,14 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         let started = Instant::now();
         self.stats.single_mode_attempted += 1;
         let planned = self.leaves.plan(
-            self.planner.problem,
-            &self.planner.space,
-            mode,
-            leaf,
-            start,
-            goal,
+            crate::leaves::LeafQuery {
+                problem: self.planner.problem,
+                space: &self.planner.space,
+                mode,
+                leaf,
+                start,
+                goal,
+            },
             &mut self.projector,
             &mut self.rng,
             self.deadline,
