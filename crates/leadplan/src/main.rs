@@ -4,21 +4,12 @@
 //! 3 internal error (a panic is caught and reported as one).
 
 use clap::Parser;
-use leadplan::{Cli, Error, ExitCode};
+use leadplan::{Cli, ExitCode};
 use std::io::Write;
 
 fn main() -> std::process::ExitCode {
-    // A panic is a bug: its location goes into the report, not a backtrace dump.
-    std::panic::set_hook(Box::new(|info| {
-        let at = info
-            .location()
-            .map(|l| format!(" at {}:{}", l.file(), l.line()))
-            .unwrap_or_default();
-        let e = Error::Internal {
-            message: format!("panic{at}: {}", leadplan::panic::message(info.payload())),
-        };
-        let _ = writeln!(std::io::stderr(), "{e}");
-    }));
+    // A panic is a bug: reported like any other error (with its place), not as a dump.
+    leadplan::panic::install_hook();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -33,8 +24,6 @@ fn main() -> std::process::ExitCode {
     };
     let code = match leadplan::panic::catch(|| leadplan::run(cli)) {
         Ok(code) => code,
-        // The hook has already reported a panic.
-        Err(Error::Internal { message }) if message.starts_with("panic: ") => ExitCode::Internal,
         Err(e) => {
             let _ = writeln!(std::io::stderr(), "{e}");
             e.exit_code()

@@ -24,7 +24,7 @@ pub fn with_progress<T>(forced: bool, label: &str, work: impl FnOnce() -> T) -> 
         .with_style(style)
         .with_message(label.to_string());
     // Shown only after a second, so that quick solves print nothing extra.
-    let show = std::thread::scope(|scope| {
+    let out = std::thread::scope(|scope| {
         let (done, waiting) = std::sync::mpsc::channel::<()>();
         let spinner = &spinner;
         scope.spawn(move || {
@@ -38,7 +38,7 @@ pub fn with_progress<T>(forced: bool, label: &str, work: impl FnOnce() -> T) -> 
         out
     });
     spinner.finish_and_clear();
-    show
+    out
 }
 
 /// A draw target for standard error that is not a terminal: every redraw is a new line,

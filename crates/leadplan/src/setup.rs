@@ -11,11 +11,10 @@ use crate::scene::{self, LoadedScene};
 use domains::DrawItem;
 use multimodal_planner::{
     Experience, MultiModalPath, PlanReport, Planner, PlannerConfig, Query, StrategyKind,
-    ValidatorConfig, WithQuery, validate,
+    ValidatorConfig, WithQuery, planning_graph, validate,
 };
 use std::path::Path;
-use std::time::{Duration, Instant};
-use transition_graph::TransitionWeights;
+use transition_graph::{TransitionGraph, TransitionWeights};
 
 /// A scene ready to be solved: see the [module documentation](self).
 ///
@@ -34,16 +33,14 @@ pub struct Setup {
     experience: Option<Experience>,
 }
 
-/// What one solve returned: the planner's report, the plan file made of it, and the
-/// wall-clock time of the solve.
+/// What one solve returned: the planner's report (outcome, work counts and times) and the
+/// plan file made of it.
 #[derive(Debug, Clone)]
 pub struct Solution {
     /// The planner's report: outcome, work counts, learnt weights.
     pub report: PlanReport,
     /// The plan file of this solve (written by [`PlanFile::to_json`]).
     pub plan: PlanFile,
-    /// Wall-clock time of the solve.
-    pub time: Duration,
 }
 
 impl Solution {
@@ -163,14 +160,7 @@ impl Setup {
     /// # Errors
     /// [`Error::Usage`] unless `seconds` is finite and positive.
     pub fn set_time_limit(&mut self, seconds: f64) -> Result<(), Error> {
-        if !(seconds.is_finite() && seconds > 0.0) {
-            return Err(Error::Usage {
-                message: format!(
-                    "the time limit must be a positive number of seconds, got {seconds}"
-                ),
-                fix: "e.g. --time-limit 30".to_string(),
-            });
-        }
+        check_time_limit("the time limit", seconds)?;
         self.config.time_limit_s = Some(seconds);
         Ok(())
     }
@@ -239,7 +229,7 @@ impl Setup {
     pub fn read_weights(&self, path: &Path) -> Result<TransitionWeights, Error> {
         let text =
             std::fs::read_to_string(path).map_err(|e| Error::read("weights file", path, &e))?;
-        let graph = self.planner()?.graph().clone();
+        let graph = self.planning_graph()?;
         TransitionWeights::from_json(&graph, &text).map_err(|e| Error::Malformed {
             what: "weights file",
             location: path.display().to_string(),
@@ -262,7 +252,7 @@ impl Setup {
                 fix: "use --planner augmented or --planner dijkstra".to_string(),
             });
         };
-        let graph = self.planner()?.graph().clone();
+        let graph = self.planning_graph()?;
         weights.to_json(&graph).map_err(|e| Error::Internal {
             message: format!("saving the learnt weights: {e}"),
         })
@@ -293,9 +283,7 @@ impl Setup {
     /// # Errors
     /// As [`solve`](Self::solve); a bad start or goal of the query is [`Error::Problem`].
     pub fn solve_query(&mut self, query: &Query, seed: u64) -> Result<Solution, Error> {
-        let started = Instant::now();
         let report = self.run_query(query, seed)?;
-        let time = started.elapsed();
         if let Some(failure) = report.failure().filter(|f| f.is_internal()) {
             return Err(Error::Internal {
                 message: failure.to_string(),
@@ -304,7 +292,7 @@ impl Setup {
         let validator = ValidatorConfig::for_planner(&self.config);
         let plan = PlanFile::from_report(&self.scene, self.strategy.name(), &report, validator)
             .with_query(query);
-        Ok(Solution { report, plan, time })
+        Ok(Solution { report, plan })
     }
 
     /// One planner run for `query`: fresh, from the prior, or on the kept experience.
@@ -332,11 +320,15 @@ impl Setup {
         Ok(report)
     }
 
-    /// A planner of the scene's own query with the current settings (its graph carries
-    /// the configured cells).
+    /// A planner of the scene's own query with the current settings.
     fn planner(&self) -> Result<Planner<'_, domains::Scene>, Error> {
         Planner::new(&self.scene.scene, self.config.clone(), self.strategy)
             .map_err(|e| self.problem_error(e))
+    }
+
+    /// The graph solves plan over (the configured cells): the one weights files fit.
+    fn planning_graph(&self) -> Result<TransitionGraph, Error> {
+        planning_graph(&self.scene.scene, &self.config).map_err(|e| self.problem_error(e))
     }
 
     fn problem_error(&self, e: impl std::fmt::Display) -> Error {
@@ -416,5 +408,21 @@ impl Setup {
     /// The self-contained HTML page animating `plan`.
     pub fn html(&self, plan: &PlanFile) -> String {
         crate::html::render(&self.scene, plan)
+    }
+}
+
+/// Checks a wall-clock limit given as `what` (a flag or a setting's name): finite and
+/// positive seconds.
+///
+/// # Errors
+/// [`Error::Usage`] naming `what` and the value.
+pub fn check_time_limit(what: &str, seconds: f64) -> Result<(), Error> {
+    if seconds.is_finite() && seconds > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::Usage {
+            message: format!("{what} must be a positive number of seconds, got {seconds}"),
+            fix: "e.g. --time-limit 30".to_string(),
+        })
     }
 }

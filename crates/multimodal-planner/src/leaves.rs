@@ -79,8 +79,7 @@ impl LeafPlannerSettings {
     }
 }
 
-/// The planners of all leaves planned on so far (none, with the default settings, by
-/// [`Default`]). Looked up by key; iterated only for
+/// The planners of all leaves planned on so far. Looked up by key; iterated only for
 /// order-independent totals, so hash order never reaches a run.
 pub(crate) struct LeafPlanners {
     planners: HashMap<LeafKey, LeafPlanner>,
@@ -95,12 +94,6 @@ impl std::fmt::Debug for LeafPlanners {
             .field("settings", &self.settings)
             .field("samples", &self.samples)
             .finish()
-    }
-}
-
-impl Default for LeafPlanners {
-    fn default() -> Self {
-        Self::new(&PlannerConfig::default())
     }
 }
 

@@ -27,7 +27,7 @@ pub use experience::Experience;
 pub use lead_planner::StrategyKind;
 pub use leaf::{GenericLeaf, coparameter_of, leaf_of};
 pub use mode::{Goal, Mode, MultiModalPath, PathSegment};
-pub use planner::Planner;
+pub use planner::{Planner, planning_graph};
 pub use problem::MultiModalProblem;
 pub use query::{Query, QueryStart, WithQuery};
 pub use report::{PlanOutcome, PlanReport, ProblemError, SearchFailure, SearchStats};

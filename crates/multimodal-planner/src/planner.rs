@@ -58,10 +58,7 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
         kind: StrategyKind,
     ) -> Result<Self, ProblemError> {
         config.validate()?;
-        let graph = match config.cells_per_dim {
-            Some(cells) => regrid(problem.graph(), cells)?,
-            None => problem.graph().clone(),
-        };
+        let graph = planning_graph(problem, &config)?;
         let space = match problem.distance_weights() {
             Some(w) => Space::with_weights(problem.bounds().clone(), w.to_vec())
                 .map_err(|e| ProblemError::DistanceWeights(e.to_string()))?,
@@ -169,15 +166,13 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
         strategy: &mut dyn LeadStrategy,
         leaves: &mut LeafPlanners,
     ) -> PlanReport {
-        let mut run = Run::new(self, seed, std::mem::take(leaves));
+        let mut run = Run::new(self, seed, leaves);
         let outcome = run.search(strategy);
-        let stats = run.finish_stats();
-        *leaves = run.leaves;
+        let mut stats = run.finish_stats();
         let outcome = match outcome {
             Ok(path) => self.self_validated(path),
             Err(failure) => PlanOutcome::Failed(failure),
         };
-        let mut stats = stats;
         if let PlanOutcome::Solved(path) = &outcome {
             stats.mode_changes = path.mode_changes() as u64;
         }
@@ -203,6 +198,22 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
     }
 }
 
+/// The transition graph a planner with `config` plans over: the problem's, or a copy with
+/// `config.cells_per_dim` cells for every family. Weights learnt (or saved) by such a
+/// planner fit this graph.
+///
+/// # Errors
+/// [`ProblemError::Strategy`] when the graph cannot be rebuilt with those cells.
+pub fn planning_graph<P: MultiModalProblem + ?Sized>(
+    problem: &P,
+    config: &PlannerConfig,
+) -> Result<TransitionGraph, ProblemError> {
+    match config.cells_per_dim {
+        Some(cells) => regrid(problem.graph(), cells),
+        None => Ok(problem.graph().clone()),
+    }
+}
+
 /// Copies `graph` with `cells` cells per dimension for every family (same ids, names,
 /// dimensions and edges).
 fn regrid(graph: &TransitionGraph, cells: u32) -> Result<TransitionGraph, ProblemError> {
@@ -223,7 +234,7 @@ struct Run<'a, 'p, P: MultiModalProblem + ?Sized> {
     rng: ChaCha8Rng,
     projector: Projector,
     tree: SearchTree,
-    leaves: LeafPlanners,
+    leaves: &'a mut LeafPlanners,
     stats: SearchStats,
     started: Instant,
     deadline: Option<Instant>,
@@ -238,7 +249,7 @@ enum StepEnd {
 }
 
 impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
-    fn new(planner: &'a Planner<'p, P>, seed: u64, leaves: LeafPlanners) -> Self {
+    fn new(planner: &'a Planner<'p, P>, seed: u64, leaves: &'a mut LeafPlanners) -> Self {
         let c = &planner.config;
         let projector = planner.projector.clone();
         let started = Instant::now();
@@ -452,15 +463,12 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             to_family: step.family,
             theta: theta_source,
         };
+        // Tells the strategy how this step's attempt ended (3 / 5 / 10).
+        let mut tell = |cell: Option<CellIndex>, outcome: Outcome| {
+            record(strategy, graph, &from, step.family, cell, outcome)
+        };
         let Some(transition) = self.find_transition(from_leaf.as_ref(), &request) else {
-            record(
-                strategy,
-                graph,
-                &from,
-                step.family,
-                step.cell,
-                Outcome::NoTransition,
-            )?;
+            tell(step.cell, Outcome::NoTransition)?;
             return Ok(StepEnd::Failed);
         };
         let to_cell = match step.cell {
@@ -469,24 +477,10 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         };
         let Some(path) = self.plan_on_leaf(&from.mode, from_leaf.as_ref(), &from.q, &transition.q)
         else {
-            record(
-                strategy,
-                graph,
-                &from,
-                step.family,
-                to_cell,
-                Outcome::PlanningFailed,
-            )?;
+            tell(to_cell, Outcome::PlanningFailed)?;
             return Ok(StepEnd::Failed);
         };
-        record(
-            strategy,
-            graph,
-            &from,
-            step.family,
-            to_cell,
-            Outcome::Success,
-        )?;
+        tell(to_cell, Outcome::Success)?;
         let next = self.tree.add(current, transition.q, transition.mode, path);
         Ok(StepEnd::Reached(next))
     }

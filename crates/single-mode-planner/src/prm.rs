@@ -173,9 +173,8 @@ where
         })
     }
 
-    /// Work of all queries so far, added up (roadmap sizes are the current ones).
     fn total_stats(&self) -> PlanStats {
-        self.total
+        Prm::total_stats(self)
     }
 }
 

@@ -105,7 +105,7 @@ where
     }
 
     fn total_stats(&self) -> PlanStats {
-        self.total
+        RrtConnect::total_stats(self)
     }
 }
 

@@ -4,7 +4,7 @@
 use super::{check_writable, print, write_output};
 use crate::cli::SolveArgs;
 use crate::error::{Error, ExitCode};
-use crate::setup::Setup;
+use crate::setup::{Setup, check_time_limit};
 use multimodal_planner::StrategyKind;
 
 /// Runs `leadplan solve`.
@@ -32,12 +32,12 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
     print(&crate::report::solve_report(
         &solution.plan,
         &setup.scene().source,
-        solution.time,
+        solution.report.stats.total_time,
         setup.scene().min_transitions(),
     ));
     let mut wrote = Vec::new();
     if let Some(p) = &args.plan {
-        write_output("plan file", p, &solution.plan.to_json())?;
+        setup.write_plan(&solution.plan, p)?;
         wrote.push(p.display().to_string());
     }
     if let Some(p) = &args.svg {
@@ -49,7 +49,7 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
         wrote.push(p.display().to_string());
     }
     if let Some(p) = &args.weights {
-        write_output("weights file", p, &setup.weights_json(&solution)?)?;
+        setup.save_weights(&solution, p)?;
         wrote.push(p.display().to_string());
     }
     if !wrote.is_empty() {
@@ -78,12 +78,7 @@ fn check_arguments(args: &SolveArgs) -> Result<(), Error> {
         });
     }
     if let Some(t) = args.time_limit {
-        if !(t.is_finite() && t > 0.0) {
-            return Err(Error::Usage {
-                message: format!("--time-limit must be a positive number of seconds, got {t}"),
-                fix: "e.g. --time-limit 30".to_string(),
-            });
-        }
+        check_time_limit("--time-limit", t)?;
     }
     let outputs = [
         ("plan file", &args.plan),
