@@ -86,12 +86,7 @@ mod geodesic {
             bch.iter(|| {
                 out.clear();
                 let w = walker.walk(
-                    &mut LeafContext::new(
-                        &sphere.constraint,
-                        &sphere.validity,
-                        &sphere.space,
-                        &mut p,
-                    ),
+                    &mut sphere.context(&mut p),
                     black_box(&a),
                     black_box(&b),
                     1e-9,
@@ -109,7 +104,7 @@ mod geodesic {
             bch.iter(|| {
                 out.clear();
                 black_box(walker.walk(
-                    &mut LeafContext::new(&chain.constraint, &chain.validity, &chain.space, &mut p),
+                    &mut chain.context(&mut p),
                     black_box(&ca),
                     black_box(&cb),
                     1e-9,
@@ -172,9 +167,7 @@ mod roadmap {
     use constraint_manifold::{Projector, sample_on_manifold};
     use criterion::Criterion;
     use rand::SeedableRng;
-    use single_mode_planner::{
-        Budget, LeafContext, Prm, PrmConfig, SingleModePlanner, StateValidity, parity,
-    };
+    use single_mode_planner::{Budget, Prm, PrmConfig, SingleModePlanner, StateValidity, parity};
     use std::hint::black_box;
 
     pub fn bench(c: &mut Criterion) {
@@ -199,7 +192,7 @@ mod roadmap {
                 ends.push(q.clone());
             }
         }
-        let mut leaf = LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector);
+        let mut leaf = p.context(&mut projector);
         for pair in ends.chunks(2) {
             prm.plan(&mut leaf, &pair[0], &pair[1], &Budget::default(), &mut rng)
                 .expect("the sphere is connected");

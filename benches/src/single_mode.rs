@@ -6,8 +6,8 @@ use constraint_manifold::{Constraint, Projector};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use single_mode_planner::{
-    Budget, LeafContext, PathCheck, PlanFailure, Prm, PrmConfig, RrtConnect, RrtConnectConfig,
-    SingleModePath, SingleModePlanner, StateValidity, check_path, parity,
+    Budget, PathCheck, PlanFailure, Prm, PrmConfig, RrtConnect, RrtConnectConfig, SingleModePath,
+    SingleModePlanner, StateValidity, check_path, parity,
 };
 use std::time::Duration;
 
@@ -133,7 +133,7 @@ where
             Planner::RrtConnect => RrtConnect::new(RrtConnectConfig::default())
                 .map_err(|e| e.to_string())?
                 .plan(
-                    &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
+                    &mut p.context(&mut projector),
                     &p.start,
                     &p.goal,
                     budget,
@@ -142,7 +142,7 @@ where
             Planner::Prm => Prm::new(PrmConfig::default())
                 .map_err(|e| e.to_string())?
                 .plan(
-                    &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
+                    &mut p.context(&mut projector),
                     &p.start,
                     &p.goal,
                     budget,

@@ -3,10 +3,11 @@
 //! (DESIGN §6): the sphere with three slotted walls, and the planar chain with its tip on a
 //! line and self-collision.
 
+use crate::context::LeafContext;
 use crate::space::Space;
 use crate::validity::StateValidity;
 use constraint_manifold::example_constraints::{ExampleError, PlanarChain, Sphere};
-use constraint_manifold::{Bounds, BoundsError};
+use constraint_manifold::{Bounds, BoundsError, Constraint, Projector};
 use std::f64::consts::PI;
 use thiserror::Error;
 
@@ -23,6 +24,13 @@ pub struct ParityProblem<C, V> {
     pub start: Vec<f64>,
     /// Goal configuration (on the leaf, valid).
     pub goal: Vec<f64>,
+}
+
+impl<C: Constraint, V: StateValidity> ParityProblem<C, V> {
+    /// The problem's leaf as a planning context, projecting with `projector`.
+    pub fn context<'a>(&'a self, projector: &'a mut Projector) -> LeafContext<'a, C, V> {
+        LeafContext::new(&self.constraint, &self.validity, &self.space, projector)
+    }
 }
 
 /// Why a parity problem cannot be built.

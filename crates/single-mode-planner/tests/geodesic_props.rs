@@ -82,7 +82,7 @@ proptest! {
             return Ok(());
         }
         let states = match discrete_geodesic(
-            &mut LeafContext::new(&problem.constraint, &problem.validity, &problem.space, &mut p),
+            &mut problem.context(&mut p),
             GeodesicConfig::default(), &a, &b,
         ) {
             Ok(s) => s,

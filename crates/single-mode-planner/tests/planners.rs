@@ -12,17 +12,21 @@ use single_mode_planner::{
     check_path,
 };
 
-fn rrt<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, seed: u64) -> SingleModePath {
-    let mut planner = RrtConnect::new(RrtConnectConfig::default()).unwrap();
+/// One seeded query of `planner` on `p` with the default budget.
+fn solve<C, V>(
+    mut planner: impl SingleModePlanner<C, V>,
+    p: &ParityProblem<C, V>,
+    seed: u64,
+) -> SingleModePath
+where
+    C: Constraint,
+    V: StateValidity,
+{
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut projector = Projector::default();
     planner
         .plan(
-            &mut LeafContext::new(
-                &p.constraint,
-                &p.validity,
-                &p.space,
-                &mut Projector::default(),
-            ),
+            &mut p.context(&mut projector),
             &p.start,
             &p.goal,
             &Budget::default(),
@@ -31,23 +35,16 @@ fn rrt<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, seed: u64) -> S
         .unwrap()
 }
 
+fn rrt<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, seed: u64) -> SingleModePath {
+    solve(
+        RrtConnect::new(RrtConnectConfig::default()).unwrap(),
+        p,
+        seed,
+    )
+}
+
 fn prm<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, seed: u64) -> SingleModePath {
-    let mut planner = Prm::new(PrmConfig::default()).unwrap();
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    planner
-        .plan(
-            &mut LeafContext::new(
-                &p.constraint,
-                &p.validity,
-                &p.space,
-                &mut Projector::default(),
-            ),
-            &p.start,
-            &p.goal,
-            &Budget::default(),
-            &mut rng,
-        )
-        .unwrap()
+    solve(Prm::new(PrmConfig::default()).unwrap(), p, seed)
 }
 
 fn assert_good<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, path: &SingleModePath) {
@@ -113,7 +110,7 @@ fn prm_second_query_grows_the_same_roadmap() {
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let first = planner
         .plan(
-            &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
+            &mut p.context(&mut projector),
             &p.start,
             &p.goal,
             &Budget::default(),
@@ -130,7 +127,7 @@ fn prm_second_query_grows_the_same_roadmap() {
     // Same endpoints: answered from the roadmap, no sampling.
     let again = planner
         .plan(
-            &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
+            &mut p.context(&mut projector),
             &p.goal,
             &p.start,
             &Budget::default(),
@@ -152,7 +149,7 @@ fn prm_second_query_grows_the_same_roadmap() {
     }
     let third = planner
         .plan(
-            &mut LeafContext::new(&p.constraint, &p.validity, &p.space, &mut projector),
+            &mut p.context(&mut projector),
             &new_ends[0],
             &new_ends[1],
             &Budget::default(),
