@@ -1,5 +1,7 @@
 //! A tiny built-in multi-modal problem, [`Lines`], for examples, tests and smoke
-//! benchmarks (not one of the paper's scenes).
+//! benchmarks (not one of the paper's scenes). It is a real benchmark problem, not a test
+//! hook: the CI gate of `leadplan-bench` runs it as its `toy-lines` case, so it stays
+//! public (as `single_mode_planner::parity` keeps OMPL's sphere and chain).
 //!
 //! A point in the unit square slides along horizontal lines (family `H`, y = theta) or
 //! vertical lines (family `V`, x = theta), switching where the lines cross. A wall at
