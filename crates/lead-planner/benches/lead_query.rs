@@ -9,30 +9,9 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use transition_graph::{CellIndex, FamilyId, TransitionGraph, WeightConfig};
 
-/// Left/Right_Bar1..12 (d = 1) and Base_Goal (d = 1); hand-over-hand edges
-/// between bars at most 3 apart; the goal is reached from bars 11 and 12.
+/// The 12-bar long monkey's family graph (bars at most 3 apart).
 fn monkey12() -> (TransitionGraph, FamilyId, FamilyId) {
-    let mut g = TransitionGraph::new();
-    let left: Vec<_> = (1..=12)
-        .map(|k| g.add_family(format!("Left_Bar{k}"), 1).unwrap())
-        .collect();
-    let right: Vec<_> = (1..=12)
-        .map(|k| g.add_family(format!("Right_Bar{k}"), 1).unwrap())
-        .collect();
-    let goal = g.add_family("Base_Goal", 1).unwrap();
-    for i in 0..12usize {
-        for j in 0..12usize {
-            if i.abs_diff(j) <= 3 {
-                g.add_edge(left[i], right[j]).unwrap();
-                g.add_edge(right[i], left[j]).unwrap();
-            }
-        }
-    }
-    for k in [10, 11] {
-        g.add_edge(left[k], goal).unwrap();
-        g.add_edge(right[k], goal).unwrap();
-    }
-    (g, right[0], goal)
+    lead_planner::graphs::long_monkey(12, 3)
 }
 
 /// Applies `n` random outcomes so that the weights are no longer all equal.
@@ -53,6 +32,31 @@ fn learn(s: &mut dyn LeadStrategy, g: &TransitionGraph, n: usize) {
     }
 }
 
+/// Benchmarks one strategy's lead from `Right_Bar1` at 0.35 to the goal at `target`.
+fn bench_bar1_to_goal(
+    c: &mut Criterion,
+    name: &str,
+    (strategy, g): (&dyn LeadStrategy, &TransitionGraph),
+    (start, goal): (FamilyId, FamilyId),
+    target: Target<'_>,
+    rng: &mut ChaCha8Rng,
+) {
+    c.bench_function(name, |b| {
+        b.iter(|| {
+            strategy
+                .lead(
+                    g,
+                    black_box(start),
+                    black_box(&[0.35]),
+                    black_box(goal),
+                    target,
+                    rng,
+                )
+                .unwrap()
+        });
+    });
+}
+
 fn lead_query(c: &mut Criterion) {
     let (g, start, goal) = monkey12();
     eprintln!(
@@ -64,33 +68,17 @@ fn lead_query(c: &mut Criterion) {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
 
     let mut aug = Augmented::new(&g, cfg).unwrap();
-    c.bench_function("lead_query/augmented/bar1_to_goal/fresh", |b| {
-        b.iter(|| {
-            aug.lead(
-                &g,
-                black_box(start),
-                black_box(&[0.35]),
-                black_box(goal),
-                Target::Theta(&[0.5]),
-                &mut rng,
-            )
-            .unwrap()
-        });
-    });
-    learn(&mut aug, &g, 10_000);
-    c.bench_function("lead_query/augmented/bar1_to_goal/learnt", |b| {
-        b.iter(|| {
-            aug.lead(
-                &g,
-                black_box(start),
-                black_box(&[0.35]),
-                black_box(goal),
-                Target::Theta(&[0.5]),
-                &mut rng,
-            )
-            .unwrap()
-        });
-    });
+    for (name, outcomes) in [("fresh", 0), ("learnt", 10_000)] {
+        learn(&mut aug, &g, outcomes);
+        bench_bar1_to_goal(
+            c,
+            &format!("lead_query/augmented/bar1_to_goal/{name}"),
+            (&aug, &g),
+            (start, goal),
+            Target::Theta(&[0.5]),
+            &mut rng,
+        );
+    }
     let mut qrng = ChaCha8Rng::seed_from_u64(2);
     let queries: Vec<_> = (0..64)
         .map(|_| {
@@ -131,34 +119,24 @@ fn lead_query(c: &mut Criterion) {
 
     let mut dij = Dijkstra::new(&g, cfg).unwrap();
     learn(&mut dij, &g, 10_000);
-    c.bench_function("lead_query/dijkstra/bar1_to_goal/learnt", |b| {
-        b.iter(|| {
-            dij.lead(
-                &g,
-                black_box(start),
-                black_box(&[0.35]),
-                black_box(goal),
-                Target::AnyCell,
-                &mut rng,
-            )
-            .unwrap()
-        });
-    });
+    bench_bar1_to_goal(
+        c,
+        "lead_query/dijkstra/bar1_to_goal/learnt",
+        (&dij, &g),
+        (start, goal),
+        Target::AnyCell,
+        &mut rng,
+    );
 
     let uni = Uniform::new(&g);
-    c.bench_function("lead_query/uniform", |b| {
-        b.iter(|| {
-            uni.lead(
-                &g,
-                black_box(start),
-                &[0.35],
-                goal,
-                Target::AnyCell,
-                &mut rng,
-            )
-            .unwrap()
-        });
-    });
+    bench_bar1_to_goal(
+        c,
+        "lead_query/uniform",
+        (&uni, &g),
+        (start, goal),
+        Target::AnyCell,
+        &mut rng,
+    );
 }
 
 criterion_group!(benches, lead_query);

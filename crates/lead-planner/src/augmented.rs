@@ -1,99 +1,64 @@
 //! The Augmented strategy: Dijkstra over (family, co-parameter cell)
 //! vertices with the learnt per-cell weights (DESIGN.md §3.5).
 
-use rand::RngCore;
-use transition_graph::{
-    CellIndex, CellLayout, FamilyId, Outcome, TransitionGraph, TransitionWeights, WeightConfig,
-};
+use transition_graph::{CellIndex, CellLayout, FamilyId, TransitionGraph};
 
 use crate::lead::resolve_target;
-use crate::weighted::{Goal, WeightedLeads};
-use crate::{Lead, LeadError, LeadStrategy, StrategyKind, Target};
+use crate::weighted::{LeadLevel, Sealed, Weighted};
+use crate::{LeadError, StrategyKind, Target};
 
 /// Cheapest (family, cell) sequence over per-cell weight tables; every step has its cell.
-#[derive(Debug, Clone)]
-pub struct Augmented {
-    inner: WeightedLeads,
-}
+/// `new(graph, config)` and `with_weights(graph, weights)` (layout
+/// [`CellLayout::PerCell`]) come from [`Weighted`].
+pub type Augmented = Weighted<PerCell>;
 
-impl Augmented {
-    /// Augmented leads for `graph`, weights at the base weight of `config`.
-    ///
-    /// # Errors
-    /// [`LeadError::Weights`] for an invalid config or oversized tables.
-    pub fn new(graph: &TransitionGraph, config: WeightConfig) -> Result<Self, LeadError> {
-        Ok(Self {
-            inner: WeightedLeads::new(graph, config, CellLayout::PerCell)?,
-        })
-    }
+/// The level of [`Augmented`]: vertices are (family, co-parameter cell). A lead goes from
+/// (`from`, cell of `from_theta`) to the target cell of `to` (with [`Target::AnyCell`], to
+/// the cheapest cell of `to`). An outcome is recorded at (cell of `from_theta`, `to_cell`)
+/// with drop-off; with `to_cell == None` every destination cell is penalised by its
+/// source-cell distance only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PerCell;
 
-    /// Augmented leads with given (e.g. loaded) weights of layout [`CellLayout::PerCell`].
-    ///
-    /// # Errors
-    /// [`LeadError::WrongLayout`], [`LeadError::GraphMismatch`].
-    pub fn with_weights(
-        graph: &TransitionGraph,
-        weights: TransitionWeights,
-    ) -> Result<Self, LeadError> {
-        Ok(Self {
-            inner: WeightedLeads::from_weights(graph, weights, CellLayout::PerCell)?,
-        })
-    }
-}
+impl Sealed for PerCell {}
 
-impl LeadStrategy for Augmented {
-    fn kind(&self) -> StrategyKind {
-        StrategyKind::Augmented
-    }
+impl LeadLevel for PerCell {
+    const KIND: StrategyKind = StrategyKind::Augmented;
+    const LAYOUT: CellLayout = CellLayout::PerCell;
+    const WITH_CELLS: bool = true;
 
-    /// The cheapest path from (`from`, cell of `from_theta`) to the target
-    /// cell of `to` (with [`Target::AnyCell`], to the cheapest cell of `to`).
-    /// When the source vertex is the destination vertex, the cheapest cycle out of the
-    /// family and back to it (leaves of one family never connect directly).
-    fn lead(
-        &self,
+    fn source_cell(
         graph: &TransitionGraph,
         from: FamilyId,
         from_theta: &[f64],
+    ) -> Result<CellIndex, LeadError> {
+        Ok(graph.cell_of(from, from_theta)?)
+    }
+
+    fn goal_cell(
+        graph: &TransitionGraph,
         to: FamilyId,
         target: Target<'_>,
-        rng: &mut dyn RngCore,
-    ) -> Result<Lead, LeadError> {
-        self.inner.check(graph)?;
-        let from_cell = graph.cell_of(from, from_theta)?;
-        let goal = match resolve_target(graph, to, target)? {
-            Some(cell) => Goal::Cell(cell),
-            None => Goal::Any,
-        };
-        self.inner.lead(from, from_cell, to, goal, true, rng)
+    ) -> Result<Option<CellIndex>, LeadError> {
+        Ok(resolve_target(graph, to, target)?)
     }
 
-    /// Adds the outcome's penalty at (cell of `from_theta`, `to_cell`) with
-    /// drop-off; with `to_cell == None` every destination cell is penalised by
-    /// its source-cell distance only (see `TransitionWeights::record`).
-    fn record(
-        &mut self,
-        graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-        to: FamilyId,
+    fn recorded_cell(
+        _graph: &TransitionGraph,
+        _to: FamilyId,
         to_cell: Option<CellIndex>,
-        outcome: Outcome,
-    ) -> Result<(), LeadError> {
-        self.inner
-            .record(graph, from, from_theta, to, to_cell, outcome)
-    }
-
-    fn weights(&self) -> Option<&TransitionWeights> {
-        Some(self.inner.weights())
+    ) -> Result<Option<CellIndex>, LeadError> {
+        Ok(to_cell)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::LeadStrategy;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
+    use transition_graph::{Outcome, WeightConfig};
 
     #[test]
     fn leads_carry_cells_and_reach_the_target_cell() {

@@ -2,99 +2,68 @@
 //! chosen. It is the Augmented machinery with one cell per family, so its
 //! weights learn per family edge.
 
-use rand::RngCore;
-use transition_graph::{
-    CellIndex, CellLayout, FamilyId, Outcome, TransitionGraph, TransitionWeights, WeightConfig,
-};
+use transition_graph::{CellIndex, CellLayout, FamilyId, TransitionGraph};
 
 use crate::lead::resolve_target;
-use crate::weighted::{Goal, WeightedLeads};
-use crate::{Lead, LeadError, LeadStrategy, StrategyKind, Target};
+use crate::weighted::{LeadLevel, Sealed, Weighted};
+use crate::{LeadError, StrategyKind, Target};
 
 /// Cheapest family sequence over 1 x 1 weight tables; lead steps have cell `None`.
-#[derive(Debug, Clone)]
-pub struct Dijkstra {
-    inner: WeightedLeads,
-}
+/// `new(graph, config)` and `with_weights(graph, weights)` (layout
+/// [`CellLayout::OneCellPerFamily`]) come from [`Weighted`].
+pub type Dijkstra = Weighted<PerFamily>;
 
-impl Dijkstra {
-    /// Dijkstra leads for `graph`, weights at the base weight of `config`.
-    ///
-    /// # Errors
-    /// [`LeadError::Weights`] for an invalid config.
-    pub fn new(graph: &TransitionGraph, config: WeightConfig) -> Result<Self, LeadError> {
-        Ok(Self {
-            inner: WeightedLeads::new(graph, config, CellLayout::OneCellPerFamily)?,
-        })
-    }
+/// The level of [`Dijkstra`]: vertices are families (one cell each). A lead is the cheapest
+/// family sequence from `from` to `to`; the co-parameters and the target cell are checked
+/// but not used. An outcome adds its penalty to the family edge's single weight, whatever
+/// cell it aimed at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PerFamily;
 
-    /// Dijkstra leads with given (e.g. loaded) weights of layout
-    /// [`CellLayout::OneCellPerFamily`].
-    ///
-    /// # Errors
-    /// [`LeadError::WrongLayout`], [`LeadError::GraphMismatch`].
-    pub fn with_weights(
-        graph: &TransitionGraph,
-        weights: TransitionWeights,
-    ) -> Result<Self, LeadError> {
-        Ok(Self {
-            inner: WeightedLeads::from_weights(graph, weights, CellLayout::OneCellPerFamily)?,
-        })
-    }
-}
+impl Sealed for PerFamily {}
 
-impl LeadStrategy for Dijkstra {
-    fn kind(&self) -> StrategyKind {
-        StrategyKind::Dijkstra
-    }
+impl LeadLevel for PerFamily {
+    const KIND: StrategyKind = StrategyKind::Dijkstra;
+    const LAYOUT: CellLayout = CellLayout::OneCellPerFamily;
+    const WITH_CELLS: bool = false;
 
-    /// The cheapest family sequence from `from` to `to`; the target cell is
-    /// checked but not used, and every step has cell `None`. When `from == to`, the
-    /// cheapest cycle out of the family and back.
-    fn lead(
-        &self,
+    fn source_cell(
         graph: &TransitionGraph,
         from: FamilyId,
         from_theta: &[f64],
+    ) -> Result<CellIndex, LeadError> {
+        graph.cell_of(from, from_theta)?;
+        Ok(CellIndex(0))
+    }
+
+    fn goal_cell(
+        graph: &TransitionGraph,
         to: FamilyId,
         target: Target<'_>,
-        rng: &mut dyn RngCore,
-    ) -> Result<Lead, LeadError> {
-        self.inner.check(graph)?;
-        graph.cell_of(from, from_theta)?;
+    ) -> Result<Option<CellIndex>, LeadError> {
         resolve_target(graph, to, target)?;
-        self.inner
-            .lead(from, CellIndex(0), to, Goal::Cell(CellIndex(0)), false, rng)
+        Ok(Some(CellIndex(0)))
     }
 
-    /// Adds the outcome's penalty to the family edge's single weight; `to_cell`
-    /// is checked against the graph's grid and otherwise ignored.
-    fn record(
-        &mut self,
+    fn recorded_cell(
         graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
         to: FamilyId,
         to_cell: Option<CellIndex>,
-        outcome: Outcome,
-    ) -> Result<(), LeadError> {
+    ) -> Result<Option<CellIndex>, LeadError> {
         if let Some(cell) = to_cell {
             resolve_target(graph, to, Target::Cell(cell))?;
         }
-        self.inner
-            .record(graph, from, from_theta, to, Some(CellIndex(0)), outcome)
-    }
-
-    fn weights(&self) -> Option<&TransitionWeights> {
-        Some(self.inner.weights())
+        Ok(Some(CellIndex(0)))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::LeadStrategy;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
+    use transition_graph::{Outcome, WeightConfig};
 
     #[test]
     fn learns_per_family_edge_and_reroutes() {

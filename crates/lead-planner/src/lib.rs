@@ -3,7 +3,9 @@
 //! # Modules
 //! - [`strategy`]: the [`LeadStrategy`] trait, [`StrategyKind`], [`build_strategy`].
 //! - [`lead`]: [`Lead`], [`LeadStep`], [`Target`].
-//! - [`uniform`], [`dijkstra`], [`augmented`]: the three strategies.
+//! - [`uniform`], [`dijkstra`], [`augmented`]: the three strategies; [`weighted`]: the one
+//!   type ([`Weighted`]) Dijkstra and Augmented are, at their two [`LeadLevel`]s.
+//! - [`graphs`]: the long-monkey family graph, the lead benchmark's problem.
 //! - [`error`]: [`LeadError`], with the typed "no lead" result.
 //!
 //! Inside: the lead graph over (family, cell) vertices, built once per graph
@@ -13,15 +15,16 @@
 pub mod augmented;
 pub mod dijkstra;
 pub mod error;
+pub mod graphs;
 pub mod lead;
 mod lead_graph;
 mod search;
 pub mod strategy;
 pub mod uniform;
-mod weighted;
+pub mod weighted;
 
-pub use augmented::Augmented;
-pub use dijkstra::Dijkstra;
+pub use augmented::{Augmented, PerCell};
+pub use dijkstra::{Dijkstra, PerFamily};
 pub use error::LeadError;
 pub use lead::{Lead, LeadStep, Target};
 pub use strategy::{
@@ -29,3 +32,4 @@ pub use strategy::{
 };
 pub use transition_graph::{CellIndex, FamilyId, Outcome};
 pub use uniform::Uniform;
+pub use weighted::{LeadLevel, Weighted};

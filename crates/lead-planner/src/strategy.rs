@@ -164,12 +164,18 @@ mod tests {
         assert!("astar".parse::<StrategyKind>().is_err());
     }
 
-    #[test]
-    fn build_by_kind() {
+    /// A (d = 1) -> B (d = 0).
+    fn one_edge() -> (TransitionGraph, FamilyId, FamilyId) {
         let mut g = TransitionGraph::new();
         let a = g.add_family("A", 1).unwrap();
         let b = g.add_family("B", 0).unwrap();
         g.add_edge(a, b).unwrap();
+        (g, a, b)
+    }
+
+    #[test]
+    fn build_by_kind() {
+        let (g, _, _) = one_edge();
         for kind in StrategyKind::ALL {
             let s = build_strategy(kind, &g, WeightConfig::default()).unwrap();
             assert_eq!(s.kind(), kind);
@@ -184,10 +190,7 @@ mod tests {
 
     #[test]
     fn priors_keep_their_weights_and_refuse_the_wrong_kind() {
-        let mut g = TransitionGraph::new();
-        let a = g.add_family("A", 1).unwrap();
-        let b = g.add_family("B", 0).unwrap();
-        g.add_edge(a, b).unwrap();
+        let (g, a, b) = one_edge();
         let mut learnt =
             build_strategy(StrategyKind::Augmented, &g, WeightConfig::default()).unwrap();
         learnt

@@ -1,5 +1,9 @@
-//! The machinery shared by Dijkstra and Augmented: owned weights, the lead
-//! graph built once for them, the lead query and the record.
+//! The machinery shared by Dijkstra and Augmented: [`Weighted`], the one strategy type both
+//! are (they differ only in their [`LeadLevel`]), with its owned weights, the lead graph
+//! built once for them, the lead query and the record.
+
+use std::fmt;
+use std::marker::PhantomData;
 
 use transition_graph::{
     CellIndex, CellLayout, FamilyId, Outcome, TransitionGraph, TransitionWeights, WeightConfig,
@@ -9,7 +13,142 @@ use rand::RngCore;
 
 use crate::lead_graph::LeadGraph;
 use crate::search::cheapest_path;
-use crate::{Lead, LeadError, LeadStep};
+use crate::{Lead, LeadError, LeadStep, LeadStrategy, StrategyKind, Target};
+
+mod sealed {
+    /// Only this crate's levels ([`crate::PerFamily`], [`crate::PerCell`]) are levels.
+    pub trait Sealed {}
+}
+pub(crate) use sealed::Sealed;
+
+/// What a weighted strategy leads over: families only (Dijkstra, [`crate::PerFamily`]) or
+/// (family, co-parameter cell) pairs (Augmented, [`crate::PerCell`]). Sealed.
+pub trait LeadLevel: Sealed + fmt::Debug + Clone + Send + Sync + 'static {
+    /// The strategy this level makes.
+    const KIND: StrategyKind;
+    /// The layout of its weight tables.
+    const LAYOUT: CellLayout;
+    /// Whether the lead's steps carry their cell.
+    const WITH_CELLS: bool;
+
+    /// The source vertex's cell in the weights' grid, after checking `from_theta`.
+    ///
+    /// # Errors
+    /// [`LeadError::Graph`] for a bad family or theta.
+    fn source_cell(
+        graph: &TransitionGraph,
+        from: FamilyId,
+        from_theta: &[f64],
+    ) -> Result<CellIndex, LeadError>;
+
+    /// The destination cell in the weights' grid (`None`: any cell of `to`), after
+    /// checking `target`.
+    ///
+    /// # Errors
+    /// [`LeadError::Graph`] for a bad family, theta or cell.
+    fn goal_cell(
+        graph: &TransitionGraph,
+        to: FamilyId,
+        target: Target<'_>,
+    ) -> Result<Option<CellIndex>, LeadError>;
+
+    /// The destination cell an outcome aimed at `to_cell` (of the graph's grid) is recorded
+    /// at, in the weights' grid, after checking it.
+    ///
+    /// # Errors
+    /// [`LeadError::Graph`] for a bad cell.
+    fn recorded_cell(
+        graph: &TransitionGraph,
+        to: FamilyId,
+        to_cell: Option<CellIndex>,
+    ) -> Result<Option<CellIndex>, LeadError>;
+}
+
+/// A strategy with learnt weights: the cheapest sequence over the lead graph of its
+/// [`LeadLevel`]. [`crate::Dijkstra`] and [`crate::Augmented`] are its two instances.
+#[derive(Debug, Clone)]
+pub struct Weighted<L: LeadLevel> {
+    inner: WeightedLeads,
+    level: PhantomData<L>,
+}
+
+impl<L: LeadLevel> Weighted<L> {
+    /// Leads for `graph`, weights at the base weight of `config`.
+    ///
+    /// # Errors
+    /// [`LeadError::Weights`] for an invalid config or oversized tables.
+    pub fn new(graph: &TransitionGraph, config: WeightConfig) -> Result<Self, LeadError> {
+        Ok(Self {
+            inner: WeightedLeads::new(graph, config, L::LAYOUT)?,
+            level: PhantomData,
+        })
+    }
+
+    /// Leads with given (e.g. loaded) weights, which must have the level's layout.
+    ///
+    /// # Errors
+    /// [`LeadError::WrongLayout`], [`LeadError::GraphMismatch`].
+    pub fn with_weights(
+        graph: &TransitionGraph,
+        weights: TransitionWeights,
+    ) -> Result<Self, LeadError> {
+        Ok(Self {
+            inner: WeightedLeads::from_weights(graph, weights, L::LAYOUT)?,
+            level: PhantomData,
+        })
+    }
+}
+
+impl<L: LeadLevel> LeadStrategy for Weighted<L> {
+    fn kind(&self) -> StrategyKind {
+        L::KIND
+    }
+
+    /// The cheapest path from the source vertex to the goal vertex of the level (see
+    /// [`crate::PerFamily`] and [`crate::PerCell`]). When the source vertex is a
+    /// destination vertex, the cheapest cycle out of the family and back to it (leaves of
+    /// one family never connect directly).
+    fn lead(
+        &self,
+        graph: &TransitionGraph,
+        from: FamilyId,
+        from_theta: &[f64],
+        to: FamilyId,
+        target: Target<'_>,
+        rng: &mut dyn RngCore,
+    ) -> Result<Lead, LeadError> {
+        self.inner.check(graph)?;
+        let from_cell = L::source_cell(graph, from, from_theta)?;
+        let goal = match L::goal_cell(graph, to, target)? {
+            Some(cell) => Goal::Cell(cell),
+            None => Goal::Any,
+        };
+        self.inner
+            .lead(from, from_cell, to, goal, L::WITH_CELLS, rng)
+    }
+
+    /// Adds the outcome's penalty at (cell of `from_theta`, the level's recorded cell) with
+    /// drop-off (see `TransitionWeights::record`).
+    fn record(
+        &mut self,
+        graph: &TransitionGraph,
+        from: FamilyId,
+        from_theta: &[f64],
+        to: FamilyId,
+        to_cell: Option<CellIndex>,
+        outcome: Outcome,
+    ) -> Result<(), LeadError> {
+        self.inner.check(graph)?;
+        let cell = L::recorded_cell(graph, to, to_cell)?;
+        let edge = graph.require_edge(from, to)?;
+        self.inner.weights.record(edge, from_theta, cell, outcome)?;
+        Ok(())
+    }
+
+    fn weights(&self) -> Option<&TransitionWeights> {
+        Some(self.inner.weights())
+    }
+}
 
 /// Which vertices of the destination family end a search.
 #[derive(Debug, Clone, Copy)]
@@ -121,20 +260,5 @@ impl WeightedLeads {
             steps,
             cost: path.cost,
         })
-    }
-
-    pub(crate) fn record(
-        &mut self,
-        graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-        to: FamilyId,
-        to_cell: Option<CellIndex>,
-        outcome: Outcome,
-    ) -> Result<(), LeadError> {
-        self.check(graph)?;
-        let edge = graph.require_edge(from, to)?;
-        self.weights.record(edge, from_theta, to_cell, outcome)?;
-        Ok(())
     }
 }

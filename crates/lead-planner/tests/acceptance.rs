@@ -262,30 +262,9 @@ fn learnt_weights_save_load_and_drive_a_new_strategy() {
     Dijkstra::with_weights(&g, back).unwrap();
 }
 
-/// The 12-bar long monkey's shape: Left/Right_Bar1..12 (d = 1) and Base_Goal,
-/// hand-over-hand edges between bars at most 3 apart, goal reached from bars 11 and 12.
+/// The 12-bar long monkey's family graph (bars at most 3 apart).
 fn monkey12() -> (TransitionGraph, FamilyId, FamilyId) {
-    let mut g = TransitionGraph::new();
-    let left: Vec<_> = (1..=12)
-        .map(|k| g.add_family(format!("Left_Bar{k}"), 1).unwrap())
-        .collect();
-    let right: Vec<_> = (1..=12)
-        .map(|k| g.add_family(format!("Right_Bar{k}"), 1).unwrap())
-        .collect();
-    let goal = g.add_family("Base_Goal", 1).unwrap();
-    for i in 0..12usize {
-        for j in 0..12usize {
-            if i.abs_diff(j) <= 3 {
-                g.add_edge(left[i], right[j]).unwrap();
-                g.add_edge(right[i], left[j]).unwrap();
-            }
-        }
-    }
-    for k in [10, 11] {
-        g.add_edge(left[k], goal).unwrap();
-        g.add_edge(right[k], goal).unwrap();
-    }
-    (g, right[0], goal)
+    lead_planner::graphs::long_monkey(12, 3)
 }
 
 #[test]
