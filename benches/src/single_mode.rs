@@ -129,26 +129,19 @@ where
         let seed = args.seed + t;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let mut projector = Projector::default();
-        let outcome = match args.planner {
-            Planner::RrtConnect => RrtConnect::new(RrtConnectConfig::default())
-                .map_err(|e| e.to_string())?
-                .plan(
-                    &mut p.context(&mut projector),
-                    &p.start,
-                    &p.goal,
-                    budget,
-                    &mut rng,
-                ),
-            Planner::Prm => Prm::new(PrmConfig::default())
-                .map_err(|e| e.to_string())?
-                .plan(
-                    &mut p.context(&mut projector),
-                    &p.start,
-                    &p.goal,
-                    budget,
-                    &mut rng,
-                ),
+        let mut planner: Box<dyn SingleModePlanner<C, V>> = match args.planner {
+            Planner::RrtConnect => {
+                Box::new(RrtConnect::new(RrtConnectConfig::default()).map_err(|e| e.to_string())?)
+            }
+            Planner::Prm => Box::new(Prm::new(PrmConfig::default()).map_err(|e| e.to_string())?),
         };
+        let outcome = planner.plan(
+            &mut p.context(&mut projector),
+            &p.start,
+            &p.goal,
+            budget,
+            &mut rng,
+        );
         let trial = match outcome {
             Ok(path) => {
                 let check = PathCheck::for_geodesic(

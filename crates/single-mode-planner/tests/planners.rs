@@ -12,7 +12,28 @@ use single_mode_planner::{
     check_path,
 };
 
-/// One seeded query of `planner` on `p` with the default budget.
+/// One query of `planner` on `p` from `start` to `goal` with the default budget.
+fn query<C, V>(
+    planner: &mut impl SingleModePlanner<C, V>,
+    p: &ParityProblem<C, V>,
+    projector: &mut Projector,
+    (start, goal): (&[f64], &[f64]),
+    rng: &mut ChaCha8Rng,
+) -> Result<SingleModePath, PlanFailure>
+where
+    C: Constraint,
+    V: StateValidity,
+{
+    planner.plan(
+        &mut p.context(projector),
+        start,
+        goal,
+        &Budget::default(),
+        rng,
+    )
+}
+
+/// One seeded query of `planner` on `p` from its start to its goal.
 fn solve<C, V>(
     mut planner: impl SingleModePlanner<C, V>,
     p: &ParityProblem<C, V>,
@@ -23,16 +44,8 @@ where
     V: StateValidity,
 {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut projector = Projector::default();
-    planner
-        .plan(
-            &mut p.context(&mut projector),
-            &p.start,
-            &p.goal,
-            &Budget::default(),
-            &mut rng,
-        )
-        .unwrap()
+    let ends = (p.start.as_slice(), p.goal.as_slice());
+    query(&mut planner, p, &mut Projector::default(), ends, &mut rng).unwrap()
 }
 
 fn rrt<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, seed: u64) -> SingleModePath {
@@ -64,21 +77,13 @@ fn assert_good<C: Constraint, V: StateValidity>(p: &ParityProblem<C, V>, path: &
 }
 
 #[test]
-fn rrt_connect_solves_sphere_and_chain() {
+fn rrt_connect_and_prm_solve_sphere_and_chain() {
     let sphere = parity::sphere();
     let chain = parity::chain(5).unwrap();
     for seed in 0..5 {
         assert_good(&sphere, &rrt(&sphere, seed));
-        assert_good(&chain, &rrt(&chain, seed));
-    }
-}
-
-#[test]
-fn prm_solves_sphere_and_chain() {
-    let sphere = parity::sphere();
-    let chain = parity::chain(5).unwrap();
-    for seed in 0..5 {
         assert_good(&sphere, &prm(&sphere, seed));
+        assert_good(&chain, &rrt(&chain, seed));
         assert_good(&chain, &prm(&chain, seed));
     }
 }
@@ -108,15 +113,14 @@ fn prm_second_query_grows_the_same_roadmap() {
     let mut planner = Prm::new(PrmConfig::default()).unwrap();
     let mut projector = Projector::default();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
-    let first = planner
-        .plan(
-            &mut p.context(&mut projector),
-            &p.start,
-            &p.goal,
-            &Budget::default(),
-            &mut rng,
-        )
-        .unwrap();
+    let first = query(
+        &mut planner,
+        &p,
+        &mut projector,
+        (&p.start, &p.goal),
+        &mut rng,
+    )
+    .unwrap();
     assert_good(&p, &first);
     let roadmap = planner.roadmap().unwrap();
     let nodes = roadmap.node_count();
@@ -125,15 +129,14 @@ fn prm_second_query_grows_the_same_roadmap() {
     assert_eq!(first.stats.roadmap_nodes, nodes);
 
     // Same endpoints: answered from the roadmap, no sampling.
-    let again = planner
-        .plan(
-            &mut p.context(&mut projector),
-            &p.goal,
-            &p.start,
-            &Budget::default(),
-            &mut rng,
-        )
-        .unwrap();
+    let again = query(
+        &mut planner,
+        &p,
+        &mut projector,
+        (&p.goal, &p.start),
+        &mut rng,
+    )
+    .unwrap();
     assert_eq!(again.stats.samples, 0);
     assert_eq!(planner.roadmap().unwrap().node_count(), nodes);
 
@@ -147,15 +150,8 @@ fn prm_second_query_grows_the_same_roadmap() {
             new_ends.push(q);
         }
     }
-    let third = planner
-        .plan(
-            &mut p.context(&mut projector),
-            &new_ends[0],
-            &new_ends[1],
-            &Budget::default(),
-            &mut rng,
-        )
-        .unwrap();
+    let ends = (new_ends[0].as_slice(), new_ends[1].as_slice());
+    let third = query(&mut planner, &p, &mut projector, ends, &mut rng).unwrap();
     assert_eq!(third.states.first(), Some(&new_ends[0]));
     assert_eq!(third.states.last(), Some(&new_ends[1]));
     let roadmap = planner.roadmap().unwrap();
