@@ -86,22 +86,15 @@ fn scenes_lists_every_shipped_scene() {
     let o = leadplan(&["scenes"]);
     assert_eq!(code(&o), 0);
     let out = stdout(&o);
-    for name in [
-        "simple-monkey",
-        "long-monkey-6",
-        "long-monkey-9",
-        "long-monkey-12",
-        "lateral-monkey-1",
-        "lateral-monkey-2",
-        "lateral-monkey-3",
-        "tall-handoff",
-    ] {
+    let shipped = leadplan::scene::shipped();
+    assert!(shipped.iter().any(|(name, _)| *name == "long-monkey-6"));
+    for &(name, _) in &shipped {
         assert!(
             out.lines().any(|l| l.starts_with(name)),
             "{name} missing:\n{out}"
         );
     }
-    assert_eq!(out.lines().count(), 8);
+    assert_eq!(out.lines().count(), shipped.len());
 }
 
 #[test]

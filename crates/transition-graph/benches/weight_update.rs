@@ -15,42 +15,43 @@ fn weight_update(c: &mut Criterion) {
     let goal_to_goal_like = graph.add_edge(goal, bar_a).unwrap();
     let mut weights = TransitionWeights::new(&graph, WeightConfig::default()).unwrap();
 
-    c.bench_function("weight_update/1d_to_1d (10x10)", |b| {
-        b.iter(|| {
-            weights
-                .record(
-                    black_box(bar_to_bar),
-                    black_box(&[0.45]),
-                    black_box(Some(CellIndex(5))),
-                    Outcome::NoTransition,
-                )
-                .unwrap();
+    let cases = [
+        (
+            "weight_update/1d_to_1d (10x10)",
+            bar_to_bar,
+            &[0.45][..],
+            Some(CellIndex(5)),
+            Outcome::NoTransition,
+        ),
+        (
+            "weight_update/1d_to_2d (10x100)",
+            bar_to_goal,
+            &[0.45][..],
+            Some(CellIndex(55)),
+            Outcome::PlanningFailed,
+        ),
+        (
+            "weight_update/2d_to_1d_any (100x10)",
+            goal_to_goal_like,
+            &[0.45, 0.55][..],
+            None,
+            Outcome::Success,
+        ),
+    ];
+    for (name, edge, from_theta, to_cell, outcome) in cases {
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                weights
+                    .record(
+                        black_box(edge),
+                        black_box(from_theta),
+                        black_box(to_cell),
+                        outcome,
+                    )
+                    .unwrap();
+            });
         });
-    });
-    c.bench_function("weight_update/1d_to_2d (10x100)", |b| {
-        b.iter(|| {
-            weights
-                .record(
-                    black_box(bar_to_goal),
-                    black_box(&[0.45]),
-                    black_box(Some(CellIndex(55))),
-                    Outcome::PlanningFailed,
-                )
-                .unwrap();
-        });
-    });
-    c.bench_function("weight_update/2d_to_1d_any (100x10)", |b| {
-        b.iter(|| {
-            weights
-                .record(
-                    black_box(goal_to_goal_like),
-                    black_box(&[0.45, 0.55]),
-                    black_box(None),
-                    Outcome::Success,
-                )
-                .unwrap();
-        });
-    });
+    }
     black_box(weights.values().len());
 }
 
