@@ -25,7 +25,7 @@ use crate::figures::trial::{TrialRecord, TrialSpec, run_trial, seed_for};
 use crate::scenes;
 use crate::toy::TOY_SCENE;
 use clap::Args;
-use multimodal_planner::StrategyKind;
+use multimodal_planner::{LeafPlannerKind, StrategyKind};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -210,6 +210,7 @@ fn measure(jobs: usize) -> Result<Measured, GateError> {
                     trial,
                     seed: seed_for(&scene.name, trial),
                     time_limit_s: GATE_TIME_LIMIT_S,
+                    leaf_planner: LeafPlannerKind::Prm,
                 };
                 run_trial(scene.problem.as_ref(), &spec)
             })

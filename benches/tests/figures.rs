@@ -5,6 +5,7 @@
 use leadplan_bench::figures::csv::read_existing;
 use leadplan_bench::figures::svg::check_well_formed;
 use leadplan_bench::figures::{FiguresArgs, FiguresError, run_figures};
+use multimodal_planner::LeafPlannerKind;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
@@ -20,6 +21,7 @@ fn args(out: &Path) -> FiguresArgs {
         scenes: vec!["toy-lines".into(), "long-monkey-6".into()],
         planners: Vec::new(),
         time_limit: 30.0,
+        leaf_planner: LeafPlannerKind::Prm,
         jobs: Some(2),
         out: Some(out.to_path_buf()),
         quiet: true,
@@ -92,7 +94,37 @@ fn writes_every_output_and_resumes_after_an_interruption() {
         v
     };
     assert_eq!(by_key(&rows), by_key(&first.records));
+
+    // The directory holds PRM trials: an RRT-Connect run must not resume into it.
+    let mut rrt = args(&out);
+    rrt.leaf_planner = LeafPlannerKind::RrtConnect;
+    let e = run_figures(&rrt).expect_err("other leaf planner");
+    assert!(e.to_string().contains("another --out"), "{e}");
     let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn the_protocol_runs_with_rrt_connect_on_every_leaf() {
+    let out = temp_dir("figures-rrt");
+    let mut a = args(&out);
+    a.scenes = vec!["toy-lines".into()];
+    a.leaf_planner = LeafPlannerKind::RrtConnect;
+    let run = run_figures(&a).expect("runs");
+    assert_eq!(run.records.len(), 6);
+    assert!(run.records.iter().all(|r| r.success()), "{:?}", run.records);
+    let settings = std::fs::read_to_string(out.join("settings.toml")).expect("settings");
+    assert!(settings.contains("rrt-connect"), "{settings}");
+    // RRT-Connect keeps no roadmap: its trials differ from the PRM's in their work.
+    let prm_out = temp_dir("figures-prm");
+    let mut p = args(&prm_out);
+    p.scenes = a.scenes.clone();
+    let prm = run_figures(&p).expect("runs");
+    let work = |rs: &[leadplan_bench::figures::trial::TrialRecord]| {
+        rs.iter().map(|r| r.validity_checks).sum::<u64>()
+    };
+    assert_ne!(work(&run.records), work(&prm.records));
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_dir_all(&prm_out);
 }
 
 #[test]

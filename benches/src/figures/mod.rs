@@ -11,6 +11,7 @@
 pub mod csv;
 pub mod ompl_log;
 pub mod protocol;
+pub mod settings;
 pub mod stats;
 pub mod summary;
 pub mod svg;
@@ -20,7 +21,8 @@ use crate::machine;
 use crate::profile::peak_rss_mib;
 use crate::scenes::{self, Figure, PAPER_SCENES, Scene, SceneError};
 use clap::Args;
-use multimodal_planner::StrategyKind;
+use multimodal_planner::{LeafPlannerKind, StrategyKind};
+use settings::RunSettings;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -88,6 +90,11 @@ pub struct FiguresArgs {
     /// Wall-clock limit per trial, seconds.
     #[arg(long = "time-limit", default_value_t = DEFAULT_TIME_LIMIT_S)]
     pub time_limit: f64,
+    /// The single-mode planner of every leaf: `prm` (the paper's, default) or
+    /// `rrt-connect`. Recorded in the output directory's `settings.toml`; a resumed run
+    /// must use the same.
+    #[arg(long = "leaf-planner", default_value_t = LeafPlannerKind::Prm)]
+    pub leaf_planner: LeafPlannerKind,
     /// Trials run at once (worker threads; default: the number of cores).
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -106,6 +113,7 @@ impl Default for FiguresArgs {
             scenes: Vec::new(),
             planners: Vec::new(),
             time_limit: DEFAULT_TIME_LIMIT_S,
+            leaf_planner: LeafPlannerKind::Prm,
             jobs: None,
             out: None,
             quiet: false,
@@ -228,12 +236,17 @@ pub fn run_figures(args: &FiguresArgs) -> Result<FiguresOutcome, FiguresError> {
         path: out_dir.clone(),
         source,
     })?;
+    let settings = RunSettings {
+        leaf_planner: args.leaf_planner,
+        time_limit_s: args.time_limit,
+    };
+    settings.check_or_record(&out_dir)?;
     let csv_path = out_dir.join("trials.csv");
     let (all, counts) = protocol::run_trials(
         &scenes,
         &planners,
         args.trials,
-        args.time_limit,
+        settings,
         jobs,
         &csv_path,
         !args.quiet,
@@ -291,14 +304,15 @@ pub fn run_figures(args: &FiguresArgs) -> Result<FiguresOutcome, FiguresError> {
     let host = machine::hostname();
     let cpu = machine::describe();
     let setup = format!(
-        "leadplan figure protocol: scenes {}; planners {}; PlannerConfig::default() with time_limit_s = {}; seeds = seed_for(scene, trial)",
+        "leadplan figure protocol: scenes {}; planners {}; PlannerConfig::default() with time_limit_s = {}, leaf_planner = {}; seeds = seed_for(scene, trial)",
         names.join(","),
         planners
             .iter()
             .map(|p| p.name())
             .collect::<Vec<_>>()
             .join(","),
-        args.time_limit
+        args.time_limit,
+        args.leaf_planner
     );
     let base = ompl_log::Experiment {
         name: "leadplan-figures",

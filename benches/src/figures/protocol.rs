@@ -6,6 +6,7 @@
 
 use super::FiguresError;
 use super::csv::{TrialWriter, contains, read_existing};
+use super::settings::RunSettings;
 use super::trial::{TrialRecord, TrialSpec, run_trial, seed_for};
 use crate::scenes::{Scene, SharedProblem};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -132,7 +133,7 @@ pub fn run_trials(
     scenes: &[Scene],
     planners: &[StrategyKind],
     trials: u32,
-    time_limit_s: f64,
+    settings: RunSettings,
     jobs: usize,
     csv_path: &Path,
     show_progress: bool,
@@ -181,7 +182,8 @@ pub fn run_trials(
                             planner: job.planner,
                             trial: job.trial,
                             seed: job.seed,
-                            time_limit_s,
+                            time_limit_s: settings.time_limit_s,
+                            leaf_planner: settings.leaf_planner,
                         };
                         let rec = run_trial(problems[job.scene].as_ref(), &spec);
                         // The receiver only goes away after the pool is done.

@@ -4,8 +4,8 @@
 
 use crate::profile::CollisionTimer;
 use multimodal_planner::{
-    MultiModalProblem, PlanOutcome, Planner, PlannerConfig, SearchFailure, StrategyKind,
-    ValidatorConfig, validate,
+    LeafPlannerKind, MultiModalProblem, PlanOutcome, Planner, PlannerConfig, SearchFailure,
+    StrategyKind, ValidatorConfig, validate,
 };
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -123,6 +123,8 @@ pub struct TrialSpec<'a> {
     pub seed: u64,
     /// Wall-clock limit in seconds.
     pub time_limit_s: f64,
+    /// The single-mode planner of every leaf.
+    pub leaf_planner: LeafPlannerKind,
 }
 
 /// Runs one trial on the calling thread: `PlannerConfig { time_limit_s: Some(limit),
@@ -162,6 +164,7 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
 ) {
     let config = PlannerConfig {
         time_limit_s: Some(spec.time_limit_s),
+        leaf_planner: spec.leaf_planner,
         ..PlannerConfig::default()
     };
     let timed = CollisionTimer::new(problem);
@@ -237,6 +240,7 @@ mod tests {
             trial: 0,
             seed: seed_for("toy-lines", 0),
             time_limit_s: 30.0,
+            leaf_planner: LeafPlannerKind::Prm,
         };
         let a = run_trial(&toy, &spec);
         assert!(a.success(), "{a:?}");

@@ -20,6 +20,41 @@ pub enum LeafPlannerKind {
     RrtConnect,
 }
 
+impl LeafPlannerKind {
+    /// Both kinds, the default first.
+    pub const ALL: [LeafPlannerKind; 2] = [Self::Prm, Self::RrtConnect];
+
+    /// The name in files and on command lines (`prm`, `rrt-connect`).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Prm => "prm",
+            Self::RrtConnect => "rrt-connect",
+        }
+    }
+}
+
+impl std::fmt::Display for LeafPlannerKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A leaf-planner name that is not `prm` or `rrt-connect`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown leaf planner {0:?}: expected prm or rrt-connect")]
+pub struct UnknownLeafPlanner(pub String);
+
+impl std::str::FromStr for LeafPlannerKind {
+    type Err = UnknownLeafPlanner;
+    fn from_str(s: &str) -> Result<Self, UnknownLeafPlanner> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| UnknownLeafPlanner(s.to_owned()))
+    }
+}
+
 /// All settings of the multi-modal planner. Budgets are counts so that a seed replays a
 /// run bit for bit; `time_limit_s` only bounds the whole solve from outside.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -205,6 +240,16 @@ impl PlannerConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn leaf_planner_names_parse_back_and_match_serde() {
+        for kind in LeafPlannerKind::ALL {
+            assert_eq!(kind.name().parse::<LeafPlannerKind>(), Ok(kind));
+            let json = serde_json::to_string(&kind).unwrap();
+            assert_eq!(json, format!("\"{kind}\""));
+        }
+        assert!("rrt".parse::<LeafPlannerKind>().is_err());
+    }
 
     #[test]
     fn defaults_are_valid_and_round_trip() {

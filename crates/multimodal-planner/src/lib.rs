@@ -22,7 +22,7 @@ mod transition;
 mod tree;
 mod validate;
 
-pub use config::{ConfigError, LeafPlannerKind, PlannerConfig};
+pub use config::{ConfigError, LeafPlannerKind, PlannerConfig, UnknownLeafPlanner};
 pub use experience::Experience;
 pub use lead_planner::StrategyKind;
 pub use leaf::{GenericLeaf, coparameter_of, leaf_of};
