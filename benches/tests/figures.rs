@@ -105,20 +105,23 @@ fn writes_every_output_and_resumes_after_an_interruption() {
 
 #[test]
 fn the_protocol_runs_with_rrt_connect_on_every_leaf() {
+    let toy_run = |out: &Path, leaf_planner| {
+        let a = FiguresArgs {
+            scenes: vec!["toy-lines".into()],
+            leaf_planner,
+            ..args(out)
+        };
+        run_figures(&a).expect("runs")
+    };
     let out = temp_dir("figures-rrt");
-    let mut a = args(&out);
-    a.scenes = vec!["toy-lines".into()];
-    a.leaf_planner = LeafPlannerKind::RrtConnect;
-    let run = run_figures(&a).expect("runs");
+    let run = toy_run(&out, LeafPlannerKind::RrtConnect);
     assert_eq!(run.records.len(), 6);
     assert!(run.records.iter().all(|r| r.success()), "{:?}", run.records);
     let settings = std::fs::read_to_string(out.join("settings.toml")).expect("settings");
     assert!(settings.contains("rrt-connect"), "{settings}");
     // RRT-Connect keeps no roadmap: its trials differ from the PRM's in their work.
     let prm_out = temp_dir("figures-prm");
-    let mut p = args(&prm_out);
-    p.scenes = a.scenes.clone();
-    let prm = run_figures(&p).expect("runs");
+    let prm = toy_run(&prm_out, LeafPlannerKind::Prm);
     let work = |rs: &[leadplan_bench::figures::trial::TrialRecord]| {
         rs.iter().map(|r| r.validity_checks).sum::<u64>()
     };

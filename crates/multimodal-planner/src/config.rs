@@ -48,10 +48,11 @@ pub struct UnknownLeafPlanner(pub String);
 impl std::str::FromStr for LeafPlannerKind {
     type Err = UnknownLeafPlanner;
     fn from_str(s: &str) -> Result<Self, UnknownLeafPlanner> {
-        Self::ALL
-            .into_iter()
-            .find(|k| k.name().eq_ignore_ascii_case(s))
-            .ok_or_else(|| UnknownLeafPlanner(s.to_owned()))
+        match s.to_ascii_lowercase().as_str() {
+            "prm" => Ok(Self::Prm),
+            "rrt-connect" => Ok(Self::RrtConnect),
+            _ => Err(UnknownLeafPlanner(s.to_owned())),
+        }
     }
 }
 
