@@ -2,7 +2,7 @@
 //!
 //! [`Setup`] (the role of OMPL's `SimpleSetup`) is the one entry point every user path goes
 //! through — the command, the benchmark harness, the integration tests and the examples:
-//! it loads a scene (shipped by name or a TOML file, with the digest of its file), holds
+//! it loads a scene (shipped by name or a TOML file, with the digest of its meaning), holds
 //! the planner settings and the lead strategy, solves one query or several (optionally
 //! keeping the learnt weights and roadmaps between them, or starting from a saved prior),
 //! validates plans independently, reads and writes plan files ([`plan_file`]) and weights
@@ -24,6 +24,7 @@ pub mod plan_file;
 pub mod progress;
 pub mod report;
 pub mod scene;
+pub mod scene_digest;
 pub mod setup;
 pub mod svg;
 

@@ -5,7 +5,7 @@
 //! {
 //!   "format_version": 1,
 //!   "scene": "simple-monkey",
-//!   "scene_digest": "fnv1a64:0123456789abcdef",
+//!   "scene_digest": "scene-fnv1a64:0123456789abcdef",
 //!   "planner": "augmented",
 //!   "seed": 1,
 //!   "solved": true,
@@ -47,7 +47,7 @@ pub struct PlanFile {
     pub format_version: u32,
     /// The scene's name.
     pub scene: String,
-    /// The digest of the scene file ([`crate::scene::digest`]).
+    /// The digest of the scene's meaning ([`crate::scene::meaning_digest`]).
     pub scene_digest: String,
     /// The lead strategy (`uniform`, `dijkstra`, `augmented`).
     pub planner: String,
@@ -233,9 +233,12 @@ impl PlanFile {
         Self::parse(&text, &path.display().to_string())
     }
 
-    /// Checks that this plan was made for `scene` (same name and file digest).
+    /// Checks that this plan was made for `scene`: same name and the digest of the scene's
+    /// meaning (or, for plan files of earlier releases, of the same file's bytes).
     pub fn check_scene(&self, scene: &LoadedScene, file: &str) -> Result<(), Error> {
-        if self.scene == scene.name && self.scene_digest == scene.digest {
+        let same_digest =
+            self.scene_digest == scene.digest || self.scene_digest == scene.bytes_digest;
+        if self.scene == scene.name && same_digest {
             Ok(())
         } else {
             Err(Error::WrongScene {
@@ -288,7 +291,7 @@ mod tests {
         PlanFile {
             format_version: FORMAT_VERSION,
             scene: "s \"quoted\"".to_string(),
-            scene_digest: crate::scene::digest(b"x"),
+            scene_digest: crate::scene::bytes_digest(b"x"),
             planner: "augmented".to_string(),
             seed: 7,
             solved: path.is_some(),

@@ -1,4 +1,4 @@
-//! Loading a scene by name or path (with the digest of its file), the shipped scene list,
+//! Loading a scene by name or path (with the digest of its meaning, [`meaning_digest`]), the shipped scene list,
 //! and the scene's drawable geometry (`domains`' one shape vocabulary, [`DrawItem`] of a
 //! [`Role`](domains::Role) and a [`Shape`](domains::Shape), from the scene file to the
 //! pictures).
@@ -18,18 +18,14 @@ pub struct LoadedScene {
     pub name: String,
     /// Where it came from: `shipped scene 'NAME'` or the path.
     pub source: String,
-    /// The digest of the file's bytes ([`digest`]).
+    /// The digest of the scene's meaning ([`meaning_digest`]): what plan files record.
     pub digest: String,
+    /// The digest of the file's bytes ([`bytes_digest`]), which plan files of earlier
+    /// releases recorded; still accepted for the same file.
+    pub bytes_digest: String,
 }
 
-/// The digest of a scene file: FNV-1a 64 over its bytes ([`transition_graph::fnv1a64`]),
-/// as `fnv1a64:` and 16 hex digits.
-///
-/// It guards against validating a plan against the wrong scene by accident, not against
-/// forgery, so a small stable hash is enough.
-pub fn digest(bytes: &[u8]) -> String {
-    format!("fnv1a64:{:016x}", transition_graph::fnv1a64(bytes))
-}
+pub use crate::scene_digest::{bytes_digest, meaning_digest};
 
 /// Loads `arg`: a shipped scene name first, else a path to a scene TOML file.
 pub fn load(arg: &str) -> Result<LoadedScene, Error> {
@@ -74,7 +70,8 @@ pub fn from_text(text: &str, file: &str, source: String) -> Result<LoadedScene, 
     })?;
     Ok(LoadedScene {
         name: scene.name().to_string(),
-        digest: digest(text.as_bytes()),
+        digest: meaning_digest(text).unwrap_or_else(|| bytes_digest(text.as_bytes())),
+        bytes_digest: bytes_digest(text.as_bytes()),
         scene,
         source,
     })
@@ -137,8 +134,8 @@ mod tests {
     #[test]
     fn fnv1a_reference_values() {
         // Published FNV-1a 64 test vectors.
-        assert_eq!(digest(b""), "fnv1a64:cbf29ce484222325");
-        assert_eq!(digest(b"a"), "fnv1a64:af63dc4c8601ec8c");
-        assert_eq!(digest(b"foobar"), "fnv1a64:85944171f73967e8");
+        assert_eq!(bytes_digest(b""), "fnv1a64:cbf29ce484222325");
+        assert_eq!(bytes_digest(b"a"), "fnv1a64:af63dc4c8601ec8c");
+        assert_eq!(bytes_digest(b"foobar"), "fnv1a64:85944171f73967e8");
     }
 }

@@ -140,14 +140,14 @@ fn solve_writes_everything_and_the_plan_validates() {
     assert!(
         plan["scene_digest"]
             .as_str()
-            .is_some_and(|d| d.starts_with("fnv1a64:"))
+            .is_some_and(|d| d.starts_with(leadplan::scene_digest::PREFIX))
     );
     assert_eq!(plan["solved"], true);
     assert!(plan["path"].as_array().is_some_and(|p| p.len() >= 2));
     let v = leadplan(&["validate", QUICK, s(&dir.join("plan.json"))]);
     assert_eq!(code(&v), 0, "{}{}", stdout(&v), stderr(&v));
     assert!(stdout(&v).starts_with("valid:"));
-    // The scene file by path is the same scene (same bytes, same digest).
+    // The scene file by path is the same scene (same meaning, same digest).
     let by_path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../domains/simple-monkey.toml"
@@ -358,15 +358,18 @@ fn a_plan_of_another_scene_is_bad_input() {
         s(&dir.join("x.svg")),
     ]);
     assert_eq!(code(&r), 2);
-    // Same name, other content (an edited copy of the scene file).
+    // Same name, other content (an edited copy of the scene file): a comment is not
+    // content, a number is.
     let scene = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../domains/simple-monkey.toml"
     );
     let copy = dir.join("edited.toml");
-    let mut text = std::fs::read_to_string(scene).expect("scene");
-    text.push_str("\n# edited\n");
-    std::fs::write(&copy, text).expect("copy");
+    let text = std::fs::read_to_string(scene).expect("scene");
+    std::fs::write(&copy, format!("{text}\n# edited\n")).expect("copy");
+    let v = leadplan(&["validate", s(&copy), s(&plan)]);
+    assert_eq!(code(&v), 0, "{}", stderr(&v));
+    std::fs::write(&copy, text.replacen("radius = 0.03", "radius = 0.031", 1)).expect("copy");
     let v = leadplan(&["validate", s(&copy), s(&plan)]);
     assert_eq!(code(&v), 2);
     assert_report(&v, "another version of scene 'simple-monkey'");

@@ -127,3 +127,51 @@ fn bad_input_is_a_typed_error() {
         Err(Error::Problem { .. })
     ));
 }
+
+/// Issue 17, problem 6: editing only a comment (or spacing) keeps a scene's plans valid;
+/// changing a number does not; plan files of earlier releases (digest of the file's bytes)
+/// still validate against the same file.
+#[test]
+fn the_scene_digest_covers_meaning_not_comments() {
+    let mut s = setup();
+    let solution = s.solve(3).expect("plannable");
+    let text = domains::shipped_scene_text(SCENE).expect("shipped");
+    let dir = std::env::temp_dir().join(format!("leadplan-digest-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let write = |name: &str, body: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, body).expect("scene written");
+        Setup::new(path.to_str().expect("utf-8 path")).expect("loads")
+    };
+    let commented = write(
+        "commented.toml",
+        &format!("# an author's note\n\n{text}\n# the end\n"),
+    );
+    assert_eq!(commented.digest(), s.digest());
+    let verdict = commented.validate(&solution.plan, &ValidatorConfig::default());
+    assert!(matches!(verdict, Ok(Ok(_))), "{verdict:?}");
+
+    let radius = "radius = 0.03";
+    assert!(
+        text.contains(radius),
+        "the monkey's capsules have radius 0.03"
+    );
+    let changed = write("changed.toml", &text.replacen(radius, "radius = 0.0301", 1));
+    assert_ne!(changed.digest(), s.digest());
+    assert!(matches!(
+        changed.validate(&solution.plan, &ValidatorConfig::default()),
+        Err(Error::WrongScene { .. })
+    ));
+
+    let mut legacy = solution.plan.clone();
+    legacy.scene_digest = leadplan::scene::bytes_digest(text.as_bytes());
+    assert!(matches!(
+        s.validate(&legacy, &ValidatorConfig::default()),
+        Ok(Ok(_))
+    ));
+    assert!(matches!(
+        commented.validate(&legacy, &ValidatorConfig::default()),
+        Err(Error::WrongScene { .. })
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+}
