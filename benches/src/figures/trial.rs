@@ -206,6 +206,7 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
             rec.failure = match failure {
                 SearchFailure::TimeLimit { .. } => "time_limit".to_owned(),
                 SearchFailure::IterationBudget { .. } => "iteration_budget".to_owned(),
+                SearchFailure::Stopped => "stopped".to_owned(),
                 SearchFailure::Internal(m) => format!("internal: {m}"),
                 SearchFailure::InvalidPlan { violation } => format!("invalid_plan: {violation}"),
             };

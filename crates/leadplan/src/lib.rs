@@ -29,7 +29,9 @@ pub mod svg;
 
 pub use cli::Cli;
 pub use error::{Error, ExitCode};
-pub use multimodal_planner::{PlannerConfig, Query, QueryStart, StrategyKind, ValidatorConfig};
+pub use multimodal_planner::{
+    PlannerConfig, Query, QueryStart, StopFlag, StrategyKind, ValidatorConfig,
+};
 pub use plan_file::PlanFile;
 pub use setup::{Invalid, Setup, Solution, ValidPlan};
 

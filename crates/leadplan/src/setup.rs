@@ -10,8 +10,8 @@ use crate::plan_file::PlanFile;
 use crate::scene::{self, LoadedScene};
 use domains::DrawItem;
 use multimodal_planner::{
-    Experience, MultiModalPath, PlanReport, Planner, PlannerConfig, Query, StrategyKind,
-    ValidatorConfig, WithQuery, planning_graph, validate,
+    Experience, MultiModalPath, MultiModalProblem, PlanReport, Planner, PlannerConfig, Query,
+    StopFlag, StrategyKind, ValidatorConfig, WithQuery, planning_graph, validate,
 };
 use std::path::Path;
 use transition_graph::{TransitionGraph, TransitionWeights};
@@ -31,6 +31,7 @@ pub struct Setup {
     keep_experience: bool,
     prior: Option<TransitionWeights>,
     experience: Option<Experience>,
+    stop: StopFlag,
 }
 
 /// What one solve returned: the planner's report (outcome, work counts and times) and the
@@ -105,6 +106,7 @@ impl Setup {
             keep_experience: false,
             prior: None,
             experience: None,
+            stop: StopFlag::default(),
         }
     }
 
@@ -121,6 +123,29 @@ impl Setup {
     /// The digest of the scene file, as plan files record it.
     pub fn digest(&self) -> &str {
         &self.scene.digest
+    }
+
+    /// The degrees of freedom: the length of one configuration (joints and object poses).
+    pub fn dof(&self) -> usize {
+        self.scene.scene.bounds().dim()
+    }
+
+    /// The names of the scene's mode families, in the order of their ids.
+    pub fn families(&self) -> Vec<String> {
+        let graph = self.scene.scene.graph();
+        graph
+            .families()
+            .iter()
+            .map(|f| f.name().to_string())
+            .collect()
+    }
+
+    /// Makes the following solves watch `stop`: raising it (from any thread) ends a
+    /// running solve at the planner's next deadline check, unsolved with
+    /// [`SearchFailure::Stopped`](multimodal_planner::SearchFailure::Stopped). Give a
+    /// fresh flag for each solve that may be stopped: a raised flag stops every solve.
+    pub fn set_stop_flag(&mut self, stop: StopFlag) {
+        self.stop = stop;
     }
 
     /// The planner settings.
@@ -299,7 +324,8 @@ impl Setup {
     fn run_query(&mut self, query: &Query, seed: u64) -> Result<PlanReport, Error> {
         let problem = WithQuery::new(&self.scene.scene, query);
         let planner = Planner::new(&problem, self.config.clone(), self.strategy)
-            .map_err(|e| self.problem_error(e))?;
+            .map_err(|e| self.problem_error(e))?
+            .with_stop_flag(self.stop.clone());
         if !self.keep_experience && self.prior.is_none() {
             return Ok(planner.solve(seed));
         }

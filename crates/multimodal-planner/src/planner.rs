@@ -9,6 +9,7 @@ use crate::mode::{Mode, MultiModalPath};
 use crate::preflight::check_problem;
 use crate::problem::MultiModalProblem;
 use crate::report::{PlanOutcome, PlanReport, ProblemError, SearchFailure, SearchStats};
+use crate::stop::StopFlag;
 use crate::transition::{
     ThetaSource, Transition, TransitionRequest, TransitionSettings, TransitionWork,
     sample_transition,
@@ -39,6 +40,8 @@ pub struct Planner<'p, P: MultiModalProblem + ?Sized> {
     space: Space,
     /// A fresh projector with the configured tolerance; each solve starts from a copy.
     projector: Projector,
+    /// Raised from outside to end a solve early ([`SearchFailure::Stopped`]).
+    stop: StopFlag,
 }
 
 /// A destination of one iteration: a family, a co-parameter and a configuration.
@@ -80,7 +83,15 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
             kind,
             space,
             projector,
+            stop: StopFlag::default(),
         })
+    }
+
+    /// This planner, stopping its solves when `stop` is raised (checked with the deadline).
+    #[must_use]
+    pub fn with_stop_flag(mut self, stop: StopFlag) -> Self {
+        self.stop = stop;
+        self
     }
 
     /// The strategy this planner uses.
@@ -291,6 +302,9 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         }
         let cfg = &self.planner.config;
         for _ in 0..cfg.max_iterations {
+            if self.planner.stop.is_stopped() {
+                return Err(SearchFailure::Stopped);
+            }
             if self.out_of_time() {
                 return Err(SearchFailure::TimeLimit {
                     seconds: cfg.time_limit_s.unwrap_or(0.0),
@@ -385,7 +399,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         let last = lead.steps.len().min(limit).saturating_sub(1);
         let mut current = node;
         for (k, step) in lead.steps.iter().take(limit).enumerate() {
-            if self.out_of_time() {
+            if self.out_of_time() || self.planner.stop.is_stopped() {
                 break;
             }
             let aims_at_goal = dest.is_goal && k == last;

@@ -69,6 +69,9 @@ pub enum SearchFailure {
         /// The budget.
         iterations: u64,
     },
+    /// The solve was stopped from outside through its [`StopFlag`](crate::StopFlag).
+    #[error("stopped on request")]
+    Stopped,
     /// The discrete layer reported an inconsistency (a bug, not a property of the problem).
     #[error("internal error in the discrete layer: {0}")]
     Internal(String),
