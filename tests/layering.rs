@@ -11,7 +11,7 @@ const LAYERS: &[&[&str]] = &[
     &["multimodal-planner"],
     &["domains"],
     &["leadplan"],
-    &["leadplan-bench", "leadplan-tests"],
+    &["leadplan-bench", "leadplan-py", "leadplan-tests"],
 ];
 
 fn layer_of(name: &str) -> Option<usize> {

@@ -1,0 +1,196 @@
+//! `leadplan.Setup`: a scene ready to be solved, on [`leadplan::Setup`] (the front door):
+//! solving with the interpreter released and Ctrl-C honoured, validation, the pictures.
+
+use crate::errors::{InvalidPlan, bad_argument, guarded, to_py};
+use crate::interrupt;
+use crate::plan::Plan;
+use leadplan::{Error, StopFlag, StrategyKind, ValidatorConfig};
+use pyo3::prelude::*;
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard, PoisonError};
+
+/// A scene ready to be solved: a shipped scene by name (`leadplan.scenes()`) or the path
+/// of a scene TOML file, with the default planner settings.
+///
+/// Raises `SceneError` when the scene is unknown or its file is unreadable or malformed
+/// (the message names the file, line and column or the item).
+#[pyclass(module = "leadplan", name = "Setup")]
+pub struct PySetup {
+    /// The mutex only makes the setup `Sync` (Python may hand it to any thread): methods
+    /// that change it take `&mut self` (Python's borrow flag makes that exclusive) and use
+    /// it without locking; the others lock it only while they run, holding the
+    /// interpreter, so the lock is never waited on while a solve runs.
+    inner: Mutex<leadplan::Setup>,
+}
+
+impl PySetup {
+    fn wrap(setup: leadplan::Setup) -> Self {
+        Self {
+            inner: Mutex::new(setup),
+        }
+    }
+
+    /// The setup, for reading.
+    fn setup(&self) -> MutexGuard<'_, leadplan::Setup> {
+        self.inner.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// The setup, for changing (no lock: `&mut self` is exclusive).
+    fn setup_mut(&mut self) -> &mut leadplan::Setup {
+        self.inner.get_mut().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
+#[pymethods]
+impl PySetup {
+    #[new]
+    fn new(scene: PathBuf) -> PyResult<Self> {
+        let Some(scene) = scene.to_str() else {
+            return Err(bad_argument(format!(
+                "the scene {} is not a UTF-8 name or path",
+                scene.display()
+            )));
+        };
+        guarded(|| leadplan::Setup::new(scene)).map(Self::wrap)
+    }
+
+    /// A scene given as TOML text (the format of `domains/README.md`); `file` names it in
+    /// error messages.
+    #[staticmethod]
+    #[pyo3(signature = (text, file = "<string>"))]
+    fn from_toml(text: &str, file: &str) -> PyResult<Self> {
+        guarded(|| leadplan::Setup::from_toml(text, file)).map(Self::wrap)
+    }
+
+    /// The scene's name (from its file).
+    #[getter]
+    fn name(&self) -> String {
+        self.setup().name().to_string()
+    }
+
+    /// The scene's one-line description.
+    #[getter]
+    fn description(&self) -> String {
+        self.setup().scene().description().to_string()
+    }
+
+    /// The digest of the scene file, as plan files record it.
+    #[getter]
+    fn digest(&self) -> String {
+        self.setup().digest().to_string()
+    }
+
+    /// Degrees of freedom: the length of one configuration (joints and object poses).
+    #[getter]
+    fn dof(&self) -> usize {
+        self.setup().dof()
+    }
+
+    /// The names of the scene's mode families.
+    #[getter]
+    fn families(&self) -> Vec<String> {
+        self.setup().families()
+    }
+
+    /// Reads the planner settings from a TOML file (the fields of `PlannerConfig`, all
+    /// optional; `leadplan solve --config` takes the same file).
+    fn read_config(&mut self, path: PathBuf) -> PyResult<()> {
+        guarded(|| self.setup_mut().read_config(&path))
+    }
+
+    /// Solves the scene with the lead strategy `planner` ("augmented", "dijkstra" or
+    /// "uniform") and `seed`; the same seed gives the same plan. `time_limit` (seconds)
+    /// bounds this solve, else the settings' limit (60 s by default). Runs without the
+    /// interpreter lock; Ctrl-C stops it and raises `KeyboardInterrupt`. A solve that
+    /// runs out of time or iterations returns an unsolved plan (`plan.failure` says why).
+    #[pyo3(signature = (planner = "augmented", seed = 1, time_limit = None))]
+    fn solve(
+        &mut self,
+        py: Python<'_>,
+        planner: &str,
+        seed: i128,
+        time_limit: Option<f64>,
+    ) -> PyResult<Plan> {
+        let kind: StrategyKind = planner.parse().map_err(|e| bad_argument(format!("{e}")))?;
+        let seed = u64::try_from(seed).map_err(|_| {
+            bad_argument(format!(
+                "seed must be an integer from 0 to 2**64 - 1, got {seed}"
+            ))
+        })?;
+        if let Some(t) = time_limit.filter(|t| !(t.is_finite() && *t > 0.0)) {
+            return Err(bad_argument(format!(
+                "time_limit must be a positive number of seconds, got {t}"
+            )));
+        }
+        // This solve's strategy and limit; the settings are restored afterwards.
+        let setup = self.setup_mut();
+        let settings = setup.config().clone();
+        if let Some(t) = time_limit {
+            guarded(|| setup.set_time_limit(t))?;
+        }
+        setup.set_strategy(kind);
+        let stop = StopFlag::new();
+        setup.set_stop_flag(stop.clone());
+        let outcome = interrupt::run(py, &stop, || setup.solve(seed), panic_error);
+        guarded(|| setup.set_config(settings))?;
+        // The simplification switch (a `simplify=` argument) goes here once
+        // leadplan::Setup can simplify a plan.
+        let solution = outcome?.map_err(to_py)?;
+        Ok(Plan::from_solve(
+            solution.plan,
+            solution.report.stats,
+            setup.dof(),
+        ))
+    }
+
+    /// Runs the independent validator on `plan`; returns None when it is valid.
+    ///
+    /// Raises `InvalidPlan` with the first violation (or when the plan holds no path) and
+    /// `ValueError` for a plan of another scene or with families the scene does not have.
+    fn validate(&self, plan: PyRef<'_, Plan>) -> PyResult<()> {
+        let setup = self.setup();
+        let validator = ValidatorConfig::for_planner(setup.config());
+        match guarded(|| setup.validate(&plan.file, &validator))? {
+            Ok(_) => Ok(()),
+            Err(invalid) => Err(InvalidPlan::new_err(invalid.to_string())),
+        }
+    }
+
+    /// Writes the SVG picture of `plan` (the scene alone when `plan` is None) to `path`.
+    #[pyo3(signature = (plan, path))]
+    fn render_svg(&self, plan: Option<PyRef<'_, Plan>>, path: PathBuf) -> PyResult<()> {
+        let svg = guarded(|| Ok(self.setup().svg(plan.as_deref().map(|p| &p.file))))?;
+        write("SVG picture", &path, &svg)
+    }
+
+    /// Writes the self-contained HTML page animating `plan` to `path`.
+    fn render_html(&self, plan: PyRef<'_, Plan>, path: PathBuf) -> PyResult<()> {
+        if !plan.file.solved {
+            return Err(bad_argument("the plan holds no path to animate"));
+        }
+        let html = guarded(|| Ok(self.setup().html(&plan.file)))?;
+        write("HTML page", &path, &html)
+    }
+
+    fn __repr__(&self) -> String {
+        let setup = self.setup();
+        format!(
+            "Setup({:?}, dof={}, families={})",
+            setup.name(),
+            setup.dof(),
+            setup.families().len()
+        )
+    }
+}
+
+/// Writes `text` to `path`; `what` names the output in the error.
+fn write(what: &'static str, path: &Path, text: &str) -> PyResult<()> {
+    guarded(|| std::fs::write(path, text).map_err(|e| Error::write(what, path, &e)))
+}
+
+/// A panic of the solve thread as the error it is: a bug.
+fn panic_error(payload: Box<dyn std::any::Any + Send>) -> Result<leadplan::Solution, Error> {
+    Err(Error::Internal {
+        message: format!("panic: {}", leadplan::panic::message(payload.as_ref())),
+    })
+}
