@@ -37,6 +37,17 @@ pub enum Command {
     Weights(WeightsArgs),
     /// List the shipped scenes, one line each.
     Scenes,
+    /// Describe a scene: robot, families and cells, the expanded edges, the graph distance
+    /// from start to goal against the stated min_transitions.
+    Info(InfoArgs),
+}
+
+/// `leadplan info`.
+#[derive(Debug, Args)]
+#[command(after_help = "Exit codes: 0 described, 2 bad input.")]
+pub struct InfoArgs {
+    /// A shipped scene name (see `leadplan scenes`) or the path of a scene TOML file.
+    pub scene: String,
 }
 
 /// The `--planner` values: the lead strategies' own names, parsed by [`StrategyKind`]'s

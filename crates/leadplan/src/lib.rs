@@ -19,6 +19,7 @@ pub mod commands;
 pub mod config_file;
 pub mod error;
 pub mod html;
+pub mod info;
 pub mod panic;
 pub mod plan_file;
 pub mod progress;

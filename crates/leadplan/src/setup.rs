@@ -435,6 +435,12 @@ impl Setup {
     pub fn html(&self, plan: &PlanFile) -> String {
         crate::html::render(&self.scene, plan)
     }
+
+    /// The scene's structure for its author: robot, families, expanded edges, the graph
+    /// distance from start to goal (`leadplan info`).
+    pub fn info(&self) -> crate::info::SceneInfo {
+        crate::info::SceneInfo::of(&self.scene)
+    }
 }
 
 /// Checks a wall-clock limit given as `what` (a flag or a setting's name): finite and

@@ -443,3 +443,47 @@ fn unwritable_output_fails_before_solving() {
     assert_eq!(code(&o), 2);
     assert_report(&o, "it is a folder");
 }
+
+/// Issue 17, problem 3: `leadplan info` shows a scene's families, its expanded edges and
+/// the graph distance from start to goal; a scene whose stated bound is below the graph's
+/// gets a warning naming the fix.
+#[test]
+fn info_describes_the_graph_and_warns_about_a_low_bound() {
+    let o = leadplan(&["info", "simple-monkey"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let out = stdout(&o);
+    for needle in [
+        "scene simple-monkey",
+        "robot: ",
+        "9 coordinates",
+        "Right_Bar1 (grasp_bar): co-parameter dimension 1",
+        "Right_Bar1 -> Left_Bar2",
+        "start Right_Bar1 -> goal Base_Goal: graph distance 2",
+        "min_transitions = 2",
+    ] {
+        assert!(out.contains(needle), "{needle:?} missing:\n{out}");
+    }
+    assert!(!out.contains("warning:"), "{out}");
+
+    let dir = temp("info");
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../domains/simple-monkey.toml"
+    );
+    let text = std::fs::read_to_string(scene).expect("scene");
+    let low = dir.join("low.toml");
+    std::fs::write(
+        &low,
+        text.replacen("min_transitions = 2", "min_transitions = 1", 1),
+    )
+    .expect("scene written");
+    let o = leadplan(&["info", s(&low)]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("warning: min_transitions = 1 but the family graph alone needs 2"),
+        "{}",
+        stdout(&o)
+    );
+    let o = leadplan(&["info", "no-such-scene"]);
+    assert_eq!(code(&o), 2);
+}

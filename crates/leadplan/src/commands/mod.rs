@@ -1,6 +1,7 @@
 //! The subcommands, one module each, and the helpers they share: reading settings files,
 //! checking and writing outputs, printing.
 
+pub mod info;
 pub mod render;
 pub mod scenes;
 pub mod solve;
@@ -20,6 +21,7 @@ pub fn run(cli: Cli) -> Result<ExitCode, Error> {
         Command::Render(a) => render::run(&a),
         Command::Weights(a) => weights::run(&a),
         Command::Scenes => scenes::run(),
+        Command::Info(a) => info::run(&a),
     }
 }
 
