@@ -7,7 +7,7 @@ use std::path::Path;
 /// The layers, lowest first; crates on one layer do not depend on each other.
 const LAYERS: &[&[&str]] = &[
     &["constraint-manifold", "transition-graph"],
-    &["single-mode-planner", "lead-planner"],
+    &["single-mode-planner", "lead-planner", "robot3d"],
     &["multimodal-planner"],
     &["domains"],
     &["leadplan"],

@@ -1,0 +1,326 @@
+//! Collision checking of a [`Robot`] among static obstacles: a parry3d BVH over the
+//! obstacles' boxes as the broad phase, box pre-checks, then the narrow phase (f64 segment
+//! distance for sphere and capsule pairs, parry3d for the rest); self-collision between
+//! bodies (links joined by fixed joints form one body) that are neither joined by one joint
+//! nor listed as disabled, as an SRDF does.
+
+mod narrow;
+mod solid;
+
+use crate::kinematics::{Frames, KinematicsError};
+use crate::math::Transform;
+use crate::robot::{Geometry, Robot};
+use narrow::{Solid, intersects};
+use parry3d::partitioning::{Bvh, BvhBuildStrategy};
+use solid::Placed;
+use std::cell::RefCell;
+
+/// A static obstacle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Obstacle {
+    /// A name, for reports.
+    pub name: String,
+    /// Its pose in the world.
+    pub pose: Transform,
+    /// Its geometry.
+    pub geometry: Geometry,
+}
+
+/// Why a [`Collider`] could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CollisionError {
+    /// A disabled pair names a link the robot does not have.
+    #[error("disabled collision pair ({a}, {b}): the robot has no link \"{missing}\"")]
+    UnknownLink {
+        /// First link of the pair.
+        a: String,
+        /// Second link.
+        b: String,
+        /// The name not found.
+        missing: String,
+    },
+    /// An obstacle's pose or size is not finite, or a size is not positive.
+    #[error("obstacle \"{name}\": {message}")]
+    BadObstacle {
+        /// The obstacle.
+        name: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// One contact found by [`Collider::collisions`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Contact {
+    /// A link touches an obstacle.
+    Obstacle {
+        /// The link's name.
+        link: String,
+        /// The obstacle's name.
+        obstacle: String,
+    },
+    /// Two links touch.
+    SelfCollision {
+        /// One link.
+        a: String,
+        /// The other.
+        b: String,
+    },
+}
+
+/// A robot shape: its link and its pose in the link frame.
+#[derive(Debug, Clone, Copy)]
+struct RobotShape {
+    link: usize,
+    origin: Transform,
+    solid: Solid,
+}
+
+/// Per-check buffers (link frames, placed robot shapes); one per thread is kept by
+/// [`Collider::is_valid`], or pass your own to [`Collider::is_valid_in`].
+#[derive(Debug, Clone, Default)]
+pub struct CollisionWorkspace {
+    frames: Vec<Transform>,
+    placed: Vec<Placed>,
+}
+
+thread_local! {
+    static WORKSPACE: RefCell<CollisionWorkspace> = RefCell::new(CollisionWorkspace::default());
+}
+
+/// The collision checker of one robot among fixed obstacles. Immutable and `Sync`:
+/// [`is_valid`](Collider::is_valid) takes `&self`, so it fits
+/// `single_mode_planner::StateValidity` as a closure.
+#[derive(Debug, Clone)]
+pub struct Collider {
+    robot: Robot,
+    shapes: Vec<RobotShape>,
+    /// Pairs of robot shapes checked against each other.
+    self_pairs: Vec<(u32, u32)>,
+    obstacles: Vec<(Obstacle, Solid, Placed)>,
+    bvh: Bvh,
+}
+
+impl Collider {
+    /// A checker for `robot` among `obstacles`; `disabled` lists link pairs never checked
+    /// against each other (besides bodies joined by one joint, which never are).
+    pub fn new(
+        robot: Robot,
+        obstacles: Vec<Obstacle>,
+        disabled: &[(&str, &str)],
+    ) -> Result<Collider, CollisionError> {
+        let disabled = disabled_bodies(&robot, disabled)?;
+        let shapes: Vec<RobotShape> = robot
+            .links()
+            .iter()
+            .enumerate()
+            .flat_map(|(link, l)| {
+                l.collision.iter().map(move |c| RobotShape {
+                    link,
+                    origin: c.origin,
+                    solid: Solid::new(c.geometry),
+                })
+            })
+            .collect();
+        let self_pairs = self_pairs(&robot, &shapes, &disabled);
+        let obstacles = obstacles
+            .into_iter()
+            .map(|o| {
+                check_obstacle(&o)?;
+                let placed = Placed::new(&o.geometry, o.pose);
+                let solid = Solid::new(o.geometry);
+                Ok((o, solid, placed))
+            })
+            .collect::<Result<Vec<_>, CollisionError>>()?;
+        let boxes: Vec<_> = obstacles.iter().map(|(_, _, p)| p.parry_aabb()).collect();
+        let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
+        Ok(Collider {
+            robot,
+            shapes,
+            self_pairs,
+            obstacles,
+            bvh,
+        })
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Robot {
+        &self.robot
+    }
+
+    /// The obstacles.
+    pub fn obstacles(&self) -> impl Iterator<Item = &Obstacle> {
+        self.obstacles.iter().map(|(o, _, _)| o)
+    }
+
+    /// How many pairs of robot shapes are checked for self-collision.
+    pub fn self_pair_count(&self) -> usize {
+        self.self_pairs.len()
+    }
+
+    /// Whether `q` is collision free (no link touches an obstacle or a link it is checked
+    /// against). A configuration of the wrong length or with a non-finite coordinate is
+    /// invalid. Joint limits are the configuration box's business, not checked here.
+    pub fn is_valid(&self, q: &[f64]) -> bool {
+        WORKSPACE.with(|w| match w.try_borrow_mut() {
+            Ok(mut w) => self.is_valid_in(q, &mut w),
+            // Only reachable if a check re-entered itself; use fresh buffers then.
+            Err(_) => self.is_valid_in(q, &mut CollisionWorkspace::default()),
+        })
+    }
+
+    /// [`is_valid`](Collider::is_valid) with caller-owned buffers.
+    pub fn is_valid_in(&self, q: &[f64], w: &mut CollisionWorkspace) -> bool {
+        if q.len() != self.robot.dof() || q.iter().any(|v| !v.is_finite()) {
+            return false;
+        }
+        self.place(q, w);
+        !self.hits_obstacle(&w.placed) && !self.hits_itself(&w.placed)
+    }
+
+    /// Every contact at `q`, found by testing all pairs without the broad phase (for
+    /// reports and as the reference of the fast check).
+    pub fn collisions(&self, q: &[f64]) -> Result<Vec<Contact>, KinematicsError> {
+        let mut frames = Frames::new(&self.robot);
+        self.robot.forward_kinematics(q, &mut frames)?;
+        let placed: Vec<Placed> = self
+            .shapes
+            .iter()
+            .map(|s| Placed::new(&s.solid.geometry, frames.link(s.link).compose(&s.origin)))
+            .collect();
+        let name = |s: &RobotShape| self.robot.links()[s.link].name.clone();
+        let mut out = Vec::new();
+        for (s, p) in self.shapes.iter().zip(&placed) {
+            for (o, solid, po) in &self.obstacles {
+                if intersects(&s.solid, p, solid, po) {
+                    out.push(Contact::Obstacle {
+                        link: name(s),
+                        obstacle: o.name.clone(),
+                    });
+                }
+            }
+        }
+        for &(i, j) in &self.self_pairs {
+            let (i, j) = (i as usize, j as usize);
+            if intersects(&self.shapes[i].solid, &placed[i], &self.shapes[j].solid, &placed[j]) {
+                out.push(Contact::SelfCollision {
+                    a: name(&self.shapes[i]),
+                    b: name(&self.shapes[j]),
+                });
+            }
+        }
+        out.dedup();
+        Ok(out)
+    }
+
+    /// Forward kinematics and every robot shape placed in the world, into `w`.
+    fn place(&self, q: &[f64], w: &mut CollisionWorkspace) {
+        w.frames.resize(self.robot.links().len(), Transform::IDENTITY);
+        w.placed.resize(self.shapes.len(), Placed::EMPTY);
+        self.robot.fk_into(q, &mut w.frames);
+        for (s, p) in self.shapes.iter().zip(w.placed.iter_mut()) {
+            *p = Placed::new(&s.solid.geometry, w.frames[s.link].compose(&s.origin));
+        }
+    }
+
+    fn hits_obstacle(&self, placed: &[Placed]) -> bool {
+        if self.obstacles.is_empty() {
+            return false;
+        }
+        self.shapes.iter().zip(placed).any(|(s, p)| {
+            let query = p.parry_aabb();
+            self.bvh.intersect_aabb(&query).any(|o| {
+                let (_, solid, po) = &self.obstacles[o as usize];
+                p.boxes_overlap(po) && intersects(&s.solid, p, solid, po)
+            })
+        })
+    }
+
+    fn hits_itself(&self, placed: &[Placed]) -> bool {
+        self.self_pairs.iter().any(|&(i, j)| {
+            let (i, j) = (i as usize, j as usize);
+            placed[i].boxes_overlap(&placed[j])
+                && intersects(&self.shapes[i].solid, &placed[i], &self.shapes[j].solid, &placed[j])
+        })
+    }
+}
+
+/// The disabled pairs as pairs of bodies (rigid roots), smaller first.
+fn disabled_bodies(
+    robot: &Robot,
+    disabled: &[(&str, &str)],
+) -> Result<Vec<(usize, usize)>, CollisionError> {
+    disabled
+        .iter()
+        .map(|&(a, b)| {
+            let find = |name: &str| {
+                robot
+                    .link_index(name)
+                    .map(|l| robot.rigid_root(l))
+                    .ok_or_else(|| CollisionError::UnknownLink {
+                        a: a.to_string(),
+                        b: b.to_string(),
+                        missing: name.to_string(),
+                    })
+            };
+            let (x, y) = (find(a)?, find(b)?);
+            Ok((x.min(y), x.max(y)))
+        })
+        .collect()
+}
+
+/// Pairs of shapes on different bodies that are not joined by one joint nor disabled.
+fn self_pairs(robot: &Robot, shapes: &[RobotShape], disabled: &[(usize, usize)]) -> Vec<(u32, u32)> {
+    let body = |s: &RobotShape| robot.rigid_root(s.link);
+    let parent_body = |b: usize| {
+        robot.links()[b]
+            .parent_joint
+            .map(|j| robot.rigid_root(robot.joints()[j].parent))
+    };
+    let mut pairs = Vec::new();
+    for (i, a) in shapes.iter().enumerate() {
+        for (j, b) in shapes.iter().enumerate().skip(i + 1) {
+            let (x, y) = (body(a), body(b));
+            let joined = x == y || parent_body(x) == Some(y) || parent_body(y) == Some(x);
+            if !joined && !disabled.contains(&(x.min(y), x.max(y))) {
+                pairs.push((i as u32, j as u32));
+            }
+        }
+    }
+    pairs
+}
+
+/// An obstacle's pose is finite and its sizes positive and finite.
+fn check_obstacle(o: &Obstacle) -> Result<(), CollisionError> {
+    let bad = |message: &str| CollisionError::BadObstacle {
+        name: o.name.clone(),
+        message: message.to_string(),
+    };
+    let pose_finite = o.pose.translation.iter().all(|v| v.is_finite())
+        && o.pose.rotation.0.iter().flatten().all(|v| v.is_finite());
+    if !pose_finite {
+        return Err(bad("its pose is not finite"));
+    }
+    let sizes: Vec<f64> = match o.geometry {
+        Geometry::Box { half_extents } => half_extents.to_vec(),
+        Geometry::Cylinder {
+            radius,
+            half_length,
+        } => vec![radius, half_length],
+        Geometry::Sphere { radius } => vec![radius],
+        Geometry::Capsule {
+            radius,
+            half_length,
+        } => {
+            if !(half_length >= 0.0 && half_length.is_finite()) {
+                return Err(bad("its half length must not be negative"));
+            }
+            vec![radius]
+        }
+    };
+    if sizes.iter().all(|v| v.is_finite() && *v > 0.0) {
+        Ok(())
+    } else {
+        Err(bad("its sizes must be positive and finite"))
+    }
+}

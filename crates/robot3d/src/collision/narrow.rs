@@ -1,0 +1,120 @@
+//! The narrow phase: whether two placed geometries intersect. Sphere and capsule pairs are
+//! decided in f64 by the distance of their core segments; every other pair by parry3d's
+//! `intersection_test` (an unsupported pair counts as a hit, so errors are conservative).
+
+use super::solid::{ParryShape, Placed};
+use crate::math::{Vec3, add, dot, norm, scale, sub};
+use crate::robot::Geometry;
+
+/// A geometry with its parry shape.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Solid {
+    pub(crate) geometry: Geometry,
+    pub(crate) parry: ParryShape,
+}
+
+impl Solid {
+    pub(crate) fn new(geometry: Geometry) -> Solid {
+        Solid {
+            geometry,
+            parry: ParryShape::new(&geometry),
+        }
+    }
+}
+
+/// Whether `a` placed at `pa` and `b` at `pb` intersect (touching counts).
+pub(crate) fn intersects(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> bool {
+    if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
+        return segment_distance(a0, a1, b0, b1) <= ra + rb;
+    }
+    parry3d::query::intersection_test(
+        &pa.parry_pose(&a.geometry),
+        a.parry.as_shape(),
+        &pb.parry_pose(&b.geometry),
+        b.parry.as_shape(),
+    )
+    .map_or(true, |r| r.intersecting)
+}
+
+/// Distance between segments [p0, p1] and [q0, q1] (either may be a point), by the
+/// clamped closest-point parameters (Ericson, Real-Time Collision Detection, 5.1.9).
+pub(crate) fn segment_distance(p0: Vec3, p1: Vec3, q0: Vec3, q1: Vec3) -> f64 {
+    let d1 = sub(p1, p0);
+    let d2 = sub(q1, q0);
+    let r = sub(p0, q0);
+    let a = dot(d1, d1);
+    let e = dot(d2, d2);
+    let f = dot(d2, r);
+    const TINY: f64 = 1e-18;
+    let (s, t) = if a <= TINY && e <= TINY {
+        (0.0, 0.0)
+    } else if a <= TINY {
+        (0.0, (f / e).clamp(0.0, 1.0))
+    } else {
+        let c = dot(d1, r);
+        if e <= TINY {
+            ((-c / a).clamp(0.0, 1.0), 0.0)
+        } else {
+            let b = dot(d1, d2);
+            let denom = a * e - b * b;
+            let mut s = if denom > TINY * a * e {
+                ((b * f - c * e) / denom).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let mut t = (b * s + f) / e;
+            if t < 0.0 {
+                t = 0.0;
+                s = (-c / a).clamp(0.0, 1.0);
+            } else if t > 1.0 {
+                t = 1.0;
+                s = ((b - c) / a).clamp(0.0, 1.0);
+            }
+            (s, t)
+        }
+    };
+    norm(sub(add(p0, scale(d1, s)), add(q0, scale(d2, t))))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn sampled(p0: Vec3, p1: Vec3, q0: Vec3, q1: Vec3) -> f64 {
+        let mut best = f64::INFINITY;
+        for i in 0..=200 {
+            for j in 0..=200 {
+                let a = add(p0, scale(sub(p1, p0), i as f64 / 200.0));
+                let b = add(q0, scale(sub(q1, q0), j as f64 / 200.0));
+                best = best.min(norm(sub(a, b)));
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn parallel_and_degenerate_segments() {
+        let d = segment_distance([0.0; 3], [1.0, 0.0, 0.0], [0.5, 1.0, 0.0], [2.0, 1.0, 0.0]);
+        assert!((d - 1.0).abs() < 1e-12);
+        let d = segment_distance([0.0; 3], [0.0; 3], [3.0, 4.0, 0.0], [3.0, 4.0, 0.0]);
+        assert!((d - 5.0).abs() < 1e-12);
+        let d = segment_distance([0.0; 3], [0.0; 3], [-1.0, 1.0, 0.0], [1.0, 1.0, 0.0]);
+        assert!((d - 1.0).abs() < 1e-12);
+    }
+
+    proptest! {
+        #[test]
+        fn matches_dense_sampling(v in proptest::array::uniform12(-1.0f64..1.0)) {
+            let p0 = [v[0], v[1], v[2]];
+            let p1 = [v[3], v[4], v[5]];
+            let q0 = [v[6], v[7], v[8]];
+            let q1 = [v[9], v[10], v[11]];
+            let exact = segment_distance(p0, p1, q0, q1);
+            let approx = sampled(p0, p1, q0, q1);
+            // Sampling overestimates by at most half a step along each segment.
+            prop_assert!(exact <= approx + 1e-12);
+            prop_assert!(approx - exact <= 0.03, "{exact} vs {approx}");
+        }
+    }
+}

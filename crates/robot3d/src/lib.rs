@@ -1,0 +1,25 @@
+//! 3-D robots for leadplan: kinematic trees read from URDF, forward kinematics and analytic
+//! Jacobians, floating bodies in SE(3) and collision checking with parry3d.
+//!
+//! This crate owns the 3-D robot layer and nothing above it: [`Robot`] (links, joints and
+//! the configuration layout, read by [`Robot::from_urdf_file`] with typed [`UrdfError`]s),
+//! [`Frames`] (forward kinematics into a preallocated workspace), point Jacobians
+//! ([`Robot::point_jacobian`], [`PointJacobian`]), the unit-quaternion rows of floating
+//! joints ([`UnitQuaternions`], a `constraint_manifold::Constraint`), the [`Collider`]
+//! (obstacles, self-collision with adjacent and listed exemptions, `is_valid(q)`) and the
+//! robots shipped with the project ([`shipped`]). It knows no planner, mode or scene file.
+//!
+#![doc = include_str!("../README.md")]
+
+mod collision;
+mod kinematics;
+pub mod math;
+mod robot;
+pub mod shipped;
+mod urdf;
+
+pub use collision::{Collider, CollisionError, CollisionWorkspace, Contact, Obstacle};
+pub use kinematics::{Frames, KinematicsError, PointJacobian, UnitQuaternions};
+pub use math::{Mat3, Transform, Vec3};
+pub use robot::{CollisionShape, Coordinate, Geometry, Joint, JointKind, Link, Robot};
+pub use urdf::UrdfError;

@@ -1,0 +1,36 @@
+//! Loading a [`Robot`] from URDF: a strict first pass over the XML (positions, joint types,
+//! finite numbers), urdf-rs for the document, then the tree checks and conversion. Errors
+//! are [`UrdfError`]s naming the file, the line and the element.
+
+mod build;
+mod error;
+mod scan;
+
+pub use error::UrdfError;
+
+use crate::robot::Robot;
+use std::path::Path;
+
+impl Robot {
+    /// Reads a robot from a URDF file; mesh files are resolved against its folder.
+    pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Robot, UrdfError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| UrdfError::Io {
+            file: path.to_path_buf(),
+            source,
+        })?;
+        Robot::from_urdf_str(&text, path)
+    }
+
+    /// Reads a robot from URDF text; `file` names it in errors and its folder is where mesh
+    /// file names are resolved.
+    pub fn from_urdf_str(text: &str, file: impl AsRef<Path>) -> Result<Robot, UrdfError> {
+        let file = file.as_ref();
+        let positions = scan::scan(text, file)?;
+        let doc = urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse {
+            file: file.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        build::build(&doc, &positions, file)
+    }
+}
