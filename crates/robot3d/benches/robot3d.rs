@@ -98,8 +98,10 @@ fn fk_jacobian(c: &mut Criterion) {
     let q = [0.3, -0.6, 0.2, -2.1, 0.4, 1.7, 0.9];
     c.bench_function("arm7 FK + tcp Jacobian (6 x 7)", |b| {
         b.iter(|| {
-            arm.forward_kinematics(black_box(&q), &mut frames).expect("fk");
-            jac.compute(&arm, &q, &frames, tcp, [0.0; 3]).expect("jacobian");
+            arm.forward_kinematics(black_box(&q), &mut frames)
+                .expect("fk");
+            jac.compute(&arm, &q, &frames, tcp, [0.0; 3])
+                .expect("jacobian");
             black_box(jac.position[0] + jac.orientation[20])
         })
     });

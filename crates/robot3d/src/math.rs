@@ -224,10 +224,7 @@ impl Transform {
     pub fn compose(&self, other: &Transform) -> Transform {
         Transform {
             rotation: self.rotation.mul(&other.rotation),
-            translation: add(
-                self.rotation.mul_vec(other.translation),
-                self.translation,
-            ),
+            translation: add(self.rotation.mul_vec(other.translation), self.translation),
         }
     }
 
@@ -266,7 +263,7 @@ mod tests {
 
     #[test]
     fn rpy_is_z_y_x() {
-        let rpy = [0.3, -0.7, 1.1];
+        let rpy: Vec3 = [0.3, -0.7, 1.1];
         let rx = Mat3::from_axis_cos_sin([1.0, 0.0, 0.0], rpy[0].cos(), rpy[0].sin());
         let ry = Mat3::from_axis_cos_sin([0.0, 1.0, 0.0], rpy[1].cos(), rpy[1].sin());
         let rz = Mat3::from_axis_cos_sin([0.0, 0.0, 1.0], rpy[2].cos(), rpy[2].sin());

@@ -268,7 +268,11 @@ fn layout(joints: &[Joint]) -> Vec<Coordinate> {
                 push(joint.name.clone(), joint.limits.0, joint.limits.1);
             }
             JointKind::Continuous => {
-                push(joint.name.clone(), -std::f64::consts::PI, std::f64::consts::PI);
+                push(
+                    joint.name.clone(),
+                    -std::f64::consts::PI,
+                    std::f64::consts::PI,
+                );
             }
             JointKind::Floating => {
                 for axis in ["x", "y", "z"] {

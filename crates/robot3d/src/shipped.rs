@@ -6,7 +6,11 @@ use crate::robot::Robot;
 use crate::urdf::UrdfError;
 
 /// (name, URDF text, (link, link) pairs whose self-collision is disabled).
-type Entry = (&'static str, &'static str, &'static [(&'static str, &'static str)]);
+type Entry = (
+    &'static str,
+    &'static str,
+    &'static [(&'static str, &'static str)],
+);
 
 const ROBOTS: &[Entry] = &[
     ("arm7", include_str!("../robots/arm7.urdf"), &[]),

@@ -202,7 +202,12 @@ impl Collider {
         }
         for &(i, j) in &self.self_pairs {
             let (i, j) = (i as usize, j as usize);
-            if intersects(&self.shapes[i].solid, &placed[i], &self.shapes[j].solid, &placed[j]) {
+            if intersects(
+                &self.shapes[i].solid,
+                &placed[i],
+                &self.shapes[j].solid,
+                &placed[j],
+            ) {
                 out.push(Contact::SelfCollision {
                     a: name(&self.shapes[i]),
                     b: name(&self.shapes[j]),
@@ -215,7 +220,8 @@ impl Collider {
 
     /// Forward kinematics and every robot shape placed in the world, into `w`.
     fn place(&self, q: &[f64], w: &mut CollisionWorkspace) {
-        w.frames.resize(self.robot.links().len(), Transform::IDENTITY);
+        w.frames
+            .resize(self.robot.links().len(), Transform::IDENTITY);
         w.placed.resize(self.shapes.len(), Placed::EMPTY);
         self.robot.fk_into(q, &mut w.frames);
         for (s, p) in self.shapes.iter().zip(w.placed.iter_mut()) {
@@ -240,7 +246,12 @@ impl Collider {
         self.self_pairs.iter().any(|&(i, j)| {
             let (i, j) = (i as usize, j as usize);
             placed[i].boxes_overlap(&placed[j])
-                && intersects(&self.shapes[i].solid, &placed[i], &self.shapes[j].solid, &placed[j])
+                && intersects(
+                    &self.shapes[i].solid,
+                    &placed[i],
+                    &self.shapes[j].solid,
+                    &placed[j],
+                )
         })
     }
 }
@@ -270,7 +281,11 @@ fn disabled_bodies(
 }
 
 /// Pairs of shapes on different bodies that are not joined by one joint nor disabled.
-fn self_pairs(robot: &Robot, shapes: &[RobotShape], disabled: &[(usize, usize)]) -> Vec<(u32, u32)> {
+fn self_pairs(
+    robot: &Robot,
+    shapes: &[RobotShape],
+    disabled: &[(usize, usize)],
+) -> Vec<(u32, u32)> {
     let body = |s: &RobotShape| robot.rigid_root(s.link);
     let parent_body = |b: usize| {
         robot.links()[b]
@@ -312,7 +327,7 @@ fn check_obstacle(o: &Obstacle) -> Result<(), CollisionError> {
             radius,
             half_length,
         } => {
-            if !(half_length >= 0.0 && half_length.is_finite()) {
+            if half_length.is_nan() || half_length < 0.0 || half_length.is_infinite() {
                 return Err(bad("its half length must not be negative"));
             }
             vec![radius]

@@ -19,9 +19,11 @@ pub(crate) enum ParryShape {
 impl ParryShape {
     pub(crate) fn new(g: &Geometry) -> ParryShape {
         match *g {
-            Geometry::Box { half_extents: h } => {
-                ParryShape::Cuboid(Cuboid::new(PVec3::new(h[0] as f32, h[1] as f32, h[2] as f32)))
-            }
+            Geometry::Box { half_extents: h } => ParryShape::Cuboid(Cuboid::new(PVec3::new(
+                h[0] as f32,
+                h[1] as f32,
+                h[2] as f32,
+            ))),
             // parry's cylinder lies along y; `parry_pose` turns it onto z.
             Geometry::Cylinder {
                 radius,

@@ -60,7 +60,11 @@ impl Frames {
 
 impl Robot {
     /// Computes the world pose of every link at configuration `q` into `frames`.
-    pub fn forward_kinematics(&self, q: &[f64], frames: &mut Frames) -> Result<(), KinematicsError> {
+    pub fn forward_kinematics(
+        &self,
+        q: &[f64],
+        frames: &mut Frames,
+    ) -> Result<(), KinematicsError> {
         self.check(q, frames)?;
         self.fk_into(q, &mut frames.poses);
         Ok(())

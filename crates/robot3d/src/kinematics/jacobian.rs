@@ -36,7 +36,14 @@ impl PointJacobian {
         link: usize,
         point: Vec3,
     ) -> Result<(), KinematicsError> {
-        robot.point_jacobian(q, frames, link, point, &mut self.position, &mut self.orientation)
+        robot.point_jacobian(
+            q,
+            frames,
+            link,
+            point,
+            &mut self.position,
+            &mut self.orientation,
+        )
     }
 }
 
@@ -89,7 +96,9 @@ impl Robot {
                     put(col, child.transform_vector(joint.axis), [0.0; 3]);
                 }
                 JointKind::Floating => {
-                    let frame = frames.poses[joint.parent].rotation.mul(&joint.origin.rotation);
+                    let frame = frames.poses[joint.parent]
+                        .rotation
+                        .mul(&joint.origin.rotation);
                     for k in 0..3 {
                         put(col + k, frame.column(k), [0.0; 3]);
                     }

@@ -1,12 +1,11 @@
 //! The second pass: urdf-rs's document turned into a [`Robot`]: links and joints resolved by
-//! name, the tree checked (one root, one parent per link, no cycle), links ordered root
-//! first, axes normalised, limits and geometry checked, meshes rejected by name.
+//! name, the tree checked (one root, one parent per link, no cycle), links ordered depth first from
+//! the root, axes normalised, limits and geometry checked, meshes rejected by name.
 
 use super::UrdfError;
 use super::scan::Positions;
 use crate::math::{Transform, norm, scale};
 use crate::robot::{CollisionShape, Geometry, Joint, JointKind, Link, Robot};
-use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 
 /// Builds the robot of `doc` (read from `file`, positions from the scan).
@@ -119,7 +118,8 @@ fn find_root(
     }
 }
 
-/// Links in breadth-first order from the root; a link not reached lies on a cycle.
+/// Links in depth-first preorder from the root (children in document order), so that the
+/// coordinates of one branch (an arm) are contiguous; a link not reached lies on a cycle.
 fn tree_order(
     doc: &urdf_rs::Robot,
     root: usize,
@@ -128,21 +128,24 @@ fn tree_order(
 ) -> Result<Vec<usize>, UrdfError> {
     let index_of = |name: &str| doc.links.iter().position(|l| l.name == name);
     let mut children: Vec<Vec<usize>> = vec![Vec::new(); doc.links.len()];
-    for (child, joint) in parent_of.iter().enumerate() {
-        if let Some(parent) = joint.and_then(|j| index_of(&doc.joints[j].parent.link)) {
-            children[parent].push(child);
+    for (j, joint) in doc.joints.iter().enumerate() {
+        let child = index_of(&joint.child.link);
+        if let (Some(parent), Some(child)) = (index_of(&joint.parent.link), child) {
+            if parent_of[child] == Some(j) {
+                children[parent].push(child);
+            }
         }
     }
     let mut order = Vec::with_capacity(doc.links.len());
-    let mut queue = VecDeque::from([root]);
+    let mut stack = vec![root];
     let mut seen = vec![false; doc.links.len()];
     seen[root] = true;
-    while let Some(l) = queue.pop_front() {
+    while let Some(l) = stack.pop() {
         order.push(l);
-        for &c in &children[l] {
+        for &c in children[l].iter().rev() {
             if !seen[c] {
                 seen[c] = true;
-                queue.push_back(c);
+                stack.push(c);
             }
         }
     }
@@ -220,7 +223,7 @@ fn convert_joint(
     );
     let axis = *joint.axis.xyz;
     let length = norm(axis);
-    if moving_axis && !(length > 1e-12) {
+    if moving_axis && (length.is_nan() || length <= 1e-12) {
         return Err(UrdfError::ZeroAxis {
             file: ctx.file(),
             line,
@@ -307,7 +310,7 @@ fn convert_collisions(link: &urdf_rs::Link, ctx: &Ctx) -> Result<Vec<CollisionSh
                 radius: positive("<sphere radius>", *radius)?,
             },
             urdf_rs::Geometry::Capsule { radius, length } => {
-                if !(*length >= 0.0) {
+                if length.is_nan() || *length < 0.0 {
                     return Err(bad(format!(
                         "<capsule length> must not be negative, got {length}"
                     )));

@@ -1,0 +1,274 @@
+//! Forward kinematics and Jacobians of the shipped robots and of a tree with every joint
+//! kind: known reaches, and analytic position and orientation rows against central finite
+//! differences (constraint-manifold's `check_jacobian`) at random configurations.
+
+use constraint_manifold::{Constraint, check_jacobian};
+use proptest::prelude::*;
+use robot3d::math::{Mat3, cross};
+use robot3d::{Frames, Robot, UnitQuaternions, shipped};
+
+fn robot(name: &str) -> Robot {
+    shipped::load(name).unwrap().unwrap()
+}
+
+/// A tree with every joint kind and two branches, with tilted origins.
+fn every_kind() -> Robot {
+    let text = r#"<robot name="kinds">
+<link name="world"/><link name="body"/><link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+<joint name="float" type="floating"><parent link="world"/><child link="body"/><origin xyz="0.1 0.2 0.3" rpy="0.3 -0.2 0.1"/></joint>
+<joint name="rev" type="revolute"><parent link="body"/><child link="a"/><origin xyz="0 0.2 0.1" rpy="0.5 0 0.2"/>
+  <axis xyz="0.3 0.4 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+<joint name="pris" type="prismatic"><parent link="a"/><child link="b"/><origin xyz="0.3 0 0" rpy="0 0.4 0"/>
+  <axis xyz="1 1 0"/><limit lower="-0.5" upper="0.5" effort="1" velocity="1"/></joint>
+<joint name="fix" type="fixed"><parent link="b"/><child link="c"/><origin xyz="0 0 0.2" rpy="0.1 0.2 0.3"/></joint>
+<joint name="cont" type="continuous"><parent link="body"/><child link="d"/><origin xyz="0 -0.2 0" rpy="0 0 1"/><axis xyz="0 1 0"/></joint>
+</robot>"#;
+    Robot::from_urdf_str(text, "kinds.urdf").unwrap()
+}
+
+/// The world position of a point on a link, as a constraint (3 rows).
+struct PointPosition<'r> {
+    robot: &'r Robot,
+    link: usize,
+    point: [f64; 3],
+}
+
+impl Constraint for PointPosition<'_> {
+    fn ambient_dim(&self) -> usize {
+        self.robot.dof()
+    }
+    fn codim(&self) -> usize {
+        3
+    }
+    fn function(&self, q: &[f64], out: &mut [f64]) {
+        let mut f = Frames::new(self.robot);
+        self.robot.forward_kinematics(q, &mut f).unwrap();
+        out.copy_from_slice(&f.link(self.link).transform_point(self.point));
+    }
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let mut f = Frames::new(self.robot);
+        self.robot.forward_kinematics(q, &mut f).unwrap();
+        let mut rot = vec![0.0; out.len()];
+        self.robot
+            .point_jacobian(q, &f, self.link, self.point, out, &mut rot)
+            .unwrap();
+    }
+}
+
+/// The nine entries of a link's world rotation (rows), whose Jacobian column j is
+/// [w_j]x R with w_j the orientation rows.
+struct LinkRotation<'r> {
+    robot: &'r Robot,
+    link: usize,
+}
+
+impl Constraint for LinkRotation<'_> {
+    fn ambient_dim(&self) -> usize {
+        self.robot.dof()
+    }
+    fn codim(&self) -> usize {
+        9
+    }
+    fn function(&self, q: &[f64], out: &mut [f64]) {
+        let mut f = Frames::new(self.robot);
+        self.robot.forward_kinematics(q, &mut f).unwrap();
+        let r = f.link(self.link).rotation.0;
+        for i in 0..9 {
+            out[i] = r[i / 3][i % 3];
+        }
+    }
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let n = self.robot.dof();
+        let mut f = Frames::new(self.robot);
+        self.robot.forward_kinematics(q, &mut f).unwrap();
+        let mut pos = vec![0.0; 3 * n];
+        let mut rot = vec![0.0; 3 * n];
+        self.robot
+            .point_jacobian(q, &f, self.link, [0.0; 3], &mut pos, &mut rot)
+            .unwrap();
+        let r: Mat3 = f.link(self.link).rotation;
+        for j in 0..n {
+            let w = [rot[j], rot[n + j], rot[2 * n + j]];
+            // d R / d q_j = [w]x R: column c of the derivative is w x (column c of R).
+            for c in 0..3 {
+                let d = cross(w, r.column(c));
+                for row in 0..3 {
+                    out[(row * 3 + c) * n + j] = d[row];
+                }
+            }
+        }
+    }
+}
+
+/// A configuration from unit samples: joints inside their limits (floating positions in
+/// [-1, 1]), quaternions of norm 0.5 to 2 (FK normalises them).
+fn configuration(robot: &Robot, u: &[f64]) -> Vec<f64> {
+    let mut q: Vec<f64> = robot
+        .coordinates()
+        .iter()
+        .zip(u)
+        .map(|(c, &t)| {
+            let (lo, hi) = if c.lower.is_finite() {
+                (c.lower, c.upper)
+            } else {
+                (-1.0, 1.0)
+            };
+            lo + t * (hi - lo)
+        })
+        .collect();
+    for s in robot.floating_starts() {
+        let quat = &mut q[s + 3..s + 7];
+        let n = quat.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-3);
+        let target = 0.5 + 1.5 * u[s];
+        quat.iter_mut().for_each(|v| *v *= target / n);
+    }
+    q
+}
+
+fn check_all_links(robot: &Robot, u: &[f64], point: [f64; 3]) -> Result<(), TestCaseError> {
+    let q = configuration(robot, u);
+    for link in 0..robot.links().len() {
+        let pos = PointPosition { robot, link, point };
+        let report = check_jacobian(&pos, &q).unwrap();
+        prop_assert!(
+            report.within(1e-6),
+            "{} position of {}: {report}",
+            robot.name(),
+            robot.links()[link].name
+        );
+        let rot = LinkRotation { robot, link };
+        let report = check_jacobian(&rot, &q).unwrap();
+        prop_assert!(
+            report.within(1e-6),
+            "{} orientation of {}: {report}",
+            robot.name(),
+            robot.links()[link].name
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+    #[test]
+    fn arm7_jacobians_match_finite_differences(u in proptest::collection::vec(0.0f64..1.0, 7), p in proptest::array::uniform3(-0.2f64..0.2)) {
+        check_all_links(&robot("arm7"), &u, p)?;
+    }
+
+    #[test]
+    fn monkey3d_jacobians_match_finite_differences(u in proptest::collection::vec(0.0f64..1.0, 15), p in proptest::array::uniform3(-0.2f64..0.2)) {
+        check_all_links(&robot("monkey3d"), &u, p)?;
+    }
+
+    #[test]
+    fn every_kind_jacobians_match_finite_differences(u in proptest::collection::vec(0.0f64..1.0, 10), p in proptest::array::uniform3(-0.5f64..0.5)) {
+        check_all_links(&every_kind(), &u, p)?;
+    }
+
+    #[test]
+    fn unit_quaternion_rows_have_exact_jacobians(u in proptest::collection::vec(0.0f64..1.0, 15)) {
+        let monkey = robot("monkey3d");
+        let c = UnitQuaternions::new(&monkey);
+        prop_assert_eq!(c.codim(), 1);
+        let q = configuration(&monkey, &u);
+        prop_assert!(check_jacobian(&c, &q).unwrap().within(1e-8));
+    }
+}
+
+#[test]
+fn dual_arm_jacobian_matches_finite_differences_once() {
+    let dual = robot("dual-arm");
+    let u: Vec<f64> = (0..14).map(|i| (i as f64 * 0.37).fract()).collect();
+    check_all_links(&dual, &u, [0.05, -0.02, 0.1]).unwrap();
+}
+
+#[test]
+fn arm7_zero_configuration_reach_and_layout() {
+    let arm = robot("arm7");
+    assert_eq!(
+        (arm.dof(), arm.links().len(), arm.joints().len()),
+        (7, 13, 12)
+    );
+    let mut f = Frames::new(&arm);
+    arm.forward_kinematics(&[0.0; 7], &mut f).unwrap();
+    let at_in = |f: &Frames, name: &str| f.link(arm.link_index(name).unwrap()).translation;
+    let at = |name: &str| at_in(&f, name);
+    // The Panda's published zero pose: flange at (0.088, 0, 0.926), pointing down.
+    let close = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9);
+    assert!(
+        close(at("flange"), [0.088, 0.0, 0.926]),
+        "{:?}",
+        at("flange")
+    );
+    assert!(
+        close(at("link4"), [0.0825, 0.0, 0.649]),
+        "{:?}",
+        at("link4")
+    );
+    assert!(
+        close(at("tcp"), [0.088, 0.0, 0.926 - 0.1034]),
+        "{:?}",
+        at("tcp")
+    );
+    let down = f.link(arm.link_index("tcp").unwrap()).rotation.column(2);
+    assert!(close(down, [0.0, 0.0, -1.0]), "{down:?}");
+    // Joint 1 turns the whole arm about the vertical.
+    let mut q = [0.0; 7];
+    q[0] = std::f64::consts::FRAC_PI_2;
+    arm.forward_kinematics(&q, &mut f).unwrap();
+    let flange = at_in(&f, "flange");
+    assert!(close(flange, [0.0, 0.088, 0.926]), "{flange:?}");
+    assert_eq!(arm.coordinates()[3].upper, -0.0698);
+}
+
+#[test]
+fn dual_arm_and_monkey_layouts_and_reach() {
+    let dual = robot("dual-arm");
+    assert_eq!((dual.dof(), dual.links().len()), (14, 1 + 2 * 13));
+    let mut f = Frames::new(&dual);
+    dual.forward_kinematics(&[0.0; 14], &mut f).unwrap();
+    let left = f.link(dual.link_index("left_flange").unwrap()).translation;
+    let right = f.link(dual.link_index("right_flange").unwrap()).translation;
+    assert!((left[1] - 0.35).abs() < 1e-9 && (right[1] + 0.35).abs() < 1e-9);
+    assert!((left[2] - 1.526).abs() < 1e-9, "{left:?}");
+
+    let monkey = robot("monkey3d");
+    assert_eq!((monkey.dof(), monkey.floating_starts()), (15, vec![0]));
+    let mut f = Frames::new(&monkey);
+    let mut q = monkey.neutral();
+    q[..3].copy_from_slice(&[1.0, 2.0, 3.0]);
+    monkey.forward_kinematics(&q, &mut f).unwrap();
+    let grip = f.link(monkey.link_index("left_grip").unwrap()).translation;
+    // Shoulder 0.18, upper arm and forearm 0.35 each, grip 0.08 out along +y.
+    assert!(
+        (grip[0] - 1.0).abs() < 1e-9
+            && (grip[1] - (2.0 + 0.96)).abs() < 1e-9
+            && (grip[2] - 3.0).abs() < 1e-9,
+        "{grip:?}"
+    );
+    // A quaternion of norm 2 is the same pose as its unit version.
+    let mut q2 = q.clone();
+    q2[3] = 2.0;
+    let mut f2 = Frames::new(&monkey);
+    monkey.forward_kinematics(&q2, &mut f2).unwrap();
+    assert_eq!(f.poses(), f2.poses());
+}
+
+#[test]
+fn wrong_lengths_are_errors_not_panics() {
+    let arm = robot("arm7");
+    let mut f = Frames::new(&arm);
+    assert!(arm.forward_kinematics(&[0.0; 6], &mut f).is_err());
+    let mut other = Frames::new(&robot("monkey3d"));
+    assert!(arm.forward_kinematics(&[0.0; 7], &mut other).is_err());
+    arm.forward_kinematics(&[0.0; 7], &mut f).unwrap();
+    let (mut a, mut b) = (vec![0.0; 21], vec![0.0; 21]);
+    assert!(
+        arm.point_jacobian(&[0.0; 7], &f, 99, [0.0; 3], &mut a, &mut b)
+            .is_err()
+    );
+    assert!(
+        arm.point_jacobian(&[0.0; 7], &f, 1, [0.0; 3], &mut a[..20], &mut b)
+            .is_err()
+    );
+}
