@@ -1,7 +1,7 @@
 //! Forward kinematics: the world pose of every link for a configuration, written into a
 //! [`Frames`] workspace (no allocation after it is made).
 
-use crate::math::{Mat3, Transform, add, scale};
+use crate::math::{Mat3, Transform, Vec3, add, scale};
 use crate::robot::{JointKind, Robot};
 
 /// The configuration or workspace does not fit the robot.
@@ -91,26 +91,85 @@ impl Robot {
     pub(crate) fn fk_into(&self, q: &[f64], poses: &mut [Transform]) {
         poses[0] = self.base;
         for joint in &self.joints {
-            let at = poses[joint.parent].compose(&joint.origin);
+            let parent = poses[joint.parent];
             let i = joint.first_coordinate;
-            poses[joint.child] = match joint.kind {
-                JointKind::Fixed => at,
+            let local = match joint.kind {
+                JointKind::Fixed => joint.origin,
                 JointKind::Revolute | JointKind::Continuous => {
                     let (s, c) = q[i].sin_cos();
                     Transform {
-                        rotation: at.rotation.mul(&Mat3::from_axis_cos_sin(joint.axis, c, s)),
-                        translation: at.translation,
+                        rotation: rotate_about(&joint.origin.rotation, joint.axis, c, s),
+                        translation: joint.origin.translation,
                     }
                 }
                 JointKind::Prismatic => Transform {
-                    rotation: at.rotation,
-                    translation: add(at.translation, at.transform_vector(scale(joint.axis, q[i]))),
+                    rotation: joint.origin.rotation,
+                    translation: add(
+                        joint.origin.translation,
+                        joint.origin.transform_vector(scale(joint.axis, q[i])),
+                    ),
                 },
-                JointKind::Floating => at.compose(&Transform {
+                JointKind::Floating => joint.origin.compose(&Transform {
                     rotation: Mat3::from_quaternion([q[i + 3], q[i + 4], q[i + 5], q[i + 6]]),
                     translation: [q[i], q[i + 1], q[i + 2]],
                 }),
             };
+            poses[joint.child] = parent.compose(&local);
+        }
+    }
+}
+
+/// r * Rot(axis, angle) for the angle of cosine `c` and sine `s`: two columns mixed for an
+/// axis along +-x, +-y or +-z (the common case in URDF), Rodrigues' formula otherwise.
+#[inline]
+fn rotate_about(r: &Mat3, axis: Vec3, c: f64, s: f64) -> Mat3 {
+    let unit = |k: usize| {
+        let others = (0..3).filter(|&o| o != k).all(|o| axis[o] == 0.0);
+        (others && axis[k].abs() == 1.0).then_some(axis[k])
+    };
+    // (columns a, b) mixed as a' = c a + s b, b' = -s a + c b, for the right-handed
+    // order of the two columns orthogonal to the axis.
+    let (a, b, sign) = if let Some(sign) = unit(2) {
+        (0, 1, sign)
+    } else if let Some(sign) = unit(0) {
+        (1, 2, sign)
+    } else if let Some(sign) = unit(1) {
+        (2, 0, sign)
+    } else {
+        return r.mul(&Mat3::from_axis_cos_sin(axis, c, s));
+    };
+    let s = s * sign;
+    let mut out = *r;
+    for row in &mut out.0 {
+        let (x, y) = (row[a], row[b]);
+        row[a] = c * x + s * y;
+        row[b] = c * y - s * x;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_aligned_rotation_matches_rodrigues() {
+        let r = Mat3::from_rpy([0.3, -1.1, 2.0]);
+        let (s, c) = 0.7f64.sin_cos();
+        for axis in [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, -1.0],
+            [0.6, 0.0, 0.8],
+        ] {
+            let fast = rotate_about(&r, axis, c, s);
+            let slow = r.mul(&Mat3::from_axis_cos_sin(axis, c, s));
+            for (x, y) in fast.0.iter().flatten().zip(slow.0.iter().flatten()) {
+                assert!((x - y).abs() < 1e-14, "{axis:?}");
+            }
         }
     }
 }
