@@ -127,6 +127,8 @@ pub struct Robot {
     /// Per link, the moving joints from the root down to it.
     pub(crate) chains: Vec<Vec<usize>>,
     pub(crate) base: Transform,
+    /// Per joint, the columns its rotation mixes when its axis is a coordinate axis.
+    pub(crate) axis_columns: Vec<Option<(usize, usize, f64)>>,
 }
 
 impl Robot {
@@ -149,7 +151,12 @@ impl Robot {
                 chain
             })
             .collect();
+        let axis_columns = joints
+            .iter()
+            .map(|j| crate::kinematics::axis_columns(j.axis))
+            .collect();
         Robot {
+            axis_columns,
             name,
             links,
             joints,

@@ -90,7 +90,7 @@ impl Robot {
     /// Forward kinematics into `poses` (length: the link count; `q` of length dof).
     pub(crate) fn fk_into(&self, q: &[f64], poses: &mut [Transform]) {
         poses[0] = self.base;
-        for joint in &self.joints {
+        for (joint, &columns) in self.joints.iter().zip(&self.axis_columns) {
             let parent = poses[joint.parent];
             let i = joint.first_coordinate;
             let local = match joint.kind {
@@ -98,7 +98,7 @@ impl Robot {
                 JointKind::Revolute | JointKind::Continuous => {
                     let (s, c) = q[i].sin_cos();
                     Transform {
-                        rotation: rotate_about(&joint.origin.rotation, joint.axis, c, s),
+                        rotation: rotate_about(&joint.origin.rotation, joint.axis, columns, c, s),
                         translation: joint.origin.translation,
                     }
                 }
@@ -119,23 +119,34 @@ impl Robot {
     }
 }
 
-/// r * Rot(axis, angle) for the angle of cosine `c` and sine `s`: two columns mixed for an
-/// axis along +-x, +-y or +-z (the common case in URDF), Rodrigues' formula otherwise.
-#[inline]
-fn rotate_about(r: &Mat3, axis: Vec3, c: f64, s: f64) -> Mat3 {
+/// For an axis along +-z, +-x or +-y, the two columns a rotation about it mixes (in
+/// right-handed order) and the axis' sign; `None` for any other axis.
+pub(crate) fn axis_columns(axis: Vec3) -> Option<(usize, usize, f64)> {
     let unit = |k: usize| {
         let others = (0..3).filter(|&o| o != k).all(|o| axis[o] == 0.0);
         (others && axis[k].abs() == 1.0).then_some(axis[k])
     };
-    // (columns a, b) mixed as a' = c a + s b, b' = -s a + c b, for the right-handed
-    // order of the two columns orthogonal to the axis.
-    let (a, b, sign) = if let Some(sign) = unit(2) {
-        (0, 1, sign)
+    if let Some(sign) = unit(2) {
+        Some((0, 1, sign))
     } else if let Some(sign) = unit(0) {
-        (1, 2, sign)
-    } else if let Some(sign) = unit(1) {
-        (2, 0, sign)
+        Some((1, 2, sign))
     } else {
+        unit(1).map(|sign| (2, 0, sign))
+    }
+}
+
+/// r * Rot(axis, angle) for the angle of cosine `c` and sine `s`: two columns mixed
+/// (a' = c a + s b, b' = c b - s a) when `columns` (from [`axis_columns`]) says the axis
+/// is a coordinate axis, the common case in URDF; Rodrigues' formula otherwise.
+#[inline]
+fn rotate_about(
+    r: &Mat3,
+    axis: Vec3,
+    columns: Option<(usize, usize, f64)>,
+    c: f64,
+    s: f64,
+) -> Mat3 {
+    let Some((a, b, sign)) = columns else {
         return r.mul(&Mat3::from_axis_cos_sin(axis, c, s));
     };
     let s = s * sign;
@@ -165,7 +176,7 @@ mod tests {
             [0.0, 0.0, -1.0],
             [0.6, 0.0, 0.8],
         ] {
-            let fast = rotate_about(&r, axis, c, s);
+            let fast = rotate_about(&r, axis, axis_columns(axis), c, s);
             let slow = r.mul(&Mat3::from_axis_cos_sin(axis, c, s));
             for (x, y) in fast.0.iter().flatten().zip(slow.0.iter().flatten()) {
                 assert!((x - y).abs() < 1e-14, "{axis:?}");

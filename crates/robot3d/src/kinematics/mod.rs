@@ -6,6 +6,7 @@ mod fk;
 mod jacobian;
 mod quaternion;
 
+pub(crate) use fk::axis_columns;
 pub use fk::{Frames, KinematicsError};
 pub use jacobian::PointJacobian;
 pub use quaternion::UnitQuaternions;
