@@ -26,6 +26,12 @@ fn every_kind() -> Robot {
     Robot::from_urdf_str(text, "kinds.urdf").unwrap()
 }
 
+fn fk(robot: &Robot, q: &[f64]) -> Frames {
+    let mut f = Frames::new(robot);
+    robot.forward_kinematics(q, &mut f).unwrap();
+    f
+}
+
 /// The world position of a point on a link, as a constraint (3 rows).
 struct PointPosition<'r> {
     robot: &'r Robot,
@@ -41,13 +47,11 @@ impl Constraint for PointPosition<'_> {
         3
     }
     fn function(&self, q: &[f64], out: &mut [f64]) {
-        let mut f = Frames::new(self.robot);
-        self.robot.forward_kinematics(q, &mut f).unwrap();
+        let f = fk(self.robot, q);
         out.copy_from_slice(&f.link(self.link).transform_point(self.point));
     }
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        let mut f = Frames::new(self.robot);
-        self.robot.forward_kinematics(q, &mut f).unwrap();
+        let f = fk(self.robot, q);
         let mut rot = vec![0.0; out.len()];
         self.robot
             .point_jacobian(q, &f, self.link, self.point, out, &mut rot)
@@ -70,8 +74,7 @@ impl Constraint for LinkRotation<'_> {
         9
     }
     fn function(&self, q: &[f64], out: &mut [f64]) {
-        let mut f = Frames::new(self.robot);
-        self.robot.forward_kinematics(q, &mut f).unwrap();
+        let f = fk(self.robot, q);
         let r = f.link(self.link).rotation.0;
         for i in 0..9 {
             out[i] = r[i / 3][i % 3];
@@ -79,8 +82,7 @@ impl Constraint for LinkRotation<'_> {
     }
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
         let n = self.robot.dof();
-        let mut f = Frames::new(self.robot);
-        self.robot.forward_kinematics(q, &mut f).unwrap();
+        let f = fk(self.robot, q);
         let mut pos = vec![0.0; 3 * n];
         let mut rot = vec![0.0; 3 * n];
         self.robot
@@ -271,4 +273,53 @@ fn wrong_lengths_are_errors_not_panics() {
         arm.point_jacobian(&[0.0; 7], &f, 1, [0.0; 3], &mut a[..20], &mut b)
             .is_err()
     );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+    /// The point-on-segment family: rows and co-parameter against finite differences, with
+    /// and without the perpendicular-axis row.
+    #[test]
+    fn point_on_segment_jacobians_match_finite_differences(u in proptest::collection::vec(0.0f64..1.0, 7), ends in proptest::array::uniform6(-1.0f64..1.0), perpendicular: bool) {
+        use robot3d::families::PointOnSegment;
+        let arm = robot("arm7");
+        let q = configuration(&arm, &u);
+        let tcp = arm.link_index("tcp").unwrap();
+        let a = [ends[0], ends[1], ends[2]];
+        let b = [ends[3] + 2.0, ends[4], ends[5]];
+        let axis = perpendicular.then_some([0.0, 1.0, 0.0]);
+        let family = PointOnSegment::new(&arm, tcp, [0.0, 0.0, 0.01], (a, b), axis).unwrap();
+        prop_assert_eq!(family.codim(), 2 + usize::from(perpendicular));
+        let report = check_jacobian(&family, &q).unwrap();
+        prop_assert!(report.within(1e-6), "{}", report);
+        struct Theta<'f, 'r>(&'f PointOnSegment<'r>, usize);
+        impl Constraint for Theta<'_, '_> {
+            fn ambient_dim(&self) -> usize { self.1 }
+            fn codim(&self) -> usize { 1 }
+            fn function(&self, q: &[f64], out: &mut [f64]) { out[0] = self.0.coparameter(q); }
+            fn jacobian(&self, q: &[f64], out: &mut [f64]) { self.0.coparameter_jacobian(q, out); }
+        }
+        let report = check_jacobian(&Theta(&family, 7), &q).unwrap();
+        prop_assert!(report.within(1e-6), "{}", report);
+    }
+}
+
+#[test]
+fn point_on_segment_is_zero_on_the_segment() {
+    use robot3d::families::PointOnSegment;
+    let arm = robot("arm7");
+    let tcp = arm.link_index("tcp").unwrap();
+    let mut f = Frames::new(&arm);
+    let q = [0.3, -0.5, 0.2, -2.0, 0.1, 1.6, 0.7];
+    arm.forward_kinematics(&q, &mut f).unwrap();
+    let p = f.link(tcp).translation;
+    let a = [p[0] - 0.25, p[1] - 0.1, p[2]];
+    let b = [p[0] + 0.75, p[1] + 0.3, p[2]];
+    let family = PointOnSegment::new(&arm, tcp, [0.0; 3], (a, b), None).unwrap();
+    let mut out = [1.0; 2];
+    family.function(&q, &mut out);
+    assert!(out.iter().all(|v| v.abs() < 1e-12), "{out:?}");
+    assert!((family.coparameter(&q) - 0.25).abs() < 1e-12);
+    assert!(PointOnSegment::new(&arm, tcp, [0.0; 3], (a, a), None).is_err());
+    assert!(PointOnSegment::new(&arm, 99, [0.0; 3], (a, b), None).is_err());
 }

@@ -1,0 +1,155 @@
+//! A point of a link on a segment (grasp a bar or a handle): two rows keep the point on the
+//! segment's line, an optional third keeps a link axis perpendicular to the segment, and the
+//! co-parameter is the point's position along the segment in [0, 1].
+
+use super::with_kinematics;
+use crate::math::{Vec3, cross, dot, norm, scale, sub};
+use crate::robot::Robot;
+use constraint_manifold::Constraint;
+
+/// Why a family could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FamilyError {
+    /// The link index is out of range.
+    #[error("link {0} does not exist")]
+    NoLink(usize),
+    /// The segment has zero length, or a vector is zero or not finite.
+    #[error("{0}")]
+    Degenerate(&'static str),
+}
+
+/// F(q) = [n1 . (p(q) - a), n2 . (p(q) - a), (optionally) (R(q) g) . u], with p the link
+/// point in the world, u the unit segment direction and n1, n2 unit normals of it; the
+/// co-parameter is theta(q) = (p(q) - a) . u / |b - a|.
+#[derive(Debug, Clone)]
+pub struct PointOnSegment<'r> {
+    robot: &'r Robot,
+    link: usize,
+    point: Vec3,
+    a: Vec3,
+    length: f64,
+    u: Vec3,
+    normals: [Vec3; 2],
+    /// A unit axis in the link frame kept perpendicular to the segment.
+    perpendicular: Option<Vec3>,
+}
+
+impl<'r> PointOnSegment<'r> {
+    /// `point` (in the frame of `link`) on the segment from `a` to `b`; with
+    /// `perpendicular`, that link-frame axis stays perpendicular to the segment.
+    pub fn new(
+        robot: &'r Robot,
+        link: usize,
+        point: Vec3,
+        (a, b): (Vec3, Vec3),
+        perpendicular: Option<Vec3>,
+    ) -> Result<Self, FamilyError> {
+        if link >= robot.links().len() {
+            return Err(FamilyError::NoLink(link));
+        }
+        let d = sub(b, a);
+        let length = norm(d);
+        let finite = length.is_finite() && a.iter().chain(&point).all(|v| v.is_finite());
+        if !(length > 1e-12 && finite) {
+            return Err(FamilyError::Degenerate(
+                "the segment must have a positive, finite length",
+            ));
+        }
+        let u = scale(d, 1.0 / length);
+        // A normal from the coordinate axis least aligned with u, then the third by cross.
+        let k = (0..3)
+            .min_by(|&i, &j| u[i].abs().total_cmp(&u[j].abs()))
+            .unwrap_or(0);
+        let mut e = [0.0; 3];
+        e[k] = 1.0;
+        let n1 = cross(u, e);
+        let n1 = scale(n1, 1.0 / norm(n1));
+        let n2 = cross(u, n1);
+        let perpendicular = match perpendicular {
+            None => None,
+            Some(g) if norm(g) > 1e-12 && g.iter().all(|v| v.is_finite()) => {
+                Some(scale(g, 1.0 / norm(g)))
+            }
+            Some(_) => {
+                return Err(FamilyError::Degenerate(
+                    "the perpendicular axis must be nonzero",
+                ));
+            }
+        };
+        Ok(PointOnSegment {
+            robot,
+            link,
+            point,
+            a,
+            length,
+            u,
+            normals: [n1, n2],
+            perpendicular,
+        })
+    }
+
+    /// The co-parameter dimension (1).
+    pub fn coparameter_dim(&self) -> usize {
+        1
+    }
+
+    /// theta(q): the point's position along the segment, 0 at a and 1 at b (outside [0, 1]
+    /// when the point is beyond an end).
+    pub fn coparameter(&self, q: &[f64]) -> f64 {
+        with_kinematics(self.robot, q, self.link, self.point, false, |f, _, _| {
+            let p = f.link(self.link).transform_point(self.point);
+            dot(sub(p, self.a), self.u) / self.length
+        })
+    }
+
+    /// d theta / d q into `out` (length dof).
+    pub fn coparameter_jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let n = self.robot.dof();
+        with_kinematics(self.robot, q, self.link, self.point, true, |_, jp, _| {
+            for (j, o) in out.iter_mut().enumerate().take(n) {
+                let col = [jp[j], jp[n + j], jp[2 * n + j]];
+                *o = dot(col, self.u) / self.length;
+            }
+        })
+    }
+}
+
+impl Constraint for PointOnSegment<'_> {
+    fn ambient_dim(&self) -> usize {
+        self.robot.dof()
+    }
+
+    fn codim(&self) -> usize {
+        2 + usize::from(self.perpendicular.is_some())
+    }
+
+    fn function(&self, q: &[f64], out: &mut [f64]) {
+        with_kinematics(self.robot, q, self.link, self.point, false, |f, _, _| {
+            let frame = f.link(self.link);
+            let r = sub(frame.transform_point(self.point), self.a);
+            out[0] = dot(self.normals[0], r);
+            out[1] = dot(self.normals[1], r);
+            if let Some(g) = self.perpendicular {
+                out[2] = dot(frame.transform_vector(g), self.u);
+            }
+        })
+    }
+
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let n = self.robot.dof();
+        with_kinematics(self.robot, q, self.link, self.point, true, |f, jp, jr| {
+            // d (R g) . u / d q_j = (w_j x R g) . u = w_j . (R g x u).
+            let lever = self
+                .perpendicular
+                .map(|g| cross(f.link(self.link).transform_vector(g), self.u));
+            for j in 0..n {
+                let col = [jp[j], jp[n + j], jp[2 * n + j]];
+                out[j] = dot(self.normals[0], col);
+                out[n + j] = dot(self.normals[1], col);
+                if let Some(l) = lever {
+                    out[2 * n + j] = dot([jr[j], jr[n + j], jr[2 * n + j]], l);
+                }
+            }
+        })
+    }
+}
