@@ -110,7 +110,7 @@ impl Bounds {
     /// Writes a uniform sample of the box into `out` (length n).
     pub fn sample_uniform<R: Rng + ?Sized>(&self, rng: &mut R, out: &mut [f64]) {
         for ((o, l), u) in out.iter_mut().zip(&self.lower).zip(&self.upper) {
-            *o = if l < u { rng.random_range(*l..=*u) } else { *l };
+            *o = sample_interval(rng, *l, *u);
         }
     }
 
@@ -127,7 +127,7 @@ impl Bounds {
             let l = (center[i] - radius).max(self.lower[i]);
             let u = (center[i] + radius).min(self.upper[i]);
             *o = if l < u {
-                rng.random_range(l..=u)
+                sample_interval(rng, l, u)
             } else {
                 center[i].clamp(self.lower[i], self.upper[i])
             };
@@ -135,10 +135,34 @@ impl Bounds {
     }
 }
 
+/// A uniform draw from [`l`, `u`]; `l` itself when the interval is a point or empty (or
+/// NaN).
+///
+/// For every interval whose width fits an `f64` this is exactly
+/// `rng.random_range(l..=u)` (same bits, same RNG use). An interval too wide for that
+/// (e.g. `[-1e308, 1e308]`, where `u - l` overflows) is drawn as the blend
+/// `l (1 - t) + u t` of one `t` in [0, 1) instead of panicking, and an infinite end gives
+/// the point of the interval nearest 0: every input returns a number in the interval.
+pub fn sample_interval<R: Rng + ?Sized>(rng: &mut R, l: f64, u: f64) -> f64 {
+    if l.partial_cmp(&u) != Some(std::cmp::Ordering::Less) {
+        return l;
+    }
+    // rand's inclusive float range scales by (u - l) / (1 - eps) and refuses an infinite scale.
+    let scale = (u - l) / (1.0 - f64::EPSILON);
+    if scale.is_finite() {
+        return rng.random_range(l..=u);
+    }
+    if !(l.is_finite() && u.is_finite()) {
+        return 0.0f64.clamp(l, u);
+    }
+    let t: f64 = rng.random();
+    (l * (1.0 - t) + u * t).clamp(l, u)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::SeedableRng;
+    use rand::{Rng, SeedableRng};
 
     #[test]
     fn rejects_bad_boxes() {
@@ -161,6 +185,34 @@ mod tests {
             assert!((q[0] - 0.9).abs() <= 0.5);
         }
         assert!(!b.contains(&[0.0, 0.0]));
+    }
+
+    #[test]
+    fn huge_joint_limits_do_not_panic() {
+        // u - l overflows to infinity: rand's uniform range would panic on it.
+        let b = Bounds::new(vec![-1e308, 0.0], vec![1e308, f64::MAX]).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let mut q = [0.0; 2];
+        for _ in 0..100 {
+            b.sample_uniform(&mut rng, &mut q);
+            assert!(b.contains(&q), "{q:?}");
+            b.sample_near(&mut rng, &[0.0, 1.0], f64::MAX, &mut q);
+            assert!(b.contains(&q), "{q:?}");
+        }
+        let x = sample_interval(&mut rng, f64::NEG_INFINITY, f64::INFINITY);
+        assert_eq!(x, 0.0);
+        assert_eq!(sample_interval(&mut rng, 2.0, f64::INFINITY), 2.0);
+        assert!(sample_interval(&mut rng, f64::NAN, 1.0).is_nan());
+    }
+
+    #[test]
+    fn ordinary_intervals_draw_what_rand_draws() {
+        let mut a = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut b = a.clone();
+        for (l, u) in [(-1.0, 1.0), (0.0, 1e-9), (-3.5, 1e300), (5.0, 5.0)] {
+            let want = if l < u { b.random_range(l..=u) } else { l };
+            assert_eq!(sample_interval(&mut a, l, u).to_bits(), want.to_bits());
+        }
     }
 
     #[test]

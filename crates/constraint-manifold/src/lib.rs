@@ -19,7 +19,7 @@ mod projection;
 mod sampling;
 mod tangent;
 
-pub use bounds::{Bounds, BoundsError};
+pub use bounds::{Bounds, BoundsError, sample_interval};
 pub use constraint::{Constraint, finite_difference_jacobian, norm};
 pub use intersection::{Intersection, StackError, Stacked};
 pub use jacobian_check::{JacobianReport, check_jacobian};

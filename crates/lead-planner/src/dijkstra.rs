@@ -88,6 +88,10 @@ impl LeadStrategy for Dijkstra {
     fn weights(&self) -> Option<&TransitionWeights> {
         Some(self.inner.weights())
     }
+
+    fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
+        self.inner.set_deadline(deadline);
+    }
 }
 
 #[cfg(test)]

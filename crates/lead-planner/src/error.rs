@@ -37,6 +37,10 @@ pub enum LeadError {
         /// The layout of the weights given.
         got: CellLayout,
     },
+    /// The lead search was stopped by the deadline given with
+    /// [`LeadStrategy::set_deadline`](crate::LeadStrategy::set_deadline).
+    #[error("the lead search ran past its deadline")]
+    TimedOut,
     /// Weights were handed to a strategy that learns none (Uniform).
     #[error("the {0} strategy learns no weights, so it cannot start from given ones")]
     NoWeightsToLoad(crate::StrategyKind),

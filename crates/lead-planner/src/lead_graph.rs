@@ -1,56 +1,68 @@
 //! The lead graph: one vertex per (family, cell) of a weight layout, one edge
 //! per (family edge, source cell, destination cell), built once per graph
-//! shape. Its edges are added in the order of
-//! [`TransitionWeights::values`], so edge `i` costs `values()[i]`: weight
-//! updates never touch this structure.
+//! shape. Edge `i` is entry `i` of [`TransitionWeights::values`] (edge after
+//! edge, row-major), so weight updates never touch this structure.
+//!
+//! The edges are not stored: the out-edges of vertex (A, a) are, for every
+//! table A -> B, the row `a` of that table, i.e. the consecutive vertices
+//! (B, 0..cols) at the consecutive costs `offset + a * cols ..`. So the graph
+//! takes memory and build time in the number of vertices and tables, not in
+//! the number of weight entries (a table of a million entries costs nothing
+//! here).
 
-use petgraph::graph::{DiGraph, NodeIndex};
 use transition_graph::{CellIndex, FamilyId, TransitionWeights};
+
+/// One table seen from its source family: where its destination family's
+/// vertices start, its width and where its entries start.
+#[derive(Debug, Clone, Copy)]
+struct OutTable {
+    to_first: u32,
+    cols: u32,
+    offset: usize,
+}
 
 /// The (family, cell) graph that Dijkstra searches.
 #[derive(Debug, Clone)]
 pub(crate) struct LeadGraph {
-    graph: DiGraph<(FamilyId, CellIndex), (), u32>,
     /// `first_vertex[f]` is the vertex of (f, cell 0); one extra entry at the end.
     first_vertex: Vec<u32>,
+    /// The tables leaving each family, in edge order.
+    out: Vec<Vec<OutTable>>,
+}
+
+/// One edge of the lead graph: its destination vertex and its index in the weights.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct LeadEdge {
+    pub(crate) target: u32,
+    pub(crate) index: usize,
 }
 
 impl LeadGraph {
-    /// Builds the lead graph for the grids and tables of `weights`.
+    /// Builds the lead graph for the grids and tables of `weights` (whose sizes
+    /// `TransitionWeights` has bounded: vertex numbers fit a `u32`).
     pub(crate) fn new(weights: &TransitionWeights) -> Self {
         let grids = weights.grids();
-        let vertices: usize = grids.iter().map(|g| g.cell_count() as usize).sum();
-        let mut graph = DiGraph::with_capacity(vertices, weights.values().len());
         let mut first_vertex = Vec::with_capacity(grids.len() + 1);
-        for (f, grid) in grids.iter().enumerate() {
-            first_vertex.push(graph.node_count() as u32);
-            for c in 0..grid.cell_count() {
-                graph.add_node((FamilyId(f as u32), CellIndex(c)));
-            }
+        let mut next = 0u32;
+        for grid in grids {
+            first_vertex.push(next);
+            next += grid.cell_count();
         }
-        first_vertex.push(graph.node_count() as u32);
+        first_vertex.push(next);
+        let mut out = vec![Vec::new(); grids.len()];
         for t in weights.tables() {
-            let (a, b) = (first_vertex[t.from.index()], first_vertex[t.to.index()]);
-            for ca in 0..t.rows {
-                for cb in 0..t.cols {
-                    let e = graph.add_edge(
-                        NodeIndex::new((a + ca) as usize),
-                        NodeIndex::new((b + cb) as usize),
-                        (),
-                    );
-                    debug_assert_eq!(e.index(), t.index(CellIndex(ca), CellIndex(cb)));
-                }
-            }
+            out[t.from.index()].push(OutTable {
+                to_first: first_vertex[t.to.index()],
+                cols: t.cols,
+                offset: t.offset,
+            });
         }
-        Self {
-            graph,
-            first_vertex,
-        }
+        Self { first_vertex, out }
     }
 
-    /// The petgraph graph.
-    pub(crate) fn graph(&self) -> &DiGraph<(FamilyId, CellIndex), (), u32> {
-        &self.graph
+    /// Number of vertices.
+    pub(crate) fn vertex_count(&self) -> usize {
+        self.first_vertex.last().copied().unwrap_or(0) as usize
     }
 
     /// The vertex of (family, cell); the caller has checked both.
@@ -58,13 +70,42 @@ impl LeadGraph {
         self.first_vertex[family.index()] + cell.0
     }
 
-    /// The (family, cell) of a vertex.
+    /// The (family, cell) of a vertex (< [`vertex_count`](Self::vertex_count)).
     pub(crate) fn label(&self, vertex: u32) -> (FamilyId, CellIndex) {
-        self.graph[NodeIndex::new(vertex as usize)]
+        // The last family whose first vertex is at or before `vertex` (families of
+        // zero cells do not exist: every grid has at least one).
+        let f = self.first_vertex.partition_point(|&s| s <= vertex) - 1;
+        (FamilyId(f as u32), CellIndex(vertex - self.first_vertex[f]))
     }
 
     /// The vertices of a family, as a half-open range.
     pub(crate) fn family_vertices(&self, family: FamilyId) -> std::ops::Range<u32> {
         self.first_vertex[family.index()]..self.first_vertex[family.index() + 1]
+    }
+
+    /// The out-edges of `vertex`: table by table in edge order, destination cells in
+    /// increasing order.
+    pub(crate) fn out_edges(&self, vertex: u32) -> impl Iterator<Item = LeadEdge> + '_ {
+        let (family, cell) = self.label(vertex);
+        self.out[family.index()].iter().flat_map(move |t| {
+            let row = t.offset + cell.index() * t.cols as usize;
+            (0..t.cols).map(move |cb| LeadEdge {
+                target: t.to_first + cb,
+                index: row + cb as usize,
+            })
+        })
+    }
+
+    /// Number of edges (the number of weight entries).
+    #[cfg(test)]
+    pub(crate) fn edge_count(&self) -> usize {
+        self.out
+            .iter()
+            .enumerate()
+            .map(|(f, tables)| {
+                let rows = (self.first_vertex[f + 1] - self.first_vertex[f]) as usize;
+                tables.iter().map(|t| rows * t.cols as usize).sum::<usize>()
+            })
+            .sum()
     }
 }

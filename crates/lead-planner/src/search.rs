@@ -10,14 +10,23 @@
 //! rather than always the lowest-indexed one (which would aim every untouched
 //! lead at cell 0), and the result still depends only on the graph, the costs
 //! and the RNG state.
+//!
+//! The search asks a caller-given `should_stop` every [`STOP_CHECK_INTERVAL`]
+//! settled vertices (and as often while relaxing the edges of one vertex), so a
+//! deadline ends a search over millions of cells at once; a check that never
+//! fires changes nothing, so results stay bit-identical.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use petgraph::graph::NodeIndex;
-use petgraph::visit::EdgeRef;
-
 use crate::lead_graph::LeadGraph;
+
+/// How many vertices are settled (or edges relaxed) between two `should_stop` calls.
+pub(crate) const STOP_CHECK_INTERVAL: u32 = 4096;
+
+/// The search was ended by its `should_stop` check.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Stopped;
 
 /// A cheapest path: its vertices after the source, and its cost.
 #[derive(Debug, Clone, PartialEq)]
@@ -67,16 +76,29 @@ const NONE: u32 = u32::MAX;
 /// `costs[e]` is the cost of lead-graph edge `e`; all costs are finite and positive.
 /// `rank[v]` breaks ties between equally cheap vertices (lower first); vertices
 /// beyond its end rank as `u32::MAX`.
+/// `should_stop` is called every [`STOP_CHECK_INTERVAL`] steps of work; when it
+/// returns true the search ends with [`Stopped`].
 pub(crate) fn cheapest_path(
     lead_graph: &LeadGraph,
     costs: &[f64],
     source: u32,
     is_target: impl Fn(u32) -> bool,
     rank: &[u32],
-) -> Option<Path> {
+    mut should_stop: impl FnMut() -> bool,
+) -> Result<Option<Path>, Stopped> {
     let rank_of = |v: usize| rank.get(v).copied().unwrap_or(u32::MAX);
-    let graph = lead_graph.graph();
-    let n = graph.node_count();
+    let n = lead_graph.vertex_count();
+    let mut work = 0u32;
+    let mut tick = || {
+        work += 1;
+        if work >= STOP_CHECK_INTERVAL {
+            work = 0;
+            if should_stop() {
+                return Err(Stopped);
+            }
+        }
+        Ok(())
+    };
     let again = n; // the virtual "source reached again" vertex
     let source_is_target = is_target(source);
     let mut dist = vec![f64::INFINITY; n + 1];
@@ -103,6 +125,7 @@ pub(crate) fn cheapest_path(
         if settled[v] {
             continue;
         }
+        tick()?;
         settled[v] = true;
         if v == again || (vertex != source && is_target(vertex)) {
             let mut vertices = Vec::with_capacity(hops as usize);
@@ -113,17 +136,18 @@ pub(crate) fn cheapest_path(
                 at = pred[at as usize];
             }
             vertices.reverse();
-            return Some(Path { vertices, cost });
+            return Ok(Some(Path { vertices, cost }));
         }
-        for edge in graph.edges(NodeIndex::new(v)) {
-            let mut w = edge.target().index();
+        for edge in lead_graph.out_edges(vertex) {
+            tick()?;
+            let mut w = edge.target as usize;
             if w == source as usize && source_is_target {
                 w = again;
             }
             if settled[w] {
                 continue;
             }
-            let (c, s) = (cost + costs[edge.id().index()], hops + 1);
+            let (c, s) = (cost + costs[edge.index], hops + 1);
             if c < dist[w] || (c == dist[w] && s < steps[w]) {
                 dist[w] = c;
                 steps[w] = s;
@@ -137,7 +161,7 @@ pub(crate) fn cheapest_path(
             }
         }
     }
-    None
+    Ok(None)
 }
 
 #[cfg(test)]
@@ -164,7 +188,7 @@ mod tests {
     }
 
     fn path(lg: &LeadGraph, costs: &[f64], to: u32) -> Option<Path> {
-        cheapest_path(lg, costs, 0, |v| v == to, &[])
+        cheapest_path(lg, costs, 0, |v| v == to, &[], || false).unwrap()
     }
 
     #[test]
@@ -198,8 +222,15 @@ mod tests {
         let (_, w) = diamond();
         let lg = LeadGraph::new(&w);
         let costs = w.values();
-        assert!(cheapest_path(&lg, costs, 3, |v| v == 0, &[]).is_none());
-        assert!(cheapest_path(&lg, costs, 0, |v| v == 0, &[]).is_none());
+        let never = || false;
+        assert_eq!(
+            cheapest_path(&lg, costs, 3, |v| v == 0, &[], never),
+            Ok(None)
+        );
+        assert_eq!(
+            cheapest_path(&lg, costs, 0, |v| v == 0, &[], never),
+            Ok(None)
+        );
     }
 
     #[test]
@@ -211,15 +242,69 @@ mod tests {
         g.add_edge(b, a).unwrap();
         let w = TransitionWeights::new(&g, WeightConfig::default()).unwrap();
         let lg = LeadGraph::new(&w);
-        assert_eq!(lg.graph().node_count(), 7);
-        assert_eq!(lg.graph().edge_count(), w.values().len());
+        assert_eq!(lg.vertex_count(), 7);
+        assert_eq!(lg.edge_count(), w.values().len());
         assert_eq!(lg.vertex(b, CellIndex(2)), 5);
         assert_eq!(lg.label(5), (b, CellIndex(2)));
         assert_eq!(lg.family_vertices(b), 3..7);
         let info = w.table_info(EdgeId(1)).unwrap();
-        let e = petgraph::graph::EdgeIndex::new(info.index(CellIndex(3), CellIndex(1)));
-        let (s, t) = lg.graph().edge_endpoints(e).unwrap();
-        assert_eq!((s.index(), t.index()), (6, 1));
+        // Edge (B, cell 3) -> (A, cell 1) is weight entry info.index(3, 1).
+        let e = lg
+            .out_edges(6)
+            .find(|e| e.index == info.index(CellIndex(3), CellIndex(1)))
+            .unwrap();
+        assert_eq!(e.target, 1);
+        // Every weight entry is exactly one edge.
+        let mut seen: Vec<usize> = (0..7)
+            .flat_map(|v| lg.out_edges(v))
+            .map(|e| e.index)
+            .collect();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..w.values().len()).collect::<Vec<_>>());
         assert_eq!(lg.label(1), (FamilyId(0), CellIndex(1)));
+    }
+
+    #[test]
+    fn lead_search_honours_time_limit() {
+        // A -> B with a million cells in B: a search for one cell of B relaxes a million
+        // edges. A `should_stop` that fires ends it within one check interval of work.
+        let mut g = TransitionGraph::new();
+        let a = g.add_family_with_cells("A", 1, 4).unwrap();
+        let b = g.add_family_with_cells("B", 2, 1000).unwrap();
+        g.add_edge(a, b).unwrap();
+        let w = TransitionWeights::new(&g, WeightConfig::default()).unwrap();
+        let lg = LeadGraph::new(&w);
+        let target = lg.vertex(b, CellIndex(999_999));
+        let mut calls = 0u32;
+        let stopped = cheapest_path(
+            &lg,
+            w.values(),
+            0,
+            |v| v == target,
+            &[],
+            || {
+                calls += 1;
+                true
+            },
+        );
+        assert_eq!(stopped, Err(Stopped));
+        assert_eq!(calls, 1, "the first check stops it");
+        // Without a stop the same search finds the cell, asking about once per interval.
+        let mut calls = 0u32;
+        let found = cheapest_path(
+            &lg,
+            w.values(),
+            0,
+            |v| v == target,
+            &[],
+            || {
+                calls += 1;
+                false
+            },
+        )
+        .unwrap()
+        .unwrap();
+        assert_eq!(found.vertices, vec![target]);
+        assert!(calls >= 1_000_000 / STOP_CHECK_INTERVAL, "{calls} checks");
     }
 }

@@ -3,6 +3,7 @@
 
 use std::fmt;
 use std::str::FromStr;
+use std::time::Instant;
 
 use rand::RngCore;
 use serde::{Deserialize, Serialize};
@@ -62,6 +63,14 @@ pub trait LeadStrategy: fmt::Debug + Send {
 
     /// The learnt weights, for saving and plotting (`None` for Uniform).
     fn weights(&self) -> Option<&TransitionWeights>;
+
+    /// Makes every later [`lead`](Self::lead) search end with [`LeadError::TimedOut`]
+    /// once `deadline` has passed (`None`: no deadline). A search the deadline does not
+    /// stop returns exactly what it would without one. Strategies without a long search
+    /// (Uniform) ignore it.
+    fn set_deadline(&mut self, deadline: Option<Instant>) {
+        let _ = deadline;
+    }
 }
 
 /// The three strategies of the paper's experiments.

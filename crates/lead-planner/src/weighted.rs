@@ -6,6 +6,7 @@ use transition_graph::{
 };
 
 use rand::RngCore;
+use std::time::Instant;
 
 use crate::lead_graph::LeadGraph;
 use crate::search::cheapest_path;
@@ -25,6 +26,7 @@ pub(crate) enum Goal {
 pub(crate) struct WeightedLeads {
     weights: TransitionWeights,
     lead_graph: LeadGraph,
+    deadline: Option<Instant>,
 }
 
 impl WeightedLeads {
@@ -61,7 +63,13 @@ impl WeightedLeads {
         Ok(Self {
             weights,
             lead_graph,
+            deadline: None,
         })
+    }
+
+    /// Lead searches end with [`LeadError::TimedOut`] once `deadline` has passed.
+    pub(crate) fn set_deadline(&mut self, deadline: Option<Instant>) {
+        self.deadline = deadline;
     }
 
     pub(crate) fn weights(&self) -> &TransitionWeights {
@@ -101,11 +109,18 @@ impl WeightedLeads {
         // No early exit when the source is itself a destination vertex: modes of one
         // family never connect directly, so the lead is then the cheapest cycle that
         // leaves the family and comes back (`cheapest_path` never returns the source).
-        let rank: Vec<u32> = (0..lg.graph().node_count())
-            .map(|_| rng.next_u32())
-            .collect();
-        let path = cheapest_path(lg, self.weights.values(), source, is_target, &rank)
-            .ok_or(LeadError::NoLead { from, to })?;
+        let rank: Vec<u32> = (0..lg.vertex_count()).map(|_| rng.next_u32()).collect();
+        let past_deadline = || self.deadline.is_some_and(|d| Instant::now() >= d);
+        let path = cheapest_path(
+            lg,
+            self.weights.values(),
+            source,
+            is_target,
+            &rank,
+            past_deadline,
+        )
+        .map_err(|_| LeadError::TimedOut)?
+        .ok_or(LeadError::NoLead { from, to })?;
         let steps = path
             .vertices
             .iter()

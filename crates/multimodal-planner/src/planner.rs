@@ -15,7 +15,7 @@ use crate::transition::{
 };
 use crate::tree::{NodeEnd, SearchTree};
 use crate::validate::{ValidatorConfig, validate};
-use constraint_manifold::{Constraint, ProjectionConfig, Projector};
+use constraint_manifold::{Constraint, ProjectionConfig, Projector, sample_interval};
 use lead_planner::{
     Lead, LeadError, LeadStep, LeadStrategy, StrategyKind, Target, build_strategy,
     strategy_with_weights,
@@ -167,7 +167,11 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
         leaves: &mut LeafPlanners,
     ) -> PlanReport {
         let mut run = Run::new(self, seed, leaves);
+        // The time limit reaches into the lead search too (over millions of cells it
+        // would otherwise run on); a kept strategy must not carry it to the next query.
+        strategy.set_deadline(run.deadline);
         let outcome = run.search(strategy);
+        strategy.set_deadline(None);
         let mut stats = run.finish_stats();
         let outcome = match outcome {
             Ok(path) => self.self_validated(path),
@@ -347,13 +351,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
                 goal.theta_lower
                     .iter()
                     .zip(&goal.theta_upper)
-                    .map(|(l, u)| {
-                        if l < u {
-                            self.rng.random_range(*l..=*u)
-                        } else {
-                            *l
-                        }
-                    })
+                    .map(|(l, u)| sample_interval(&mut self.rng, *l, *u))
                     .collect()
             }
         };
@@ -426,6 +424,9 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
                 self.stats.no_leads += 1;
                 Ok(None)
             }
+            Err(LeadError::TimedOut) => Err(SearchFailure::TimeLimit {
+                seconds: self.planner.config.time_limit_s.unwrap_or(0.0),
+            }),
             Err(e) => Err(internal(e)),
         }
     }

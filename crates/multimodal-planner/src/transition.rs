@@ -5,7 +5,7 @@
 use crate::leaf::{coparameter_of, leaf_of};
 use crate::mode::Mode;
 use crate::problem::MultiModalProblem;
-use constraint_manifold::{Constraint, Projector, Stacked};
+use constraint_manifold::{Constraint, Projector, Stacked, sample_interval};
 use rand::Rng;
 use transition_graph::{CellIndex, FamilyId, TransitionGraph};
 
@@ -65,7 +65,7 @@ impl ThetaSource {
             ThetaSource::Box { lower, upper } => lower
                 .iter()
                 .zip(upper)
-                .map(|(l, u)| if l < u { rng.random_range(*l..=*u) } else { *l })
+                .map(|(l, u)| sample_interval(rng, *l, *u))
                 .collect(),
         }
     }

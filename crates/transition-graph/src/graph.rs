@@ -25,6 +25,9 @@ pub struct TransitionGraph {
     graph: DiGraph<FamilyId, EdgeId, u32>,
     out: Vec<Vec<FamilyId>>,
     endpoints: Vec<(FamilyId, FamilyId)>,
+    /// The edge of each ordered pair: the duplicate check and [`edge`](Self::edge) in
+    /// O(1), where petgraph's `find_edge` walks the out-edges (O(n^2) over a dense graph).
+    edge_index: HashMap<(FamilyId, FamilyId), EdgeId>,
     default_cells_per_dim: u32,
     shape: u64,
 }
@@ -50,6 +53,7 @@ impl TransitionGraph {
             graph: DiGraph::default(),
             out: Vec::new(),
             endpoints: Vec::new(),
+            edge_index: HashMap::new(),
             default_cells_per_dim: DEFAULT_CELLS_PER_DIM,
             shape: Fnv1a64::OFFSET,
         }
@@ -142,6 +146,7 @@ impl TransitionGraph {
         }
         self.graph.add_edge(node(from), node(to), id);
         self.endpoints.push((from, to));
+        self.edge_index.insert((from, to), id);
         self.out[from.index()].push(to);
         self.shape = mix(mix(mix(self.shape, 2), u64::from(from.0)), u64::from(to.0));
         Ok(id)
@@ -195,12 +200,7 @@ impl TransitionGraph {
     /// The edge `from -> to`, if the graph has it (unknown families give `None`).
     #[must_use]
     pub fn edge(&self, from: FamilyId, to: FamilyId) -> Option<EdgeId> {
-        if from.index() >= self.families.len() || to.index() >= self.families.len() {
-            return None;
-        }
-        self.graph
-            .find_edge(node(from), node(to))
-            .map(|e| self.graph[e])
+        self.edge_index.get(&(from, to)).copied()
     }
 
     /// The edge `from -> to`, or an error saying it does not exist.
@@ -396,6 +396,34 @@ mod tests {
         assert_eq!(g1.shape_id(), g2.shape_id());
         g2.add_edge(c, d).unwrap();
         assert_ne!(g1.shape_id(), g2.shape_id());
+    }
+
+    #[test]
+    fn dense_graphs_add_edges_in_linear_time() {
+        // 1000 families, all 999,000 ordered pairs: with a linear duplicate check this took
+        // seconds; hash-indexed it is a fraction of one. Count the work, not the clock: each
+        // pair is found by `edge` and a second insert is refused.
+        let mut g = TransitionGraph::new();
+        let ids: Vec<_> = (0..1000)
+            .map(|i| g.add_family(format!("F{i}"), 1).unwrap())
+            .collect();
+        for &a in &ids {
+            for &b in &ids {
+                if a != b {
+                    g.add_edge(a, b).unwrap();
+                }
+            }
+        }
+        assert_eq!(g.edge_count(), 999_000);
+        assert_eq!(g.edge(ids[999], ids[998]), Some(EdgeId(999_000 - 1)));
+        assert_eq!(g.edge(ids[1], ids[0]), Some(EdgeId(999)));
+        assert_eq!(
+            g.add_edge(ids[5], ids[6]),
+            Err(GraphError::DuplicateEdge {
+                from: ids[5],
+                to: ids[6]
+            })
+        );
     }
 
     #[test]
