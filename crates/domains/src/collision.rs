@@ -3,7 +3,10 @@
 //! pre-check before every parry2d narrow-phase test.
 //!
 //! The grid makes the cost of a check grow with the obstacles *near* the robot, not with
-//! their number. Everything a check needs is computed on the stack: no allocation, no
+//! their number. Its memory is linear in the obstacles: one covering more than
+//! [`MAX_GRID_CELLS_PER_OBSTACLE`] cells is not listed in cells at all but on an
+//! 'everywhere' list every check tests (10,000 overlapping obstacles used to list
+//! themselves in up to 128 x 128 cells each: 1.2 GB). Everything a check needs is computed on the stack: no allocation, no
 //! interior state, so one [`Collider`] serves many threads.
 
 use crate::geometry::{Aabb, Pose, segment_segment_distance};
@@ -13,6 +16,11 @@ use parry2d::query::intersection_test;
 
 /// Most shapes (over all bodies) a robot may have.
 pub const MAX_SHAPES: usize = 64;
+
+/// Most grid cells one obstacle is listed in; a bigger one goes on the grid's 'everywhere'
+/// list. So the grid holds at most 128 entries per obstacle (4 bytes each: 51 MB at the
+/// loader's 100,000 obstacles), whatever their sizes and overlaps.
+pub const MAX_GRID_CELLS_PER_OBSTACLE: usize = 128;
 
 /// A shape attached to a body of the kinematic tree.
 #[derive(Debug, Clone)]
@@ -30,7 +38,8 @@ struct Obstacle {
 }
 
 /// A uniform grid over the obstacles' bounding box; each cell lists the obstacles whose
-/// boxes overlap it (compressed rows).
+/// boxes overlap it (compressed rows), except the obstacles covering more than
+/// [`MAX_GRID_CELLS_PER_OBSTACLE`] cells, which are listed once, in `everywhere`.
 #[derive(Debug, Clone)]
 struct Grid {
     min: [f64; 2],
@@ -39,6 +48,7 @@ struct Grid {
     ny: usize,
     starts: Vec<u32>,
     items: Vec<u32>,
+    everywhere: Vec<u32>,
 }
 
 impl Grid {
@@ -51,6 +61,7 @@ impl Grid {
                 ny: 0,
                 starts: vec![0],
                 items: vec![],
+                everywhere: vec![],
             };
         };
         let all = boxes.iter().fold(*first, |a, b| a.union(b));
@@ -70,10 +81,15 @@ impl Grid {
             ny,
             starts: vec![],
             items: vec![],
+            everywhere: vec![],
         };
         let mut cells: Vec<Vec<u32>> = vec![Vec::new(); nx * ny];
         for (i, b) in boxes.iter().enumerate() {
             let (x0, y0, x1, y1) = g.range(b);
+            if (x1 - x0 + 1) * (y1 - y0 + 1) > MAX_GRID_CELLS_PER_OBSTACLE {
+                g.everywhere.push(i as u32);
+                continue;
+            }
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     cells[y * nx + x].push(i as u32);
@@ -108,6 +124,12 @@ impl Grid {
     fn any(&self, q: &Aabb, boxes: &[Aabb], mut hit: impl FnMut(usize) -> bool) -> bool {
         if self.nx == 0 {
             return false;
+        }
+        for &o in &self.everywhere {
+            let o = o as usize;
+            if boxes.get(o).is_some_and(|b| b.overlaps(q)) && hit(o) {
+                return true;
+            }
         }
         let (x0, y0, x1, y1) = self.range(q);
         for y in y0..=y1 {
@@ -417,6 +439,44 @@ mod tests {
         // Exempting the pair makes it pass.
         let none = c.self_pairs(&t, &[(0, 2)]);
         assert!(!c.collides(&folded, &none));
+    }
+
+    #[test]
+    fn overlapping_obstacles_bounded_memory() {
+        // 10,000 big obstacles over one another: each used to be listed in every one of
+        // the up to 128 x 128 cells its box covers (1.2 GB). Now the grid holds at most
+        // MAX_GRID_CELLS_PER_OBSTACLE entries per obstacle, and checks still agree with
+        // brute force.
+        let obstacles: Vec<Shape> = (0..10_000)
+            .map(|i| Shape::Cuboid {
+                center: [20.0 + (i % 7) as f64 * 0.01, 20.0],
+                half_extents: [5.0 + (i % 13) as f64 * 0.1, 5.0],
+                angle: 0.0,
+            })
+            .chain([Shape::Ball {
+                center: [0.0, 0.3],
+                radius: 0.2,
+            }])
+            .collect();
+        let c = collider(&obstacles);
+        let g = &c.grid;
+        assert!(
+            g.items.len() + g.everywhere.len() <= obstacles.len() * MAX_GRID_CELLS_PER_OBSTACLE,
+            "{} entries",
+            g.items.len()
+        );
+        assert!(!g.everywhere.is_empty());
+        let t = one_body();
+        for (q, hits) in [
+            ([0.0, 0.1, 0.0, 0.0, 0.0], true),   // through the ball
+            ([0.0, -2.0, 0.0, 0.0, 0.0], false), // below everything
+            ([18.0, 20.0, 0.0, 0.0, 0.0], true), // inside the stack
+        ] {
+            let f = t.forward(&q);
+            let brute = (0..3).any(|s| !c.obstacle_hits(&f, s).is_empty());
+            assert_eq!(c.collides(&f, &[]), brute, "q = {q:?}");
+            assert_eq!(brute, hits, "q = {q:?}");
+        }
     }
 
     #[test]

@@ -132,11 +132,27 @@ pub enum WeightError {
     /// The configuration is invalid.
     #[error("invalid weight config: {0}")]
     Config(#[from] ConfigError),
-    /// An edge's table would exceed the 32-bit index space of the lead graph.
-    #[error("the weight tables would hold {entries} entries, more than {limit}")]
+    /// The tables would hold more entries than the memory budget allows
+    /// ([`MAX_TABLE_ENTRIES`](crate::MAX_TABLE_ENTRIES)); counted at least up to the limit.
+    #[error(
+        "the weight tables would hold {entries} entries or more, the limit is {limit} \
+         (the planner's 1 GiB memory budget): use fewer cells or fewer edges"
+    )]
     TooLarge {
-        /// Entries requested.
+        /// Entries requested (at least; counting stops past the limit).
         entries: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// The families would have more cells in all than the memory budget allows
+    /// ([`MAX_TOTAL_CELLS`](crate::MAX_TOTAL_CELLS)).
+    #[error(
+        "the families would have {cells} cells in all, the limit is {limit} \
+         (the planner's 1 GiB memory budget): use fewer cells"
+    )]
+    TooManyCells {
+        /// Cells requested.
+        cells: u64,
         /// The limit.
         limit: u64,
     },
@@ -214,6 +230,26 @@ pub enum LoadError {
         got_cols: u32,
         /// Number of values in the file.
         got_len: usize,
+    },
+    /// A table's `rows x cols` is not the number of weights it holds, or a side is 0 or
+    /// more than the limit.
+    #[error(
+        "edge {from:?} -> {to:?}: the table claims {rows} x {cols} cells but holds {len} weights \
+         (each side must be 1 to {limit} and rows x cols the number of weights)"
+    )]
+    TableSize {
+        /// Source family name.
+        from: String,
+        /// Destination family name.
+        to: String,
+        /// Rows claimed.
+        rows: u32,
+        /// Columns claimed.
+        cols: u32,
+        /// Weights held.
+        len: usize,
+        /// The most cells a side may have.
+        limit: u32,
     },
     /// A weight is not finite or not strictly positive.
     #[error("edge {from:?} -> {to:?}: weight {index} is {value}, not finite and positive")]

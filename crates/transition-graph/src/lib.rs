@@ -35,4 +35,7 @@ pub use ids::{CellIndex, EdgeId, FamilyId};
 pub use matrix::EdgeMatrix;
 pub use outcome::Outcome;
 pub use persist::{FORMAT_VERSION, SavedEdge, SavedWeights};
-pub use weights::{CellLayout, MAX_TABLE_ENTRIES, TableInfo, TransitionWeights};
+pub use weights::{
+    CellLayout, MAX_TABLE_ENTRIES, MAX_TOTAL_CELLS, MEMORY_BUDGET_BYTES, TableInfo, TableSize,
+    TransitionWeights,
+};

@@ -11,7 +11,10 @@ use std::collections::HashSet;
 
 use serde::{Deserialize, Serialize};
 
-use crate::{CellLayout, LoadError, TransitionGraph, TransitionWeights, WeightConfig, WeightError};
+use crate::{
+    CellLayout, LoadError, MAX_CELLS_PER_FAMILY, MAX_TABLE_ENTRIES, TransitionGraph,
+    TransitionWeights, WeightConfig, WeightError,
+};
 
 /// The format version written by this crate.
 pub const FORMAT_VERSION: u32 = 1;
@@ -44,6 +47,78 @@ pub struct SavedEdge {
     pub cols: u32,
     /// `rows * cols` weights, row-major.
     pub weights: Vec<f64>,
+}
+
+impl SavedWeights {
+    /// Checks the file on its own, without a graph: the format version, every table's
+    /// `rows x cols` against the number of weights it holds (both at most
+    /// [`MAX_CELLS_PER_FAMILY`] cells a side), the total against [`MAX_TABLE_ENTRIES`],
+    /// and every weight finite and strictly positive. Readers that use the tables without
+    /// loading them into a graph (to list or draw them) call this first, so a file that
+    /// claims more cells than it holds is refused instead of being walked cell by cell.
+    ///
+    /// # Errors
+    /// [`WeightError::Load`] ([`LoadError::UnsupportedFormat`],
+    /// [`LoadError::TableSize`], [`LoadError::BadWeight`]) or [`WeightError::TooLarge`].
+    pub fn check(&self) -> Result<(), WeightError> {
+        if self.format != FORMAT_VERSION {
+            return Err(LoadError::UnsupportedFormat(self.format).into());
+        }
+        let mut total: u64 = 0;
+        for edge in &self.edges {
+            edge.check()?;
+            total += edge.weights.len() as u64;
+            if total > MAX_TABLE_ENTRIES {
+                return Err(WeightError::TooLarge {
+                    entries: total,
+                    limit: MAX_TABLE_ENTRIES,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+impl SavedEdge {
+    /// Checks this table on its own (see [`SavedWeights::check`]).
+    ///
+    /// # Errors
+    /// [`LoadError::TableSize`], [`LoadError::BadWeight`].
+    pub fn check(&self) -> Result<(), LoadError> {
+        let side = 1..=MAX_CELLS_PER_FAMILY;
+        let claimed = u64::from(self.rows) * u64::from(self.cols);
+        if !side.contains(&self.rows)
+            || !side.contains(&self.cols)
+            || claimed != self.weights.len() as u64
+        {
+            return Err(LoadError::TableSize {
+                from: self.from.clone(),
+                to: self.to.clone(),
+                rows: self.rows,
+                cols: self.cols,
+                len: self.weights.len(),
+                limit: MAX_CELLS_PER_FAMILY,
+            });
+        }
+        match first_bad_weight(&self.weights) {
+            Some((index, value)) => Err(LoadError::BadWeight {
+                from: self.from.clone(),
+                to: self.to.clone(),
+                index,
+                value,
+            }),
+            None => Ok(()),
+        }
+    }
+}
+
+/// The first weight that is not finite and strictly positive, with its index.
+fn first_bad_weight(weights: &[f64]) -> Option<(usize, f64)> {
+    weights
+        .iter()
+        .copied()
+        .enumerate()
+        .find(|(_, v)| !(v.is_finite() && *v > 0.0))
 }
 
 impl TransitionWeights {
@@ -122,12 +197,7 @@ impl TransitionWeights {
                 }
                 .into());
             }
-            if let Some((index, &value)) = edge
-                .weights
-                .iter()
-                .enumerate()
-                .find(|(_, v)| !(v.is_finite() && **v > 0.0))
-            {
+            if let Some((index, value)) = first_bad_weight(&edge.weights) {
                 let (from, to) = names();
                 return Err(LoadError::BadWeight {
                     from,
@@ -291,6 +361,43 @@ mod tests {
         assert!(TransitionWeights::from_saved(&g, &bad).is_err());
         assert!(TransitionWeights::from_json(&g, "{").is_err());
         assert!(TransitionWeights::from_toml(&g, "format = ").is_err());
+    }
+
+    #[test]
+    fn weights_file_claims_more_cells_than_data() {
+        // 200,000 x 200,000 cells and one weight: refused from the sizes, at once.
+        let (g, w) = learnt();
+        let good = w.to_saved(&g).unwrap();
+        assert!(good.check().is_ok());
+        let mut bad = good.clone();
+        bad.edges[0].rows = 200_000;
+        bad.edges[0].cols = 200_000;
+        bad.edges[0].weights = vec![1.0];
+        assert!(matches!(
+            bad.check(),
+            Err(WeightError::Load(LoadError::TableSize {
+                rows: 200_000,
+                len: 1,
+                ..
+            }))
+        ));
+        // rows x cols overflowing u32 is no way around it.
+        bad.edges[0].rows = 65_536;
+        bad.edges[0].cols = 65_536;
+        assert!(bad.check().is_err());
+        let mut bad = good.clone();
+        bad.edges[0].rows = 0;
+        bad.edges[0].weights.clear();
+        assert!(bad.check().is_err());
+        let mut bad = good.clone();
+        bad.edges[1].weights[0] = f64::NAN;
+        assert!(matches!(
+            bad.check(),
+            Err(WeightError::Load(LoadError::BadWeight { index: 0, .. }))
+        ));
+        let mut bad = good;
+        bad.format = 2;
+        assert!(bad.check().is_err());
     }
 
     #[test]

@@ -17,9 +17,34 @@ use crate::{
     WeightError,
 };
 
-/// The most table entries one [`TransitionWeights`] may hold, so that every
-/// (edge, source cell, destination cell) fits a 32-bit lead-graph edge index.
-pub const MAX_TABLE_ENTRIES: u64 = u32::MAX as u64 - 1;
+/// The memory budget of the weights of one planner and the lead searches over them, in
+/// bytes (1 GiB). [`MAX_TABLE_ENTRIES`] and [`MAX_TOTAL_CELLS`] are chosen so that any
+/// weights that can be built stay inside it, checked from the sizes before anything is
+/// allocated ([`TransitionWeights::size_for`]):
+/// - per table entry, 8 bytes of weight, 8 more for the copy a plan report returns, and
+///   at most one 24-byte heap entry per lead search (an entry is pushed only when it
+///   improves a vertex): 40 bytes x 2^24 = 640 MiB;
+/// - per (family, cell) vertex, 21 bytes of lead-search state (rank, distance, steps,
+///   predecessor, settled): 21 bytes x 2^22 = 84 MiB.
+pub const MEMORY_BUDGET_BYTES: u64 = 1 << 30;
+
+/// The most table entries one [`TransitionWeights`] may hold (2^24 = 16,777,216, i.e.
+/// 128 MiB of weights; see [`MEMORY_BUDGET_BYTES`]). The sum over edges of
+/// `cells(A) * cells(B)`.
+pub const MAX_TABLE_ENTRIES: u64 = 1 << 24;
+
+/// The most cells over all families one [`TransitionWeights`] may have (2^22 =
+/// 4,194,304): the vertices of the lead graph (see [`MEMORY_BUDGET_BYTES`]).
+pub const MAX_TOTAL_CELLS: u64 = 1 << 22;
+
+/// The sizes of the weights of a graph in a layout.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TableSize {
+    /// Cells over all families (lead-graph vertices).
+    pub cells: u64,
+    /// Table entries over all edges (lead-graph edges).
+    pub entries: u64,
+}
 
 /// How the co-parameters of each family are discretised for the weights.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -109,6 +134,7 @@ impl TransitionWeights {
         layout: CellLayout,
     ) -> Result<Self, WeightError> {
         config.validate()?;
+        Self::size_for(graph, layout)?;
         let grids: Vec<CellGrid> = graph
             .families()
             .iter()
@@ -123,13 +149,8 @@ impl TransitionWeights {
             let rows = grids[from.index()].cell_count();
             let cols = grids[to.index()].cell_count();
             let offset = total as usize;
+            // Bounded by MAX_TABLE_ENTRIES (size_for above).
             total += u64::from(rows) * u64::from(cols);
-            if total > MAX_TABLE_ENTRIES {
-                return Err(WeightError::TooLarge {
-                    entries: total,
-                    limit: MAX_TABLE_ENTRIES,
-                });
-            }
             tables.push(TableInfo {
                 edge,
                 from,
@@ -147,6 +168,40 @@ impl TransitionWeights {
             tables,
             values: vec![config.base_weight; total as usize],
         })
+    }
+
+    /// The sizes weights of `graph` in `layout` would have, computed without allocating.
+    ///
+    /// # Errors
+    /// [`WeightError::TooManyCells`] past [`MAX_TOTAL_CELLS`], [`WeightError::TooLarge`]
+    /// past [`MAX_TABLE_ENTRIES`].
+    pub fn size_for(graph: &TransitionGraph, layout: CellLayout) -> Result<TableSize, WeightError> {
+        let cells_of = |f: FamilyId| -> u64 {
+            match layout {
+                CellLayout::PerCell => graph
+                    .family(f)
+                    .map_or(1, |fam| u64::from(fam.grid().cell_count())),
+                CellLayout::OneCellPerFamily => 1,
+            }
+        };
+        let cells: u64 = graph.families().iter().map(|f| cells_of(f.id())).sum();
+        if cells > MAX_TOTAL_CELLS {
+            return Err(WeightError::TooManyCells {
+                cells,
+                limit: MAX_TOTAL_CELLS,
+            });
+        }
+        let mut entries: u64 = 0;
+        for (_, from, to) in graph.edges() {
+            entries += cells_of(from) * cells_of(to);
+            if entries > MAX_TABLE_ENTRIES {
+                return Err(WeightError::TooLarge {
+                    entries,
+                    limit: MAX_TABLE_ENTRIES,
+                });
+            }
+        }
+        Ok(TableSize { cells, entries })
     }
 
     /// The configuration in force.
@@ -347,6 +402,41 @@ mod tests {
 
     fn close(got: f64, want: f64) {
         assert!((got - want).abs() < 1e-12, "got {got}, want {want}");
+    }
+
+    #[test]
+    fn cells_1024_refused_before_allocation() {
+        // 1024 cells per dimension: a 2-D family has 2^20 cells, an edge from a 1-D
+        // family into it 2^30 entries (8 GiB). Refused from the sizes, nothing allocated.
+        let mut g = TransitionGraph::with_default_cells(1024).unwrap();
+        let a = g.add_family("A", 1).unwrap();
+        let b = g.add_family("B", 2).unwrap();
+        g.add_edge(a, b).unwrap();
+        assert!(matches!(
+            TransitionWeights::size_for(&g, CellLayout::PerCell),
+            Err(WeightError::TooLarge { limit, .. }) if limit == MAX_TABLE_ENTRIES
+        ));
+        assert!(matches!(
+            TransitionWeights::new(&g, WeightConfig::default()),
+            Err(WeightError::TooLarge { .. })
+        ));
+        // One cell per family: 1 entry.
+        assert_eq!(
+            TransitionWeights::size_for(&g, CellLayout::OneCellPerFamily).unwrap(),
+            TableSize {
+                cells: 2,
+                entries: 1
+            }
+        );
+        // Five 2^20-cell families exceed the cells budget even without edges.
+        let mut g = TransitionGraph::with_default_cells(1024).unwrap();
+        for i in 0..5 {
+            g.add_family(format!("F{i}"), 2).unwrap();
+        }
+        assert!(matches!(
+            TransitionWeights::size_for(&g, CellLayout::PerCell),
+            Err(WeightError::TooManyCells { cells, .. }) if cells == 5 << 20
+        ));
     }
 
     #[test]

@@ -1,5 +1,7 @@
 //! The scene file format: plain serde structs mirroring the TOML, every table with
-//! `deny_unknown_fields`, so that a misspelt key is an error and not a silent default.
+//! `deny_unknown_fields`, so that a misspelt key is an error and not a silent default, and
+//! every fixed-length array read by [`Exact`], so that `to = [1, 2, 3.1]` for a point is an
+//! error too (serde's arrays ignore extra elements of a TOML array).
 //! Meaning and checks live in the loader (`build.rs`); see `domains/README.md` for a guide.
 
 use crate::shapes::Shape;
@@ -70,7 +72,7 @@ pub struct BodyFile {
     /// The joint.
     pub joint: JointFile,
     /// The joint frame in the parent's frame: [x, y, angle] (default zeros).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact")]
     pub origin: [f64; 3],
     /// Collision shapes in the body frame.
     #[serde(default)]
@@ -93,18 +95,22 @@ pub enum JointFile {
     /// Rotation; `limits = [lower, upper]`.
     Revolute {
         /// Angle limits.
+        #[serde(deserialize_with = "exact")]
         limits: [f64; 2],
     },
     /// Translation along `axis` (joint frame); `limits = [lower, upper]`.
     Prismatic {
         /// Axis (normalised by the loader; must be non-zero).
+        #[serde(deserialize_with = "exact")]
         axis: [f64; 2],
         /// Displacement limits.
+        #[serde(deserialize_with = "exact")]
         limits: [f64; 2],
     },
     /// Free planar motion; `limits = [[x_lo, x_hi], [y_lo, y_hi], [angle_lo, angle_hi]]`.
     Planar {
         /// Limits of x, y and the angle.
+        #[serde(deserialize_with = "exact_rows")]
         limits: [[f64; 2]; 3],
     },
 }
@@ -173,7 +179,7 @@ impl<'de> Deserialize<'de> for ShapeFile {
             match key.as_str() {
                 "name" => name = Some(value_as::<String, D::Error>(value)?),
                 "radius" | "angle" => number = Some(value_as(value)?),
-                _ => points[k - 1] = Some(value_as(value)?),
+                _ => points[k - 1] = Some(value_as::<Exact<f64, 2>, D::Error>(value)?.0),
             }
         }
         let need = |i: usize| de::Error::missing_field(keys[i]);
@@ -232,6 +238,45 @@ fn value_as<T: serde::de::DeserializeOwned, E: de::Error>(value: toml::Value) ->
     T::deserialize(value).map_err(|e| E::custom(e.message()))
 }
 
+/// An array of exactly `N` elements: like serde's `[T; N]`, except that extra elements are
+/// an error ("invalid length 3, expected an array of length 2") instead of being dropped.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Exact<T, const N: usize>(pub [T; N]);
+
+/// What an [`Exact`] expects, for serde's messages.
+struct ArrayOf(usize);
+
+impl de::Expected for ArrayOf {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        write!(f, "an array of length {}", self.0)
+    }
+}
+
+impl<'de, T: Deserialize<'de>, const N: usize> Deserialize<'de> for Exact<T, N> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Vec::<T>::deserialize(d)?;
+        let len = v.len();
+        <[T; N]>::try_from(v)
+            .map(Exact)
+            .map_err(|_| de::Error::invalid_length(len, &ArrayOf(N)))
+    }
+}
+
+/// `deserialize_with` for a `[f64; N]` field read as an [`Exact`].
+fn exact<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
+    Exact::<f64, N>::deserialize(d).map(|e| e.0)
+}
+
+/// `deserialize_with` for planar limits, `[[f64; 2]; 3]`, every level exact.
+fn exact_rows<'de, D: Deserializer<'de>>(d: D) -> Result<[[f64; 2]; 3], D::Error> {
+    Exact::<Exact<f64, 2>, 3>::deserialize(d).map(|e| e.0.map(|row| row.0))
+}
+
+/// `deserialize_with` for a list of `[from, to]` pairs, each exactly two names.
+fn exact_pairs<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<[String; 2]>, D::Error> {
+    Vec::<Exact<String, 2>>::deserialize(d).map(|v| v.into_iter().map(|e| e.0).collect())
+}
+
 /// A named point of a body.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -241,7 +286,7 @@ pub struct EndEffectorFile {
     /// The body.
     pub body: String,
     /// The point in the body frame.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact")]
     pub point: [f64; 2],
 }
 
@@ -252,8 +297,10 @@ pub struct SegmentFile {
     /// Unique name.
     pub name: String,
     /// Start point.
+    #[serde(deserialize_with = "exact")]
     pub from: [f64; 2],
     /// End point.
+    #[serde(deserialize_with = "exact")]
     pub to: [f64; 2],
 }
 
@@ -280,11 +327,13 @@ pub enum FamilyFile {
         /// The body.
         body: String,
         /// The point in the body frame (default its origin).
-        #[serde(default)]
+        #[serde(default, deserialize_with = "exact")]
         point: [f64; 2],
         /// Lower corner.
+        #[serde(deserialize_with = "exact")]
         min: [f64; 2],
         /// Upper corner.
+        #[serde(deserialize_with = "exact")]
         max: [f64; 2],
         /// Co-parameter cells (default: the scene's).
         #[serde(default)]
@@ -299,7 +348,7 @@ pub enum FamilyFile {
         /// The surface.
         surface: String,
         /// The object point that rests on the line (object frame; default its origin).
-        #[serde(default)]
+        #[serde(default, deserialize_with = "exact")]
         point: [f64; 2],
         /// Signed distance of that point from the surface line (left of from -> to).
         #[serde(default)]
@@ -320,8 +369,10 @@ pub enum FamilyFile {
         /// The object.
         object: String,
         /// Start of the grasp segment in the object frame.
+        #[serde(deserialize_with = "exact")]
         from: [f64; 2],
         /// End of the grasp segment in the object frame.
+        #[serde(deserialize_with = "exact")]
         to: [f64; 2],
         /// Signed distance of the end-effector point from the grasp segment's line.
         #[serde(default)]
@@ -374,7 +425,7 @@ pub struct EdgesFile {
     #[serde(default)]
     pub box_reach: Option<f64>,
     /// Explicit directed edges `[from, to]`.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact_pairs")]
     pub list: Vec<[String; 2]>,
 }
 

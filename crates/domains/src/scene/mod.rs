@@ -1,10 +1,11 @@
 //! Scene files: the TOML format ([`format`](mod@format)), the loader that checks and builds a
-//! [`Scene`](crate::Scene) from one (`build`), the edge rules (`rules`) and the errors
-//! ([`SceneError`]).
+//! [`Scene`](crate::Scene) from one (`build`), the ranges it checks every number and count
+//! against ([`limits`]), the edge rules (`rules`) and the errors ([`SceneError`]).
 
 mod build;
 mod error;
 pub mod format;
+pub mod limits;
 mod rules;
 
 pub use build::{load_scene, load_scene_file, parse_scene};

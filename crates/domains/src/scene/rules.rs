@@ -28,11 +28,13 @@ pub(crate) enum RuleInfo {
     Held { ee: usize, object: usize },
 }
 
-/// Edges (by family index) of `bars_within_reach`.
+/// Edges (by family index) of `bars_within_reach`; it stops after `limit + 1` edges (the
+/// caller refuses more than `limit`), so a file cannot make it collect millions.
 pub(crate) fn bars_within_reach(
     info: &[RuleInfo],
     bar_reach: f64,
     box_reach: Option<f64>,
+    limit: usize,
 ) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     for (a, ia) in info.iter().enumerate() {
@@ -60,14 +62,17 @@ pub(crate) fn bars_within_reach(
             };
             if edge {
                 out.push((a, b));
+                if out.len() > limit {
+                    return out;
+                }
             }
         }
     }
     out
 }
 
-/// Edges (by family index) of `pick_place_handoff`.
-pub(crate) fn pick_place_handoff(info: &[RuleInfo]) -> Vec<(usize, usize)> {
+/// Edges (by family index) of `pick_place_handoff`; it stops after `limit + 1` edges.
+pub(crate) fn pick_place_handoff(info: &[RuleInfo], limit: usize) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     for (a, ia) in info.iter().enumerate() {
         for (b, ib) in info.iter().enumerate() {
@@ -81,6 +86,9 @@ pub(crate) fn pick_place_handoff(info: &[RuleInfo]) -> Vec<(usize, usize)> {
             };
             if edge && a != b {
                 out.push((a, b));
+                if out.len() > limit {
+                    return out;
+                }
             }
         }
     }
@@ -112,13 +120,14 @@ mod tests {
                 max: [1.0, 3.0],
             }),
         ];
-        let e = bars_within_reach(&info, 2.5, Some(1.0));
+        let e = bars_within_reach(&info, 2.5, Some(1.0), usize::MAX);
         // Same bar, other hand; other bar, other hand; never same hand.
         assert!(e.contains(&(0, 1)) && e.contains(&(0, 3)) && e.contains(&(3, 0)));
         assert!(!e.contains(&(0, 2)) && !e.contains(&(1, 3)));
         // Into the box from the upper bar only.
         assert!(e.contains(&(2, 4)) && e.contains(&(3, 4)) && !e.contains(&(0, 4)));
-        let far = bars_within_reach(&info, 1.5, None);
+        let far = bars_within_reach(&info, 1.5, None, usize::MAX);
+        assert_eq!(bars_within_reach(&info, 2.5, Some(1.0), 2).len(), 3);
         assert!(!far.contains(&(0, 3)) && !far.iter().any(|&(_, b)| b == 4));
     }
 
@@ -130,7 +139,7 @@ mod tests {
             RuleInfo::Held { ee: 1, object: 5 },
             RuleInfo::Surface { object: 5 },
         ];
-        let e = pick_place_handoff(&info);
+        let e = pick_place_handoff(&info, usize::MAX);
         assert_eq!(e.len(), 2 * 4 + 2);
         assert!(!e.contains(&(0, 3)));
     }

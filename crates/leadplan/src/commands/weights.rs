@@ -17,6 +17,14 @@ pub fn run(args: &WeightsArgs) -> Result<ExitCode, Error> {
         message: e.to_string(),
         fix: "give a file written by `leadplan solve <scene> --weights FILE`".to_string(),
     })?;
+    // The tables are listed and drawn straight from the file: check their sizes against
+    // their data first (a table claiming 200,000 x 200,000 cells must not be walked).
+    saved.check().map_err(|e| Error::Malformed {
+        what: "weights file",
+        location: file.clone(),
+        message: e.to_string(),
+        fix: "give a file written by `leadplan solve <scene> --weights FILE`, unedited".to_string(),
+    })?;
     let Some(edge_name) = &args.edge else {
         if args.output.is_some() {
             return Err(Error::Usage {

@@ -11,6 +11,7 @@ use crate::kinematics::KinematicTree;
 use crate::problem::{EndEffector, Family, FamilyKind, FusedLeaf, NamedSegment, SharedConstraint};
 use crate::scene::SceneError;
 use crate::scene::format::{FamilyFile, GraspRuleFile};
+use crate::scene::limits::MAX_FAMILIES;
 use crate::scene::rules::RuleInfo;
 
 /// Everything about a family the later steps need.
@@ -63,6 +64,7 @@ impl Builder<'_> {
             .collect::<Result<Vec<_>, _>>()?;
         for r in grasp_rules {
             families.extend(cx.grasp_rule(r)?);
+            self.count("families", "families", families.len(), MAX_FAMILIES)?;
         }
         if families.is_empty() {
             return Err(self.err("families", "the scene has no mode families"));

@@ -5,9 +5,12 @@ use super::Builder;
 use super::families::FamilyBuild;
 use crate::scene::SceneError;
 use crate::scene::format::EdgesFile;
+use crate::scene::limits::MAX_EDGES;
 use crate::scene::rules::{self, EDGE_RULES, RuleInfo};
 use std::collections::HashSet;
-use transition_graph::{DEFAULT_CELLS_PER_DIM, FamilyId, TransitionGraph};
+use transition_graph::{
+    CellLayout, DEFAULT_CELLS_PER_DIM, FamilyId, TransitionGraph, TransitionWeights,
+};
 
 impl Builder<'_> {
     /// The graph of `families` (cells: a family's own, else `cells`, else the default).
@@ -22,6 +25,7 @@ impl Builder<'_> {
             .map_err(|e| self.err("cells", e.to_string()))?;
         for f in families {
             let item = format!("family '{}'", f.name);
+            self.cells(&item, f.cells)?;
             let dim = f.map.codim();
             graph
                 .add_family_with_cells(f.name.clone(), dim, f.cells.unwrap_or(default_cells))
@@ -33,12 +37,32 @@ impl Builder<'_> {
         let mut seen = HashSet::new();
         for (a, b) in all {
             if seen.insert((a, b)) {
+                self.count("edges", "edges", seen.len(), MAX_EDGES)?;
                 graph
                     .add_edge(FamilyId(a as u32), FamilyId(b as u32))
                     .map_err(|e| self.err("edges", e.to_string()))?;
             }
         }
+        self.check_planner_size(&graph)?;
         Ok(graph)
+    }
+
+    /// The weight tables a planner of this graph holds (per cell, the larger layout) fit
+    /// its memory budget: refused here, from the sizes, instead of when a planner tries to
+    /// allocate them.
+    fn check_planner_size(&self, graph: &TransitionGraph) -> Result<(), SceneError> {
+        TransitionWeights::size_for(graph, CellLayout::PerCell)
+            .map(|_| ())
+            .map_err(|e| {
+                self.err(
+                    "cells",
+                    format!(
+                        "{} families and {} edges with these cells: {e}",
+                        graph.family_count(),
+                        graph.edge_count()
+                    ),
+                )
+            })
     }
 
     /// The edges (by family index) of the rules named in `[edges]`, in the rules' order.
@@ -58,9 +82,25 @@ impl Builder<'_> {
                     if let Some(r) = edges.box_reach {
                         self.finite("edges", "box_reach", &[r])?;
                     }
-                    out.extend(rules::bars_within_reach(info, reach, edges.box_reach));
+                    let made = rules::bars_within_reach(info, reach, edges.box_reach, MAX_EDGES);
+                    self.count(
+                        "edges",
+                        "edges from rule 'bars_within_reach'",
+                        made.len(),
+                        MAX_EDGES,
+                    )?;
+                    out.extend(made);
                 }
-                "pick_place_handoff" => out.extend(rules::pick_place_handoff(info)),
+                "pick_place_handoff" => {
+                    let made = rules::pick_place_handoff(info, MAX_EDGES);
+                    self.count(
+                        "edges",
+                        "edges from rule 'pick_place_handoff'",
+                        made.len(),
+                        MAX_EDGES,
+                    )?;
+                    out.extend(made);
+                }
                 other => {
                     return Err(self.err(
                         "edges",

@@ -21,6 +21,9 @@ mod world;
 
 use super::error::{SceneError, line_column};
 use super::format::SceneFile;
+use super::limits::{
+    MAX_BODIES, MAX_END_EFFECTORS, MAX_FAMILIES, MAX_FILE_BYTES, MAX_OBSTACLES, MAX_SEGMENTS,
+};
 use crate::collision::Collider;
 use crate::families::NoRows;
 use crate::problem::{Family, FamilyKind, FusedLeaf, Scene};
@@ -58,6 +61,16 @@ pub fn load_scene_file(path: &Path) -> Result<Scene, SceneError> {
 
 /// Parses and checks scene text; `file` names it in errors.
 pub fn parse_scene(text: &str, file: &str) -> Result<Scene, SceneError> {
+    if text.len() > MAX_FILE_BYTES {
+        return Err(SceneError::Invalid {
+            file: file.to_string(),
+            item: "file".to_string(),
+            message: format!(
+                "{} bytes, at most {MAX_FILE_BYTES} are supported",
+                text.len()
+            ),
+        });
+    }
     let raw: SceneFile = toml::from_str(text).map_err(|e| {
         let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
         SceneError::Parse {
@@ -78,6 +91,7 @@ struct Builder<'a> {
 impl Builder<'_> {
     /// The steps in order.
     fn build(&self, raw: SceneFile) -> Result<Scene, SceneError> {
+        self.check_counts(&raw)?;
         let robot = self.robot(&raw.robot.body)?;
         let end_effectors = self.end_effectors(&robot, &raw.robot.end_effector)?;
         let obstacles = self.obstacles(&raw.obstacle)?;
@@ -130,6 +144,20 @@ impl Builder<'_> {
         };
         self.check_start_and_goal(&scene, &raw.start.family, &raw.goal.family)?;
         Ok(scene)
+    }
+
+    /// The counts of the file's lists and its default cells, within their
+    /// [`limits`](crate::scene::limits), before anything is built from them (the families
+    /// and edges the rules generate are counted as they are made).
+    fn check_counts(&self, raw: &SceneFile) -> Result<(), SceneError> {
+        self.count("robot", "bodies", raw.robot.body.len(), MAX_BODIES)?;
+        let ee = raw.robot.end_effector.len();
+        self.count("robot", "end-effectors", ee, MAX_END_EFFECTORS)?;
+        self.count("obstacles", "obstacles", raw.obstacle.len(), MAX_OBSTACLES)?;
+        self.count("bars", "bars", raw.bar.len(), MAX_SEGMENTS)?;
+        self.count("surfaces", "surfaces", raw.surface.len(), MAX_SEGMENTS)?;
+        self.count("families", "families", raw.family.len(), MAX_FAMILIES)?;
+        self.cells("cells", raw.cells)
     }
 
     /// The start must be collision-free in its mode, and the goal family reachable from
