@@ -7,6 +7,7 @@
 //! ids are stable insertion indices.
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use petgraph::algo::has_path_connecting;
 use petgraph::graph::{DiGraph, NodeIndex};
@@ -27,7 +28,7 @@ pub struct TransitionGraph {
     endpoints: Vec<(FamilyId, FamilyId)>,
     /// The edge of each ordered pair: the duplicate check and [`edge`](Self::edge) in
     /// O(1), where petgraph's `find_edge` walks the out-edges (O(n^2) over a dense graph).
-    edge_index: HashMap<(FamilyId, FamilyId), EdgeId>,
+    edge_index: HashMap<(FamilyId, FamilyId), EdgeId, BuildHasherDefault<PairHasher>>,
     default_cells_per_dim: u32,
     shape: u64,
 }
@@ -53,7 +54,7 @@ impl TransitionGraph {
             graph: DiGraph::default(),
             out: Vec::new(),
             endpoints: Vec::new(),
-            edge_index: HashMap::new(),
+            edge_index: HashMap::default(),
             default_cells_per_dim: DEFAULT_CELLS_PER_DIM,
             shape: Fnv1a64::OFFSET,
         }
@@ -304,6 +305,33 @@ impl TransitionGraph {
     #[must_use]
     pub fn petgraph(&self) -> &DiGraph<FamilyId, EdgeId, u32> {
         &self.graph
+    }
+}
+
+/// A hasher for the edge index's (family, family) keys: a multiplicative mix of the ids
+/// (the keys are small dense integers chosen by the graph, not by an adversary, and
+/// SipHash made the index a third of a 2-million-edge scene's load time).
+#[derive(Debug, Default, Clone, Copy)]
+struct PairHasher(u64);
+
+impl Hasher for PairHasher {
+    fn finish(&self) -> u64 {
+        // Fold the well-mixed high half into the low bits the table indexes by.
+        self.0 ^ (self.0 >> 32)
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+
+    fn write_u32(&mut self, v: u32) {
+        self.write_u64(u64::from(v));
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(29) ^ v).wrapping_mul(0x9E37_79B9_7F4A_7C15);
     }
 }
 

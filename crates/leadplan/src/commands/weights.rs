@@ -4,7 +4,7 @@
 use super::{check_writable, print, write_output};
 use crate::cli::WeightsArgs;
 use crate::error::{Error, ExitCode};
-use transition_graph::SavedWeights;
+use transition_graph::{SavedWeights, WeightError};
 
 /// Runs `leadplan weights`.
 pub fn run(args: &WeightsArgs) -> Result<ExitCode, Error> {
@@ -22,7 +22,10 @@ pub fn run(args: &WeightsArgs) -> Result<ExitCode, Error> {
     saved.check().map_err(|e| Error::Malformed {
         what: "weights file",
         location: file.clone(),
-        message: e.to_string(),
+        message: match e {
+            WeightError::Load(inner) => inner.to_string(),
+            other => other.to_string(),
+        },
         fix: "give a file written by `leadplan solve <scene> --weights FILE`, unedited".to_string(),
     })?;
     let Some(edge_name) = &args.edge else {

@@ -7,7 +7,6 @@ use crate::scene::SceneError;
 use crate::scene::format::EdgesFile;
 use crate::scene::limits::MAX_EDGES;
 use crate::scene::rules::{self, EDGE_RULES, RuleInfo};
-use std::collections::HashSet;
 use transition_graph::{
     CellLayout, DEFAULT_CELLS_PER_DIM, FamilyId, TransitionGraph, TransitionWeights,
 };
@@ -34,12 +33,13 @@ impl Builder<'_> {
         let info: Vec<RuleInfo> = families.iter().map(|f| f.rule.clone()).collect();
         let mut all = self.rule_edges(edges, &info)?;
         all.extend(self.listed_edges(edges, &graph)?);
-        let mut seen = HashSet::new();
         for (a, b) in all {
-            if seen.insert((a, b)) {
-                self.count("edges", "edges", seen.len(), MAX_EDGES)?;
+            let (a, b) = (FamilyId(a as u32), FamilyId(b as u32));
+            // Each edge once: a rule's edge may also be listed (the lookup is O(1)).
+            if graph.edge(a, b).is_none() {
+                self.count("edges", "edges", graph.edge_count() + 1, MAX_EDGES)?;
                 graph
-                    .add_edge(FamilyId(a as u32), FamilyId(b as u32))
+                    .add_edge(a, b)
                     .map_err(|e| self.err("edges", e.to_string()))?;
             }
         }

@@ -1,0 +1,396 @@
+//! A structure-aware fuzz harness on the stable toolchain, as proptest properties: every
+//! file kind the project reads (scene TOML, plan JSON, weights JSON) is taken from a real
+//! one (the shipped scenes, a plan and the weights of a solve) and mutated where it has
+//! structure: a number replaced by an edge value (0, -1, 1024, u32::MAX, 1e6 + 1, 1e50,
+//! 1e308, NaN, ±inf, ...) or scaled by 1e7, an array element duplicated or removed, a key
+//! removed or added, a name swapped for another name of the file.
+//!
+//! The property for every case: no panic (a panic becomes `Error::Internal`, exit 3, through
+//! `leadplan::panic::catch`, as in the binary), no internal error, and bounded time (a load
+//! or read under 2 s; a solve of an accepted scene, given 0.05 s, back within 0.5 s more)
+//! and memory (the process's peak resident set, read from `/proc/self/status` where there
+//! is one, under 1.5 GiB).
+//!
+//! Cases per file kind: `LEADPLAN_FUZZ_CASES` (default 96: a few hundred in all, seconds in
+//! `cargo test --release`). The long mode of issue 18 is
+//! `LEADPLAN_FUZZ_CASES=100000 cargo test --release -p leadplan --test fuzz` (hours; see
+//! `crates/leadplan/README.md`). A failing case is printed by proptest with the mutations
+//! that made it, and `LEADPLAN_FUZZ_SEED` picks another stream of cases.
+
+use leadplan::{Error, Setup, ValidatorConfig};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+use serde_json::{Number, Value};
+use std::sync::OnceLock;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::time::{Duration, Instant};
+
+/// The longest a load or a read of one input may take.
+const LOAD_BUDGET: Duration = Duration::from_secs(2);
+/// The time limit a fuzzed solve gets, and how long after it it must be back.
+const SOLVE_LIMIT_S: f64 = 0.05;
+const SOLVE_GRACE: Duration = Duration::from_millis(500);
+/// The process's peak resident set may not pass this.
+const MEMORY_BUDGET_KB: u64 = 3 << 19; // 1.5 GiB
+
+/// Cases per file kind.
+fn cases() -> u32 {
+    std::env::var("LEADPLAN_FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(96)
+}
+
+/// A runner with a fixed seed (or `LEADPLAN_FUZZ_SEED`), so the normal run is reproducible.
+fn runner(salt: u64) -> TestRunner {
+    let seed = std::env::var("LEADPLAN_FUZZ_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(18u64)
+        ^ salt;
+    let mut bytes = [0u8; 32];
+    bytes[..8].copy_from_slice(&seed.to_le_bytes());
+    TestRunner::new_with_rng(
+        Config {
+            cases: cases(),
+            failure_persistence: None,
+            ..Config::default()
+        },
+        TestRng::from_seed(RngAlgorithm::ChaCha, &bytes),
+    )
+}
+
+/// One mutation: what to do, where (an index into the nodes of its kind, modulo their
+/// number) and with which value (an index into the edge values or the file's names).
+#[derive(Debug, Clone, Copy)]
+struct Mutation {
+    kind: u8,
+    at: usize,
+    with: usize,
+}
+
+fn mutations() -> impl Strategy<Value = Vec<Mutation>> {
+    prop::collection::vec(
+        (0u8..9, any::<usize>(), any::<usize>()).prop_map(|(kind, at, with)| Mutation {
+            kind,
+            at,
+            with,
+        }),
+        1..5,
+    )
+}
+
+/// Stand-ins for the numbers JSON cannot hold; written into TOML as `nan`, `inf`, `-inf`.
+const NAN: &str = "\u{1}nan";
+const INF: &str = "\u{1}inf";
+const NEG_INF: &str = "\u{1}-inf";
+
+/// The edge values a number is replaced by.
+fn edge_value(i: usize) -> Value {
+    let floats = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        0.5,
+        2.0,
+        1e-300,
+        1e6,
+        1e6 + 1.0,
+        -1e6 - 1.0,
+        1e50,
+        -1e50,
+        1e308,
+        -1e308,
+        f64::MAX,
+        f64::MIN_POSITIVE,
+        3.14159,
+    ];
+    let ints: [i64; 9] = [
+        0,
+        -1,
+        1,
+        1024,
+        1025,
+        1 << 20,
+        u32::MAX as i64,
+        1 << 32,
+        i64::MAX,
+    ];
+    let specials = [NAN, INF, NEG_INF];
+    let n = floats.len() + ints.len() + specials.len();
+    match i % n {
+        k if k < floats.len() => Number::from_f64(floats[k]).map_or(Value::Null, Value::Number),
+        k if k < floats.len() + ints.len() => Value::from(ints[k - floats.len()]),
+        k => Value::String(specials[k - floats.len() - ints.len()].to_string()),
+    }
+}
+
+/// Paths (as child indices) to every node of `v` that `pick` accepts, in document order.
+fn nodes(v: &Value, pick: &dyn Fn(&Value) -> bool) -> Vec<Vec<usize>> {
+    fn walk(
+        v: &Value,
+        path: &mut Vec<usize>,
+        pick: &dyn Fn(&Value) -> bool,
+        out: &mut Vec<Vec<usize>>,
+    ) {
+        if pick(v) {
+            out.push(path.clone());
+        }
+        let children: Vec<&Value> = match v {
+            Value::Array(a) => a.iter().collect(),
+            Value::Object(o) => o.values().collect(),
+            _ => vec![],
+        };
+        for (i, c) in children.into_iter().enumerate() {
+            path.push(i);
+            walk(c, path, pick, out);
+            path.pop();
+        }
+    }
+    let mut out = Vec::new();
+    walk(v, &mut Vec::new(), pick, &mut out);
+    out
+}
+
+/// The node at `path`.
+fn node_mut<'a>(v: &'a mut Value, path: &[usize]) -> &'a mut Value {
+    path.iter().fold(v, |v, &i| match v {
+        Value::Array(a) => &mut a[i],
+        Value::Object(o) => o.values_mut().nth(i).expect("path"),
+        _ => unreachable!("paths lead through containers"),
+    })
+}
+
+/// Every string of `v` (the file's names, for swapping).
+fn strings(v: &Value) -> Vec<String> {
+    nodes(v, &|n| n.is_string())
+        .iter()
+        .filter_map(|p| {
+            let mut c = v.clone();
+            node_mut(&mut c, p).as_str().map(str::to_string)
+        })
+        .collect()
+}
+
+/// Applies `m` to `doc` (a no-op when the document has no node of the kind).
+fn mutate(doc: &mut Value, m: Mutation, names: &[String]) {
+    let pick: &dyn Fn(&Value) -> bool = match m.kind {
+        0 | 1 => &|n| n.is_number(),
+        2 | 3 | 4 => &|n| n.is_array(),
+        5 | 6 => &|n| n.is_object(),
+        _ => &|n| n.is_string(),
+    };
+    let found = nodes(doc, pick);
+    if found.is_empty() {
+        return;
+    }
+    let node = node_mut(doc, &found[m.at % found.len()]);
+    match (m.kind, node) {
+        (0, n) => *n = edge_value(m.with),
+        (1, n) => {
+            let x = n.as_f64().unwrap_or(1.0) * 1e7;
+            *n = Number::from_f64(x).map_or(Value::Null, Value::Number);
+        }
+        (2, Value::Array(a)) if !a.is_empty() && a.len() < 4096 => {
+            let copy = a[m.with % a.len()].clone();
+            a.push(copy);
+        }
+        (3, Value::Array(a)) if !a.is_empty() => {
+            a.remove(m.with % a.len());
+        }
+        (4, Value::Array(a)) => a.push(edge_value(m.with)),
+        (5, Value::Object(o)) if !o.is_empty() => {
+            let key = o.keys().nth(m.with % o.len()).cloned().expect("key");
+            o.remove(&key);
+        }
+        (6, Value::Object(o)) => {
+            o.insert(format!("fuzz{}", m.with % 3), edge_value(m.with));
+        }
+        (_, n) => {
+            let pool = ["", "world", "base", "Base_Goal", "\u{0}"];
+            *n = Value::String(match m.with % (names.len() + pool.len()) {
+                k if k < names.len() => names[k].clone(),
+                k => pool[k - names.len()].to_string(),
+            });
+        }
+    }
+}
+
+/// `doc` as TOML text (the stand-ins written as TOML's special floats); `None` when TOML
+/// cannot hold it (e.g. a null), which is no finding.
+fn to_toml(doc: &Value) -> Option<String> {
+    let value = toml::Value::try_from(doc).ok()?;
+    let text = toml::to_string(&value).ok()?;
+    Some(
+        text.replace(&format!("\"{NAN}\""), "nan")
+            .replace(&format!("\"{NEG_INF}\""), "-inf")
+            .replace(&format!("\"{INF}\""), "inf"),
+    )
+}
+
+/// The peak resident set of this process in KiB, where the system says.
+fn peak_rss_kb() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
+/// The property's checks on one result: not an internal error (a panic is one), in time,
+/// in memory.
+fn check<T>(
+    what: &str,
+    result: &Result<T, Error>,
+    took: Duration,
+    budget: Duration,
+) -> Result<(), TestCaseError> {
+    if let Err(e) = result {
+        prop_assert!(!matches!(e, Error::Internal { .. }), "{what}: exit 3: {e}");
+    }
+    prop_assert!(took <= budget, "{what}: took {took:?}, budget {budget:?}");
+    if let Some(kb) = peak_rss_kb() {
+        prop_assert!(kb <= MEMORY_BUDGET_KB, "{what}: peak memory {kb} KiB");
+    }
+    Ok(())
+}
+
+/// Runs `work` as the binary does (a panic becomes an internal error), timed.
+fn timed<T>(work: impl FnOnce() -> Result<T, Error>) -> (Result<T, Error>, Duration) {
+    let started = Instant::now();
+    let result = leadplan::panic::catch(work);
+    (result, started.elapsed())
+}
+
+/// The shipped scenes as JSON documents, with their names.
+fn scene_docs() -> &'static [(String, Value, Vec<String>)] {
+    static DOCS: OnceLock<Vec<(String, Value, Vec<String>)>> = OnceLock::new();
+    DOCS.get_or_init(|| {
+        domains::shipped_scenes()
+            .iter()
+            .map(|(name, _)| {
+                let text = domains::shipped_scene_text(name).expect("shipped");
+                let value: toml::Value = toml::from_str(text).expect("shipped scene parses");
+                let doc = serde_json::to_value(value).expect("as JSON");
+                let names = strings(&doc);
+                (name.to_string(), doc, names)
+            })
+            .collect()
+    })
+}
+
+/// A solved plan and the weights of simple-monkey (seed 1), and its setup.
+fn solved() -> &'static (String, String) {
+    static SOLVED: OnceLock<(String, String)> = OnceLock::new();
+    SOLVED.get_or_init(|| {
+        let mut setup = Setup::new("simple-monkey").expect("shipped");
+        let solution = setup.solve(1).expect("solves");
+        assert!(solution.solved());
+        let weights = setup.weights_json(&solution).expect("weights");
+        (solution.plan.to_json(), weights)
+    })
+}
+
+#[test]
+fn fuzz_scene_files() {
+    let docs = scene_docs();
+    let strategy = (0..docs.len(), mutations(), any::<bool>());
+    let loaded = AtomicU32::new(0);
+    runner(1)
+        .run(&strategy, |(which, muts, solve)| {
+            let (name, doc, names) = &docs[which];
+            let mut doc = doc.clone();
+            for m in muts {
+                mutate(&mut doc, m, names);
+            }
+            let Some(text) = to_toml(&doc) else {
+                return Ok(());
+            };
+            let file = format!("{name}-fuzzed.toml");
+            let (setup, took) = timed(|| Setup::from_toml(&text, &file));
+            check("load", &setup, took, LOAD_BUDGET)?;
+            if setup.is_ok() {
+                loaded.fetch_add(1, Ordering::Relaxed);
+            }
+            if let (Ok(mut setup), true) = (setup, solve) {
+                let (solution, took) = timed(|| {
+                    setup.set_time_limit(SOLVE_LIMIT_S)?;
+                    setup.solve(7)
+                });
+                let budget = Duration::from_secs_f64(SOLVE_LIMIT_S) + SOLVE_GRACE;
+                check("solve", &solution, took, budget)?;
+            }
+            Ok(())
+        })
+        .expect("no scene file crashes, hangs or exhausts memory");
+    // Not vacuous: some mutants are accepted (and so solved), not all refused.
+    let loaded = loaded.into_inner();
+    eprintln!("fuzzed scenes: {loaded} of {} accepted", cases());
+    assert!(loaded > 0 || cases() < 20, "no mutated scene loaded");
+}
+
+#[test]
+fn fuzz_plan_files() {
+    let (plan, _) = solved();
+    let doc: Value = serde_json::from_str(plan).expect("plan JSON");
+    let names = strings(&doc);
+    let setup = Setup::new("simple-monkey").expect("shipped");
+    runner(2)
+        .run(&mutations(), |muts| {
+            let mut doc = doc.clone();
+            for m in muts {
+                mutate(&mut doc, m, &names);
+            }
+            let text = doc.to_string();
+            let (verdict, took) = timed(|| {
+                let plan = leadplan::PlanFile::parse(&text, "fuzzed.json")?;
+                setup.validate(&plan, &ValidatorConfig::default())
+            });
+            check("validate", &verdict, took, LOAD_BUDGET)
+        })
+        .expect("no plan file crashes or hangs the validator");
+}
+
+#[test]
+fn fuzz_weights_files() {
+    let (_, weights) = solved();
+    let doc: Value = serde_json::from_str(weights).expect("weights JSON");
+    let names = strings(&doc);
+    let setup = Setup::new("simple-monkey").expect("shipped");
+    let dir = std::env::temp_dir().join(format!("leadplan-fuzz-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join("w.json");
+    runner(3)
+        .run(&mutations(), |muts| {
+            let mut doc = doc.clone();
+            for m in muts {
+                mutate(&mut doc, m, &names);
+            }
+            std::fs::write(&path, doc.to_string()).expect("write");
+            // As `solve --prior` reads it: against the scene's graph.
+            let (prior, took) = timed(|| setup.read_weights(&path));
+            check("read weights", &prior, took, LOAD_BUDGET)?;
+            // As `leadplan weights` reads it: on its own, then listed and drawn.
+            let (drawn, took) = timed(|| {
+                let saved: transition_graph::SavedWeights = serde_json::from_value(doc.clone())
+                    .map_err(|e| Error::Usage {
+                        message: e.to_string(),
+                        fix: String::new(),
+                    })?;
+                saved.check().map_err(|e| Error::Usage {
+                    message: e.to_string(),
+                    fix: String::new(),
+                })?;
+                Ok(saved
+                    .edges
+                    .iter()
+                    .map(|e| {
+                        leadplan::svg::weights::range(e);
+                        leadplan::svg::weights::render(e).len()
+                    })
+                    .sum::<usize>())
+            });
+            check("draw weights", &drawn, took, LOAD_BUDGET)
+        })
+        .expect("no weights file crashes or hangs a reader");
+    let _ = std::fs::remove_dir_all(&dir);
+}
