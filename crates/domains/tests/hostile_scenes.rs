@@ -142,7 +142,7 @@ fn thousand_bars_load_fast() {
     let scene = parse_scene(&text, "x.toml").expect("loads");
     let took = started.elapsed();
     let edges = scene.graph().edge_count();
-    assert!(edges >= 2_000_000 && edges <= MAX_EDGES, "{edges} edges");
+    assert!((2_000_000..=MAX_EDGES).contains(&edges), "{edges} edges");
     assert!(took < Duration::from_secs(2), "took {took:?}");
     // With the default 10 cells the same graph's tables (200 M entries) are refused.
     let m = invalid(&thousand_bars(10), "cells");

@@ -104,7 +104,7 @@ fn edge_value(i: usize) -> Value {
         -1e308,
         f64::MAX,
         f64::MIN_POSITIVE,
-        3.14159,
+        std::f64::consts::PI,
     ];
     let ints: [i64; 9] = [
         0,
@@ -177,7 +177,7 @@ fn strings(v: &Value) -> Vec<String> {
 fn mutate(doc: &mut Value, m: Mutation, names: &[String]) {
     let pick: &dyn Fn(&Value) -> bool = match m.kind {
         0 | 1 => &|n| n.is_number(),
-        2 | 3 | 4 => &|n| n.is_array(),
+        2..=4 => &|n| n.is_array(),
         5 | 6 => &|n| n.is_object(),
         _ => &|n| n.is_string(),
     };

@@ -20,7 +20,11 @@ impl Builder<'_> {
     /// Every number of `v` (called `what`) is finite and within the scene scale,
     /// |x| <= [`MAX_COORDINATE`].
     pub(super) fn finite(&self, item: &str, what: &str, v: &[f64]) -> Result<(), SceneError> {
-        match v.iter().find(|x| !(x.abs() <= MAX_COORDINATE)) {
+        // NaN fails `is_finite`, so it is caught with the infinities.
+        match v
+            .iter()
+            .find(|x| !x.is_finite() || x.abs() > MAX_COORDINATE)
+        {
             Some(x) if !x.is_finite() => {
                 Err(self.err(item, format!("{what} must be a finite number, got {x}")))
             }
