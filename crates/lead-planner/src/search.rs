@@ -275,35 +275,28 @@ mod tests {
         let w = TransitionWeights::new(&g, WeightConfig::default()).unwrap();
         let lg = LeadGraph::new(&w);
         let target = lg.vertex(b, CellIndex(999_999));
-        let mut calls = 0u32;
-        let stopped = cheapest_path(
-            &lg,
-            w.values(),
-            0,
-            |v| v == target,
-            &[],
-            || {
-                calls += 1;
-                true
-            },
-        );
+        // The search with a `should_stop` answering `stop`, and how often it was asked.
+        let search = |stop: bool| {
+            let mut calls = 0u32;
+            let result = cheapest_path(
+                &lg,
+                w.values(),
+                0,
+                |v| v == target,
+                &[],
+                || {
+                    calls += 1;
+                    stop
+                },
+            );
+            (result, calls)
+        };
+        let (stopped, calls) = search(true);
         assert_eq!(stopped, Err(Stopped));
         assert_eq!(calls, 1, "the first check stops it");
         // Without a stop the same search finds the cell, asking about once per interval.
-        let mut calls = 0u32;
-        let found = cheapest_path(
-            &lg,
-            w.values(),
-            0,
-            |v| v == target,
-            &[],
-            || {
-                calls += 1;
-                false
-            },
-        )
-        .unwrap()
-        .unwrap();
+        let (found, calls) = search(false);
+        let found = found.unwrap().unwrap();
         assert_eq!(found.vertices, vec![target]);
         assert!(calls >= 1_000_000 / STOP_CHECK_INTERVAL, "{calls} checks");
     }

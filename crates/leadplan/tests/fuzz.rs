@@ -217,6 +217,15 @@ fn mutate(doc: &mut Value, m: Mutation, names: &[String]) {
     }
 }
 
+/// A copy of `doc` with `muts` applied in order.
+fn mutated(doc: &Value, muts: &[Mutation], names: &[String]) -> Value {
+    let mut doc = doc.clone();
+    for &m in muts {
+        mutate(&mut doc, m, names);
+    }
+    doc
+}
+
 /// `doc` as TOML text (the stand-ins written as TOML's special floats); `None` when TOML
 /// cannot hold it (e.g. a null), which is no finding.
 fn to_toml(doc: &Value) -> Option<String> {
@@ -298,10 +307,7 @@ fn fuzz_scene_files() {
     runner(1)
         .run(&strategy, |(which, muts, solve)| {
             let (name, doc, names) = &docs[which];
-            let mut doc = doc.clone();
-            for m in muts {
-                mutate(&mut doc, m, names);
-            }
+            let doc = mutated(doc, &muts, names);
             let Some(text) = to_toml(&doc) else {
                 return Ok(());
             };
@@ -336,10 +342,7 @@ fn fuzz_plan_files() {
     let setup = Setup::new("simple-monkey").expect("shipped");
     runner(2)
         .run(&mutations(), |muts| {
-            let mut doc = doc.clone();
-            for m in muts {
-                mutate(&mut doc, m, &names);
-            }
+            let doc = mutated(&doc, &muts, &names);
             let text = doc.to_string();
             let (verdict, took) = timed(|| {
                 let plan = leadplan::PlanFile::parse(&text, "fuzzed.json")?;
@@ -361,10 +364,7 @@ fn fuzz_weights_files() {
     let path = dir.join("w.json");
     runner(3)
         .run(&mutations(), |muts| {
-            let mut doc = doc.clone();
-            for m in muts {
-                mutate(&mut doc, m, &names);
-            }
+            let doc = mutated(&doc, &muts, &names);
             std::fs::write(&path, doc.to_string()).expect("write");
             // As `solve --prior` reads it: against the scene's graph.
             let (prior, took) = timed(|| setup.read_weights(&path));
