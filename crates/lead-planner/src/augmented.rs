@@ -50,6 +50,10 @@ impl LeadLevel for PerCell {
     ) -> Result<Option<CellIndex>, LeadError> {
         Ok(to_cell)
     }
+
+    fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
+        self.inner.set_deadline(deadline);
+    }
 }
 
 #[cfg(test)]

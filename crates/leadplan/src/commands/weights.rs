@@ -4,7 +4,7 @@
 use super::{check_writable, print, write_output};
 use crate::cli::WeightsArgs;
 use crate::error::{Error, ExitCode};
-use transition_graph::SavedWeights;
+use transition_graph::{SavedWeights, WeightError};
 
 /// Runs `leadplan weights`.
 pub fn run(args: &WeightsArgs) -> Result<ExitCode, Error> {
@@ -16,6 +16,17 @@ pub fn run(args: &WeightsArgs) -> Result<ExitCode, Error> {
         location: format!("{file}:{}:{}", e.line(), e.column()),
         message: e.to_string(),
         fix: "give a file written by `leadplan solve <scene> --weights FILE`".to_string(),
+    })?;
+    // The tables are listed and drawn straight from the file: check their sizes against
+    // their data first (a table claiming 200,000 x 200,000 cells must not be walked).
+    saved.check().map_err(|e| Error::Malformed {
+        what: "weights file",
+        location: file.clone(),
+        message: match e {
+            WeightError::Load(inner) => inner.to_string(),
+            other => other.to_string(),
+        },
+        fix: "give a file written by `leadplan solve <scene> --weights FILE`, unedited".to_string(),
     })?;
     let Some(edge_name) = &args.edge else {
         if args.output.is_some() {
