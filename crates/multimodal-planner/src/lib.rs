@@ -2,7 +2,8 @@
 //!
 //! This crate owns the tree search over (configuration, mode) nodes, transition sampling
 //! by projection onto the intersection of two leaves, the [`MultiModalProblem`] trait that
-//! domains implement, and the independent plan validator. It knows no geometry: a domain
+//! domains implement, the independent plan validator, and the simplifier of multi-modal
+//! paths ([`Simplifier`]). It knows no geometry: a domain
 //! supplies constraints, co-parameter maps, validity and the transition graph.
 //!
 #![doc = include_str!("../README.md")]
@@ -17,6 +18,7 @@ mod preflight;
 mod problem;
 mod query;
 mod report;
+mod simplify;
 pub mod toy;
 mod transition;
 mod tree;
@@ -31,4 +33,8 @@ pub use planner::{Planner, planning_graph};
 pub use problem::MultiModalProblem;
 pub use query::{Query, QueryStart, WithQuery};
 pub use report::{PlanOutcome, PlanReport, ProblemError, SearchFailure, SearchStats};
+pub use simplify::{
+    Simplified, Simplifier, SimplifyConfig, SimplifyError, SimplifyOutcome, SimplifyReport,
+    path_length, simplify,
+};
 pub use validate::{PathLocation, ValidatorConfig, Violation, validate};

@@ -98,6 +98,21 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
         &self.graph
     }
 
+    /// The problem planned on (for the simplifier, which plans on its leaves).
+    pub(crate) fn problem(&self) -> &'p P {
+        self.problem
+    }
+
+    /// The ambient space with the problem's distance weights.
+    pub(crate) fn space(&self) -> &Space {
+        &self.space
+    }
+
+    /// A fresh projector with the configured tolerance (the one each solve starts from).
+    pub(crate) fn fresh_projector(&self) -> Projector {
+        self.projector.clone()
+    }
+
     /// Solves from scratch (fresh tree, fresh weights, fresh roadmaps) with a strategy of
     /// the planner's kind, seeded with `seed`: the same seed replays the same run.
     pub fn solve(&self, seed: u64) -> PlanReport {

@@ -181,7 +181,9 @@ pub(crate) fn family_name<P: MultiModalProblem + ?Sized>(
         .unwrap_or_else(|_| f.to_string())
 }
 
-fn distance(weights: Option<&[f64]>, a: &[f64], b: &[f64]) -> f64 {
+/// The problem's weighted Euclidean distance, sqrt(sum w_i (a_i - b_i)^2) (weights 1 when the
+/// problem gives none): the metric of the validator's step check and of path lengths.
+pub(crate) fn distance(weights: Option<&[f64]>, a: &[f64], b: &[f64]) -> f64 {
     let mut s = 0.0;
     for (i, (x, y)) in a.iter().zip(b).enumerate() {
         let w = weights.and_then(|w| w.get(i)).copied().unwrap_or(1.0);

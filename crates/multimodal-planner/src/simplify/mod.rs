@@ -1,0 +1,326 @@
+//! Multi-modal path simplification: takes a validated path of a problem and returns one
+//! that passes the same independent validator with no more mode changes and, at equal
+//! mode changes, no greater weighted length. It owns the three passes and their order:
+//!
+//! - **mode shortcuts** ([`mode_shortcut`]): for leaves i < j of the path that are the same
+//!   leaf or whose families are joined by an edge of the transition graph, a transition
+//!   between leaf i and leaf j is sampled by the planner's generic projection, leaf i is
+//!   planned on from where the path entered it to that transition and leaf j from there
+//!   to where the path leaves it; on success everything in between is cut out;
+//! - **leaf shortcuts** ([`leaf_shortcut`]): within each segment, the discrete geodesic
+//!   between two of its configurations replaces the stretch between them when it is
+//!   shorter (the constrained analogue of OMPL's `shortcutPath`; short spans are OMPL's
+//!   vertex reduction), each segment's end to end first;
+//! - **relocation** ([`relocate`]): a transition configuration moves along the
+//!   intersection of its two leaves (seeds near it or near the chord of its neighbours,
+//!   projected onto both leaves) when the two adjacent stretches get shorter.
+//!
+//! Everything reuses the planner's machinery (geodesic, per-leaf planners, transition
+//! sampling, validator). Budgets are counts and the RNG is seeded, so a seed replays a
+//! simplification bit for bit; a wall-clock limit only from outside
+//! ([`SimplifyConfig::time_limit_s`]). The weighted length is [`path_length`]: the sum, over
+//! consecutive configurations of every segment, of the problem's weighted distance (the
+//! metric of the validator's step check).
+
+mod error;
+mod leaf_shortcut;
+mod mode_shortcut;
+mod relocate;
+mod work;
+
+#[cfg(test)]
+mod tests;
+
+pub use error::SimplifyError;
+
+use crate::mode::{MultiModalPath, PathSegment};
+use crate::planner::Planner;
+use crate::problem::MultiModalProblem;
+use crate::validate::{ValidatorConfig, Violation, distance, validate};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::time::{Duration, Instant};
+use work::Work;
+
+/// The budgets of one simplification (all counts, so a seed replays it), with documented
+/// defaults.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimplifyConfig {
+    /// Rounds of the three passes at most (default 3); a round that changes nothing ends
+    /// the simplification.
+    pub rounds: u32,
+    /// Mode-shortcut attempts (pairs of leaves tried) over the whole simplification
+    /// (default 150).
+    pub mode_shortcut_attempts: u32,
+    /// Transitions sampled per mode-shortcut attempt (default 2); each is tried with
+    /// planning on both leaves.
+    pub transitions_per_shortcut: u32,
+    /// Projection attempts of one transition search (default 20, the planner's default
+    /// `transition_attempts`).
+    pub transition_samples: u32,
+    /// Random leaf shortcuts per round, over all segments (default 100), after one
+    /// end-to-end attempt per segment.
+    pub leaf_shortcut_attempts: u32,
+    /// Relocation samples per transition and round (default 4).
+    pub relocation_samples: u32,
+    /// Half-width of the box relocation seeds are drawn from (default 0.25).
+    pub relocation_radius: f64,
+    /// Configurations on each side of a transition that a relocation replans (default 10).
+    pub relocation_window: usize,
+    /// Whether a mode shortcut whose geodesic fails may plan on the leaf with the leaf's
+    /// single-mode planner (the planner's kind and sample budget; default true).
+    pub plan_on_leaves: bool,
+    /// An outer wall-clock limit in seconds (default `None`). Reaching it makes the result
+    /// depend on the machine.
+    pub time_limit_s: Option<f64>,
+}
+
+impl Default for SimplifyConfig {
+    fn default() -> Self {
+        Self {
+            rounds: 3,
+            mode_shortcut_attempts: 150,
+            transitions_per_shortcut: 2,
+            transition_samples: 20,
+            leaf_shortcut_attempts: 100,
+            relocation_samples: 4,
+            relocation_radius: 0.25,
+            relocation_window: 10,
+            plan_on_leaves: true,
+            time_limit_s: None,
+        }
+    }
+}
+
+impl SimplifyConfig {
+    /// Checks the fields that can be out of range.
+    ///
+    /// # Errors
+    /// [`SimplifyError::Config`] naming the field.
+    pub fn validate(&self) -> Result<(), SimplifyError> {
+        let bad = |field, detail: String| Err(SimplifyError::Config { field, detail });
+        if !(self.relocation_radius.is_finite() && self.relocation_radius > 0.0) {
+            return bad(
+                "relocation_radius",
+                format!("must be finite and > 0, got {}", self.relocation_radius),
+            );
+        }
+        if let Some(t) = self.time_limit_s
+            && !(t.is_finite() && t > 0.0)
+        {
+            return bad(
+                "time_limit_s",
+                format!("must be a positive number of seconds, got {t}"),
+            );
+        }
+        Ok(())
+    }
+}
+
+/// How a simplification ended.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "outcome", rename_all = "snake_case")]
+pub enum SimplifyOutcome {
+    /// A better path (fewer mode changes, or as many and shorter) that passed the
+    /// validator.
+    Improved,
+    /// Nothing better was found within the budgets: the input is returned.
+    Unchanged,
+    /// The simplified path failed the independent validator (a bug, never a property of
+    /// the problem); the input is returned.
+    Rejected {
+        /// What the validator found.
+        violation: Violation,
+    },
+}
+
+/// Before and after of one simplification, and the work it did (everything but `time` is
+/// deterministic for a seed).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimplifyReport {
+    /// Mode changes of the input path.
+    pub mode_changes_before: usize,
+    /// Mode changes of the returned path.
+    pub mode_changes_after: usize,
+    /// Weighted length ([`path_length`]) of the input path.
+    pub length_before: f64,
+    /// Weighted length of the returned path.
+    pub length_after: f64,
+    /// How it ended.
+    pub outcome: SimplifyOutcome,
+    /// Rounds run.
+    pub rounds: u32,
+    /// Mode shortcuts tried (pairs of leaves).
+    pub mode_shortcut_attempts: u64,
+    /// Mode shortcuts taken.
+    pub mode_shortcuts: u64,
+    /// Leaf shortcuts tried.
+    pub leaf_shortcut_attempts: u64,
+    /// Leaf shortcuts taken.
+    pub leaf_shortcuts: u64,
+    /// Transition relocations tried.
+    pub relocation_attempts: u64,
+    /// Transition relocations taken.
+    pub relocations: u64,
+    /// Projection attempts of transition sampling.
+    pub transition_samples: u64,
+    /// Single-mode planner queries (mode shortcuts whose geodesic failed).
+    pub leaf_plans: u64,
+    /// Projections over the whole simplification.
+    pub projections: u64,
+    /// Wall-clock time of the simplification (validation included).
+    #[serde(skip)]
+    pub time: Duration,
+}
+
+/// A simplified path and its report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simplified {
+    /// The returned path: the simplified one, or the input when nothing better passed.
+    pub path: MultiModalPath,
+    /// Before and after.
+    pub report: SimplifyReport,
+}
+
+/// The weighted length of `path`: over every segment, the sum of the problem's weighted
+/// distances between consecutive configurations (the metric of the validator's step
+/// check). The length reported and compared by the simplifier.
+pub fn path_length<P: MultiModalProblem + ?Sized>(problem: &P, path: &MultiModalPath) -> f64 {
+    path.segments
+        .iter()
+        .map(|s| states_length(problem, &s.configurations))
+        .sum()
+}
+
+/// The weighted length of a run of configurations (see [`path_length`]).
+fn states_length<P: MultiModalProblem + ?Sized>(problem: &P, states: &[Vec<f64>]) -> f64 {
+    let weights = problem.distance_weights();
+    states
+        .windows(2)
+        .map(|w| distance(weights, &w[0], &w[1]))
+        .sum()
+}
+
+/// Whether (mode changes, length) `a` is strictly better than `b`: fewer mode changes, or
+/// as many and shorter.
+fn better(a: (usize, f64), b: (usize, f64)) -> bool {
+    a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
+}
+
+/// The simplifier of one planner's problem: see the [module documentation](self).
+pub struct Simplifier<'a, 'p, P: MultiModalProblem + ?Sized> {
+    planner: &'a Planner<'p, P>,
+    config: SimplifyConfig,
+}
+
+impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
+    /// A simplifier that plans with `planner`'s problem, settings and leaf planner kind.
+    ///
+    /// # Errors
+    /// [`SimplifyError::Config`] for unusable settings.
+    pub fn new(planner: &'a Planner<'p, P>, config: SimplifyConfig) -> Result<Self, SimplifyError> {
+        config.validate()?;
+        Ok(Self { planner, config })
+    }
+
+    /// The settings in use.
+    pub fn config(&self) -> &SimplifyConfig {
+        &self.config
+    }
+
+    /// Simplifies `path` (a path of the planner's problem) with the RNG seeded by `seed`.
+    /// The result is never worse than the input and has passed the validator with the
+    /// planner's tolerances.
+    ///
+    /// # Errors
+    /// [`SimplifyError::InvalidPath`] when `path` does not pass the validator for this
+    /// problem (not valid, or planned for another problem).
+    pub fn simplify(&self, path: &MultiModalPath, seed: u64) -> Result<Simplified, SimplifyError> {
+        let started = Instant::now();
+        let problem = self.planner.problem();
+        let validator = ValidatorConfig::for_planner(self.planner.config());
+        validate(problem, path, &validator)
+            .map_err(|violation| SimplifyError::InvalidPath { violation })?;
+        let before = (path.mode_changes(), path_length(problem, path));
+        let mut work = Work::new(
+            problem,
+            self.planner.space(),
+            self.planner.graph(),
+            &self.config,
+            self.planner.config(),
+            self.planner.fresh_projector(),
+            ChaCha8Rng::seed_from_u64(seed),
+            self.config
+                .time_limit_s
+                .map(|s| started + Duration::from_secs_f64(s)),
+        );
+        let mut segments = path.segments.clone();
+        let rounds = self.run_rounds(&mut work, &mut segments);
+        let candidate = MultiModalPath { segments };
+        let after = (candidate.mode_changes(), path_length(problem, &candidate));
+        let (path, outcome) = if !better(after, before) {
+            (path.clone(), SimplifyOutcome::Unchanged)
+        } else {
+            match validate(problem, &candidate, &validator) {
+                Ok(()) => (candidate, SimplifyOutcome::Improved),
+                Err(violation) => (path.clone(), SimplifyOutcome::Rejected { violation }),
+            }
+        };
+        let c = work.counts;
+        let report = SimplifyReport {
+            mode_changes_before: before.0,
+            mode_changes_after: path.mode_changes(),
+            length_before: before.1,
+            length_after: path_length(problem, &path),
+            outcome,
+            rounds,
+            mode_shortcut_attempts: c.mode_shortcut_attempts,
+            mode_shortcuts: c.mode_shortcuts,
+            leaf_shortcut_attempts: c.leaf_shortcut_attempts,
+            leaf_shortcuts: c.leaf_shortcuts,
+            relocation_attempts: c.relocation_attempts,
+            relocations: c.relocations,
+            transition_samples: c.transition_samples,
+            leaf_plans: c.leaf_plans,
+            projections: work.projector.stats().projections,
+            time: started.elapsed(),
+        };
+        Ok(Simplified { path, report })
+    }
+
+    /// The passes, round after round, until a round changes nothing or the rounds run out;
+    /// returns the rounds run.
+    fn run_rounds(&self, work: &mut Work<'_, P>, segments: &mut Vec<PathSegment>) -> u32 {
+        let mut shortcuts = mode_shortcut::ModeShortcuts::new(self.config.mode_shortcut_attempts);
+        let mut rounds = 0;
+        for _ in 0..self.config.rounds {
+            if work.out_of_time() {
+                break;
+            }
+            rounds += 1;
+            let cut = shortcuts.run(work, segments);
+            let smoothed = leaf_shortcut::run(work, segments);
+            let moved = relocate::run(work, segments);
+            if !(cut || smoothed || moved) {
+                break;
+            }
+        }
+        rounds
+    }
+}
+
+/// Simplifies `path` of `planner`'s problem with `config` and `seed`: see
+/// [`Simplifier::simplify`].
+///
+/// # Errors
+/// As [`Simplifier::new`] and [`Simplifier::simplify`].
+pub fn simplify<P: MultiModalProblem + ?Sized>(
+    planner: &Planner<'_, P>,
+    path: &MultiModalPath,
+    config: SimplifyConfig,
+    seed: u64,
+) -> Result<Simplified, SimplifyError> {
+    Simplifier::new(planner, config)?.simplify(path, seed)
+}

@@ -1,0 +1,242 @@
+//! The simplifier on the toy lines problem: a detour is cut, a redundant visit goes,
+//! bad input is a typed error, a seed replays, and (property) simplification never adds a
+//! mode change and always validates.
+
+use super::*;
+use crate::config::PlannerConfig;
+use crate::mode::Mode;
+use crate::toy::Lines;
+use crate::validate::Violation;
+use lead_planner::StrategyKind;
+use proptest::prelude::*;
+use transition_graph::FamilyId;
+
+fn kind() -> StrategyKind {
+    StrategyKind::Augmented
+}
+
+fn config() -> PlannerConfig {
+    PlannerConfig {
+        time_limit_s: Some(30.0),
+        max_iterations: 20_000,
+        ..PlannerConfig::default()
+    }
+}
+
+/// Straight-line configurations from `a` through every later point, at most 0.04 apart,
+/// corners included exactly.
+fn polyline(points: &[[f64; 2]]) -> Vec<Vec<f64>> {
+    let mut out = vec![points[0].to_vec()];
+    for w in points.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let d = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+        let pieces = (d / 0.04).ceil().max(1.0) as usize;
+        for k in 1..pieces {
+            let t = k as f64 / pieces as f64;
+            out.push(vec![a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]);
+        }
+        out.push(b.to_vec());
+    }
+    out
+}
+
+/// A path of (H or V, theta, corner points) segments on the toy problem.
+fn path(p: &Lines, segments: &[(bool, f64, &[[f64; 2]])]) -> MultiModalPath {
+    MultiModalPath {
+        segments: segments
+            .iter()
+            .map(|(horizontal, theta, points)| PathSegment {
+                mode: Mode::new(if *horizontal { p.h } else { p.v }, vec![*theta]),
+                configurations: polyline(points),
+            })
+            .collect(),
+    }
+}
+
+/// The shortest mode sequence over the wall: H(0.1) -> V(0.3) -> H(0.8) -> V(0.9), with a
+/// detour up to y = 0.98 and back on V(0.3).
+fn detour(p: &Lines) -> MultiModalPath {
+    path(
+        p,
+        &[
+            (true, 0.1, &[[0.1, 0.1], [0.3, 0.1]]),
+            (false, 0.3, &[[0.3, 0.1], [0.3, 0.98], [0.3, 0.8]]),
+            (true, 0.8, &[[0.3, 0.8], [0.9, 0.8]]),
+            (false, 0.9, &[[0.9, 0.8], [0.9, 0.5]]),
+        ],
+    )
+}
+
+fn simplified(p: &Lines, input: &MultiModalPath, seed: u64) -> Simplified {
+    let planner = Planner::new(p, config(), kind()).expect("planner");
+    simplify(&planner, input, SimplifyConfig::default(), seed).expect("simplifies")
+}
+
+fn valid(p: &Lines, path: &MultiModalPath) {
+    validate(p, path, &ValidatorConfig::for_planner(&config())).expect("validates");
+}
+
+#[test]
+fn a_detour_on_a_leaf_is_cut() {
+    let p = Lines::new();
+    let input = detour(&p);
+    valid(&p, &input);
+    let out = simplified(&p, &input, 1);
+    valid(&p, &out.path);
+    let r = &out.report;
+    assert_eq!(r.outcome, SimplifyOutcome::Improved);
+    assert_eq!((r.mode_changes_before, r.mode_changes_after), (3, 3));
+    // The detour alone is 2 x 0.18 long; everything left of it is at least the L1 distance.
+    assert!(r.length_after < r.length_before - 0.3, "{r:?}");
+    let top = out.path.segments[1]
+        .configurations
+        .iter()
+        .map(|q| q[1])
+        .fold(f64::MIN, f64::max);
+    assert!(
+        top < 0.9,
+        "the detour to y = 0.98 is still there (top {top})"
+    );
+    assert_eq!(r.length_after, path_length(&p, &out.path));
+}
+
+#[test]
+fn a_redundant_back_and_forth_visit_goes() {
+    let p = Lines::new();
+    // H(0.1) -> V(0.2) (up and back down) -> H(0.1) again -> V(0.3) -> H(0.8) -> V(0.9).
+    let input = path(
+        &p,
+        &[
+            (true, 0.1, &[[0.1, 0.1], [0.2, 0.1]]),
+            (false, 0.2, &[[0.2, 0.1], [0.2, 0.4], [0.2, 0.1]]),
+            (true, 0.1, &[[0.2, 0.1], [0.3, 0.1]]),
+            (false, 0.3, &[[0.3, 0.1], [0.3, 0.8]]),
+            (true, 0.8, &[[0.3, 0.8], [0.9, 0.8]]),
+            (false, 0.9, &[[0.9, 0.8], [0.9, 0.5]]),
+        ],
+    );
+    valid(&p, &input);
+    let out = simplified(&p, &input, 2);
+    valid(&p, &out.path);
+    assert_eq!(out.report.mode_changes_before, 5);
+    assert_eq!(out.path.mode_changes(), 3, "{:?}", out.path.families());
+    assert!(out.report.mode_shortcuts >= 1);
+    assert!(out.report.length_after < out.report.length_before);
+}
+
+#[test]
+fn an_extra_regrasp_goes_through_a_new_transition() {
+    let p = Lines::new();
+    // H(0.1) -> V(0.2) -> H(0.3) -> V(0.35) -> H(0.8) -> V(0.9): V(0.2) and H(0.3) are not
+    // needed, since H(0.1) meets V(0.35) directly (the edge H -> V).
+    let input = path(
+        &p,
+        &[
+            (true, 0.1, &[[0.1, 0.1], [0.2, 0.1]]),
+            (false, 0.2, &[[0.2, 0.1], [0.2, 0.3]]),
+            (true, 0.3, &[[0.2, 0.3], [0.35, 0.3]]),
+            (false, 0.35, &[[0.35, 0.3], [0.35, 0.8]]),
+            (true, 0.8, &[[0.35, 0.8], [0.9, 0.8]]),
+            (false, 0.9, &[[0.9, 0.8], [0.9, 0.5]]),
+        ],
+    );
+    valid(&p, &input);
+    let out = simplified(&p, &input, 3);
+    valid(&p, &out.path);
+    assert_eq!(out.path.mode_changes(), 3, "{:?}", out.path.families());
+}
+
+#[test]
+fn a_seed_replays_bit_for_bit() {
+    let p = Lines::new();
+    let planner = Planner::new(&p, config(), kind()).expect("planner");
+    let input = planner.solve(5).into_path().expect("solved");
+    let a = simplify(&planner, &input, SimplifyConfig::default(), 9).expect("a");
+    let b = simplify(&planner, &input, SimplifyConfig::default(), 9).expect("b");
+    assert_eq!(a.path, b.path);
+    let strip = |r: &SimplifyReport| SimplifyReport {
+        time: Duration::ZERO,
+        ..r.clone()
+    };
+    assert_eq!(strip(&a.report), strip(&b.report));
+}
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    let p = Lines::new();
+    let planner = Planner::new(&p, config(), kind()).expect("planner");
+    let run = |path: &MultiModalPath| simplify(&planner, path, SimplifyConfig::default(), 0);
+    let empty = run(&MultiModalPath::default());
+    assert!(matches!(
+        empty,
+        Err(SimplifyError::InvalidPath {
+            violation: Violation::Empty { .. }
+        })
+    ));
+    // A path of another problem: another start.
+    let mut other = Lines::new();
+    other.start = vec![0.2, 0.1];
+    let foreign = detour(&Lines::new());
+    let planner_other = Planner::new(&other, config(), kind()).expect("planner");
+    let e = simplify(&planner_other, &foreign, SimplifyConfig::default(), 0);
+    assert!(matches!(e, Err(SimplifyError::InvalidPath { .. })), "{e:?}");
+    // Unknown family, wrong-length configurations, a path through the wall.
+    let mut unknown = detour(&p);
+    unknown.segments[2].mode.family = FamilyId(7);
+    assert!(matches!(
+        run(&unknown),
+        Err(SimplifyError::InvalidPath { .. })
+    ));
+    let mut short = detour(&p);
+    short.segments[1].configurations[3] = vec![0.3];
+    assert!(matches!(
+        run(&short),
+        Err(SimplifyError::InvalidPath { .. })
+    ));
+    let through = path(&p, &[(true, 0.1, &[[0.1, 0.1], [0.9, 0.1]])]);
+    assert!(matches!(
+        run(&through),
+        Err(SimplifyError::InvalidPath { .. })
+    ));
+    let bad = SimplifyConfig {
+        relocation_radius: f64::NAN,
+        ..SimplifyConfig::default()
+    };
+    assert!(matches!(
+        Simplifier::new(&planner, bad),
+        Err(SimplifyError::Config {
+            field: "relocation_radius",
+            ..
+        })
+    ));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    /// Planner paths on the toy problem (with a random extra obstacle) never gain a mode
+    /// change or length, and every returned path validates.
+    #[test]
+    fn never_worse_and_always_valid(
+        plan_seed in 0u64..1_000,
+        simplify_seed in any::<u64>(),
+        obstacle in proptest::option::of((0.6f64..0.8, 0.1f64..0.5)),
+    ) {
+        let mut p = Lines::new();
+        p.obstacle = obstacle.map(|(x, y)| [x, x + 0.1, y, y + 0.15]);
+        let planner = Planner::new(&p, config(), kind()).expect("planner");
+        let report = planner.solve(plan_seed);
+        prop_assume!(report.solved());
+        let input = report.into_path().expect("solved");
+        let out = simplify(&planner, &input, SimplifyConfig::default(), simplify_seed)
+            .expect("a planner path simplifies");
+        valid(&p, &out.path);
+        let r = &out.report;
+        prop_assert!(r.mode_changes_after <= r.mode_changes_before);
+        prop_assert!(
+            r.mode_changes_after < r.mode_changes_before || r.length_after <= r.length_before
+        );
+        prop_assert!(!matches!(r.outcome, SimplifyOutcome::Rejected { .. }), "{:?}", r.outcome);
+        prop_assert!(r.mode_changes_after >= 3);
+    }
+}

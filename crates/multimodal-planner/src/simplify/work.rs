@@ -1,0 +1,186 @@
+//! The simplifier's workbench: the planner's own machinery (the discrete geodesic in a
+//! [`LeafContext`], the per-leaf single-mode planners of [`LeafPlanners`], transition
+//! sampling by the generic projection of [`sample_transition`]) bound to one problem, one
+//! projector and one seeded RNG, with the counts of one simplification. The three passes
+//! (mode shortcuts, leaf shortcuts, relocation) only call these steps.
+
+use super::SimplifyConfig;
+use crate::config::PlannerConfig;
+use crate::leaf::leaf_of;
+use crate::leaves::{LeafPlanners, LeafQuery};
+use crate::mode::Mode;
+use crate::problem::MultiModalProblem;
+use crate::transition::{
+    ThetaSource, TransitionRequest, TransitionSettings, TransitionWork, sample_transition,
+};
+use constraint_manifold::Projector;
+use rand_chacha::ChaCha8Rng;
+use single_mode_planner::{LeafContext, Space, StateValidity, discrete_geodesic};
+use std::time::Instant;
+use transition_graph::TransitionGraph;
+
+/// Attempts and successes of the three passes (deterministic for a seed).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub(super) struct Counts {
+    pub mode_shortcut_attempts: u64,
+    pub mode_shortcuts: u64,
+    pub leaf_shortcut_attempts: u64,
+    pub leaf_shortcuts: u64,
+    pub relocation_attempts: u64,
+    pub relocations: u64,
+    pub transition_samples: u64,
+    pub leaf_plans: u64,
+}
+
+/// Everything a pass works with (see the [module documentation](self)).
+pub(super) struct Work<'a, P: MultiModalProblem + ?Sized> {
+    pub problem: &'a P,
+    pub space: &'a Space,
+    pub graph: &'a TransitionGraph,
+    pub config: &'a SimplifyConfig,
+    pub planner_config: &'a PlannerConfig,
+    pub projector: Projector,
+    leaves: LeafPlanners,
+    pub rng: ChaCha8Rng,
+    deadline: Option<Instant>,
+    pub counts: Counts,
+}
+
+impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
+    /// A workbench for `problem` with fresh leaf planners of `planner_config`'s kind.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        problem: &'a P,
+        space: &'a Space,
+        graph: &'a TransitionGraph,
+        config: &'a SimplifyConfig,
+        planner_config: &'a PlannerConfig,
+        projector: Projector,
+        rng: ChaCha8Rng,
+        deadline: Option<Instant>,
+    ) -> Self {
+        Self {
+            problem,
+            space,
+            graph,
+            config,
+            planner_config,
+            projector,
+            leaves: LeafPlanners::new(planner_config),
+            rng,
+            deadline,
+            counts: Counts::default(),
+        }
+    }
+
+    /// Whether the outer wall-clock limit (if any) has passed.
+    pub fn out_of_time(&self) -> bool {
+        self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// The weighted length of a run of states ([`super::path_length`]'s metric).
+    pub fn length(&self, states: &[Vec<f64>]) -> f64 {
+        super::states_length(self.problem, states)
+    }
+
+    /// The discrete geodesic from `a` to `b` on the leaf of `mode` (both included), or
+    /// `None` when the walk stops short. `a` must be a good state of that leaf.
+    pub fn geodesic(&mut self, mode: &Mode, a: &[f64], b: &[f64]) -> Option<Vec<Vec<f64>>> {
+        let problem = self.problem;
+        let leaf = leaf_of(problem, mode)?;
+        let validity = |q: &[f64]| problem.is_valid(q, mode);
+        let validity: &dyn StateValidity = &validity;
+        let mut context =
+            LeafContext::new(leaf.as_ref(), validity, self.space, &mut self.projector);
+        discrete_geodesic(&mut context, self.planner_config.geodesic(), a, b).ok()
+    }
+
+    /// A path from `a` to `b` on the leaf of `mode`: the geodesic, else (when the settings
+    /// allow it) the leaf's single-mode planner with the planner's sample budget. Both
+    /// endpoints are kept bit for bit.
+    pub fn connect(&mut self, mode: &Mode, a: &[f64], b: &[f64]) -> Option<Vec<Vec<f64>>> {
+        if let Some(states) = self.geodesic(mode, a, b) {
+            return Some(states);
+        }
+        if !self.config.plan_on_leaves || self.out_of_time() {
+            return None;
+        }
+        self.counts.leaf_plans += 1;
+        let problem = self.problem;
+        let leaf = leaf_of(problem, mode)?;
+        let query = LeafQuery {
+            problem,
+            space: self.space,
+            mode,
+            leaf: leaf.as_ref(),
+            start: a,
+            goal: b,
+        };
+        let planned = self
+            .leaves
+            .plan(query, &mut self.projector, &mut self.rng, self.deadline)
+            .ok()?;
+        let states = planned.states;
+        let ends_kept = states.first().is_some_and(|s| s.as_slice() == a)
+            && states.last().is_some_and(|s| s.as_slice() == b);
+        ends_kept.then_some(states)
+    }
+
+    /// A configuration on both the leaf of `from` and the leaf of `to` (its co-parameter
+    /// kept exactly), valid in both modes, found by the planner's transition sampling from
+    /// `seeds` around `near`.
+    pub fn transition(
+        &mut self,
+        from: &Mode,
+        to: &Mode,
+        near: &[f64],
+        seeds: Seeds,
+    ) -> Option<Vec<f64>> {
+        let from_leaf = leaf_of(self.problem, from)?;
+        let request = TransitionRequest {
+            from_q: near,
+            from_mode: from,
+            to_family: to.family,
+            theta: ThetaSource::Fixed(to.theta.clone()),
+        };
+        let settings = TransitionSettings {
+            attempts: seeds.attempts,
+            near_probability: seeds.near_probability,
+            near_radius: seeds.radius,
+        };
+        let mut work = TransitionWork::default();
+        let found = sample_transition(
+            self.problem,
+            from_leaf.as_ref(),
+            &request,
+            &settings,
+            &mut self.projector,
+            &mut self.rng,
+            &mut work,
+        );
+        self.counts.transition_samples += work.attempts;
+        found.map(|t| t.q)
+    }
+}
+
+/// Where transition seeds come from.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Seeds {
+    /// Projection attempts.
+    pub attempts: u32,
+    /// Probability of a seed near the given configuration.
+    pub near_probability: f64,
+    /// Half-width of the box of near seeds.
+    pub radius: f64,
+}
+
+/// Whether two modes are the same leaf: same family and the same co-parameter bits (the
+/// planner's leaf identity).
+pub(super) fn same_leaf(a: &Mode, b: &Mode) -> bool {
+    a.family == b.family
+        && a.theta.len() == b.theta.len()
+        && a.theta
+            .iter()
+            .zip(&b.theta)
+            .all(|(x, y)| x.to_bits() == y.to_bits())
+}
