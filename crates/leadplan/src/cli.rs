@@ -82,6 +82,10 @@ pub struct SolveArgs {
     /// scene and planner) instead of the base weight.
     #[arg(long, value_name = "weights.json")]
     pub prior: Option<PathBuf>,
+    /// Return the planner's first solution as it is (by default it is simplified: fewer
+    /// mode changes, shorter, validated again).
+    #[arg(long)]
+    pub no_simplify: bool,
     /// Show a progress line on standard error (shown anyway on a terminal after a second).
     #[arg(long)]
     pub progress: bool,

@@ -11,6 +11,7 @@
 //!   "solved": true,
 //!   "failure": null,
 //!   "stats": {"iterations": 12, "tree_nodes": 9, ...},
+//!   "simplification": {"mode_changes_before": 5, "mode_changes_after": 3, ...},
 //!   "validator": {"tolerance": 0.0001, ...},
 //!   "path": [
 //!     {
@@ -25,13 +26,18 @@
 //! }
 //! ```
 //!
-//! Families are named, not numbered. Nothing in the file depends on the clock (times are
+//! `simplification` (absent in files written without it, and by earlier versions) records
+//! the planner's first solution's mode changes and length beside those of the path in the
+//! file, which is the simplified one. Families are named, not numbered. Nothing in the file depends on the clock (times are
 //! printed by `solve`, not saved), so the same scene, planner, settings and seed write a
 //! byte-identical file. One configuration per line keeps it readable and diffable.
 
 use crate::error::Error;
 use crate::scene::LoadedScene;
-use multimodal_planner::{Mode, MultiModalPath, PathSegment, PlanReport, Query, ValidatorConfig};
+use multimodal_planner::{
+    Mode, MultiModalPath, PathSegment, PlanReport, Query, Simplified, SimplifyOutcome,
+    ValidatorConfig,
+};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -57,8 +63,13 @@ pub struct PlanFile {
     pub solved: bool,
     /// Why not, when unsolved.
     pub failure: Option<String>,
-    /// The deterministic work counts of the solve.
+    /// The deterministic work counts of the solve (`mode_changes`: of the path in this
+    /// file).
     pub stats: StatsSummary,
+    /// Before and after simplification, when the path was simplified; absent (and not
+    /// written) otherwise, so files of earlier versions still read.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub simplification: Option<SimplificationRecord>,
     /// The tolerances the planner guaranteed (informational; `validate` uses its own).
     pub validator: ValidatorConfig,
     /// The path (absent when unsolved).
@@ -88,6 +99,43 @@ pub struct StatsSummary {
     pub single_mode_succeeded: u64,
     /// Mode changes of the path.
     pub mode_changes: u64,
+}
+
+/// The deterministic before and after of a simplification (no time: it would break byte
+/// identity).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimplificationRecord {
+    /// Mode changes of the planner's first solution.
+    pub mode_changes_before: u64,
+    /// Mode changes of the path in the file.
+    pub mode_changes_after: u64,
+    /// Weighted length of the planner's first solution
+    /// ([`multimodal_planner::path_length`]).
+    pub length_before: f64,
+    /// Weighted length of the path in the file.
+    pub length_after: f64,
+    /// `improved`, `unchanged`, or `rejected: <violation>` (the simplified path failed
+    /// the validator and the first solution was kept).
+    pub outcome: String,
+}
+
+impl SimplificationRecord {
+    /// The record of `simplified`.
+    pub fn of(simplified: &Simplified) -> Self {
+        let r = &simplified.report;
+        Self {
+            mode_changes_before: r.mode_changes_before as u64,
+            mode_changes_after: r.mode_changes_after as u64,
+            length_before: r.length_before,
+            length_after: r.length_after,
+            outcome: match &r.outcome {
+                SimplifyOutcome::Improved => "improved".to_string(),
+                SimplifyOutcome::Unchanged => "unchanged".to_string(),
+                SimplifyOutcome::Rejected { violation } => format!("rejected: {violation}"),
+            },
+        }
+    }
 }
 
 /// One segment: a mode (family by name) and its configurations.
@@ -128,19 +176,21 @@ impl PlanFile {
                 single_mode_succeeded: s.single_mode_succeeded,
                 mode_changes: s.mode_changes,
             },
+            simplification: None,
             validator,
-            path: report.path().map(|p| {
-                p.segments
-                    .iter()
-                    .map(|seg| SegmentRecord {
-                        family: scene.family_name(seg.mode.family),
-                        theta: seg.mode.theta.clone(),
-                        configurations: seg.configurations.clone(),
-                    })
-                    .collect()
-            }),
+            path: report.path().map(|p| segment_records(scene, p)),
             query: None,
         }
+    }
+
+    /// This plan with the path of `simplified` (a simplification of its path) and the
+    /// record of before and after.
+    #[must_use]
+    pub fn with_simplification(mut self, scene: &LoadedScene, simplified: &Simplified) -> Self {
+        self.path = Some(segment_records(scene, &simplified.path));
+        self.stats.mode_changes = simplified.path.mode_changes() as u64;
+        self.simplification = Some(SimplificationRecord::of(simplified));
+        self
     }
 
     /// This plan with `query` recorded, unless it is the scene's own.
@@ -166,6 +216,9 @@ impl PlanFile {
         let _ = writeln!(o, "  \"solved\": {},", self.solved);
         let _ = writeln!(o, "  \"failure\": {},", j(&self.failure));
         let _ = writeln!(o, "  \"stats\": {},", j(&self.stats));
+        if let Some(record) = &self.simplification {
+            let _ = writeln!(o, "  \"simplification\": {},", j(record));
+        }
         let _ = writeln!(o, "  \"validator\": {},", j(&self.validator));
         if let Some(query) = &self.query {
             let _ = writeln!(o, "  \"query\": {},", j(query));
@@ -280,6 +333,18 @@ impl PlanFile {
     }
 }
 
+/// The segments of `path` with family names of `scene`.
+fn segment_records(scene: &LoadedScene, path: &MultiModalPath) -> Vec<SegmentRecord> {
+    path.segments
+        .iter()
+        .map(|seg| SegmentRecord {
+            family: scene.family_name(seg.mode.family),
+            theta: seg.mode.theta.clone(),
+            configurations: seg.configurations.clone(),
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -304,6 +369,7 @@ mod tests {
                 single_mode_succeeded: 1,
                 mode_changes: 1,
             },
+            simplification: None,
             validator: ValidatorConfig::default(),
             path,
             query: None,
@@ -324,11 +390,27 @@ mod tests {
                 configurations: vec![vec![std::f64::consts::PI, 0.0]],
             },
         ];
-        for plan in [sample(Some(path)), sample(None)] {
+        let mut simplified = sample(Some(path.clone()));
+        simplified.simplification = Some(SimplificationRecord {
+            mode_changes_before: 3,
+            mode_changes_after: 1,
+            length_before: 2.0 / 3.0,
+            length_after: 0.1 + 0.2,
+            outcome: "improved".to_string(),
+        });
+        for plan in [sample(Some(path)), sample(None), simplified] {
             let text = plan.to_json();
             assert_eq!(PlanFile::parse(&text, "t.json").expect("parses"), plan);
             assert!(text.ends_with("}\n"));
         }
+    }
+
+    #[test]
+    fn files_without_a_simplification_record_still_read() {
+        let text = sample(None).to_json();
+        assert!(!text.contains("simplification"));
+        let plan = PlanFile::parse(&text, "t.json").expect("parses");
+        assert_eq!(plan.simplification, None);
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! [`Setup`]: the library's front door (the role of OMPL's `SimpleSetup`). One value owns a
 //! loaded scene (with the digest of its file), the planner settings, the lead strategy and,
-//! when asked to, the experience kept between queries; it solves, validates, reads and
+//! when asked to, the experience kept between queries; it solves (and simplifies the
+//! planner's path, unless told not to), validates, reads and
 //! writes plan files, saves and loads weights, and hands out the drawable geometry and the
 //! pictures. The command, the benchmarks, the integration tests and the examples all go
 //! through it.
@@ -10,8 +11,9 @@ use crate::plan_file::PlanFile;
 use crate::scene::{self, LoadedScene};
 use domains::DrawItem;
 use multimodal_planner::{
-    Experience, MultiModalPath, PlanReport, Planner, PlannerConfig, Query, StrategyKind,
-    ValidatorConfig, WithQuery, planning_graph, validate,
+    Experience, MultiModalPath, MultiModalProblem, PlanReport, Planner, PlannerConfig, Query,
+    Simplified, SimplifyConfig, StrategyKind, ValidatorConfig, WithQuery, planning_graph,
+    simplify, validate,
 };
 use std::path::Path;
 use transition_graph::{TransitionGraph, TransitionWeights};
@@ -22,24 +24,32 @@ use transition_graph::{TransitionGraph, TransitionWeights};
 /// bit. With [`keep_experience`](Self::keep_experience) on, the learnt transition weights
 /// and the per-leaf roadmaps carry over from one query to the next; with a
 /// [prior](Self::set_prior), every solve (or the first, when experience is kept) starts
-/// from weights learnt before.
+/// from weights learnt before. Every solved path is simplified
+/// ([`multimodal_planner::Simplifier`], seeded with the solve's seed) unless
+/// [`set_simplify(false)`](Self::set_simplify).
 #[derive(Debug)]
 pub struct Setup {
     scene: LoadedScene,
     config: PlannerConfig,
     strategy: StrategyKind,
+    simplify: bool,
+    simplify_config: SimplifyConfig,
     keep_experience: bool,
     prior: Option<TransitionWeights>,
     experience: Option<Experience>,
 }
 
-/// What one solve returned: the planner's report (outcome, work counts and times) and the
-/// plan file made of it.
+/// What one solve returned: the planner's report (outcome, work counts and times), the
+/// simplification of its path, and the plan file made of them.
 #[derive(Debug, Clone)]
 pub struct Solution {
-    /// The planner's report: outcome, work counts, learnt weights.
+    /// The planner's report: outcome with the planner's first solution (before
+    /// simplification), work counts, learnt weights.
     pub report: PlanReport,
-    /// The plan file of this solve (written by [`PlanFile::to_json`]).
+    /// The simplified path with the before and after counts, lengths and time (`None`
+    /// when simplification is off or the solve failed).
+    pub simplified: Option<Simplified>,
+    /// The plan file of this solve (written by [`PlanFile::to_json`]): the returned path.
     pub plan: PlanFile,
 }
 
@@ -49,8 +59,16 @@ impl Solution {
         self.report.solved()
     }
 
-    /// The path, when solved.
+    /// The returned path, when solved: the simplified one when simplification is on.
     pub fn path(&self) -> Option<&MultiModalPath> {
+        match &self.simplified {
+            Some(s) => Some(&s.path),
+            None => self.report.path(),
+        }
+    }
+
+    /// The planner's first solution, before simplification.
+    pub fn first_solution(&self) -> Option<&MultiModalPath> {
         self.report.path()
     }
 }
@@ -102,6 +120,8 @@ impl Setup {
             scene,
             config: PlannerConfig::default(),
             strategy: StrategyKind::Augmented,
+            simplify: true,
+            simplify_config: SimplifyConfig::default(),
             keep_experience: false,
             prior: None,
             experience: None,
@@ -176,6 +196,36 @@ impl Setup {
             self.experience = None;
         }
         self.strategy = strategy;
+    }
+
+    /// Whether solved paths are simplified (on by default).
+    pub fn simplifies(&self) -> bool {
+        self.simplify
+    }
+
+    /// Simplifies every solved path (`true`, the default) or returns the planner's first
+    /// solution as it is (`false`, `leadplan solve --no-simplify`).
+    pub fn set_simplify(&mut self, simplify: bool) {
+        self.simplify = simplify;
+    }
+
+    /// The simplifier's budgets.
+    pub fn simplify_config(&self) -> &SimplifyConfig {
+        &self.simplify_config
+    }
+
+    /// Replaces the simplifier's budgets after checking them. Without a time limit of its
+    /// own, a simplification is bounded by the solve's time limit.
+    ///
+    /// # Errors
+    /// [`Error::Usage`] naming the bad field.
+    pub fn set_simplify_config(&mut self, config: SimplifyConfig) -> Result<(), Error> {
+        config.validate().map_err(|e| Error::Usage {
+            message: e.to_string(),
+            fix: "change the value named above".to_string(),
+        })?;
+        self.simplify_config = config;
+        Ok(())
     }
 
     /// Whether solves keep what they learnt (weights and roadmaps) for the next query.
@@ -283,41 +333,76 @@ impl Setup {
     /// # Errors
     /// As [`solve`](Self::solve); a bad start or goal of the query is [`Error::Problem`].
     pub fn solve_query(&mut self, query: &Query, seed: u64) -> Result<Solution, Error> {
-        let report = self.run_query(query, seed)?;
+        let (report, simplified) = self.run_query(query, seed)?;
         if let Some(failure) = report.failure().filter(|f| f.is_internal()) {
             return Err(Error::Internal {
                 message: failure.to_string(),
             });
         }
         let validator = ValidatorConfig::for_planner(&self.config);
-        let plan = PlanFile::from_report(&self.scene, self.strategy.name(), &report, validator)
+        let mut plan = PlanFile::from_report(&self.scene, self.strategy.name(), &report, validator)
             .with_query(query);
-        Ok(Solution { report, plan })
+        if let Some(s) = &simplified {
+            plan = plan.with_simplification(&self.scene, s);
+        }
+        Ok(Solution {
+            report,
+            simplified,
+            plan,
+        })
     }
 
-    /// One planner run for `query`: fresh, from the prior, or on the kept experience.
-    fn run_query(&mut self, query: &Query, seed: u64) -> Result<PlanReport, Error> {
+    /// One planner run for `query` (fresh, from the prior, or on the kept experience) and
+    /// the simplification of its path.
+    fn run_query(
+        &mut self,
+        query: &Query,
+        seed: u64,
+    ) -> Result<(PlanReport, Option<Simplified>), Error> {
         let problem = WithQuery::new(&self.scene.scene, query);
         let planner = Planner::new(&problem, self.config.clone(), self.strategy)
             .map_err(|e| self.problem_error(e))?;
-        if !self.keep_experience && self.prior.is_none() {
-            return Ok(planner.solve(seed));
-        }
-        let mut experience = match self.experience.take() {
-            Some(kept) => kept,
-            None => match &self.prior {
-                Some(prior) => planner.experience_from_prior(prior.clone()),
-                None => planner.experience(),
+        let report = if !self.keep_experience && self.prior.is_none() {
+            planner.solve(seed)
+        } else {
+            let mut experience = match self.experience.take() {
+                Some(kept) => kept,
+                None => match &self.prior {
+                    Some(prior) => planner.experience_from_prior(prior.clone()),
+                    None => planner.experience(),
+                }
+                .map_err(|e| self.problem_error(e))?,
+            };
+            let report = planner
+                .solve_with_experience(seed, &mut experience)
+                .map_err(|e| self.problem_error(e))?;
+            if self.keep_experience {
+                self.experience = Some(experience);
             }
-            .map_err(|e| self.problem_error(e))?,
+            report
         };
-        let report = planner
-            .solve_with_experience(seed, &mut experience)
-            .map_err(|e| self.problem_error(e))?;
-        if self.keep_experience {
-            self.experience = Some(experience);
-        }
-        Ok(report)
+        let simplified = self.simplified(&planner, &report, seed)?;
+        Ok((report, simplified))
+    }
+
+    /// The simplification of `report`'s path with the solve's `seed` (`None` when off or
+    /// unsolved), bounded by the solve's time limit unless its settings have their own.
+    fn simplified<P: MultiModalProblem + ?Sized>(
+        &self,
+        planner: &Planner<'_, P>,
+        report: &PlanReport,
+        seed: u64,
+    ) -> Result<Option<Simplified>, Error> {
+        let Some(path) = report.path().filter(|_| self.simplify) else {
+            return Ok(None);
+        };
+        let mut config = self.simplify_config.clone();
+        config.time_limit_s = config.time_limit_s.or(self.config.time_limit_s);
+        simplify(planner, path, config, seed)
+            .map(Some)
+            .map_err(|e| Error::Internal {
+                message: format!("simplifying the planner's own path: {e}"),
+            })
     }
 
     /// A planner of the scene's own query with the current settings.

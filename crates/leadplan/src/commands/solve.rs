@@ -1,5 +1,5 @@
-//! `leadplan solve`: solve a scene through [`Setup`], print the report, write what was
-//! asked, and exit 0 only when solved.
+//! `leadplan solve`: solve a scene through [`Setup`] (simplifying the plan unless
+//! `--no-simplify`), print the report, write what was asked, and exit 0 only when solved.
 
 use super::{check_writable, print, write_output};
 use crate::cli::SolveArgs;
@@ -18,6 +18,7 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
         setup.set_time_limit(t)?;
     }
     setup.set_strategy(args.planner);
+    setup.set_simplify(!args.no_simplify);
     if let Some(p) = &args.prior {
         setup.load_prior(p)?;
     }
@@ -34,6 +35,7 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
         &setup.scene().source,
         solution.report.stats.total_time,
         setup.scene().min_transitions(),
+        solution.simplified.as_ref().map(|s| &s.report),
     ));
     let mut wrote = Vec::new();
     if let Some(p) = &args.plan {
