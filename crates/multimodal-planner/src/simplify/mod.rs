@@ -6,7 +6,9 @@
 //!   leaf or whose families are joined by an edge of the transition graph, a transition
 //!   between leaf i and leaf j is sampled by the planner's generic projection, leaf i is
 //!   planned on from where the path entered it to that transition and leaf j from there
-//!   to where the path leaves it; on success everything in between is cut out;
+//!   to where the path leaves it; on success everything in between is cut out. More
+//!   generally, the leaves between i and j give way to a shorter family sequence from the
+//!   graph, through new leaves found by the same projection;
 //! - **leaf shortcuts** ([`leaf_shortcut`]): within each segment, the discrete geodesic
 //!   between two of its configurations replaces the stretch between them when it is
 //!   shorter (the constrained analogue of OMPL's `shortcutPath`; short spans are OMPL's
@@ -54,8 +56,14 @@ pub struct SimplifyConfig {
     /// Mode-shortcut attempts (pairs of leaves tried) over the whole simplification
     /// (default 150).
     pub mode_shortcut_attempts: u32,
-    /// Transitions sampled per mode-shortcut attempt (default 2); each is tried with
-    /// planning on both leaves.
+    /// Mode changes a mode shortcut may put in place of the ones it cuts, at most (default
+    /// 3): the length of the shortest family sequence it follows.
+    pub max_lead_steps: usize,
+    /// Half-width of the box the co-parameter of a new intermediate leaf is drawn from,
+    /// around the family's co-parameter at the seed (default 0.2; 1 draws it anywhere).
+    pub lead_theta_window: f64,
+    /// Tries per mode-shortcut attempt (default 2); each samples the transitions of the
+    /// family sequence afresh and plans on every leaf.
     pub transitions_per_shortcut: u32,
     /// Projection attempts of one transition search (default 20, the planner's default
     /// `transition_attempts`).
@@ -82,6 +90,8 @@ impl Default for SimplifyConfig {
         Self {
             rounds: 3,
             mode_shortcut_attempts: 150,
+            max_lead_steps: 3,
+            lead_theta_window: 0.2,
             transitions_per_shortcut: 2,
             transition_samples: 20,
             leaf_shortcut_attempts: 100,
@@ -105,6 +115,12 @@ impl SimplifyConfig {
             return bad(
                 "relocation_radius",
                 format!("must be finite and > 0, got {}", self.relocation_radius),
+            );
+        }
+        if !(self.lead_theta_window.is_finite() && self.lead_theta_window >= 0.0) {
+            return bad(
+                "lead_theta_window",
+                format!("must be finite and >= 0, got {}", self.lead_theta_window),
             );
         }
         if let Some(t) = self.time_limit_s

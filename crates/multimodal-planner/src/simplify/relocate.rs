@@ -61,7 +61,7 @@ fn try_relocate<P: MultiModalProblem + ?Sized>(
         near_probability: 1.0,
         radius: work.config.relocation_radius,
     };
-    let Some(t) = work.transition(&left.mode, &right.mode, &near, seeds) else {
+    let Some(t) = work.transition_to_leaf(&left.mode, &right.mode, &near, seeds) else {
         return false;
     };
     let Some(first) = work.geodesic(&left.mode, &a, &t) else {

@@ -11,13 +11,14 @@ use crate::leaves::{LeafPlanners, LeafQuery};
 use crate::mode::Mode;
 use crate::problem::MultiModalProblem;
 use crate::transition::{
-    ThetaSource, TransitionRequest, TransitionSettings, TransitionWork, sample_transition,
+    ThetaSource, Transition, TransitionRequest, TransitionSettings, TransitionWork,
+    sample_transition,
 };
 use constraint_manifold::Projector;
 use rand_chacha::ChaCha8Rng;
 use single_mode_planner::{LeafContext, Space, StateValidity, discrete_geodesic};
 use std::time::Instant;
-use transition_graph::TransitionGraph;
+use transition_graph::{FamilyId, TransitionGraph};
 
 /// Attempts and successes of the three passes (deterministic for a seed).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -126,22 +127,23 @@ impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
         ends_kept.then_some(states)
     }
 
-    /// A configuration on both the leaf of `from` and the leaf of `to` (its co-parameter
-    /// kept exactly), valid in both modes, found by the planner's transition sampling from
-    /// `seeds` around `near`.
+    /// A transition from the leaf of `from` into `to_family`, its co-parameter drawn from
+    /// `theta` (fixed to keep a leaf of the path), valid in both modes, found by the
+    /// planner's transition sampling from `seeds` around `near`.
     pub fn transition(
         &mut self,
         from: &Mode,
-        to: &Mode,
+        to_family: FamilyId,
+        theta: ThetaSource,
         near: &[f64],
         seeds: Seeds,
-    ) -> Option<Vec<f64>> {
+    ) -> Option<Transition> {
         let from_leaf = leaf_of(self.problem, from)?;
         let request = TransitionRequest {
             from_q: near,
             from_mode: from,
-            to_family: to.family,
-            theta: ThetaSource::Fixed(to.theta.clone()),
+            to_family,
+            theta,
         };
         let settings = TransitionSettings {
             attempts: seeds.attempts,
@@ -159,7 +161,21 @@ impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
             &mut work,
         );
         self.counts.transition_samples += work.attempts;
-        found.map(|t| t.q)
+        found
+    }
+
+    /// A transition onto the leaf of `to` exactly (see [`transition`](Self::transition)):
+    /// its configuration.
+    pub fn transition_to_leaf(
+        &mut self,
+        from: &Mode,
+        to: &Mode,
+        near: &[f64],
+        seeds: Seeds,
+    ) -> Option<Vec<f64>> {
+        let theta = ThetaSource::Fixed(to.theta.clone());
+        self.transition(from, to.family, theta, near, seeds)
+            .map(|t| t.q)
     }
 }
 
