@@ -210,6 +210,8 @@ fn measure(jobs: usize) -> Result<Measured, GateError> {
                     trial,
                     seed: seed_for(&scene.name, trial),
                     time_limit_s: GATE_TIME_LIMIT_S,
+                    // The gate compares the planner's own counts: no simplification.
+                    simplify: false,
                 };
                 run_trial(scene.problem.as_ref(), &spec)
             })

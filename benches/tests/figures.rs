@@ -23,6 +23,7 @@ fn args(out: &Path) -> FiguresArgs {
         jobs: Some(2),
         out: Some(out.to_path_buf()),
         quiet: true,
+        no_simplify: false,
     }
 }
 
@@ -53,6 +54,14 @@ fn writes_every_output_and_resumes_after_an_interruption() {
     let md = std::fs::read_to_string(out.join("summary.md")).expect("summary");
     assert!(md.contains("| toy-lines | augmented | 2/2 |"), "{md}");
     assert!(md.contains("| long-monkey-6 | uniform | 2/2 |"), "{md}");
+    assert!(md.contains("## Simplification"), "{md}");
+    assert!(
+        first.records.iter().all(|r| r
+            .simplified_transitions
+            .is_some_and(|t| t <= r.transitions_in_path)),
+        "{:?}",
+        first.records
+    );
 
     // Same output directory again: nothing to do.
     let again = run_figures(&args(&out)).expect("reruns");

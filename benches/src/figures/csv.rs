@@ -3,6 +3,11 @@
 //! the reader loads an existing file (dropping a torn last line) so a rerun can skip what
 //! is done. Quoting, splitting and the typed cells are the `csv` crate's (with serde); the
 //! cut of a torn last line is ours, as the crate only reads.
+//!
+//! The last four columns (the first solution's length and the simplified plan) were added
+//! after the published results: a file with the earlier header ([`LEGACY_COLUMNS`]) still
+//! reads ([`read_records`], empty cells for the new columns) but is never resumed or
+//! appended to, so old and new rows do not mix in one file.
 
 use super::trial::TrialRecord;
 use multimodal_planner::StrategyKind;
@@ -13,7 +18,7 @@ use std::path::{Path, PathBuf};
 use thiserror::Error;
 
 /// The columns of `trials.csv`, in order.
-pub const COLUMNS: [&str; 23] = [
+pub const COLUMNS: [&str; 27] = [
     "scene",
     "planner",
     "trial",
@@ -37,7 +42,14 @@ pub const COLUMNS: [&str; 23] = [
     "collision_s",
     "time_limit_s",
     "failure",
+    "path_length",
+    "simplified_transitions",
+    "simplified_length",
+    "simplify_s",
 ];
+
+/// The columns of files written before the simplification columns: the first 23.
+pub const LEGACY_COLUMNS: usize = 23;
 
 /// `trials.csv` could not be read or written.
 #[derive(Debug, Error)]
@@ -55,6 +67,15 @@ pub enum CsvError {
         "{path}: the header differs from this version's columns; move the file away or use another --out"
     )]
     Header {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The file has the header of an earlier version (without the simplification
+    /// columns): it reads, but a run does not append to it.
+    #[error(
+        "{path}: written by an earlier version (no simplification columns); move the file away or use another --out to run trials"
+    )]
+    LegacyHeader {
         /// The file.
         path: PathBuf,
     },
@@ -110,10 +131,25 @@ struct Row {
     time_limit_s: f64,
     #[serde(serialize_with = "one_line")]
     failure: String,
+    #[serde(default, serialize_with = "six_decimals_or_empty")]
+    path_length: Option<f64>,
+    #[serde(default)]
+    simplified_transitions: Option<u64>,
+    #[serde(default, serialize_with = "six_decimals_or_empty")]
+    simplified_length: Option<f64>,
+    #[serde(default, serialize_with = "six_decimals_or_empty")]
+    simplify_s: Option<f64>,
 }
 
 fn six_decimals<S: Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
     s.collect_str(&format_args!("{x:.6}"))
+}
+
+fn six_decimals_or_empty<S: Serializer>(x: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
+    match x {
+        Some(x) => six_decimals(x, s),
+        None => s.serialize_none(),
+    }
 }
 
 fn shortest<S: Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
@@ -165,8 +201,19 @@ fn row_reason(e: &::csv::Error) -> String {
     }
 }
 
+/// Which header a file has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Layout {
+    /// [`COLUMNS`] (or an empty file).
+    Current,
+    /// The first [`LEGACY_COLUMNS`] of them.
+    Legacy,
+}
+
 /// Parses the complete lines of a `trials.csv` (header first). Empty lines are skipped.
-fn parse(path: &Path, complete: &[u8]) -> Result<Vec<TrialRecord>, CsvError> {
+/// Cells are matched to fields by the header's names, so a legacy file reads with the
+/// new columns empty.
+fn parse(path: &Path, complete: &[u8]) -> Result<(Vec<TrialRecord>, Layout), CsvError> {
     let mut rdr = ::csv::ReaderBuilder::new().from_reader(complete);
     let header = rdr.headers().map_err(|e| CsvError::Row {
         path: path.to_owned(),
@@ -174,14 +221,19 @@ fn parse(path: &Path, complete: &[u8]) -> Result<Vec<TrialRecord>, CsvError> {
         reason: e.to_string(),
     })?;
     if header.is_empty() {
-        return Ok(Vec::new());
+        return Ok((Vec::new(), Layout::Current));
     }
-    if !header.iter().eq(COLUMNS) {
+    let layout = if header.iter().eq(COLUMNS) {
+        Layout::Current
+    } else if header.iter().eq(COLUMNS[..LEGACY_COLUMNS].iter().copied()) {
+        Layout::Legacy
+    } else {
         return Err(CsvError::Header {
             path: path.to_owned(),
         });
-    }
-    rdr.deserialize::<RowIn>()
+    };
+    let records = rdr
+        .deserialize::<RowIn>()
         .map(|row| {
             row.map(|RowIn(r)| r).map_err(|e| CsvError::Row {
                 path: path.to_owned(),
@@ -189,15 +241,30 @@ fn parse(path: &Path, complete: &[u8]) -> Result<Vec<TrialRecord>, CsvError> {
                 reason: row_reason(&e),
             })
         })
-        .collect()
+        .collect::<Result<_, _>>()?;
+    Ok((records, layout))
 }
 
-/// Reads the records of an existing `trials.csv` (an empty list when it does not exist).
-/// A last line without its line break (a write torn by an interruption) is cut off the
-/// file, so appending continues on a clean line.
+/// Reads the records of a `trials.csv` of this version or of the earlier layout (the
+/// published results), without changing the file.
 ///
 /// # Errors
 /// [`CsvError`] for I/O, a foreign header or a malformed complete row.
+pub fn read_records(path: &Path) -> Result<Vec<TrialRecord>, CsvError> {
+    let bytes = std::fs::read(path).map_err(|source| CsvError::Io {
+        path: path.to_owned(),
+        source,
+    })?;
+    parse(path, &bytes).map(|(records, _)| records)
+}
+
+/// Reads the records of an existing `trials.csv` to resume a run (an empty list when it
+/// does not exist). A last line without its line break (a write torn by an interruption)
+/// is cut off the file, so appending continues on a clean line.
+///
+/// # Errors
+/// [`CsvError`] for I/O, a foreign header, a file of the earlier layout
+/// ([`CsvError::LegacyHeader`]: nothing is cut or appended) or a malformed complete row.
 pub fn read_existing(path: &Path) -> Result<Vec<TrialRecord>, CsvError> {
     let io = |source| CsvError::Io {
         path: path.to_owned(),
@@ -212,11 +279,17 @@ pub fn read_existing(path: &Path) -> Result<Vec<TrialRecord>, CsvError> {
         .iter()
         .rposition(|&b| b == b'\n')
         .map_or(&bytes[..0], |i| &bytes[..=i]);
+    let (records, layout) = parse(path, complete)?;
+    if layout == Layout::Legacy {
+        return Err(CsvError::LegacyHeader {
+            path: path.to_owned(),
+        });
+    }
     if complete.len() != bytes.len() {
         let f = OpenOptions::new().write(true).open(path).map_err(io)?;
         f.set_len(complete.len() as u64).map_err(io)?;
     }
-    parse(path, complete)
+    Ok(records)
 }
 
 /// Appends rows to `trials.csv`, writing the header first when the file is new or empty.
@@ -313,6 +386,10 @@ pub(crate) mod tests_support {
             collision_s: 0.05,
             time_limit_s: 10.0,
             failure: String::new(),
+            path_length: None,
+            simplified_transitions: None,
+            simplified_length: None,
+            simplify_s: None,
         }
     }
 }
@@ -345,42 +422,42 @@ mod tests {
                 "",
                 0.0,
                 20.0,
-                "a,uniform,0,17,true,true,0.000000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,",
+                "a,uniform,0,17,true,true,0.000000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,,,,,",
             ),
             (
                 "a",
                 "time_limit",
                 1.0 / 3.0,
                 0.5,
-                "a,uniform,0,17,true,true,0.333333,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,0.5,time_limit",
+                "a,uniform,0,17,true,true,0.333333,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,0.5,time_limit,,,,",
             ),
             (
                 "a",
                 "internal: bad, \"very\" bad",
                 0.25,
                 20.0,
-                "a,uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,\"internal: bad, \"\"very\"\" bad\"",
+                "a,uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,\"internal: bad, \"\"very\"\" bad\",,,,",
             ),
             (
                 "s,c",
                 "a\"b",
                 0.25,
                 20.0,
-                "\"s,c\",uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,\"a\"\"b\"",
+                "\"s,c\",uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,\"a\"\"b\",,,,",
             ),
             (
                 "a",
                 " spaced ",
                 0.25,
                 20.0,
-                "a,uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20, spaced ",
+                "a,uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20, spaced ,,,,",
             ),
             (
                 "a",
                 "\"lead",
                 0.25,
                 20.0,
-                "a,uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,\"\"\"lead\"",
+                "a,uniform,0,17,true,true,0.250000,10,5,3,100,200,300,4,3,3,3,0.000000,0.100000,0.100000,0.050000,20,\"\"\"lead\",,,,",
             ),
         ];
         for (scene, failure, time_s, limit, line) in cases {
@@ -391,7 +468,7 @@ mod tests {
             r.lead_s = 1e-9;
             assert_eq!(rows(std::slice::from_ref(&r)), format!("{line}\n"));
             let back = parse(Path::new("t"), (header_line() + line + "\n").as_bytes());
-            let back = back.expect("parses");
+            let (back, _) = back.expect("parses");
             assert_eq!((&back[0].scene, &back[0].failure), (&r.scene, &r.failure));
             assert_eq!(rows(&back), format!("{line}\n"));
         }
@@ -399,16 +476,45 @@ mod tests {
         let mut r = record("a", StrategyKind::Dijkstra, 3);
         r.failure = "panic: x\ny,\r\nz".into();
         let line = rows(std::slice::from_ref(&r));
-        assert!(line.ends_with(",\"panic: x y,  z\"\n"), "{line}");
+        assert!(line.ends_with(",\"panic: x y,  z\",,,,\n"), "{line}");
     }
 
     #[test]
-    fn the_committed_results_read_back_and_rewrite_byte_for_byte() {
+    fn the_committed_results_read_back_and_are_not_resumed() {
+        // Written before the simplification columns: every row reads, with those empty,
+        // and the old columns rewrite byte for byte.
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/trials.csv");
         let text = std::fs::read_to_string(&path).expect("benches/results/trials.csv");
-        let records = parse(&path, text.as_bytes()).expect("parses");
+        let records = read_records(&path).expect("parses");
         assert_eq!(records.len(), text.lines().count() - 1);
-        assert_eq!(header_line() + &rows(&records), text);
+        assert!(records.iter().all(|r| r.simplified_transitions.is_none()));
+        let legacy = |line: &str| {
+            line.strip_suffix(",,,,")
+                .map(str::to_owned)
+                .unwrap_or_else(|| panic!("{line:?}"))
+        };
+        let old: Vec<String> = rows(&records).lines().map(legacy).collect();
+        let head = COLUMNS[..LEGACY_COLUMNS].join(",");
+        assert_eq!(format!("{head}\n{}\n", old.join("\n")), text);
+        // A run does not append new rows to it.
+        assert!(matches!(
+            read_existing(&path),
+            Err(CsvError::LegacyHeader { .. })
+        ));
+    }
+
+    #[test]
+    fn simplification_cells_round_trip() {
+        let mut r = record("a", StrategyKind::Augmented, 4);
+        r.path_length = Some(12.5);
+        r.simplified_transitions = Some(2);
+        r.simplified_length = Some(1.0 / 3.0);
+        r.simplify_s = Some(0.25);
+        let line = rows(std::slice::from_ref(&r));
+        assert!(line.ends_with(",12.500000,2,0.333333,0.250000\n"), "{line}");
+        let back = parse(Path::new("t"), (header_line() + &line).as_bytes()).expect("parses");
+        assert_eq!(back.0[0].simplified_transitions, Some(2));
+        assert_eq!(back.0[0].simplified_length, Some(0.333333));
     }
 
     #[test]
@@ -430,18 +536,19 @@ mod tests {
                 other => panic!("{other:?}"),
             }
         };
-        assert_eq!(bad("a,b\n"), (3, "2 cells, expected 23".to_owned()));
-        let (line, reason) = bad("a,uniform,x,17,true,true,0,1,1,1,1,1,1,1,1,1,1,0,0,0,0,20,\n");
+        assert_eq!(bad("a,b\n"), (3, "2 cells, expected 27".to_owned()));
+        let (line, reason) =
+            bad("a,uniform,x,17,true,true,0,1,1,1,1,1,1,1,1,1,1,0,0,0,0,20,,,,,\n");
         assert_eq!(line, 3);
         assert!(reason.starts_with("trial: "), "{reason}");
-        let (_, reason) = bad("a,rrt,0,17,true,true,0,1,1,1,1,1,1,1,1,1,1,0,0,0,0,20,\n");
+        let (_, reason) = bad("a,rrt,0,17,true,true,0,1,1,1,1,1,1,1,1,1,1,0,0,0,0,20,,,,,\n");
         assert!(
             reason.contains("`rrt`") && reason.contains("augmented"),
             "{reason}"
         );
         // Empty lines are skipped.
         let text = header_line() + "\n" + &rows(&[record("a", StrategyKind::Uniform, 0)]);
-        assert_eq!(parse(p, text.as_bytes()).expect("parses").len(), 1);
+        assert_eq!(parse(p, text.as_bytes()).expect("parses").0.len(), 1);
     }
 
     #[test]

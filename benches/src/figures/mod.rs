@@ -97,6 +97,9 @@ pub struct FiguresArgs {
     /// No progress display.
     #[arg(long)]
     pub quiet: bool,
+    /// Do not simplify the plans (the simplification columns stay empty).
+    #[arg(long)]
+    pub no_simplify: bool,
 }
 
 impl Default for FiguresArgs {
@@ -109,6 +112,7 @@ impl Default for FiguresArgs {
             jobs: None,
             out: None,
             quiet: false,
+            no_simplify: false,
         }
     }
 }
@@ -233,7 +237,10 @@ pub fn run_figures(args: &FiguresArgs) -> Result<FiguresOutcome, FiguresError> {
         &scenes,
         &planners,
         args.trials,
-        args.time_limit,
+        protocol::TrialSettings {
+            time_limit_s: args.time_limit,
+            simplify: !args.no_simplify,
+        },
         jobs,
         &csv_path,
         !args.quiet,

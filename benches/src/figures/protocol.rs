@@ -121,6 +121,15 @@ pub struct RunCounts {
     pub failures: usize,
 }
 
+/// What every trial of a run shares.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrialSettings {
+    /// Wall-clock limit per trial, seconds.
+    pub time_limit_s: f64,
+    /// Whether valid plans are simplified (the simplification columns).
+    pub simplify: bool,
+}
+
 /// Runs every pending trial and appends it to `csv_path`; returns all records of the file
 /// (earlier and new) and the counts.
 ///
@@ -132,7 +141,7 @@ pub fn run_trials(
     scenes: &[Scene],
     planners: &[StrategyKind],
     trials: u32,
-    time_limit_s: f64,
+    settings: TrialSettings,
     jobs: usize,
     csv_path: &Path,
     show_progress: bool,
@@ -181,7 +190,8 @@ pub fn run_trials(
                             planner: job.planner,
                             trial: job.trial,
                             seed: job.seed,
-                            time_limit_s,
+                            time_limit_s: settings.time_limit_s,
+                            simplify: settings.simplify,
                         };
                         let rec = run_trial(problems[job.scene].as_ref(), &spec);
                         // The receiver only goes away after the pool is done.

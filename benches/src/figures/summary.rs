@@ -1,6 +1,7 @@
 //! `summary.md`: per scene and planner the success count, the median and quartiles of the
 //! time, the speed-ups over Uniform (and of Augmented over Dijkstra) with Mann-Whitney U
-//! p-values, where the time goes by layer, and a check of each of the paper's claims.
+//! p-values, where the time goes by layer, the medians before and after simplification,
+//! and a check of each of the paper's claims.
 //!
 //! Times of failed trials are the time limit (as the paper plots them), so medians and
 //! tests count a failure as "at least the limit". A speed-up is the ratio of medians.
@@ -288,11 +289,96 @@ pub fn render(
         );
     }
 
+    simplification_section(&mut s, recs, scenes, planners, min_transitions);
+
     let _ = writeln!(s, "\n## The paper's claims on our scenes\n");
     for line in claims(recs, scenes, min_transitions) {
         let _ = writeln!(s, "- {line}");
     }
     s
+}
+
+/// The median of `f` over the trials that were simplified.
+fn simplified_median(g: &[&TrialRecord], f: impl Fn(&TrialRecord) -> Option<f64>) -> Option<f64> {
+    let v: Vec<f64> = g.iter().filter_map(|r| f(r)).collect();
+    median(&v)
+}
+
+/// Medians before and after simplification per scene and planner, over the trials whose
+/// plan was simplified (success and a simplified plan): mode changes, weighted length, the
+/// share by which the length shrank (median of the per-trial shares), and the time to the
+/// first solution against the simplification time.
+fn simplification_section(
+    s: &mut String,
+    recs: &[TrialRecord],
+    scenes: &[String],
+    planners: &[StrategyKind],
+    min_transitions: &dyn Fn(&str) -> Option<usize>,
+) {
+    let _ = writeln!(s, "\n## Simplification\n");
+    let _ = writeln!(
+        s,
+        "Medians over the trials whose valid plan was simplified (the time to the first \
+         solution above does not include it). `bound` is the scene's minimum plus max(1, \
+         25% of it); `shorter` is the median of 1 - after / before of the weighted length; \
+         `added` is the median simplification time over the median time to the first \
+         solution.\n"
+    );
+    table_head(
+        s,
+        &[
+            "scene",
+            "planner",
+            "simplified",
+            "mode changes before",
+            "after",
+            "bound",
+            "length before",
+            "after",
+            "shorter",
+            "first solution",
+            "simplification",
+            "added",
+        ],
+    );
+    let opt = |x: Option<f64>, digits: usize| x.map_or("-".into(), |x| format!("{x:.digits$}"));
+    for (scene, p, g) in groups(recs, scenes, planners) {
+        let done: Vec<&TrialRecord> = g
+            .iter()
+            .copied()
+            .filter(|r| r.success() && r.simplified_transitions.is_some())
+            .collect();
+        if done.is_empty() {
+            continue;
+        }
+        let before = simplified_median(&done, |r| Some(r.transitions_in_path as f64));
+        let after = simplified_median(&done, |r| r.simplified_transitions.map(|t| t as f64));
+        let bound = min_transitions(scene).map(|m| m + (m / 4).max(1));
+        let shorter = simplified_median(&done, |r| {
+            let (b, a) = (r.path_length?, r.simplified_length?);
+            (b > 0.0).then(|| 1.0 - a / b)
+        });
+        let solve = simplified_median(&done, |r| Some(r.time_s));
+        let simplify = simplified_median(&done, |r| r.simplify_s);
+        let added = solve
+            .zip(simplify)
+            .and_then(|(a, b)| (a > 0.0).then(|| b / a));
+        let _ = writeln!(
+            s,
+            "| {scene} | {p} | {}/{} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            done.len(),
+            g.len(),
+            opt(before, 0),
+            opt(after, 0),
+            bound.map_or("-".into(), |b| b.to_string()),
+            opt(simplified_median(&done, |r| r.path_length), 2),
+            opt(simplified_median(&done, |r| r.simplified_length), 2),
+            shorter.map_or("-".into(), |x| format!("{:.0}%", 100.0 * x)),
+            fmt_time(solve),
+            fmt_time(simplify),
+            added.map_or("-".into(), |x| format!("{:.0}%", 100.0 * x)),
+        );
+    }
 }
 
 /// A verdict on one claim.

@@ -1,11 +1,13 @@
 //! One trial: the seed rule, running one (scene, planner, seed) with a time limit, checking
-//! the plan with the independent validator, and the [`TrialRecord`] that becomes a row of
-//! `trials.csv`. Shared by the figure protocol and the CI gate.
+//! the plan with the independent validator, simplifying it (when asked: after the time to
+//! the first solution is taken, so the paper's metric is untouched), and the
+//! [`TrialRecord`] that becomes a row of `trials.csv`. Shared by the figure protocol and
+//! the CI gate (which does not simplify: its counts are the planner's alone).
 
 use crate::profile::CollisionTimer;
 use multimodal_planner::{
-    MultiModalProblem, PlanOutcome, Planner, PlannerConfig, SearchFailure, StrategyKind,
-    ValidatorConfig, validate,
+    MultiModalPath, MultiModalProblem, PlanOutcome, Planner, PlannerConfig, SearchFailure,
+    SimplifyConfig, StrategyKind, ValidatorConfig, path_length, simplify, validate,
 };
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -69,8 +71,17 @@ pub struct TrialRecord {
     /// The wall-clock limit the trial ran under.
     pub time_limit_s: f64,
     /// Why it failed (`time_limit`, `iteration_budget`, `invalid_plan`, `setup: ...`,
-    /// `internal: ...`, `panic: ...`), empty when solved and valid.
+    /// `internal: ...`, `panic: ...`, `simplify: ...`), empty when solved and valid.
     pub failure: String,
+    /// Weighted length ([`path_length`]) of the planner's first solution (`None` when
+    /// unsolved, and in rows written before this column).
+    pub path_length: Option<f64>,
+    /// Mode changes of the simplified plan (`None` when unsolved or not simplified).
+    pub simplified_transitions: Option<u64>,
+    /// Weighted length of the simplified plan.
+    pub simplified_length: Option<f64>,
+    /// Seconds spent simplifying (not part of `time_s`).
+    pub simplify_s: Option<f64>,
 }
 
 impl TrialRecord {
@@ -106,6 +117,10 @@ impl TrialRecord {
             collision_s: 0.0,
             time_limit_s: limit,
             failure: String::new(),
+            path_length: None,
+            simplified_transitions: None,
+            simplified_length: None,
+            simplify_s: None,
         }
     }
 }
@@ -123,10 +138,13 @@ pub struct TrialSpec<'a> {
     pub seed: u64,
     /// Wall-clock limit in seconds.
     pub time_limit_s: f64,
+    /// Whether a valid plan is then simplified (default settings, the trial's seed).
+    pub simplify: bool,
 }
 
 /// Runs one trial on the calling thread: `PlannerConfig { time_limit_s: Some(limit),
-/// ..Default }`, `Planner::new`, `solve(seed)`, then the independent validator. A panic
+/// ..Default }`, `Planner::new`, `solve(seed)`, then the independent validator and (with
+/// `spec.simplify`) the simplifier, whose plan is validated again. A panic
 /// inside the planner or the scene is caught and recorded as a failure, so one bad trial
 /// never ends a run.
 pub fn run_trial<P: MultiModalProblem + ?Sized>(problem: &P, spec: &TrialSpec<'_>) -> TrialRecord {
@@ -192,6 +210,7 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
         PlanOutcome::Solved(path) => {
             rec.solved = true;
             rec.time_s = s.total_time.as_secs_f64();
+            rec.path_length = Some(path_length(problem, path));
             // Validate against the unwrapped problem: the validator sees the scene itself.
             match validate(problem, path, &ValidatorConfig::for_planner(&config)) {
                 Ok(()) => rec.valid = true,
@@ -199,6 +218,9 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
                     rec.valid = false;
                     rec.failure = format!("invalid_plan: {v}");
                 }
+            }
+            if rec.valid && spec.simplify {
+                simplify_and_check(problem, &planner, path, spec.seed, rec);
             }
         }
         PlanOutcome::Failed(failure) => {
@@ -211,6 +233,34 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
             };
         }
     }
+}
+
+/// Simplifies the valid `path` with the default settings and `seed`, and checks the
+/// result with the validator on the unwrapped problem; fills the simplification columns
+/// (a failure of either step is recorded in `failure`, and the trial stays a success of
+/// the planner: its first solution was valid).
+fn simplify_and_check<P: MultiModalProblem + ?Sized, Q: MultiModalProblem + ?Sized>(
+    problem: &P,
+    planner: &Planner<'_, Q>,
+    path: &MultiModalPath,
+    seed: u64,
+    rec: &mut TrialRecord,
+) {
+    let config = ValidatorConfig::for_planner(planner.config());
+    let out = match simplify(planner, path, SimplifyConfig::default(), seed) {
+        Ok(out) => out,
+        Err(e) => {
+            rec.failure = format!("simplify: {e}");
+            return;
+        }
+    };
+    if let Err(v) = validate(problem, &out.path, &config) {
+        rec.failure = format!("simplify: invalid simplified plan: {v}");
+        return;
+    }
+    rec.simplified_transitions = Some(out.path.mode_changes() as u64);
+    rec.simplified_length = Some(out.report.length_after);
+    rec.simplify_s = Some(out.report.time.as_secs_f64());
 }
 
 #[cfg(test)]
@@ -237,15 +287,28 @@ mod tests {
             trial: 0,
             seed: seed_for("toy-lines", 0),
             time_limit_s: 30.0,
+            simplify: true,
         };
         let a = run_trial(&toy, &spec);
         assert!(a.success(), "{a:?}");
+        assert!(a.failure.is_empty(), "{a:?}");
+        let after = a.simplified_transitions.expect("simplified");
+        assert!(after >= 3 && after <= a.transitions_in_path, "{a:?}");
+        let (before, len) = (
+            a.path_length.expect("length"),
+            a.simplified_length.expect("len"),
+        );
+        assert!(after < a.transitions_in_path || len <= before, "{a:?}");
         assert!(a.transitions_in_path >= 3 && a.projections > 0);
         assert!(a.time_s < 30.0 && a.collision_s <= a.time_s);
         let b = run_trial(&toy, &spec);
         assert_eq!(
             (a.iterations, a.projections, a.validity_checks),
             (b.iterations, b.projections, b.validity_checks)
+        );
+        assert_eq!(
+            (a.simplified_transitions, a.simplified_length),
+            (b.simplified_transitions, b.simplified_length)
         );
     }
 }
