@@ -4,8 +4,8 @@
 //! name with co-parameters, and why it failed.
 
 use crate::plan_file::PlanFile;
-use multimodal_planner::SimplifyReport;
 use crate::svg::scene::theta_text;
+use multimodal_planner::SimplifyReport;
 use std::fmt::Write as _;
 use std::time::Duration;
 

@@ -12,8 +12,8 @@ use crate::scene::{self, LoadedScene};
 use domains::DrawItem;
 use multimodal_planner::{
     Experience, MultiModalPath, MultiModalProblem, PlanReport, Planner, PlannerConfig, Query,
-    Simplified, SimplifyConfig, StrategyKind, ValidatorConfig, WithQuery, planning_graph,
-    simplify, validate,
+    Simplified, SimplifyConfig, StrategyKind, ValidatorConfig, WithQuery, planning_graph, simplify,
+    validate,
 };
 use std::path::Path;
 use transition_graph::{TransitionGraph, TransitionWeights};

@@ -447,3 +447,52 @@ fn unwritable_output_fails_before_solving() {
     assert_eq!(code(&o), 2);
     assert_report(&o, "it is a folder");
 }
+
+#[test]
+fn solve_simplifies_by_default_and_no_simplify_keeps_the_first_solution() {
+    let dir = temp("simplify");
+    let plan = |name: &str| s(&dir.join(name)).to_string();
+    let (on, off) = (plan("on.json"), plan("off.json"));
+    let o = leadplan(&["solve", QUICK, "--seed", "1", "--plan", &on]);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+    let out = stdout(&o);
+    for needle in [
+        "mode changes ",
+        "unsimplified ",
+        "path length  ",
+        "simplified in",
+    ] {
+        assert!(out.contains(needle), "{needle:?} missing:\n{out}");
+    }
+    let read = |p: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(p).expect("plan")).expect("JSON")
+    };
+    let simplified = read(&on);
+    let record = &simplified["simplification"];
+    let (before, after) = (
+        record["mode_changes_before"].as_u64().expect("before"),
+        record["mode_changes_after"].as_u64().expect("after"),
+    );
+    assert!(after <= before, "{record}");
+    assert_eq!(simplified["stats"]["mode_changes"].as_u64(), Some(after));
+    let segments = simplified["path"].as_array().expect("path").len() as u64;
+    assert_eq!(segments, after + 1);
+    let v = leadplan(&["validate", QUICK, &on]);
+    assert_eq!(code(&v), 0, "{}{}", stdout(&v), stderr(&v));
+
+    let o = leadplan(&[
+        "solve",
+        QUICK,
+        "--seed",
+        "1",
+        "--no-simplify",
+        "--plan",
+        &off,
+    ]);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+    assert!(stdout(&o).contains("simplified   no (--no-simplify)"));
+    let first = read(&off);
+    assert!(first.get("simplification").is_none(), "{first}");
+    assert_eq!(first["stats"]["mode_changes"].as_u64(), Some(before));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -30,7 +30,8 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
     );
     let solution =
         crate::progress::with_progress(args.progress, &label, || setup.solve(args.seed))?;
-    if std::env::var_os("LP_DEBUG").is_some() { eprintln!("{:?}", solution.simplified.as_ref().map(|s| &s.report)); }
+        eprintln!("{:?}", solution.simplified.as_ref().map(|s| &s.report));
+    }
     print(&crate::report::solve_report(
         &solution.plan,
         &setup.scene().source,

@@ -23,7 +23,10 @@ use transition_graph::{FamilyId, TransitionGraph};
 type LeafId = (u32, Vec<u64>);
 
 fn leaf_id(mode: &Mode) -> LeafId {
-    (mode.family.0, mode.theta.iter().map(|t| t.to_bits()).collect())
+    (
+        mode.family.0,
+        mode.theta.iter().map(|t| t.to_bits()).collect(),
+    )
 }
 
 /// The mode-shortcut pass with its budget and memory of failed pairs (kept over rounds).
@@ -54,8 +57,7 @@ impl ModeShortcuts {
                 if self.budget == 0 || work.out_of_time() {
                     return changed;
                 }
-                let Some(families) = lead(work, &segments[i].mode, &segments[j].mode, j - i)
-                else {
+                let Some(families) = lead(work, &segments[i].mode, &segments[j].mode, j - i) else {
                     continue;
                 };
                 let pair = (leaf_id(&segments[i].mode), leaf_id(&segments[j].mode));
@@ -215,9 +217,18 @@ fn theta_near<P: MultiModalProblem + ?Sized>(
 ) -> ThetaSource {
     let w = work.config.lead_theta_window;
     let centre = coparameter_of(work.problem, family, near);
-    let clip = |t: f64| if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.5 };
+    let clip = |t: f64| {
+        if t.is_finite() {
+            t.clamp(0.0, 1.0)
+        } else {
+            0.5
+        }
+    };
     ThetaSource::Box {
-        lower: centre.iter().map(|t| clip(t - w).min(clip(t + w))).collect(),
+        lower: centre
+            .iter()
+            .map(|t| clip(t - w).min(clip(t + w)))
+            .collect(),
         upper: centre.iter().map(|t| clip(t + w)).collect(),
     }
 }

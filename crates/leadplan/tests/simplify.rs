@@ -1,0 +1,115 @@
+//! Simplification of shipped scenes through `Setup` with fixed seeds: the returned plan
+//! passes the independent validator, is never worse than the planner's first solution
+//! (fewer mode changes, or as many and no longer), replays for its seed, and its mode
+//! changes are within issue 14's bound: the scene's `min_transitions` + max(1, 25% of it).
+//!
+//! The bound is not met yet on tall-handoff and the lateral monkeys (see the ignored test);
+//! there only validity and "never worse" are checked. Run in release.
+
+use leadplan::{PlannerConfig, Setup, StrategyKind, ValidatorConfig};
+use multimodal_planner::{SimplifyOutcome, path_length};
+
+/// The mode changes issue 14 allows on a scene that needs at least `min`.
+fn bound(min: usize) -> usize {
+    min + (min / 4).max(1)
+}
+
+/// Solves `name` with `seed` and checks the simplified plan; returns (mode changes after,
+/// the scene's minimum).
+fn solve_and_check(name: &str, seed: u64) -> (usize, usize) {
+    let mut setup = Setup::new(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+    setup
+        .set_config(PlannerConfig {
+            time_limit_s: Some(240.0),
+            max_iterations: 1_000_000,
+            ..PlannerConfig::default()
+        })
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    setup.set_strategy(StrategyKind::Augmented);
+    let solution = setup.solve(seed).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let first = solution
+        .first_solution()
+        .unwrap_or_else(|| panic!("{name} seed {seed}: not solved"))
+        .clone();
+    let simplified = solution.simplified.as_ref().expect("simplified by default");
+    let r = &simplified.report;
+    assert!(
+        !matches!(r.outcome, SimplifyOutcome::Rejected { .. }),
+        "{name} seed {seed}: {:?}",
+        r.outcome
+    );
+    let validator = ValidatorConfig::for_planner(setup.config());
+    match setup.validate(&solution.plan, &validator) {
+        Ok(Ok(valid)) => assert_eq!(Some(&valid.path), solution.path()),
+        other => panic!("{name} seed {seed}: invalid simplified plan: {other:?}"),
+    }
+    let scene = &setup.scene().scene;
+    assert_eq!(r.mode_changes_before, first.mode_changes());
+    assert_eq!(r.length_before, path_length(scene, &first));
+    let after = simplified.path.mode_changes();
+    assert!(after <= first.mode_changes(), "{name} seed {seed}: {r:?}");
+    assert!(
+        after < first.mode_changes() || r.length_after <= r.length_before,
+        "{name} seed {seed}: {r:?}"
+    );
+    assert_eq!(
+        solution.plan.stats.mode_changes as usize, after,
+        "the plan file counts the returned plan"
+    );
+    (after, setup.scene().min_transitions())
+}
+
+#[test]
+fn monkeys_meet_the_bound() {
+    for name in [
+        "simple-monkey",
+        "long-monkey-6",
+        "long-monkey-9",
+        "long-monkey-12",
+    ] {
+        for seed in 1..=3 {
+            let (after, min) = solve_and_check(name, seed);
+            assert!(
+                after <= bound(min),
+                "{name} seed {seed}: {after} mode changes after simplification, bound {}",
+                bound(min)
+            );
+        }
+    }
+}
+
+#[test]
+fn a_seed_replays_the_simplification() {
+    let run = || {
+        let mut setup = Setup::new("long-monkey-12").expect("scene");
+        let solution = setup.solve(4).expect("solves");
+        (solution.plan.to_json(), solution.simplified.map(|s| s.path))
+    };
+    assert_eq!(run(), run());
+}
+
+#[test]
+fn harder_scenes_simplify_to_valid_plans_that_are_never_worse() {
+    for name in ["tall-handoff", "lateral-monkey-1"] {
+        solve_and_check(name, 1);
+    }
+}
+
+#[test]
+#[ignore = "issue 14 target not met yet: tall-handoff keeps 9-11 mode changes (bound 7), \
+            lateral-monkey-1 seed 1 keeps 11 (bound 10)"]
+fn harder_scenes_meet_the_bound() {
+    for name in [
+        "tall-handoff",
+        "lateral-monkey-1",
+        "lateral-monkey-2",
+        "lateral-monkey-3",
+    ] {
+        let (after, min) = solve_and_check(name, 1);
+        assert!(
+            after <= bound(min),
+            "{name}: {after} mode changes, bound {}",
+            bound(min)
+        );
+    }
+}
