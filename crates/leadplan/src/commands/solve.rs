@@ -30,8 +30,6 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
     );
     let solution =
         crate::progress::with_progress(args.progress, &label, || setup.solve(args.seed))?;
-        eprintln!("{:?}", solution.simplified.as_ref().map(|s| &s.report));
-    }
     print(&crate::report::solve_report(
         &solution.plan,
         &setup.scene().source,
