@@ -88,7 +88,9 @@ fn try_shortcut<P: MultiModalProblem + ?Sized>(
     let Some(states) = work.geodesic(&seg.mode, &from, &to) else {
         return false;
     };
-    if !(work.length(&states) < old) {
+    // False for NaN too: only a strictly shorter stretch is taken.
+    let shorter = work.length(&states) < old;
+    if !shorter {
         return false;
     }
     seg.configurations.splice(a..=b, states);

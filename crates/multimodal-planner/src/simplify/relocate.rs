@@ -70,7 +70,8 @@ fn try_relocate<P: MultiModalProblem + ?Sized>(
     let Some(second) = work.geodesic(&right.mode, &t, &b) else {
         return false;
     };
-    if !(work.length(&first) + work.length(&second) < old) {
+    let shorter = work.length(&first) + work.length(&second) < old;
+    if !shorter {
         return false;
     }
     left.configurations.splice(ia.., first);
