@@ -6,6 +6,7 @@
 
 use super::FiguresError;
 use super::csv::{TrialWriter, contains, read_existing};
+use super::settings::RunSettings;
 use super::trial::{TrialRecord, TrialSpec, run_trial, seed_for};
 use crate::scenes::{Scene, SharedProblem};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -121,15 +122,6 @@ pub struct RunCounts {
     pub failures: usize,
 }
 
-/// What every trial of a run shares.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TrialSettings {
-    /// Wall-clock limit per trial, seconds.
-    pub time_limit_s: f64,
-    /// Whether valid plans are simplified (the simplification columns).
-    pub simplify: bool,
-}
-
 /// Runs every pending trial and appends it to `csv_path`; returns all records of the file
 /// (earlier and new) and the counts.
 ///
@@ -141,7 +133,7 @@ pub fn run_trials(
     scenes: &[Scene],
     planners: &[StrategyKind],
     trials: u32,
-    settings: TrialSettings,
+    settings: RunSettings,
     jobs: usize,
     csv_path: &Path,
     show_progress: bool,
@@ -191,6 +183,7 @@ pub fn run_trials(
                             trial: job.trial,
                             seed: job.seed,
                             time_limit_s: settings.time_limit_s,
+                            leaf_planner: settings.leaf_planner,
                             simplify: settings.simplify,
                         };
                         let rec = run_trial(problems[job.scene].as_ref(), &spec);

@@ -6,8 +6,8 @@
 
 use crate::profile::CollisionTimer;
 use multimodal_planner::{
-    MultiModalPath, MultiModalProblem, PlanOutcome, Planner, PlannerConfig, SearchFailure,
-    SimplifyConfig, StrategyKind, ValidatorConfig, path_length, simplify, validate,
+    LeafPlannerKind, MultiModalPath, MultiModalProblem, PlanOutcome, Planner, PlannerConfig,
+    SearchFailure, SimplifyConfig, StrategyKind, ValidatorConfig, path_length, simplify, validate,
 };
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -138,6 +138,8 @@ pub struct TrialSpec<'a> {
     pub seed: u64,
     /// Wall-clock limit in seconds.
     pub time_limit_s: f64,
+    /// The single-mode planner of every leaf.
+    pub leaf_planner: LeafPlannerKind,
     /// Whether a valid plan is then simplified (default settings, the trial's seed).
     pub simplify: bool,
 }
@@ -180,6 +182,7 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
 ) {
     let config = PlannerConfig {
         time_limit_s: Some(spec.time_limit_s),
+        leaf_planner: spec.leaf_planner,
         ..PlannerConfig::default()
     };
     let timed = CollisionTimer::new(problem);
@@ -228,6 +231,7 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
             rec.failure = match failure {
                 SearchFailure::TimeLimit { .. } => "time_limit".to_owned(),
                 SearchFailure::IterationBudget { .. } => "iteration_budget".to_owned(),
+                SearchFailure::Stopped => "stopped".to_owned(),
                 SearchFailure::Internal(m) => format!("internal: {m}"),
                 SearchFailure::InvalidPlan { violation } => format!("invalid_plan: {violation}"),
             };
@@ -287,6 +291,7 @@ mod tests {
             trial: 0,
             seed: seed_for("toy-lines", 0),
             time_limit_s: 30.0,
+            leaf_planner: LeafPlannerKind::Prm,
             simplify: true,
         };
         let a = run_trial(&toy, &spec);

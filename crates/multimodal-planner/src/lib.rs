@@ -19,12 +19,13 @@ mod problem;
 mod query;
 mod report;
 mod simplify;
+mod stop;
 pub mod toy;
 mod transition;
 mod tree;
 mod validate;
 
-pub use config::{ConfigError, LeafPlannerKind, PlannerConfig};
+pub use config::{ConfigError, LeafPlannerKind, PlannerConfig, UnknownLeafPlanner};
 pub use experience::Experience;
 pub use lead_planner::StrategyKind;
 pub use leaf::{GenericLeaf, coparameter_of, leaf_of};
@@ -37,4 +38,5 @@ pub use simplify::{
     Simplified, Simplifier, SimplifyConfig, SimplifyError, SimplifyOutcome, SimplifyReport,
     path_length, simplify,
 };
+pub use stop::StopFlag;
 pub use validate::{PathLocation, ValidatorConfig, Violation, validate};
