@@ -211,6 +211,8 @@ fn measure(jobs: usize) -> Result<Measured, GateError> {
                     seed: seed_for(&scene.name, trial),
                     time_limit_s: GATE_TIME_LIMIT_S,
                     leaf_planner: LeafPlannerKind::Prm,
+                    // The gate compares the planner's own counts: no simplification.
+                    simplify: false,
                 };
                 run_trial(scene.problem.as_ref(), &spec)
             })

@@ -104,6 +104,9 @@ pub struct FiguresArgs {
     /// No progress display.
     #[arg(long)]
     pub quiet: bool,
+    /// Do not simplify the plans (the simplification columns stay empty).
+    #[arg(long)]
+    pub no_simplify: bool,
 }
 
 impl Default for FiguresArgs {
@@ -117,6 +120,7 @@ impl Default for FiguresArgs {
             jobs: None,
             out: None,
             quiet: false,
+            no_simplify: false,
         }
     }
 }
@@ -239,6 +243,7 @@ pub fn run_figures(args: &FiguresArgs) -> Result<FiguresOutcome, FiguresError> {
     let settings = RunSettings {
         leaf_planner: args.leaf_planner,
         time_limit_s: args.time_limit,
+        simplify: !args.no_simplify,
     };
     settings.check_or_record(&out_dir)?;
     let csv_path = out_dir.join("trials.csv");

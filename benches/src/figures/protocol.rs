@@ -184,6 +184,7 @@ pub fn run_trials(
                             seed: job.seed,
                             time_limit_s: settings.time_limit_s,
                             leaf_planner: settings.leaf_planner,
+                            simplify: settings.simplify,
                         };
                         let rec = run_trial(problems[job.scene].as_ref(), &spec);
                         // The receiver only goes away after the pool is done.

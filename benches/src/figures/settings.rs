@@ -18,6 +18,10 @@ pub struct RunSettings {
     pub leaf_planner: LeafPlannerKind,
     /// Wall-clock limit per trial, seconds.
     pub time_limit_s: f64,
+    /// Whether valid plans are simplified. Not recorded and not compared: rows with and
+    /// without the simplification cells mix harmlessly (the cells are empty when off).
+    #[serde(skip)]
+    pub simplify: bool,
 }
 
 impl RunSettings {
@@ -61,7 +65,8 @@ impl RunSettings {
     }
 
     fn agrees_with(&self, recorded: &RunSettings, out_dir: &Path) -> Result<(), FiguresError> {
-        if self == recorded {
+        if self.leaf_planner == recorded.leaf_planner && self.time_limit_s == recorded.time_limit_s
+        {
             return Ok(());
         }
         Err(FiguresError::Option(format!(
@@ -91,10 +96,12 @@ mod tests {
     const PRM: RunSettings = RunSettings {
         leaf_planner: LeafPlannerKind::Prm,
         time_limit_s: 10.0,
+        simplify: true,
     };
     const RRT: RunSettings = RunSettings {
         leaf_planner: LeafPlannerKind::RrtConnect,
         time_limit_s: 10.0,
+        simplify: true,
     };
 
     #[test]
