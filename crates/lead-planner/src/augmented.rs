@@ -50,10 +50,6 @@ impl LeadLevel for PerCell {
     ) -> Result<Option<CellIndex>, LeadError> {
         Ok(to_cell)
     }
-
-    fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
-        self.inner.set_deadline(deadline);
-    }
 }
 
 #[cfg(test)]

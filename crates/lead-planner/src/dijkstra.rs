@@ -55,10 +55,6 @@ impl LeadLevel for PerFamily {
         }
         Ok(Some(CellIndex(0)))
     }
-
-    fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
-        self.inner.set_deadline(deadline);
-    }
 }
 
 #[cfg(test)]

@@ -149,6 +149,10 @@ impl<L: LeadLevel> LeadStrategy for Weighted<L> {
     fn weights(&self) -> Option<&TransitionWeights> {
         Some(self.inner.weights())
     }
+
+    fn set_deadline(&mut self, deadline: Option<Instant>) {
+        self.inner.set_deadline(deadline);
+    }
 }
 
 /// Which vertices of the destination family end a search.

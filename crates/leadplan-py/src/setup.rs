@@ -74,7 +74,7 @@ impl PySetup {
         self.setup().scene().description().to_string()
     }
 
-    /// The digest of the scene file, as plan files record it.
+    /// The digest of the scene's meaning, as plan files record it.
     #[getter]
     fn digest(&self) -> String {
         self.setup().digest().to_string()
@@ -103,13 +103,16 @@ impl PySetup {
     /// bounds this solve, else the settings' limit (60 s by default). Runs without the
     /// interpreter lock; Ctrl-C stops it and raises `KeyboardInterrupt`. A solve that
     /// runs out of time or iterations returns an unsolved plan (`plan.failure` says why).
-    #[pyo3(signature = (planner = "augmented", seed = 1, time_limit = None))]
+    /// `simplify` (default True) shortens the first solution with the multi-modal path
+    /// simplifier, as `leadplan solve` does; False returns the first solution as found.
+    #[pyo3(signature = (planner = "augmented", seed = 1, time_limit = None, simplify = true))]
     fn solve(
         &mut self,
         py: Python<'_>,
         planner: &str,
         seed: i128,
         time_limit: Option<f64>,
+        simplify: bool,
     ) -> PyResult<Plan> {
         let kind: StrategyKind = planner.parse().map_err(|e| bad_argument(format!("{e}")))?;
         let seed = u64::try_from(seed).map_err(|_| {
@@ -129,18 +132,19 @@ impl PySetup {
             guarded(|| setup.set_time_limit(t))?;
         }
         setup.set_strategy(kind);
+        let simplified_before = setup.simplifies();
+        setup.set_simplify(simplify);
         let stop = StopFlag::new();
         setup.set_stop_flag(stop.clone());
         let outcome = interrupt::run(py, &stop, || setup.solve(seed), panic_error);
         guarded(|| setup.set_config(settings))?;
-        // The simplification switch (a `simplify=` argument) goes here once
-        // leadplan::Setup can simplify a plan.
+        setup.set_simplify(simplified_before);
         let solution = outcome?.map_err(to_py)?;
-        Ok(Plan::from_solve(
-            solution.plan,
-            solution.report.stats,
-            setup.dof(),
-        ))
+        // The work counts are the planner's; the mode changes are those of the returned
+        // path (the simplified one, unless `simplify` is False), as in the plan file.
+        let mut stats = solution.report.stats;
+        stats.mode_changes = solution.plan.stats.mode_changes;
+        Ok(Plan::from_solve(solution.plan, stats, setup.dof()))
     }
 
     /// Runs the independent validator on `plan`; returns None when it is valid.

@@ -22,7 +22,7 @@ def test_setup_describes_its_scene(monkey):
     assert monkey.name == "long-monkey-6"
     assert monkey.dof == 9
     assert "Base_Goal" in monkey.families and "Right_B0" in monkey.families
-    assert monkey.digest.startswith("fnv1a64:")
+    assert monkey.digest.startswith("scene-fnv1a64:")
     assert "7 short bars" in monkey.description
 
 
@@ -155,3 +155,16 @@ def test_one_setup_solves_one_query_at_a_time_and_setups_run_in_parallel():
         worker.join()
     assert np.array_equal(other.configurations, leadplan.Setup("long-monkey-6").solve(seed=1).configurations)
     assert busy.name == "lateral-monkey-3"  # usable again once its solve is over
+
+
+def test_simplify_false_returns_the_first_solution(monkey, monkey_plan):
+    first = monkey.solve(seed=1, simplify=False)
+    monkey.validate(first)
+    assert first.solved
+    # The default plan is the simplified one: never more mode changes, and the counts in
+    # stats are those of the returned path.
+    assert len(monkey_plan.modes) <= len(first.modes)
+    assert monkey_plan.stats["mode_changes"] == len(monkey_plan.modes) - 1
+    assert first.stats["mode_changes"] == len(first.modes) - 1
+    # The planner's own work is the same: simplification comes after the first solution.
+    assert first.stats["iterations"] == monkey_plan.stats["iterations"]

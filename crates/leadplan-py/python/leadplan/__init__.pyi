@@ -101,10 +101,13 @@ class Setup:
         planner: str = "augmented",
         seed: int = 1,
         time_limit: Optional[float] = None,
+        simplify: bool = True,
     ) -> Plan:
         """Solves the scene with the lead strategy ``planner`` ("augmented", "dijkstra"
         or "uniform") and ``seed`` (the same seed gives the same plan). ``time_limit``
         (seconds) bounds this solve, else the settings' limit (60 s by default).
+        ``simplify`` (default True) shortens the first solution with the multi-modal path
+        simplifier, as ``leadplan solve`` does; False returns the first solution as found.
 
         Runs without the interpreter lock; Ctrl-C stops it and raises
         ``KeyboardInterrupt``. Running out of time or iterations returns an unsolved plan.
