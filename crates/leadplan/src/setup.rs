@@ -179,10 +179,9 @@ impl Setup {
     /// # Errors
     /// [`Error::Usage`] naming the bad field.
     pub fn set_config(&mut self, config: PlannerConfig) -> Result<(), Error> {
-        config.validate().map_err(|e| Error::Usage {
-            message: format!("planner settings: {e}"),
-            fix: "change the value named above".to_string(),
-        })?;
+        config
+            .validate()
+            .map_err(|e| bad_setting(format!("planner settings: {e}")))?;
         self.config = config;
         self.experience = None;
         Ok(())
@@ -245,10 +244,7 @@ impl Setup {
     /// # Errors
     /// [`Error::Usage`] naming the bad field.
     pub fn set_simplify_config(&mut self, config: SimplifyConfig) -> Result<(), Error> {
-        config.validate().map_err(|e| Error::Usage {
-            message: e.to_string(),
-            fix: "change the value named above".to_string(),
-        })?;
+        config.validate().map_err(|e| bad_setting(e.to_string()))?;
         self.simplify_config = config;
         Ok(())
     }
@@ -525,6 +521,14 @@ impl Setup {
     /// distance from start to goal (`leadplan info`).
     pub fn info(&self) -> crate::info::SceneInfo {
         crate::info::SceneInfo::of(&self.scene)
+    }
+}
+
+/// A setting out of range: the message names the field.
+fn bad_setting(message: String) -> Error {
+    Error::Usage {
+        message,
+        fix: "change the value named above".to_string(),
     }
 }
 

@@ -192,13 +192,14 @@ fn hex(colour: &str) -> [u8; 3] {
     [byte(1), byte(3), byte(5)]
 }
 
-/// The page and plan of a shipped scene solved with `seed`, written into `dir`.
-fn solved_page(dir: &Path, scene: &str, seed: u64) -> (PathBuf, usize) {
-    let mut setup = Setup::new(scene).expect("shipped scene");
+/// The page of long-monkey-6 solved with seed 1 (a plan of several hundred
+/// configurations, at least the 200 the page's budget is stated for), written into `dir`.
+fn long_plan_page(dir: &Path) -> PathBuf {
+    let mut setup = Setup::new("long-monkey-6").expect("shipped scene");
     setup.set_time_limit(60.0).expect("positive");
-    let solution = setup.solve(seed).expect("plannable");
-    assert!(solution.solved(), "{scene} seed {seed} solves");
-    let configurations = solution
+    let solution = setup.solve(1).expect("plannable");
+    assert!(solution.solved(), "long-monkey-6 seed 1 solves");
+    let configurations: usize = solution
         .plan
         .path
         .as_deref()
@@ -206,9 +207,13 @@ fn solved_page(dir: &Path, scene: &str, seed: u64) -> (PathBuf, usize) {
         .iter()
         .map(|s| s.configurations.len())
         .sum();
-    let page = dir.join(format!("{scene}-{seed}.html"));
+    assert!(
+        configurations >= 200,
+        "a plan of {configurations} configurations"
+    );
+    let page = dir.join("long-monkey-6.html");
     std::fs::write(&page, setup.html(&solution.plan)).expect("page written");
-    (page, configurations)
+    page
 }
 
 /// The text of the frame label in a dumped DOM.
@@ -246,11 +251,7 @@ fn the_2d_plan_page_runs_clean_animates_and_draws_the_robot() {
     let Some(browser) = Browser::find("plan-2d") else {
         return;
     };
-    let (page, configurations) = solved_page(&browser.dir, "long-monkey-6", 1);
-    assert!(
-        configurations >= 200,
-        "a plan of {configurations} configurations"
-    );
+    let page = long_plan_page(&browser.dir);
 
     let start = browser.dump_dom(&page, 10);
     let later = browser.dump_dom(&page, 3000);
@@ -277,11 +278,7 @@ fn a_long_plan_page_is_small_and_loads_fast() {
     let Some(browser) = Browser::find("load") else {
         return;
     };
-    let (page, configurations) = solved_page(&browser.dir, "long-monkey-6", 1);
-    assert!(
-        configurations >= 200,
-        "a plan of {configurations} configurations"
-    );
+    let page = long_plan_page(&browser.dir);
     let size = std::fs::metadata(&page).expect("page").len();
     assert!(size < 2 * 1024 * 1024, "page of {size} bytes");
     let blank = browser.dir.join("blank.html");
@@ -295,9 +292,7 @@ fn a_long_plan_page_is_small_and_loads_fast() {
     };
     let (plan, empty) = (best(&page), best(&blank));
     let load = plan.saturating_sub(empty);
-    eprintln!(
-        "page of {size} bytes, {configurations} configurations: load {load:?} beyond the browser's start {empty:?}"
-    );
+    eprintln!("page of {size} bytes: load {load:?} beyond the browser's start {empty:?}");
     assert!(
         load < Duration::from_secs(2),
         "page load {load:?} (browser start {empty:?})"

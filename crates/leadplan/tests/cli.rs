@@ -1,54 +1,18 @@
 //! End-to-end tests of the `leadplan` binary: every subcommand, every documented exit code,
 //! bad input of each kind, XML-valid pictures, plan round trips and byte-identical replays.
 
+mod common;
+
+use common::{assert_contains, assert_report, code, leadplan, s, stderr, stdout};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 /// A shipped scene that solves in a fraction of a second.
 const QUICK: &str = "simple-monkey";
 
-fn leadplan(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_leadplan"))
-        .args(args)
-        .output()
-        .expect("run leadplan")
-}
-
-fn code(o: &Output) -> i32 {
-    o.status.code().expect("exit code")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 /// A fresh folder for one test.
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("leadplan-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("temp dir");
-    d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
-}
-
-/// Asserts a readable error report: what, where/fix lines, no panic or debug dump.
-fn assert_report(o: &Output, expect: &str) {
-    let e = stderr(o);
-    assert!(e.starts_with("error: "), "not a report:\n{e}");
-    assert!(e.contains("  fix:"), "no fix line:\n{e}");
-    assert!(e.contains(expect), "expected {expect:?} in:\n{e}");
-    assert!(
-        !e.contains("panicked") && !e.contains("RUST_BACKTRACE"),
-        "{e}"
-    );
-    assert!(!e.contains(" { "), "looks like a debug dump:\n{e}");
+    common::temp("cli", name)
 }
 
 /// Solves QUICK with seed 1 into `dir`, writing every output.
@@ -117,20 +81,21 @@ fn solve_writes_everything_and_the_plan_validates() {
     let o = solve_all(&dir);
     assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
     let out = stdout(&o);
-    for needle in [
-        "scene        simple-monkey",
-        "planner      augmented, seed 1",
-        "solved       yes",
-        "iterations",
-        "tree nodes",
-        "transitions",
-        "mode changes",
-        "mode sequence",
-        "Right_Bar1",
-        "wrote",
-    ] {
-        assert!(out.contains(needle), "{needle:?} missing:\n{out}");
-    }
+    assert_contains(
+        &out,
+        &[
+            "scene        simple-monkey",
+            "planner      augmented, seed 1",
+            "solved       yes",
+            "iterations",
+            "tree nodes",
+            "transitions",
+            "mode changes",
+            "mode sequence",
+            "Right_Bar1",
+            "wrote",
+        ],
+    );
 
     // The plan file: named scene, digest, a path; it validates.
     let plan: serde_json::Value =
@@ -452,17 +417,18 @@ fn info_describes_the_graph_and_warns_about_a_low_bound() {
     let o = leadplan(&["info", "simple-monkey"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let out = stdout(&o);
-    for needle in [
-        "scene simple-monkey",
-        "robot: ",
-        "9 coordinates",
-        "Right_Bar1 (grasp_bar): co-parameter dimension 1",
-        "Right_Bar1 -> Left_Bar2",
-        "start Right_Bar1 -> goal Base_Goal: graph distance 2",
-        "min_transitions = 2",
-    ] {
-        assert!(out.contains(needle), "{needle:?} missing:\n{out}");
-    }
+    assert_contains(
+        &out,
+        &[
+            "scene simple-monkey",
+            "robot: ",
+            "9 coordinates",
+            "Right_Bar1 (grasp_bar): co-parameter dimension 1",
+            "Right_Bar1 -> Left_Bar2",
+            "start Right_Bar1 -> goal Base_Goal: graph distance 2",
+            "min_transitions = 2",
+        ],
+    );
     assert!(!out.contains("warning:"), "{out}");
 
     let dir = temp("info");
@@ -496,14 +462,15 @@ fn solve_simplifies_by_default_and_no_simplify_keeps_the_first_solution() {
     let o = leadplan(&["solve", QUICK, "--seed", "1", "--plan", &on]);
     assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
     let out = stdout(&o);
-    for needle in [
-        "mode changes ",
-        "unsimplified ",
-        "path length  ",
-        "simplified in",
-    ] {
-        assert!(out.contains(needle), "{needle:?} missing:\n{out}");
-    }
+    assert_contains(
+        &out,
+        &[
+            "mode changes ",
+            "unsimplified ",
+            "path length  ",
+            "simplified in",
+        ],
+    );
     let read = |p: &str| -> serde_json::Value {
         serde_json::from_str(&std::fs::read_to_string(p).expect("plan")).expect("JSON")
     };

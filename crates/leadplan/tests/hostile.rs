@@ -2,27 +2,15 @@
 //! input) or honours its budget, never exit 3. One regression test per reported input that
 //! is not a scene-loader check (those are in `domains/tests/hostile_scenes.rs`).
 
+mod common;
+
+use common::{code, leadplan, s, stderr};
 use leadplan::Setup;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-fn leadplan(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_leadplan"))
-        .args(args)
-        .output()
-        .expect("run leadplan")
-}
-
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("leadplan-hostile-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("temp dir");
-    d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
+    common::temp("hostile", name)
 }
 
 /// long-monkey-6 with 4 cells per dimension and a goal box of 1024 x 1024 cells: a lead
@@ -67,12 +55,7 @@ fn weights_file_claims_more_cells_than_data() {
     let dir = temp("weights");
     let good = dir.join("w.json");
     let o = leadplan(&["solve", "simple-monkey", "--weights", s(&good)]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let text = std::fs::read_to_string(&good).expect("weights");
     let mut w: serde_json::Value = serde_json::from_str(&text).expect("json");
     let edge = &mut w["edges"][0];
@@ -93,7 +76,7 @@ fn weights_file_claims_more_cells_than_data() {
     ] {
         let started = Instant::now();
         let o = leadplan(&args);
-        let err = String::from_utf8_lossy(&o.stderr);
+        let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{err}");
         assert!(
             err.contains("200000 x 200000") && err.contains("1 weights"),
@@ -137,7 +120,7 @@ fn hostile_scenes_are_exit_2_with_file_item_and_limit() {
         let path = dir.join(format!("s{i}.toml"));
         std::fs::write(&path, valid.replacen(from, to, 1)).expect("write");
         let o = leadplan(&["solve", s(&path), "--time-limit", "1"]);
-        let err = String::from_utf8_lossy(&o.stderr);
+        let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{to}: {err}");
         assert!(
             err.contains(expect) && err.contains(s(&path)),

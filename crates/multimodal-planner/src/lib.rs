@@ -35,8 +35,8 @@ pub use problem::MultiModalProblem;
 pub use query::{Query, QueryStart, WithQuery};
 pub use report::{PlanOutcome, PlanReport, ProblemError, SearchFailure, SearchStats};
 pub use simplify::{
-    Simplified, Simplifier, SimplifyConfig, SimplifyError, SimplifyOutcome, SimplifyReport,
-    path_length, simplify,
+    Simplified, Simplifier, SimplifyConfig, SimplifyCounts, SimplifyError, SimplifyOutcome,
+    SimplifyReport, path_length, simplify,
 };
 pub use stop::StopFlag;
 pub use validate::{PathLocation, ValidatorConfig, Violation, validate};

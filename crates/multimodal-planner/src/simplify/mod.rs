@@ -152,22 +152,10 @@ pub enum SimplifyOutcome {
     },
 }
 
-/// Before and after of one simplification, and the work it did (everything but `time` is
-/// deterministic for a seed).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SimplifyReport {
-    /// Mode changes of the input path.
-    pub mode_changes_before: usize,
-    /// Mode changes of the returned path.
-    pub mode_changes_after: usize,
-    /// Weighted length ([`path_length`]) of the input path.
-    pub length_before: f64,
-    /// Weighted length of the returned path.
-    pub length_after: f64,
-    /// How it ended.
-    pub outcome: SimplifyOutcome,
-    /// Rounds run.
-    pub rounds: u32,
+/// Attempts and successes of the three passes of one simplification (deterministic for a
+/// seed).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SimplifyCounts {
     /// Mode shortcuts tried (pairs of leaves).
     pub mode_shortcut_attempts: u64,
     /// Mode shortcuts taken.
@@ -184,6 +172,27 @@ pub struct SimplifyReport {
     pub transition_samples: u64,
     /// Single-mode planner queries (mode shortcuts whose geodesic failed).
     pub leaf_plans: u64,
+}
+
+/// Before and after of one simplification, and the work it did (everything but `time` is
+/// deterministic for a seed).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimplifyReport {
+    /// Mode changes of the input path.
+    pub mode_changes_before: usize,
+    /// Mode changes of the returned path.
+    pub mode_changes_after: usize,
+    /// Weighted length ([`path_length`]) of the input path.
+    pub length_before: f64,
+    /// Weighted length of the returned path.
+    pub length_after: f64,
+    /// How it ended.
+    pub outcome: SimplifyOutcome,
+    /// Rounds run.
+    pub rounds: u32,
+    /// Attempts and successes of the three passes.
+    #[serde(flatten)]
+    pub counts: SimplifyCounts,
     /// Projections over the whole simplification.
     pub projections: u64,
     /// Wall-clock time of the simplification (validation included).
@@ -284,7 +293,6 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
                 Err(violation) => (path.clone(), SimplifyOutcome::Rejected { violation }),
             }
         };
-        let c = work.counts;
         let report = SimplifyReport {
             mode_changes_before: before.0,
             mode_changes_after: path.mode_changes(),
@@ -292,14 +300,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
             length_after: path_length(problem, &path),
             outcome,
             rounds,
-            mode_shortcut_attempts: c.mode_shortcut_attempts,
-            mode_shortcuts: c.mode_shortcuts,
-            leaf_shortcut_attempts: c.leaf_shortcut_attempts,
-            leaf_shortcuts: c.leaf_shortcuts,
-            relocation_attempts: c.relocation_attempts,
-            relocations: c.relocations,
-            transition_samples: c.transition_samples,
-            leaf_plans: c.leaf_plans,
+            counts: work.counts,
             projections: work.projector.stats().projections,
             time: started.elapsed(),
         };

@@ -66,7 +66,13 @@ impl ModeShortcuts {
                 }
                 self.budget -= 1;
                 work.counts.mode_shortcut_attempts += 1;
-                match shortcut(work, segments, i, j, &families) {
+                let span = Span {
+                    segments: &segments[..],
+                    i,
+                    j,
+                    families: &families,
+                };
+                match shortcut(work, span) {
                     Some(replacement) => {
                         segments.splice(i..=j, replacement);
                         work.counts.mode_shortcuts += 1;
@@ -139,19 +145,25 @@ fn shortest_family_path(
     None
 }
 
+/// Segments `i..=j` of a path and the family sequence to replace them along.
+#[derive(Clone, Copy)]
+struct Span<'a> {
+    segments: &'a [PathSegment],
+    i: usize,
+    j: usize,
+    families: &'a [FamilyId],
+}
+
 /// The segments that replace segments `i..=j` along `families` (leaf i's family first,
 /// leaf j's last); `None` when no try connected them.
 fn shortcut<P: MultiModalProblem + ?Sized>(
     work: &mut Work<'_, P>,
-    segments: &[PathSegment],
-    i: usize,
-    j: usize,
-    families: &[FamilyId],
+    span: Span<'_>,
 ) -> Option<Vec<PathSegment>> {
-    let (from, to) = (&segments[i], &segments[j]);
+    let (from, to) = (&span.segments[span.i], &span.segments[span.j]);
     let entry = from.configurations.first()?;
     let exit = to.configurations.last()?;
-    if families.len() == 1 {
+    if span.families.len() == 1 {
         let states = work.connect(&from.mode, entry, exit)?;
         return Some(vec![segment(&from.mode, states)]);
     }
@@ -159,7 +171,7 @@ fn shortcut<P: MultiModalProblem + ?Sized>(
         if work.out_of_time() {
             return None;
         }
-        if let Some(replacement) = follow(work, segments, i, j, families) {
+        if let Some(replacement) = follow(work, span) {
             return Some(replacement);
         }
     }
@@ -170,11 +182,14 @@ fn shortcut<P: MultiModalProblem + ?Sized>(
 /// last), planning on each leaf from where the new path entered it.
 fn follow<P: MultiModalProblem + ?Sized>(
     work: &mut Work<'_, P>,
-    segments: &[PathSegment],
-    i: usize,
-    j: usize,
-    families: &[FamilyId],
+    span: Span<'_>,
 ) -> Option<Vec<PathSegment>> {
+    let Span {
+        segments,
+        i,
+        j,
+        families,
+    } = span;
     let steps = families.len() - 1;
     let seeds = Seeds {
         attempts: work.config.transition_samples,

@@ -120,7 +120,7 @@ fn a_redundant_back_and_forth_visit_goes() {
     valid(&p, &out.path);
     assert_eq!(out.report.mode_changes_before, 5);
     assert_eq!(out.path.mode_changes(), 3, "{:?}", out.path.families());
-    assert!(out.report.mode_shortcuts >= 1);
+    assert!(out.report.counts.mode_shortcuts >= 1);
     assert!(out.report.length_after < out.report.length_before);
 }
 

@@ -4,7 +4,7 @@
 //! projector and one seeded RNG, with the counts of one simplification. The three passes
 //! (mode shortcuts, leaf shortcuts, relocation) only call these steps.
 
-use super::SimplifyConfig;
+use super::{SimplifyConfig, SimplifyCounts};
 use crate::config::PlannerConfig;
 use crate::leaf::leaf_of;
 use crate::leaves::{LeafPlanners, LeafQuery};
@@ -20,19 +20,6 @@ use single_mode_planner::{LeafContext, Space, StateValidity, discrete_geodesic};
 use std::time::Instant;
 use transition_graph::{FamilyId, TransitionGraph};
 
-/// Attempts and successes of the three passes (deterministic for a seed).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub(super) struct Counts {
-    pub mode_shortcut_attempts: u64,
-    pub mode_shortcuts: u64,
-    pub leaf_shortcut_attempts: u64,
-    pub leaf_shortcuts: u64,
-    pub relocation_attempts: u64,
-    pub relocations: u64,
-    pub transition_samples: u64,
-    pub leaf_plans: u64,
-}
-
 /// Everything a pass works with (see the [module documentation](self)).
 pub(super) struct Work<'a, P: MultiModalProblem + ?Sized> {
     pub problem: &'a P,
@@ -44,7 +31,7 @@ pub(super) struct Work<'a, P: MultiModalProblem + ?Sized> {
     leaves: LeafPlanners,
     pub rng: ChaCha8Rng,
     deadline: Option<Instant>,
-    pub counts: Counts,
+    pub counts: SimplifyCounts,
 }
 
 impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
@@ -70,7 +57,7 @@ impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
             leaves: LeafPlanners::new(planner_config),
             rng,
             deadline,
-            counts: Counts::default(),
+            counts: SimplifyCounts::default(),
         }
     }
 
