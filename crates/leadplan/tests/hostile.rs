@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{code, leadplan, s, stderr};
+use common::{leadplan, s, stderr};
 use leadplan::Setup;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
