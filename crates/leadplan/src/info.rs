@@ -6,7 +6,6 @@
 use crate::scene::LoadedScene;
 use domains::kinematics::JointKind;
 use multimodal_planner::MultiModalProblem;
-use std::collections::VecDeque;
 use std::fmt;
 use transition_graph::{FamilyId, TransitionGraph};
 
@@ -148,25 +147,14 @@ impl SceneInfo {
     }
 }
 
-/// Breadth-first hops over the family edges (`Some(0)` when start is the goal family).
+/// Fewest family edges from `start` to `goal` (`Some(0)` when start is the goal family).
 fn graph_distance(graph: &TransitionGraph, start: FamilyId, goal: FamilyId) -> Option<usize> {
-    let mut hops = vec![None; graph.family_count()];
-    let mut queue = VecDeque::from([start]);
-    *hops.get_mut(start.0 as usize)? = Some(0);
-    while let Some(f) = queue.pop_front() {
-        let here = hops[f.0 as usize]?;
-        if f == goal {
-            return Some(here);
-        }
-        for &next in graph.out_neighbours(f).unwrap_or(&[]) {
-            let slot = hops.get_mut(next.0 as usize)?;
-            if slot.is_none() {
-                *slot = Some(here + 1);
-                queue.push_back(next);
-            }
-        }
+    if start == goal {
+        return Some(0);
     }
-    None
+    graph
+        .shortest_family_path(start, goal, usize::MAX)
+        .map(|path| path.len() - 1)
 }
 
 fn joint_name(kind: &JointKind) -> &'static str {

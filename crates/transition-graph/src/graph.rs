@@ -187,6 +187,46 @@ impl TransitionGraph {
         self.endpoints.len()
     }
 
+    /// A path of fewest edges (at least one) from `from` to `to` with at most `limit`
+    /// edges, both ends included (breadth first, neighbours in the graph's order); with
+    /// `from == to`, the shortest cycle through it. `None` when there is none or a family is
+    /// unknown.
+    pub fn shortest_family_path(
+        &self,
+        from: FamilyId,
+        to: FamilyId,
+        limit: usize,
+    ) -> Option<Vec<FamilyId>> {
+        let n = self.family_count();
+        let mut parent: Vec<Option<FamilyId>> = vec![None; n];
+        let mut depth = vec![usize::MAX; n];
+        let mut queue = std::collections::VecDeque::from([(from, 0usize)]);
+        while let Some((f, d)) = queue.pop_front() {
+            if d == limit {
+                continue;
+            }
+            for &g in self.out_neighbours(f).ok()? {
+                if g == to {
+                    let mut path = vec![to, f];
+                    let mut at = f;
+                    while let Some(p) = parent[at.0 as usize] {
+                        path.push(p);
+                        at = p;
+                    }
+                    path.reverse();
+                    return Some(path);
+                }
+                let gi = g.0 as usize;
+                if g != from && depth.get(gi) == Some(&usize::MAX) {
+                    depth[gi] = d + 1;
+                    parent[gi] = Some(f);
+                    queue.push_back((g, d + 1));
+                }
+            }
+        }
+        None
+    }
+
     /// The families `B` with an edge `family -> B`, in the order the edges were added.
     ///
     /// # Errors
@@ -342,6 +382,34 @@ fn node(id: FamilyId) -> NodeIndex<u32> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn shortest_family_paths_respect_the_limit_and_find_cycles() {
+        let mut g = TransitionGraph::new();
+        let f: Vec<_> = (0..4)
+            .map(|i| g.add_family(format!("F{i}"), 0).unwrap())
+            .collect();
+        for (a, b) in [(0, 1), (1, 2), (2, 3), (0, 3), (3, 0)] {
+            g.add_edge(f[a], f[b]).unwrap();
+        }
+        assert_eq!(
+            g.shortest_family_path(f[0], f[3], 9),
+            Some(vec![f[0], f[3]])
+        );
+        assert_eq!(
+            g.shortest_family_path(f[0], f[2], 9),
+            Some(vec![f[0], f[1], f[2]])
+        );
+        assert_eq!(g.shortest_family_path(f[0], f[2], 1), None);
+        assert_eq!(
+            g.shortest_family_path(f[0], f[0], 9),
+            Some(vec![f[0], f[3], f[0]])
+        );
+        assert_eq!(
+            g.shortest_family_path(f[2], f[1], 9),
+            Some(vec![f[2], f[3], f[0], f[1]])
+        );
+    }
 
     fn chain() -> (TransitionGraph, [FamilyId; 4]) {
         let mut g = TransitionGraph::new();

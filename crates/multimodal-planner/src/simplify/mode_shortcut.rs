@@ -16,8 +16,8 @@ use crate::leaf::coparameter_of;
 use crate::mode::{Mode, PathSegment};
 use crate::problem::MultiModalProblem;
 use crate::transition::ThetaSource;
-use std::collections::{HashSet, VecDeque};
-use transition_graph::{FamilyId, TransitionGraph};
+use std::collections::HashSet;
+use transition_graph::FamilyId;
 
 /// A leaf's identity in the failed-pairs set: family and co-parameter bits.
 type LeafId = (u32, Vec<u64>);
@@ -104,45 +104,7 @@ fn lead<P: MultiModalProblem + ?Sized>(
         return Some(vec![a.family]);
     }
     let limit = (span - 1).min(work.config.max_lead_steps);
-    shortest_family_path(work.graph, a.family, b.family, limit)
-}
-
-/// A shortest path of at least one edge from `from` to `to` in `graph` with at most
-/// `limit` edges (breadth first, neighbours in the graph's order), both ends included.
-fn shortest_family_path(
-    graph: &TransitionGraph,
-    from: FamilyId,
-    to: FamilyId,
-    limit: usize,
-) -> Option<Vec<FamilyId>> {
-    let n = graph.family_count();
-    let mut parent: Vec<Option<FamilyId>> = vec![None; n];
-    let mut depth = vec![usize::MAX; n];
-    let mut queue = VecDeque::from([(from, 0usize)]);
-    while let Some((f, d)) = queue.pop_front() {
-        if d == limit {
-            continue;
-        }
-        for &g in graph.out_neighbours(f).ok()? {
-            if g == to {
-                let mut path = vec![to, f];
-                let mut at = f;
-                while let Some(p) = parent[at.0 as usize] {
-                    path.push(p);
-                    at = p;
-                }
-                path.reverse();
-                return Some(path);
-            }
-            let gi = g.0 as usize;
-            if g != from && depth.get(gi) == Some(&usize::MAX) {
-                depth[gi] = d + 1;
-                parent[gi] = Some(f);
-                queue.push_back((g, d + 1));
-            }
-        }
-    }
-    None
+    work.graph.shortest_family_path(a.family, b.family, limit)
 }
 
 /// Segments `i..=j` of a path and the family sequence to replace them along.
