@@ -1,72 +1,27 @@
 //! The Augmented strategy: Dijkstra over (family, co-parameter cell)
 //! vertices with the learnt per-cell weights (DESIGN.md §3.5).
 
-use transition_graph::{CellIndex, CellLayout, FamilyId, TransitionGraph};
-
-use crate::lead::resolve_target;
-use crate::weighted::{LeadLevel, Sealed, Weighted};
-use crate::{LeadError, StrategyKind, Target};
+use crate::weighted::Weighted;
 
 /// Cheapest (family, cell) sequence over per-cell weight tables; every step has its cell.
 /// `new(graph, config)` and `with_weights(graph, weights)` (layout
-/// [`CellLayout::PerCell`]) come from [`Weighted`].
-pub type Augmented = Weighted<PerCell>;
-
-/// The level of [`Augmented`]: vertices are (family, co-parameter cell). A lead goes from
-/// (`from`, cell of `from_theta`) to the target cell of `to` (with [`Target::AnyCell`], to
-/// the cheapest cell of `to`). An outcome is recorded at (cell of `from_theta`, `to_cell`)
-/// with drop-off; with `to_cell == None` every destination cell is penalised by its
-/// source-cell distance only.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct PerCell;
-
-impl Sealed for PerCell {}
-
-impl LeadLevel for PerCell {
-    const KIND: StrategyKind = StrategyKind::Augmented;
-    const LAYOUT: CellLayout = CellLayout::PerCell;
-    const WITH_CELLS: bool = true;
-
-    fn source_cell(
-        graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-    ) -> Result<CellIndex, LeadError> {
-        Ok(graph.cell_of(from, from_theta)?)
-    }
-
-    fn goal_cell(
-        graph: &TransitionGraph,
-        to: FamilyId,
-        target: Target<'_>,
-    ) -> Result<Option<CellIndex>, LeadError> {
-        Ok(resolve_target(graph, to, target)?)
-    }
-
-    fn recorded_cell(
-        _graph: &TransitionGraph,
-        _to: FamilyId,
-        to_cell: Option<CellIndex>,
-    ) -> Result<Option<CellIndex>, LeadError> {
-        Ok(to_cell)
-    }
-}
+/// [`CellLayout::PerCell`](transition_graph::CellLayout::PerCell)) come from [`Weighted`].
+pub type Augmented = Weighted<true>;
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::LeadStrategy;
+    use crate::Target;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
-    use transition_graph::{Outcome, WeightConfig};
+    use transition_graph::{CellIndex, Outcome, TransitionGraph, WeightConfig};
 
     #[test]
     fn leads_carry_cells_and_reach_the_target_cell() {
-        let mut g = TransitionGraph::new();
-        let a = g.add_family_with_cells("A", 1, 4).unwrap();
-        let b = g.add_family_with_cells("B", 1, 4).unwrap();
-        g.add_edge(a, b).unwrap();
-        g.add_edge(b, a).unwrap();
+        let (g, f) =
+            TransitionGraph::from_lists(&[("A", 1, 4), ("B", 1, 4)], &[(0, 1), (1, 0)]).unwrap();
+        let (a, b) = (f[0], f[1]);
         let s = Augmented::new(&g, WeightConfig::default()).unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(0);
         let lead = s
@@ -95,10 +50,8 @@ mod tests {
 
     #[test]
     fn any_cell_target_takes_the_cheapest_cell() {
-        let mut g = TransitionGraph::new();
-        let a = g.add_family("A", 0).unwrap();
-        let b = g.add_family_with_cells("B", 1, 3).unwrap();
-        g.add_edge(a, b).unwrap();
+        let (g, f) = TransitionGraph::from_lists(&[("A", 0, 1), ("B", 1, 3)], &[(0, 1)]).unwrap();
+        let (a, b) = (f[0], f[1]);
         let cfg = WeightConfig {
             spread: 0.0,
             ..Default::default()

@@ -2,68 +2,21 @@
 //! chosen. It is the Augmented machinery with one cell per family, so its
 //! weights learn per family edge.
 
-use transition_graph::{CellIndex, CellLayout, FamilyId, TransitionGraph};
-
-use crate::lead::resolve_target;
-use crate::weighted::{LeadLevel, Sealed, Weighted};
-use crate::{LeadError, StrategyKind, Target};
+use crate::weighted::Weighted;
 
 /// Cheapest family sequence over 1 x 1 weight tables; lead steps have cell `None`.
 /// `new(graph, config)` and `with_weights(graph, weights)` (layout
-/// [`CellLayout::OneCellPerFamily`]) come from [`Weighted`].
-pub type Dijkstra = Weighted<PerFamily>;
-
-/// The level of [`Dijkstra`]: vertices are families (one cell each). A lead is the cheapest
-/// family sequence from `from` to `to`; the co-parameters and the target cell are checked
-/// but not used. An outcome adds its penalty to the family edge's single weight, whatever
-/// cell it aimed at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct PerFamily;
-
-impl Sealed for PerFamily {}
-
-impl LeadLevel for PerFamily {
-    const KIND: StrategyKind = StrategyKind::Dijkstra;
-    const LAYOUT: CellLayout = CellLayout::OneCellPerFamily;
-    const WITH_CELLS: bool = false;
-
-    fn source_cell(
-        graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-    ) -> Result<CellIndex, LeadError> {
-        graph.cell_of(from, from_theta)?;
-        Ok(CellIndex(0))
-    }
-
-    fn goal_cell(
-        graph: &TransitionGraph,
-        to: FamilyId,
-        target: Target<'_>,
-    ) -> Result<Option<CellIndex>, LeadError> {
-        resolve_target(graph, to, target)?;
-        Ok(Some(CellIndex(0)))
-    }
-
-    fn recorded_cell(
-        graph: &TransitionGraph,
-        to: FamilyId,
-        to_cell: Option<CellIndex>,
-    ) -> Result<Option<CellIndex>, LeadError> {
-        if let Some(cell) = to_cell {
-            resolve_target(graph, to, Target::Cell(cell))?;
-        }
-        Ok(Some(CellIndex(0)))
-    }
-}
+/// [`CellLayout::OneCellPerFamily`](transition_graph::CellLayout::OneCellPerFamily)) come from [`Weighted`].
+pub type Dijkstra = Weighted<false>;
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::LeadStrategy;
+    use crate::Target;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
-    use transition_graph::{Outcome, WeightConfig};
+    use transition_graph::{CellIndex, Outcome, TransitionGraph, WeightConfig};
 
     #[test]
     fn learns_per_family_edge_and_reroutes() {

@@ -4,7 +4,7 @@
 //! - [`strategy`]: the [`LeadStrategy`] trait, [`StrategyKind`], [`build_strategy`].
 //! - [`lead`]: [`Lead`], [`LeadStep`], [`Target`].
 //! - [`uniform`], [`dijkstra`], [`augmented`]: the three strategies; [`weighted`]: the one
-//!   type ([`Weighted`]) Dijkstra and Augmented are, at their two [`LeadLevel`]s.
+//!   type ([`Weighted`]) Dijkstra and Augmented are, per family or per cell.
 //! - [`graphs`]: the long-monkey family graph, the lead benchmark's problem.
 //! - [`error`]: [`LeadError`], with the typed "no lead" result.
 //!
@@ -23,8 +23,8 @@ pub mod strategy;
 pub mod uniform;
 pub mod weighted;
 
-pub use augmented::{Augmented, PerCell};
-pub use dijkstra::{Dijkstra, PerFamily};
+pub use augmented::Augmented;
+pub use dijkstra::Dijkstra;
 pub use error::LeadError;
 pub use lead::{Lead, LeadStep, Target};
 pub use strategy::{
@@ -32,4 +32,4 @@ pub use strategy::{
 };
 pub use transition_graph::{CellIndex, FamilyId, Outcome};
 pub use uniform::Uniform;
-pub use weighted::{LeadLevel, Weighted};
+pub use weighted::Weighted;

@@ -235,11 +235,9 @@ mod tests {
 
     #[test]
     fn lead_graph_edges_follow_the_weight_order() {
-        let mut g = TransitionGraph::new();
-        let a = g.add_family_with_cells("A", 1, 3).unwrap();
-        let b = g.add_family_with_cells("B", 2, 2).unwrap();
-        g.add_edge(a, b).unwrap();
-        g.add_edge(b, a).unwrap();
+        let (g, f) =
+            TransitionGraph::from_lists(&[("A", 1, 3), ("B", 2, 2)], &[(0, 1), (1, 0)]).unwrap();
+        let b = f[1];
         let w = TransitionWeights::new(&g, WeightConfig::default()).unwrap();
         let lg = LeadGraph::new(&w);
         assert_eq!(lg.vertex_count(), 7);
@@ -268,10 +266,9 @@ mod tests {
     fn lead_search_honours_time_limit() {
         // A -> B with a million cells in B: a search for one cell of B relaxes a million
         // edges. A `should_stop` that fires ends it within one check interval of work.
-        let mut g = TransitionGraph::new();
-        let a = g.add_family_with_cells("A", 1, 4).unwrap();
-        let b = g.add_family_with_cells("B", 2, 1000).unwrap();
-        g.add_edge(a, b).unwrap();
+        let (g, f) =
+            TransitionGraph::from_lists(&[("A", 1, 4), ("B", 2, 1000)], &[(0, 1)]).unwrap();
+        let b = f[1];
         let w = TransitionWeights::new(&g, WeightConfig::default()).unwrap();
         let lg = LeadGraph::new(&w);
         let target = lg.vertex(b, CellIndex(999_999));

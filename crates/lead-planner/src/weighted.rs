@@ -1,9 +1,6 @@
 //! The machinery shared by Dijkstra and Augmented: [`Weighted`], the one strategy type both
-//! are (they differ only in their [`LeadLevel`]), with its owned weights, the lead graph
+//! are (they differ only in whether the weights distinguish cells), with its owned weights, the lead graph
 //! built once for them, the lead query and the record.
-
-use std::fmt;
-use std::marker::PhantomData;
 
 use transition_graph::{
     CellIndex, CellLayout, FamilyId, Outcome, TransitionGraph, TransitionWeights, WeightConfig,
@@ -12,76 +9,43 @@ use transition_graph::{
 use rand::RngCore;
 use std::time::Instant;
 
+use crate::lead::resolve_target;
 use crate::lead_graph::LeadGraph;
 use crate::search::cheapest_path;
 use crate::{Lead, LeadError, LeadStep, LeadStrategy, StrategyKind, Target};
 
-mod sealed {
-    /// Only this crate's levels ([`crate::PerFamily`], [`crate::PerCell`]) are levels.
-    pub trait Sealed {}
-}
-pub(crate) use sealed::Sealed;
-
-/// What a weighted strategy leads over: families only (Dijkstra, [`crate::PerFamily`]) or
-/// (family, co-parameter cell) pairs (Augmented, [`crate::PerCell`]). Sealed.
-pub trait LeadLevel: Sealed + fmt::Debug + Clone + Send + Sync + 'static {
-    /// The strategy this level makes.
-    const KIND: StrategyKind;
-    /// The layout of its weight tables.
-    const LAYOUT: CellLayout;
-    /// Whether the lead's steps carry their cell.
-    const WITH_CELLS: bool;
-
-    /// The source vertex's cell in the weights' grid, after checking `from_theta`.
-    ///
-    /// # Errors
-    /// [`LeadError::Graph`] for a bad family or theta.
-    fn source_cell(
-        graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-    ) -> Result<CellIndex, LeadError>;
-
-    /// The destination cell in the weights' grid (`None`: any cell of `to`), after
-    /// checking `target`.
-    ///
-    /// # Errors
-    /// [`LeadError::Graph`] for a bad family, theta or cell.
-    fn goal_cell(
-        graph: &TransitionGraph,
-        to: FamilyId,
-        target: Target<'_>,
-    ) -> Result<Option<CellIndex>, LeadError>;
-
-    /// The destination cell an outcome aimed at `to_cell` (of the graph's grid) is recorded
-    /// at, in the weights' grid, after checking it.
-    ///
-    /// # Errors
-    /// [`LeadError::Graph`] for a bad cell.
-    fn recorded_cell(
-        graph: &TransitionGraph,
-        to: FamilyId,
-        to_cell: Option<CellIndex>,
-    ) -> Result<Option<CellIndex>, LeadError>;
-}
-
-/// A strategy with learnt weights: the cheapest sequence over the lead graph of its
-/// [`LeadLevel`]. [`crate::Dijkstra`] and [`crate::Augmented`] are its two instances.
+/// A strategy with learnt weights: the cheapest sequence over a lead graph whose vertices
+/// are families (`PER_CELL = false`, [`crate::Dijkstra`]: one cell per family, the
+/// co-parameters and target cells checked but not used, lead steps without cells) or
+/// (family, co-parameter cell) pairs (`PER_CELL = true`, [`crate::Augmented`]: every step
+/// has its cell; an outcome aimed at no cell penalises every destination cell by its
+/// source-cell distance only).
 #[derive(Debug, Clone)]
-pub struct Weighted<L: LeadLevel> {
+pub struct Weighted<const PER_CELL: bool> {
     inner: WeightedLeads,
-    level: PhantomData<L>,
 }
 
-impl<L: LeadLevel> Weighted<L> {
+impl<const PER_CELL: bool> Weighted<PER_CELL> {
+    /// The strategy this is.
+    const KIND: StrategyKind = if PER_CELL {
+        StrategyKind::Augmented
+    } else {
+        StrategyKind::Dijkstra
+    };
+    /// The layout of its weight tables.
+    const LAYOUT: CellLayout = if PER_CELL {
+        CellLayout::PerCell
+    } else {
+        CellLayout::OneCellPerFamily
+    };
+
     /// Leads for `graph`, weights at the base weight of `config`.
     ///
     /// # Errors
     /// [`LeadError::Weights`] for an invalid config or oversized tables.
     pub fn new(graph: &TransitionGraph, config: WeightConfig) -> Result<Self, LeadError> {
         Ok(Self {
-            inner: WeightedLeads::new(graph, config, L::LAYOUT)?,
-            level: PhantomData,
+            inner: WeightedLeads::new(graph, config, Self::LAYOUT)?,
         })
     }
 
@@ -94,19 +58,46 @@ impl<L: LeadLevel> Weighted<L> {
         weights: TransitionWeights,
     ) -> Result<Self, LeadError> {
         Ok(Self {
-            inner: WeightedLeads::from_weights(graph, weights, L::LAYOUT)?,
-            level: PhantomData,
+            inner: WeightedLeads::from_weights(graph, weights, Self::LAYOUT)?,
         })
+    }
+
+    /// The source vertex's cell in the weights' grid, after checking `from_theta`.
+    fn source_cell(
+        graph: &TransitionGraph,
+        from: FamilyId,
+        from_theta: &[f64],
+    ) -> Result<CellIndex, LeadError> {
+        let cell = graph.cell_of(from, from_theta)?;
+        Ok(if PER_CELL { cell } else { CellIndex(0) })
+    }
+
+    /// The destination cell in the weights' grid (`None`: any cell of `to`) of a cell of the
+    /// graph's grid; per family, every destination is the family's one cell.
+    fn level_goal(cell: Option<CellIndex>) -> Option<CellIndex> {
+        if PER_CELL { cell } else { Some(CellIndex(0)) }
+    }
+
+    /// The destination cell an outcome aimed at `to_cell` (of the graph's grid) is recorded
+    /// at, in the weights' grid, after checking it.
+    fn recorded_cell(
+        graph: &TransitionGraph,
+        to: FamilyId,
+        to_cell: Option<CellIndex>,
+    ) -> Result<Option<CellIndex>, LeadError> {
+        if let Some(cell) = to_cell {
+            resolve_target(graph, to, Target::Cell(cell))?;
+        }
+        Ok(Self::level_goal(to_cell))
     }
 }
 
-impl<L: LeadLevel> LeadStrategy for Weighted<L> {
+impl<const PER_CELL: bool> LeadStrategy for Weighted<PER_CELL> {
     fn kind(&self) -> StrategyKind {
-        L::KIND
+        Self::KIND
     }
 
-    /// The cheapest path from the source vertex to the goal vertex of the level (see
-    /// [`crate::PerFamily`] and [`crate::PerCell`]). When the source vertex is a
+    /// The cheapest path from the source vertex to the goal vertex (see [`Weighted`]). When the source vertex is a
     /// destination vertex, the cheapest cycle out of the family and back to it (leaves of
     /// one family never connect directly).
     fn lead(
@@ -119,13 +110,12 @@ impl<L: LeadLevel> LeadStrategy for Weighted<L> {
         rng: &mut dyn RngCore,
     ) -> Result<Lead, LeadError> {
         self.inner.check(graph)?;
-        let from_cell = L::source_cell(graph, from, from_theta)?;
-        let goal = match L::goal_cell(graph, to, target)? {
+        let from_cell = Self::source_cell(graph, from, from_theta)?;
+        let goal = match Self::level_goal(resolve_target(graph, to, target)?) {
             Some(cell) => Goal::Cell(cell),
             None => Goal::Any,
         };
-        self.inner
-            .lead(from, from_cell, to, goal, L::WITH_CELLS, rng)
+        self.inner.lead(from, from_cell, to, goal, PER_CELL, rng)
     }
 
     /// Adds the outcome's penalty at (cell of `from_theta`, the level's recorded cell) with
@@ -140,7 +130,7 @@ impl<L: LeadLevel> LeadStrategy for Weighted<L> {
         outcome: Outcome,
     ) -> Result<(), LeadError> {
         self.inner.check(graph)?;
-        let cell = L::recorded_cell(graph, to, to_cell)?;
+        let cell = Self::recorded_cell(graph, to, to_cell)?;
         let edge = graph.require_edge(from, to)?;
         self.inner.weights.record(edge, from_theta, cell, outcome)?;
         Ok(())

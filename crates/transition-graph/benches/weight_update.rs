@@ -6,13 +6,15 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use transition_graph::{CellIndex, Outcome, TransitionGraph, TransitionWeights, WeightConfig};
 
 fn weight_update(c: &mut Criterion) {
-    let mut graph = TransitionGraph::new();
-    let bar_a = graph.add_family("Right_Bar1", 1).unwrap();
-    let bar_b = graph.add_family("Left_Bar2", 1).unwrap();
-    let goal = graph.add_family("Base_Goal", 2).unwrap();
-    let bar_to_bar = graph.add_edge(bar_a, bar_b).unwrap();
-    let bar_to_goal = graph.add_edge(bar_b, goal).unwrap();
-    let goal_to_goal_like = graph.add_edge(goal, bar_a).unwrap();
+    // Two bars and the goal, at the monkey scenes' 10 cells per dimension.
+    let families = [
+        ("Right_Bar1", 1, 10),
+        ("Left_Bar2", 1, 10),
+        ("Base_Goal", 2, 10),
+    ];
+    let (graph, f) = TransitionGraph::from_lists(&families, &[(0, 1), (1, 2), (2, 0)]).unwrap();
+    let edge = |a: usize, b: usize| graph.edge(f[a], f[b]).unwrap();
+    let (bar_to_bar, bar_to_goal, goal_to_goal_like) = (edge(0, 1), edge(1, 2), edge(2, 0));
     let mut weights = TransitionWeights::new(&graph, WeightConfig::default()).unwrap();
 
     let cases = [

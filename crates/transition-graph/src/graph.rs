@@ -128,6 +128,38 @@ impl TransitionGraph {
         Ok(id)
     }
 
+    /// A graph from lists: families as (name, co-parameter dimension, cells per dimension),
+    /// and edges as pairs of positions in that list. Returns the graph and the families' ids
+    /// in list order. Handy for small hand-made graphs (examples, tests, benchmarks).
+    ///
+    /// ```
+    /// use transition_graph::TransitionGraph;
+    /// let (g, f) = TransitionGraph::from_lists(&[("A", 1, 4), ("B", 0, 1)], &[(0, 1), (1, 0)])?;
+    /// assert_eq!(g.family_count(), 2);
+    /// assert!(g.edge(f[1], f[0]).is_some());
+    /// # Ok::<(), transition_graph::GraphError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`add_family_with_cells`](Self::add_family_with_cells) and
+    /// [`add_edge`](Self::add_edge); an edge naming a position past the list is
+    /// [`GraphError::UnknownFamily`].
+    pub fn from_lists(
+        families: &[(&str, usize, u32)],
+        edges: &[(usize, usize)],
+    ) -> Result<(Self, Vec<FamilyId>), GraphError> {
+        let mut graph = Self::new();
+        let ids = families
+            .iter()
+            .map(|&(name, dim, cells)| graph.add_family_with_cells(name, dim, cells))
+            .collect::<Result<Vec<_>, _>>()?;
+        let id = |i: usize| FamilyId(u32::try_from(i).unwrap_or(u32::MAX));
+        for &(from, to) in edges {
+            graph.add_edge(id(from), id(to))?;
+        }
+        Ok((graph, ids))
+    }
+
     /// Adds the edge `from -> to`.
     ///
     /// # Errors
@@ -385,13 +417,10 @@ mod tests {
 
     #[test]
     fn shortest_family_paths_respect_the_limit_and_find_cycles() {
-        let mut g = TransitionGraph::new();
-        let f: Vec<_> = (0..4)
-            .map(|i| g.add_family(format!("F{i}"), 0).unwrap())
-            .collect();
-        for (a, b) in [(0, 1), (1, 2), (2, 3), (0, 3), (3, 0)] {
-            g.add_edge(f[a], f[b]).unwrap();
-        }
+        let families = [("F0", 0, 1), ("F1", 0, 1), ("F2", 0, 1), ("F3", 0, 1)];
+        let (g, f) =
+            TransitionGraph::from_lists(&families, &[(0, 1), (1, 2), (2, 3), (0, 3), (3, 0)])
+                .unwrap();
         assert_eq!(
             g.shortest_family_path(f[0], f[3], 9),
             Some(vec![f[0], f[3]])

@@ -8,60 +8,45 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-/// A mode family of one [`TransitionGraph`](crate::TransitionGraph): its insertion index.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(transparent)]
-pub struct FamilyId(pub u32);
+/// Declares a `u32` index newtype with `index()` and a `Display` of `"<what> #<n>"`.
+macro_rules! index_newtype {
+    ($(#[$doc:meta])* $name:ident, $what:literal) => {
+        $(#[$doc])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+        #[serde(transparent)]
+        pub struct $name(pub u32);
 
-impl FamilyId {
-    /// The id as a `usize` index.
-    #[must_use]
-    pub const fn index(self) -> usize {
-        self.0 as usize
-    }
+        impl $name {
+            /// The id as a `usize` index.
+            #[must_use]
+            pub const fn index(self) -> usize {
+                self.0 as usize
+            }
+        }
+
+        impl fmt::Display for $name {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                write!(f, concat!($what, " #{}"), self.0)
+            }
+        }
+    };
 }
 
-impl fmt::Display for FamilyId {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "family #{}", self.0)
-    }
-}
+index_newtype!(
+    /// A mode family of one [`TransitionGraph`](crate::TransitionGraph): its insertion index.
+    FamilyId,
+    "family"
+);
 
-/// A directed family edge of one [`TransitionGraph`](crate::TransitionGraph): its insertion index.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(transparent)]
-pub struct EdgeId(pub u32);
+index_newtype!(
+    /// A directed family edge of one [`TransitionGraph`](crate::TransitionGraph): its insertion index.
+    EdgeId,
+    "edge"
+);
 
-impl EdgeId {
-    /// The id as a `usize` index.
-    #[must_use]
-    pub const fn index(self) -> usize {
-        self.0 as usize
-    }
-}
-
-impl fmt::Display for EdgeId {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "edge #{}", self.0)
-    }
-}
-
-/// A co-parameter cell of one family: the row-major linear index of its
-/// multi-index in the family's [`CellGrid`](crate::CellGrid) (axis 0 varies slowest).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(transparent)]
-pub struct CellIndex(pub u32);
-
-impl CellIndex {
-    /// The index as a `usize`.
-    #[must_use]
-    pub const fn index(self) -> usize {
-        self.0 as usize
-    }
-}
-
-impl fmt::Display for CellIndex {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "cell #{}", self.0)
-    }
-}
+index_newtype!(
+    /// A co-parameter cell of one family: the row-major linear index of its
+    /// multi-index in the family's [`CellGrid`](crate::CellGrid) (axis 0 varies slowest).
+    CellIndex,
+    "cell"
+);

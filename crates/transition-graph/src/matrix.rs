@@ -82,10 +82,9 @@ mod tests {
 
     #[test]
     fn matrix_matches_the_table() {
-        let mut g = TransitionGraph::new();
-        let a = g.add_family_with_cells("A", 1, 3).unwrap();
-        let b = g.add_family_with_cells("B", 1, 2).unwrap();
-        let e = g.add_edge(a, b).unwrap();
+        let (g, f) = TransitionGraph::from_lists(&[("A", 1, 3), ("B", 1, 2)], &[(0, 1)]).unwrap();
+        let (a, b) = (f[0], f[1]);
+        let e = g.edge(a, b).unwrap();
         let cfg = WeightConfig {
             spread: 0.0,
             ..Default::default()

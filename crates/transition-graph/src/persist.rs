@@ -284,25 +284,16 @@ mod tests {
     }
 
     #[test]
-    fn json_round_trips_exactly() {
+    fn json_and_toml_round_trip_exactly() {
         let (g, w) = learnt();
-        let text = w.to_json(&g).unwrap();
-        let back = TransitionWeights::from_json(&g, &text).unwrap();
-        assert_eq!(back, w);
-        assert!(
-            back.values()
-                .iter()
-                .zip(w.values())
-                .all(|(x, y)| x.to_bits() == y.to_bits())
-        );
-    }
-
-    #[test]
-    fn toml_round_trips_exactly() {
-        let (g, w) = learnt();
-        let text = w.to_toml(&g).unwrap();
-        let back = TransitionWeights::from_toml(&g, &text).unwrap();
-        assert_eq!(back, w);
+        let from_json = TransitionWeights::from_json(&g, &w.to_json(&g).unwrap()).unwrap();
+        let from_toml = TransitionWeights::from_toml(&g, &w.to_toml(&g).unwrap()).unwrap();
+        for back in [from_json, from_toml] {
+            assert_eq!(back, w);
+            let bits =
+                |t: &TransitionWeights| t.values().iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&back), bits(&w));
+        }
     }
 
     #[test]

@@ -301,21 +301,18 @@ impl TransitionWeights {
         to_cell: Option<CellIndex>,
     ) -> Result<TableInfo, GraphError> {
         let info = self.table_info(edge)?;
-        self.grids[info.from.index()]
-            .check_cell(from_cell)
-            .map_err(|error| GraphError::Grid {
-                family: info.from,
-                error,
-            })?;
+        self.check_cell(info.from, from_cell)?;
         if let Some(cell) = to_cell {
-            self.grids[info.to.index()]
-                .check_cell(cell)
-                .map_err(|error| GraphError::Grid {
-                    family: info.to,
-                    error,
-                })?;
+            self.check_cell(info.to, cell)?;
         }
         Ok(info)
+    }
+
+    /// `cell` checked against the grid of `family`.
+    fn check_cell(&self, family: FamilyId, cell: CellIndex) -> Result<(), GraphError> {
+        self.grids[family.index()]
+            .check_cell(cell)
+            .map_err(|error| GraphError::Grid { family, error })
     }
 
     /// Records the outcome of an attempt along `edge` from source co-parameter
@@ -441,12 +438,12 @@ mod tests {
 
     #[test]
     fn starts_at_base_weight_with_edge_sized_tables() {
-        let mut g = TransitionGraph::new();
-        let a = g.add_family("A", 2).unwrap();
-        let b = g.add_family("B", 1).unwrap();
-        let c = g.add_family("C", 0).unwrap();
-        let ab = g.add_edge(a, b).unwrap();
-        let bc = g.add_edge(b, c).unwrap();
+        let (g, f) = TransitionGraph::from_lists(
+            &[("A", 2, 10), ("B", 1, 10), ("C", 0, 10)],
+            &[(0, 1), (1, 2)],
+        )
+        .unwrap();
+        let (ab, bc) = (g.edge(f[0], f[1]).unwrap(), g.edge(f[1], f[2]).unwrap());
         let cfg = WeightConfig {
             base_weight: 2.5,
             ..Default::default()
