@@ -2,11 +2,9 @@
 //! validity checks (the planner itself times lead queries, transition sampling and
 //! single-mode planning), and [`peak_rss_mib`] reads the process's peak resident memory.
 
-use constraint_manifold::{Bounds, Constraint};
-use multimodal_planner::{Goal, Mode, MultiModalProblem};
+use multimodal_planner::{Mode, MultiModalProblem, Task};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
-use transition_graph::{FamilyId, TransitionGraph};
 
 /// A problem that forwards everything to `inner` and adds up the wall-clock time spent in
 /// [`is_valid`](MultiModalProblem::is_valid) (collision checking). One per trial: the
@@ -40,27 +38,7 @@ impl<'a, P: MultiModalProblem + ?Sized> CollisionTimer<'a, P> {
 }
 
 impl<P: MultiModalProblem + ?Sized> MultiModalProblem for CollisionTimer<'_, P> {
-    fn name(&self) -> &str {
-        self.inner.name()
-    }
-    fn bounds(&self) -> &Bounds {
-        self.inner.bounds()
-    }
-    fn distance_weights(&self) -> Option<&[f64]> {
-        self.inner.distance_weights()
-    }
-    fn graph(&self) -> &TransitionGraph {
-        self.inner.graph()
-    }
-    fn family_constraint(&self, family: FamilyId) -> &dyn Constraint {
-        self.inner.family_constraint(family)
-    }
-    fn coparameter_map(&self, family: FamilyId) -> &dyn Constraint {
-        self.inner.coparameter_map(family)
-    }
-    fn leaf_constraint(&self, mode: &Mode) -> Option<Box<dyn Constraint + '_>> {
-        self.inner.leaf_constraint(mode)
-    }
+    multimodal_planner::forward_domain!(inner);
     fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {
         let t = Instant::now();
         let valid = self.inner.is_valid(q, mode);
@@ -69,14 +47,8 @@ impl<P: MultiModalProblem + ?Sized> MultiModalProblem for CollisionTimer<'_, P> 
         self.calls.fetch_add(1, Ordering::Relaxed);
         valid
     }
-    fn start_configuration(&self) -> &[f64] {
-        self.inner.start_configuration()
-    }
-    fn start_mode(&self) -> &Mode {
-        self.inner.start_mode()
-    }
-    fn goal(&self) -> &Goal {
-        self.inner.goal()
+    fn task(&self) -> &Task {
+        self.inner.task()
     }
 }
 

@@ -9,7 +9,7 @@ use crate::geometry::Vec2;
 use crate::kinematics::KinematicTree;
 use crate::shapes::Shape;
 use constraint_manifold::{Bounds, Constraint};
-use multimodal_planner::{Goal, Mode, MultiModalProblem};
+use multimodal_planner::{Mode, MultiModalProblem, Task};
 use std::sync::Arc;
 use transition_graph::{FamilyId, TransitionGraph};
 
@@ -119,9 +119,7 @@ pub struct Scene {
     pub(crate) families: Vec<Family>,
     pub(crate) graph: TransitionGraph,
     pub(crate) bounds: Bounds,
-    pub(crate) start: Vec<f64>,
-    pub(crate) start_mode: Mode,
-    pub(crate) goal: Goal,
+    pub(crate) task: Task,
     pub(crate) obstacles: Vec<(String, Shape)>,
     pub(crate) bars: Vec<NamedSegment>,
     pub(crate) surfaces: Vec<NamedSegment>,
@@ -281,15 +279,7 @@ impl MultiModalProblem for Scene {
         self.is_collision_free(q, mode.family)
     }
 
-    fn start_configuration(&self) -> &[f64] {
-        &self.start
-    }
-
-    fn start_mode(&self) -> &Mode {
-        &self.start_mode
-    }
-
-    fn goal(&self) -> &Goal {
-        &self.goal
+    fn task(&self) -> &Task {
+        &self.task
     }
 }

@@ -32,7 +32,7 @@ pub use leaf::{GenericLeaf, coparameter_of, leaf_of};
 pub use mode::{Goal, Mode, MultiModalPath, PathSegment};
 pub use planner::{Planner, planning_graph};
 pub use problem::MultiModalProblem;
-pub use query::{Query, QueryStart, WithQuery};
+pub use query::{Query, QueryStart, Task, WithQuery};
 pub use report::{PlanOutcome, PlanReport, ProblemError, SearchFailure, SearchStats};
 pub use simplify::{
     Simplified, Simplifier, SimplifyConfig, SimplifyCounts, SimplifyError, SimplifyOutcome,
@@ -40,3 +40,10 @@ pub use simplify::{
 };
 pub use stop::StopFlag;
 pub use validate::{PathLocation, ValidatorConfig, Violation, validate};
+
+/// The types [`forward_domain!`] names, for crates that do not depend on their crates.
+#[doc(hidden)]
+pub mod forwarded {
+    pub use constraint_manifold::{Bounds, Constraint};
+    pub use transition_graph::{FamilyId, TransitionGraph};
+}

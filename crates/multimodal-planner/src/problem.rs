@@ -3,6 +3,7 @@
 //! generic projection.
 
 use crate::mode::{Goal, Mode};
+use crate::query::Task;
 use constraint_manifold::{Bounds, Constraint};
 use transition_graph::{FamilyId, TransitionGraph};
 
@@ -55,12 +56,88 @@ pub trait MultiModalProblem: Send + Sync {
     /// holder).
     fn is_valid(&self, q: &[f64], mode: &Mode) -> bool;
 
-    /// The start configuration (on the start mode's leaf, valid).
-    fn start_configuration(&self) -> &[f64];
+    /// The start and goal the problem is solved for (its start configuration lies on the
+    /// start mode's leaf and is valid).
+    fn task(&self) -> &Task;
 
-    /// The start mode.
-    fn start_mode(&self) -> &Mode;
+    /// The start configuration, `task().start.configuration` (implement [`task`](Self::task),
+    /// not this).
+    fn start_configuration(&self) -> &[f64] {
+        &self.task().start.configuration
+    }
 
-    /// The goal.
-    fn goal(&self) -> &Goal;
+    /// The start mode, `task().start.mode`.
+    fn start_mode(&self) -> &Mode {
+        &self.task().start.mode
+    }
+
+    /// The goal, `task().goal`.
+    fn goal(&self) -> &Goal {
+        &self.task().goal
+    }
+}
+
+/// Implements the domain half of [`MultiModalProblem`] (`name`, `bounds`,
+/// `distance_weights`, `graph`, `family_constraint`, `coparameter_map`, `leaf_constraint`)
+/// inside an `impl MultiModalProblem for Wrapper` by forwarding to the field `$inner`, a
+/// reference to (or value of) another problem. The wrapper writes `is_valid` and `task`
+/// itself: a wrapper exists to change one of them (another query, timed validity checks).
+///
+/// ```
+/// use multimodal_planner::{Mode, MultiModalProblem, Task, forward_domain, toy::Lines};
+///
+/// /// A problem whose configurations right of x = 0.9 are invalid.
+/// struct Fenced<'a> {
+///     inner: &'a Lines,
+/// }
+///
+/// impl MultiModalProblem for Fenced<'_> {
+///     forward_domain!(inner);
+///     fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {
+///         q[0] <= 0.9 && self.inner.is_valid(q, mode)
+///     }
+///     fn task(&self) -> &Task {
+///         self.inner.task()
+///     }
+/// }
+///
+/// let lines = Lines::new();
+/// let fenced = Fenced { inner: &lines };
+/// assert_eq!(fenced.name(), "toy-lines");
+/// assert!(!fenced.is_valid(&[0.95, 0.9], fenced.start_mode()));
+/// ```
+#[macro_export]
+macro_rules! forward_domain {
+    ($inner:ident) => {
+        fn name(&self) -> &str {
+            self.$inner.name()
+        }
+        fn bounds(&self) -> &$crate::forwarded::Bounds {
+            self.$inner.bounds()
+        }
+        fn distance_weights(&self) -> Option<&[f64]> {
+            self.$inner.distance_weights()
+        }
+        fn graph(&self) -> &$crate::forwarded::TransitionGraph {
+            self.$inner.graph()
+        }
+        fn family_constraint(
+            &self,
+            family: $crate::forwarded::FamilyId,
+        ) -> &dyn $crate::forwarded::Constraint {
+            self.$inner.family_constraint(family)
+        }
+        fn coparameter_map(
+            &self,
+            family: $crate::forwarded::FamilyId,
+        ) -> &dyn $crate::forwarded::Constraint {
+            self.$inner.coparameter_map(family)
+        }
+        fn leaf_constraint(
+            &self,
+            mode: &$crate::Mode,
+        ) -> Option<Box<dyn $crate::forwarded::Constraint + '_>> {
+            self.$inner.leaf_constraint(mode)
+        }
+    };
 }

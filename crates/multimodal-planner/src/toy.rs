@@ -11,6 +11,7 @@
 
 use crate::mode::{Goal, Mode};
 use crate::problem::MultiModalProblem;
+use crate::query::{QueryStart, Task};
 use constraint_manifold::{Bounds, Constraint};
 use transition_graph::{FamilyId, TransitionGraph};
 
@@ -62,12 +63,9 @@ pub struct Lines {
     pub h: FamilyId,
     /// The vertical-line family.
     pub v: FamilyId,
-    /// Start configuration (0.1, 0.1).
-    pub start: Vec<f64>,
-    /// Start mode: `H` at theta 0.1.
-    pub start_mode: Mode,
-    /// Goal: `V` with theta in [0.85, 0.95].
-    pub goal: Goal,
+    /// Start configuration (0.1, 0.1) in mode `H` at theta 0.1; goal `V` with theta in
+    /// [0.85, 0.95].
+    pub task: Task,
     /// Whether the wall at x in [0.45, 0.55], y < 0.7 is there (default true).
     pub wall: bool,
     /// An extra box obstacle [x0, x1] x [y0, y1] (default none).
@@ -99,13 +97,17 @@ impl Lines {
             graph,
             h,
             v,
-            start: vec![0.1, 0.1],
-            start_mode: Mode::new(h, vec![0.1]),
-            goal: Goal {
-                family: v,
-                theta_lower: vec![0.85],
-                theta_upper: vec![0.95],
-                configuration: None,
+            task: Task {
+                start: QueryStart {
+                    configuration: vec![0.1, 0.1],
+                    mode: Mode::new(h, vec![0.1]),
+                },
+                goal: Goal {
+                    family: v,
+                    theta_lower: vec![0.85],
+                    theta_upper: vec![0.95],
+                    configuration: None,
+                },
             },
             wall: true,
             obstacle: None,
@@ -142,13 +144,7 @@ impl MultiModalProblem for Lines {
     fn is_valid(&self, q: &[f64], _mode: &Mode) -> bool {
         !self.in_wall(q)
     }
-    fn start_configuration(&self) -> &[f64] {
-        &self.start
-    }
-    fn start_mode(&self) -> &Mode {
-        &self.start_mode
-    }
-    fn goal(&self) -> &Goal {
-        &self.goal
+    fn task(&self) -> &Task {
+        &self.task
     }
 }

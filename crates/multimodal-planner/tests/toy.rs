@@ -118,27 +118,27 @@ fn a_transition_that_failed_many_times_is_still_taken() {
 #[test]
 fn bad_start_and_unreachable_goal_fail_before_search() {
     let mut p = common::lines();
-    p.start = vec![0.5, 0.5];
-    p.start_mode.theta = vec![0.5];
+    p.task.start.configuration = vec![0.5, 0.5];
+    p.task.start.mode.theta = vec![0.5];
     assert!(matches!(
         Planner::new(&p, config(), StrategyKind::Uniform),
         Err(ProblemError::StartInvalid)
     ));
     let mut p = common::lines();
-    p.start_mode.theta = vec![0.3];
+    p.task.start.mode.theta = vec![0.3];
     assert!(matches!(
         Planner::new(&p, config(), StrategyKind::Uniform),
         Err(ProblemError::StartOffLeaf { .. })
     ));
     let mut p = common::lines();
-    p.start = vec![0.1, 1.5];
+    p.task.start.configuration = vec![0.1, 1.5];
     assert!(matches!(
         Planner::new(&p, config(), StrategyKind::Uniform),
         Err(ProblemError::StartMalformed(_))
     ));
     let mut p = common::lines();
-    p.goal.theta_lower = vec![0.9];
-    p.goal.theta_upper = vec![0.8];
+    p.task.goal.theta_lower = vec![0.9];
+    p.task.goal.theta_upper = vec![0.8];
     assert!(matches!(
         Planner::new(&p, config(), StrategyKind::Uniform),
         Err(ProblemError::Goal(_))
@@ -179,7 +179,7 @@ fn iteration_budget_is_reported() {
 #[test]
 fn a_goal_configuration_is_reached_exactly() {
     let mut p = common::lines();
-    p.goal.configuration = Some(vec![0.9, 0.8]);
+    p.task.goal.configuration = Some(vec![0.9, 0.8]);
     for kind in StrategyKind::ALL {
         let planner = Planner::new(&p, config(), kind).unwrap();
         let r = planner.solve(11);
@@ -197,7 +197,7 @@ fn a_goal_configuration_is_reached_exactly() {
         validate(&p, &path, &ValidatorConfig::for_planner(&config())).unwrap();
     }
     // A goal configuration off the goal family's box is refused before search.
-    p.goal.configuration = Some(vec![0.5, 0.8]);
+    p.task.goal.configuration = Some(vec![0.5, 0.8]);
     assert!(matches!(
         Planner::new(&p, config(), StrategyKind::Augmented),
         Err(ProblemError::Goal(_))

@@ -111,8 +111,8 @@ fn wrong_goal_and_wrong_start_are_caught() {
     let e = validate(&p, &path, &v).unwrap_err();
     assert!(matches!(e, Violation::NotInGoal { .. }), "{e}");
     let (mut p, path, v) = solved();
-    p.goal.theta_lower = vec![0.0];
-    p.goal.theta_upper = vec![0.01];
+    p.task.goal.theta_lower = vec![0.0];
+    p.task.goal.theta_upper = vec![0.01];
     let e = validate(&p, &path, &v).unwrap_err();
     assert!(matches!(e, Violation::NotInGoal { .. }), "{e}");
     let (p, mut path, v) = solved();

@@ -175,7 +175,7 @@ fn bad_input_is_a_typed_error() {
     ));
     // A path of another problem: another start.
     let mut other = Lines::new();
-    other.start = vec![0.2, 0.1];
+    other.task.start.configuration = vec![0.2, 0.1];
     let foreign = detour(&Lines::new());
     let planner_other = Planner::new(&other, config(), kind()).expect("planner");
     let e = simplify(&planner_other, &foreign, SimplifyConfig::default(), 0);

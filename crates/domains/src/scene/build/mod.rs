@@ -28,6 +28,7 @@ use crate::collision::Collider;
 use crate::families::NoRows;
 use crate::problem::{Family, FamilyKind, FusedLeaf, Scene};
 use crate::shipped::{shipped_scene_text, shipped_scenes};
+use multimodal_planner::{QueryStart, Task};
 use std::path::Path;
 
 /// Loads a shipped scene by name (e.g. `"long-monkey-6"`), or else the file at that path.
@@ -131,9 +132,13 @@ impl Builder<'_> {
             families,
             graph,
             bounds: robot.bounds,
-            start,
-            start_mode,
-            goal,
+            task: Task {
+                start: QueryStart {
+                    configuration: start,
+                    mode: start_mode,
+                },
+                goal,
+            },
             obstacles: obstacles
                 .into_iter()
                 .map(|(name, s)| (name, *s.spec()))
@@ -168,13 +173,14 @@ impl Builder<'_> {
         start_family: &str,
         goal_family: &str,
     ) -> Result<(), SceneError> {
-        if !scene.is_collision_free(&scene.start, scene.start_mode.family) {
-            let why = scene.collision_report(&scene.start, scene.start_mode.family);
+        let start = &scene.task.start;
+        if !scene.is_collision_free(&start.configuration, start.mode.family) {
+            let why = scene.collision_report(&start.configuration, start.mode.family);
             return Err(self.err("start", format!("in collision: {}", why.join("; "))));
         }
         let reachable = scene
             .graph
-            .is_reachable(scene.start_mode.family, scene.goal.family)
+            .is_reachable(start.mode.family, scene.task.goal.family)
             .unwrap_or(false);
         if !reachable {
             return Err(self.err(
