@@ -40,6 +40,17 @@ pub enum Command {
     /// Describe a scene: robot, families and cells, the expanded edges, the graph distance
     /// from start to goal against the stated min_transitions.
     Info(InfoArgs),
+    /// Read a run report written by `solve --report` as a short diagnosis: how far the
+    /// search got and which family edges failed most.
+    Explain(ExplainArgs),
+}
+
+/// `leadplan explain`.
+#[derive(Debug, Args)]
+#[command(after_help = "Exit codes: 0 explained, 2 bad input, 3 internal error.")]
+pub struct ExplainArgs {
+    /// The run report written by `leadplan solve --report`.
+    pub report: PathBuf,
 }
 
 /// `leadplan info`.
@@ -97,6 +108,11 @@ pub struct SolveArgs {
     /// mode changes, shorter, validated again).
     #[arg(long)]
     pub no_simplify: bool,
+    /// Write how far the solve got (per family edge the transitions tried and found and
+    /// the single-mode plans tried and succeeded; the family sequence nearest the goal) as
+    /// JSON here; read it back with `leadplan explain`.
+    #[arg(long, value_name = "report.json")]
+    pub report: Option<PathBuf>,
     /// Show a progress line on standard error (shown anyway on a terminal after a second).
     #[arg(long)]
     pub progress: bool,

@@ -119,6 +119,21 @@ impl Error {
         }
     }
 
+    /// A JSON file of kind `what` at `file` that does not parse, located at its line and
+    /// column when serde knows them.
+    pub fn json(what: &'static str, file: &str, e: &serde_json::Error, fix: &str) -> Self {
+        Error::Malformed {
+            what,
+            location: if e.line() > 0 {
+                format!("{file}:{}:{}", e.line(), e.column())
+            } else {
+                file.to_string()
+            },
+            message: e.to_string(),
+            fix: fix.to_string(),
+        }
+    }
+
     /// The exit code this error ends the process with.
     pub fn exit_code(&self) -> ExitCode {
         match self {

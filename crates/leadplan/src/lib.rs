@@ -24,6 +24,7 @@ pub mod panic;
 pub mod plan_file;
 pub mod progress;
 pub mod report;
+pub mod run_report;
 pub mod scene;
 pub mod scene_digest;
 pub mod setup;

@@ -255,15 +255,13 @@ impl PlanFile {
 
     /// Parses plan-file text; `file` names it in errors.
     pub fn parse(text: &str, file: &str) -> Result<Self, Error> {
-        let plan: PlanFile = serde_json::from_str(text).map_err(|e| Error::Malformed {
-            what: "plan file",
-            location: if e.line() > 0 {
-                format!("{file}:{}:{}", e.line(), e.column())
-            } else {
-                file.to_string()
-            },
-            message: e.to_string(),
-            fix: "give a file written by `leadplan solve <scene> --plan FILE`".to_string(),
+        let plan: PlanFile = serde_json::from_str(text).map_err(|e| {
+            Error::json(
+                "plan file",
+                file,
+                &e,
+                "give a file written by `leadplan solve <scene> --plan FILE`",
+            )
         })?;
         if plan.format_version != FORMAT_VERSION {
             return Err(Error::Malformed {

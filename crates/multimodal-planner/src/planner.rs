@@ -8,6 +8,7 @@ use crate::leaves::LeafPlanners;
 use crate::mode::{Mode, MultiModalPath};
 use crate::preflight::check_problem;
 use crate::problem::MultiModalProblem;
+use crate::progress::ProgressTracker;
 use crate::report::{PlanOutcome, PlanReport, ProblemError, SearchFailure, SearchStats};
 use crate::stop::StopFlag;
 use crate::transition::{
@@ -199,6 +200,7 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
         let outcome = run.search(strategy);
         strategy.set_deadline(None);
         let mut stats = run.finish_stats();
+        let progress = run.progress.finish(&run.tree);
         let outcome = match outcome {
             Ok(path) => self.self_validated(path),
             Err(failure) => PlanOutcome::Failed(failure),
@@ -210,6 +212,7 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
             outcome,
             stats,
             weights: strategy.weights().cloned(),
+            progress,
             seed,
         }
     }
@@ -266,6 +269,7 @@ struct Run<'a, 'p, P: MultiModalProblem + ?Sized> {
     tree: SearchTree,
     leaves: &'a mut LeafPlanners,
     stats: SearchStats,
+    progress: ProgressTracker,
     started: Instant,
     deadline: Option<Instant>,
 }
@@ -294,6 +298,11 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             ),
             leaves,
             stats: SearchStats::default(),
+            progress: ProgressTracker::new(
+                &planner.graph,
+                problem.goal().family,
+                problem.start_mode().family,
+            ),
             started,
             deadline: c.time_limit_s.map(|s| started + Duration::from_secs_f64(s)),
         }
@@ -493,12 +502,13 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             to_family: step.family,
             theta: theta_source,
         };
-        // Tells the strategy how this step's attempt ended (3 / 5 / 10).
-        let mut tell = |cell: Option<CellIndex>, outcome: Outcome| {
+        // Tells the strategy how this step's attempt ended (3 / 5 / 10), and counts it.
+        let mut tell = |progress: &mut ProgressTracker, cell: Option<CellIndex>, outcome| {
+            progress.record(graph, from.mode.family, step.family, outcome);
             record(strategy, graph, &from, step.family, cell, outcome)
         };
         let Some(transition) = self.find_transition(from_leaf.as_ref(), &request) else {
-            tell(step.cell, Outcome::NoTransition)?;
+            tell(&mut self.progress, step.cell, Outcome::NoTransition)?;
             return Ok(StepEnd::Failed);
         };
         let to_cell = match step.cell {
@@ -507,11 +517,13 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         };
         let Some(path) = self.plan_on_leaf(&from.mode, from_leaf.as_ref(), &from.q, &transition.q)
         else {
-            tell(to_cell, Outcome::PlanningFailed)?;
+            tell(&mut self.progress, to_cell, Outcome::PlanningFailed)?;
             return Ok(StepEnd::Failed);
         };
-        tell(to_cell, Outcome::Success)?;
+        tell(&mut self.progress, to_cell, Outcome::Success)?;
+        let family = transition.mode.family;
         let next = self.tree.add(current, transition.q, transition.mode, path);
+        self.progress.reached(next, family);
         Ok(StepEnd::Reached(next))
     }
 

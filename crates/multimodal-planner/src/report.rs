@@ -3,6 +3,7 @@
 //! found before search starts.
 
 use crate::mode::MultiModalPath;
+use crate::progress::SearchProgress;
 use crate::validate::Violation;
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -111,6 +112,10 @@ pub struct PlanReport {
     pub stats: SearchStats,
     /// The learnt transition weights at the end (None for Uniform).
     pub weights: Option<TransitionWeights>,
+    /// How far the search got: per family edge the attempts and their ends, and the
+    /// family sequence to the tree node nearest the goal (the material of a failure
+    /// report).
+    pub progress: SearchProgress,
     /// The seed that produced this run.
     pub seed: u64,
 }
@@ -127,6 +132,7 @@ impl PlanReport {
             outcome: PlanOutcome::Failed(failure),
             stats: SearchStats::default(),
             weights: None,
+            progress: SearchProgress::default(),
             seed,
         }
     }

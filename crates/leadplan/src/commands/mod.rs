@@ -1,6 +1,7 @@
 //! The subcommands, one module each, and the helpers they share: reading settings files,
 //! checking and writing outputs, printing.
 
+pub mod explain;
 pub mod info;
 pub mod render;
 pub mod scenes;
@@ -22,6 +23,7 @@ pub fn run(cli: Cli) -> Result<ExitCode, Error> {
         Command::Weights(a) => weights::run(&a),
         Command::Scenes => scenes::run(),
         Command::Info(a) => info::run(&a),
+        Command::Explain(a) => explain::run(&a),
     }
 }
 

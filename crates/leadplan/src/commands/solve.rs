@@ -4,6 +4,7 @@
 use super::{check_writable, print, write_output};
 use crate::cli::SolveArgs;
 use crate::error::{Error, ExitCode};
+use crate::run_report::RunReport;
 use crate::setup::{Setup, check_time_limit};
 use multimodal_planner::StrategyKind;
 
@@ -37,6 +38,10 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
         setup.scene().min_transitions(),
         solution.simplified.as_ref().map(|s| &s.report),
     ));
+    let run_report = RunReport::new(&setup, &solution);
+    if !solution.solved() {
+        print(&run_report.diagnosis());
+    }
     let mut wrote = Vec::new();
     if let Some(p) = &args.plan {
         setup.write_plan(&solution.plan, p)?;
@@ -52,6 +57,10 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
     }
     if let Some(p) = &args.weights {
         setup.save_weights(&solution, p)?;
+        wrote.push(p.display().to_string());
+    }
+    if let Some(p) = &args.report {
+        write_output("run report", p, &run_report.to_json())?;
         wrote.push(p.display().to_string());
     }
     if !wrote.is_empty() {
@@ -87,6 +96,7 @@ fn check_arguments(args: &SolveArgs) -> Result<(), Error> {
         ("SVG picture", &args.svg),
         ("HTML page", &args.html),
         ("weights file", &args.weights),
+        ("run report", &args.report),
     ];
     for (what, path) in outputs {
         if let Some(p) = path {

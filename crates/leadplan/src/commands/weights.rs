@@ -11,11 +11,13 @@ pub fn run(args: &WeightsArgs) -> Result<ExitCode, Error> {
     let file = args.weights.display().to_string();
     let text = std::fs::read_to_string(&args.weights)
         .map_err(|e| Error::read("weights file", &args.weights, &e))?;
-    let saved: SavedWeights = serde_json::from_str(&text).map_err(|e| Error::Malformed {
-        what: "weights file",
-        location: format!("{file}:{}:{}", e.line(), e.column()),
-        message: e.to_string(),
-        fix: "give a file written by `leadplan solve <scene> --weights FILE`".to_string(),
+    let saved: SavedWeights = serde_json::from_str(&text).map_err(|e| {
+        Error::json(
+            "weights file",
+            &file,
+            &e,
+            "give a file written by `leadplan solve <scene> --weights FILE`",
+        )
     })?;
     // The tables are listed and drawn straight from the file: check their sizes against
     // their data first (a table claiming 200,000 x 200,000 cells must not be walked).

@@ -1,0 +1,237 @@
+//! [`SearchProgress`]: how far a solve got, the raw material of a failure report. Per family
+//! edge of the graph, the lead steps that tried it and how they ended (no transition found,
+//! a transition but no single-mode plan to it, or a new tree node); and the tree node nearest
+//! the goal in the transition graph, with the family sequence that reached it. Everything is
+//! a deterministic count: the same seed gives the same progress.
+
+use crate::tree::SearchTree;
+use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
+use transition_graph::{FamilyId, Outcome, TransitionGraph};
+
+/// The attempts on one family edge `from -> to`.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct EdgeProgress {
+    /// The source family.
+    pub from: FamilyId,
+    /// The destination family.
+    pub to: FamilyId,
+    /// Lead steps along this edge (transition searches started).
+    pub attempts: u64,
+    /// Those that found a transition configuration (each then tried a single-mode plan on
+    /// the source leaf to it).
+    pub transitions_found: u64,
+    /// Those whose single-mode plan succeeded: new tree nodes across this edge.
+    pub plans_succeeded: u64,
+}
+
+impl EdgeProgress {
+    /// Attempts that did not add a node (no transition, or no plan to it).
+    pub fn failures(&self) -> u64 {
+        self.attempts - self.plans_succeeded
+    }
+}
+
+/// How far a solve got (see the [module documentation](self)).
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SearchProgress {
+    /// One entry per family edge of the planning graph, in edge order.
+    pub edges: Vec<EdgeProgress>,
+    /// The families from the start to the tree node nearest the goal (the one with the
+    /// fewest family edges left to the goal family, the earliest on a tie), start first.
+    pub closest_families: Vec<FamilyId>,
+    /// Family edges left from that node's family to the goal family: 0 when a node in
+    /// the goal family was reached (its co-parameter may still be outside the goal box);
+    /// `None` when no node can reach the goal family at all.
+    pub edges_left: Option<usize>,
+}
+
+impl SearchProgress {
+    /// The `n` edges with the most failed attempts, most first (ties in edge order); only
+    /// edges with at least one failure.
+    pub fn most_failed(&self, n: usize) -> Vec<&EdgeProgress> {
+        let mut failed: Vec<&EdgeProgress> =
+            self.edges.iter().filter(|e| e.failures() > 0).collect();
+        failed.sort_by_key(|e| std::cmp::Reverse(e.failures()));
+        failed.truncate(n);
+        failed
+    }
+
+    /// Edges never tried.
+    pub fn untried(&self) -> impl Iterator<Item = &EdgeProgress> {
+        self.edges.iter().filter(|e| e.attempts == 0)
+    }
+}
+
+/// Collects a run's [`SearchProgress`] as it goes.
+pub(crate) struct ProgressTracker {
+    progress: SearchProgress,
+    /// Per family, family edges to the goal family (`None`: cannot reach it).
+    to_goal: Vec<Option<usize>>,
+    /// The tree node nearest the goal so far, and its distance.
+    closest: (usize, Option<usize>),
+}
+
+impl ProgressTracker {
+    /// A tracker for a search over `graph` towards `goal`, whose tree starts at a node in
+    /// `start`.
+    pub fn new(graph: &TransitionGraph, goal: FamilyId, start: FamilyId) -> Self {
+        let edges = graph
+            .edges()
+            .map(|(_, from, to)| EdgeProgress {
+                from,
+                to,
+                attempts: 0,
+                transitions_found: 0,
+                plans_succeeded: 0,
+            })
+            .collect();
+        let to_goal = edges_to(graph, goal);
+        let start_distance = to_goal.get(start.index()).copied().flatten();
+        Self {
+            progress: SearchProgress {
+                edges,
+                ..SearchProgress::default()
+            },
+            to_goal,
+            closest: (0, start_distance),
+        }
+    }
+
+    /// Counts how one lead step along `from -> to` ended.
+    pub fn record(
+        &mut self,
+        graph: &TransitionGraph,
+        from: FamilyId,
+        to: FamilyId,
+        outcome: Outcome,
+    ) {
+        let Some(edge) = graph.edge(from, to) else {
+            return;
+        };
+        let Some(entry) = self.progress.edges.get_mut(edge.index()) else {
+            return;
+        };
+        entry.attempts += 1;
+        if outcome != Outcome::NoTransition {
+            entry.transitions_found += 1;
+        }
+        if outcome == Outcome::Success {
+            entry.plans_succeeded += 1;
+        }
+    }
+
+    /// Notes tree node `node`, in `family`, as a candidate for the nearest to the goal.
+    pub fn reached(&mut self, node: usize, family: FamilyId) {
+        let distance = self.to_goal.get(family.index()).copied().flatten();
+        let nearer = match (distance, self.closest.1) {
+            (Some(d), Some(best)) => d < best,
+            (Some(_), None) => true,
+            (None, _) => false,
+        };
+        if nearer {
+            self.closest = (node, distance);
+        }
+    }
+
+    /// The progress, with the family sequence read off `tree` (the tracker is left empty).
+    pub fn finish(&mut self, tree: &SearchTree) -> SearchProgress {
+        let mut families = Vec::new();
+        let mut at = Some(self.closest.0);
+        while let Some(i) = at {
+            let node = tree.node(i);
+            if families.last() != Some(&node.mode.family) {
+                families.push(node.mode.family);
+            }
+            at = node.parent;
+        }
+        families.reverse();
+        let mut progress = std::mem::take(&mut self.progress);
+        progress.closest_families = families;
+        progress.edges_left = self.closest.1;
+        progress
+    }
+}
+
+/// Per family of `graph`, the fewest family edges to `goal` (breadth-first over the
+/// reversed edges); `None` where the goal cannot be reached.
+fn edges_to(graph: &TransitionGraph, goal: FamilyId) -> Vec<Option<usize>> {
+    let n = graph.family_count();
+    let mut into: Vec<Vec<FamilyId>> = vec![Vec::new(); n];
+    for (_, from, to) in graph.edges() {
+        into[to.index()].push(from);
+    }
+    let mut distance = vec![None; n];
+    let Some(slot) = distance.get_mut(goal.index()) else {
+        return distance;
+    };
+    *slot = Some(0);
+    let mut queue = VecDeque::from([goal]);
+    while let Some(f) = queue.pop_front() {
+        let next = distance[f.index()].map(|d| d + 1);
+        for &g in &into[f.index()] {
+            if distance[g.index()].is_none() {
+                distance[g.index()] = next;
+                queue.push_back(g);
+            }
+        }
+    }
+    distance
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mode::Mode;
+
+    /// A -> B -> C -> D, and E -> A (E cannot be reached, D is the goal).
+    fn chain() -> (TransitionGraph, Vec<FamilyId>) {
+        let families = [
+            ("A", 0, 1),
+            ("B", 0, 1),
+            ("C", 0, 1),
+            ("D", 0, 1),
+            ("E", 0, 1),
+        ];
+        TransitionGraph::from_lists(&families, &[(0, 1), (1, 2), (2, 3), (4, 0)]).unwrap()
+    }
+
+    #[test]
+    fn distances_to_the_goal_follow_the_edges_backwards() {
+        let (g, f) = chain();
+        assert_eq!(
+            edges_to(&g, f[3]),
+            vec![Some(3), Some(2), Some(1), Some(0), Some(4)]
+        );
+        assert_eq!(edges_to(&g, f[4]), vec![None, None, None, None, Some(0)]);
+    }
+
+    #[test]
+    fn outcomes_are_counted_per_edge_and_the_nearest_node_kept() {
+        let (g, f) = chain();
+        let mut tracker = ProgressTracker::new(&g, f[3], f[0]);
+        tracker.record(&g, f[0], f[1], Outcome::NoTransition);
+        tracker.record(&g, f[0], f[1], Outcome::PlanningFailed);
+        tracker.record(&g, f[0], f[1], Outcome::Success);
+        tracker.record(&g, f[1], f[2], Outcome::NoTransition);
+        let mut tree = SearchTree::new(vec![0.0], Mode::new(f[0], vec![]));
+        let b = tree.add(0, vec![1.0], Mode::new(f[1], vec![]), vec![]);
+        tracker.reached(b, f[1]);
+        let progress = tracker.finish(&tree);
+        let ab = &progress.edges[0];
+        assert_eq!(
+            (ab.attempts, ab.transitions_found, ab.plans_succeeded),
+            (3, 2, 1)
+        );
+        assert_eq!(ab.failures(), 2);
+        assert_eq!(progress.closest_families, vec![f[0], f[1]]);
+        assert_eq!(progress.edges_left, Some(2));
+        let worst: Vec<_> = progress
+            .most_failed(3)
+            .iter()
+            .map(|e| (e.from, e.to))
+            .collect();
+        assert_eq!(worst, vec![(f[0], f[1]), (f[1], f[2])]);
+        assert_eq!(progress.untried().count(), 2);
+    }
+}
