@@ -33,7 +33,7 @@ pub fn frame_indices(segments: &[SegmentRecord]) -> Vec<(usize, usize)> {
 }
 
 /// `json` made safe inside a `<script>` element.
-fn script_safe(json: &str) -> String {
+pub(crate) fn script_safe(json: &str) -> String {
     json.replace("</", "<\\/").replace("<!--", "<\\!--")
 }
 

@@ -29,6 +29,7 @@ pub mod scene;
 pub mod scene_digest;
 pub mod setup;
 pub mod svg;
+pub mod view3d;
 
 pub use cli::Cli;
 pub use error::{Error, ExitCode};

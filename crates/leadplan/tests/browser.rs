@@ -171,6 +171,19 @@ impl Image {
         }
     }
 
+    /// Pixels at (x, y) in `region` ([x0, y0, x1, y1]) for which `keep` holds.
+    fn count_in(&self, region: [usize; 4], keep: impl Fn([u8; 3]) -> bool) -> usize {
+        self.rgb
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| {
+                let (x, y) = (i % self.width, i / self.width);
+                (region[0]..region[2]).contains(&x) && (region[1]..region[3]).contains(&y)
+            })
+            .filter(|(_, p)| keep(**p))
+            .count()
+    }
+
     /// Pixels left of column `x_max` within `tolerance` (per channel) of `colour`.
     fn count_near(&self, colour: [u8; 3], tolerance: u8, x_max: usize) -> usize {
         self.rgb
@@ -222,6 +235,137 @@ fn frame_label(dom: &str) -> &str {
         dom.find("<span id=\"label\">").expect("label element") + "<span id=\"label\">".len();
     let end = dom[start..].find("</span>").expect("label end");
     &dom[start..start + end]
+}
+
+/// The 3-D plan page of the shipped arm turning over a table and lowering its forearm (two
+/// segments), written into `dir`.
+fn arm_page(dir: &Path) -> PathBuf {
+    use leadplan::plan_file::SegmentRecord;
+    use leadplan::view3d::{Plan3d, page};
+    use robot3d::{Geometry, Obstacle, Transform};
+    let arm = robot3d::shipped::load("arm7")
+        .expect("shipped")
+        .expect("loads");
+    let table = Obstacle {
+        name: "table".into(),
+        pose: Transform::from_xyz_rpy([0.55, 0.0, 0.2], [0.0; 3]),
+        geometry: Geometry::Box {
+            half_extents: [0.3, 0.6, 0.02],
+        },
+    };
+    let q = |turn: f64, elbow: f64| vec![turn, -0.3, 0.0, elbow, 0.0, 1.9, 0.785];
+    let segment = |family: &str, configurations: Vec<Vec<f64>>| SegmentRecord {
+        family: family.into(),
+        theta: vec![],
+        configurations,
+    };
+    let segments = vec![
+        segment(
+            "Turn",
+            (0..=40)
+                .map(|i| q(-0.9 + 0.045 * f64::from(i), -2.2))
+                .collect(),
+        ),
+        segment(
+            "Lower",
+            (0..=30)
+                .map(|i| q(0.9, -2.2 + 0.02 * f64::from(i)))
+                .collect(),
+        ),
+    ];
+    let obstacles = [table];
+    let plan = Plan3d {
+        title: "arm7 over a table",
+        robot: &arm,
+        obstacles: &obstacles,
+        segments: &segments,
+    };
+    let path = dir.join("arm.html");
+    std::fs::write(&path, page::render(&plan)).expect("page written");
+    path
+}
+
+/// Chromium's software WebGL (SwiftShader), off by default in headless runs.
+const WEBGL: [&str; 2] = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
+
+/// Console lines that are the page's, not the software GL driver's performance notes
+/// ("GPU stall due to ReadPixels" when the screenshot reads the canvas back).
+fn page_messages(console: &[String]) -> Vec<&String> {
+    console
+        .iter()
+        .filter(|l| !l.contains("GL Driver Message"))
+        .collect()
+}
+
+#[test]
+fn the_3d_plan_page_draws_the_robot_with_webgl_and_animates() {
+    let Some(browser) = Browser::find("plan-3d") else {
+        return;
+    };
+    let page = arm_page(&browser.dir);
+    let size = std::fs::metadata(&page).expect("page").len();
+    assert!(size < 2 * 1024 * 1024, "page of {size} bytes");
+    let webgl: Vec<String> = WEBGL.iter().map(|f| (*f).to_owned()).collect();
+    let dump = |ms: u32| {
+        let mut flags = webgl.clone();
+        flags.push("--dump-dom".to_owned());
+        browser.visit(&page, ms, &flags)
+    };
+    let (start, later) = (dump(100), dump(3000));
+    for visit in [&start, &later] {
+        assert!(
+            page_messages(&visit.console).is_empty(),
+            "console: {:?}",
+            visit.console
+        );
+        assert!(
+            visit.dom.contains("<div id=\"view\"><canvas"),
+            "a WebGL canvas"
+        );
+    }
+    let (first, moved) = (frame_label(&start.dom), frame_label(&later.dom));
+    assert!(first.starts_with("segment 1/2: Turn"), "{first}");
+    assert_ne!(first, moved, "the animation steps with the page's clock");
+
+    let png = browser.dir.join("arm.png");
+    let mut flags = webgl.clone();
+    flags.push(format!("--screenshot={}", png.display()));
+    flags.push("--window-size=1200,900".to_owned());
+    let visit = browser.visit(&page, 500, &flags);
+    assert!(
+        page_messages(&visit.console).is_empty(),
+        "console: {:?}",
+        visit.console
+    );
+    let shot = Image::read(&png);
+    // In the 3-D view (the 800 x 520 box under the controls) only the robot has colour:
+    // the table is grey and the background near-white.
+    let coloured = shot.count_in([16, 80, 816, 600], |p| {
+        p.iter().max().unwrap_or(&0) - p.iter().min().unwrap_or(&0) > 60
+    });
+    eprintln!("coloured pixels in the 3-D view: {coloured}");
+    assert!(
+        coloured > 500,
+        "coloured pixels in the 3-D view: {coloured}"
+    );
+}
+
+#[test]
+fn without_webgl_the_3d_page_says_so_and_keeps_the_three_views() {
+    let Some(browser) = Browser::find("plan-3d-no-webgl") else {
+        return;
+    };
+    let page = arm_page(&browser.dir);
+    // Headless Chromium without SwiftShader has no WebGL.
+    let visit = browser.dump_dom(&page, 500);
+    assert!(visit.console.is_empty(), "console: {:?}", visit.console);
+    assert!(
+        visit
+            .dom
+            .contains("<div id=\"view\">This browser has no WebGL"),
+        "the fallback message"
+    );
+    assert!(visit.dom.contains("top (x, y)") && visit.dom.contains("side (y, z)"));
 }
 
 #[test]

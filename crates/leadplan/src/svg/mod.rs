@@ -180,7 +180,8 @@ impl Style {
         }
     }
 
-    fn attrs(&self) -> String {
+    /// The style as SVG attributes.
+    pub fn attrs(&self) -> String {
         let mut s = format!("fill=\"{}\"", escape(&self.fill));
         if self.fill != "none" && self.fill_opacity < 1.0 {
             let _ = write!(s, " fill-opacity=\"{}\"", num(self.fill_opacity));
@@ -261,6 +262,15 @@ impl Svg {
             num(c[1]),
             num(r.max(0.0))
         );
+    }
+
+    /// A pixel-space closed polygon.
+    pub fn polygon(&mut self, points: &[[f64; 2]], attrs: &str) {
+        let pts: Vec<String> = points
+            .iter()
+            .map(|p| format!("{},{}", num(p[0]), num(p[1])))
+            .collect();
+        let _ = writeln!(self.out, "<polygon points=\"{}\" {attrs}/>", pts.join(" "));
     }
 
     /// Pixel-space text (escaped here).

@@ -1,0 +1,239 @@
+//! The 3-D plan page: one self-contained HTML file (no network) with an orbit view of the
+//! scene drawn by the vendored three.js (`vendor/three`, imported from the page's own text
+//! through a `blob:` URL), the robot moving along the path with play/pause and a slider,
+//! and the three-view SVG beneath (the whole picture where a browser has no WebGL). The
+//! plan is embedded as JSON: the robot's shapes once, then per frame the segment and every
+//! shape's world pose as a row-major 3 x 4 matrix with five decimals.
+
+use super::{Placed, Plan3d, key_frames, obstacle_shapes, robot_shapes_at, three_view};
+use crate::html::{FRAME_MS, MAX_FRAMES, script_safe};
+use crate::svg::scene::theta_text;
+use crate::svg::{escape, segment_colour};
+use robot3d::{Frames, Geometry};
+use serde::Serialize;
+
+/// The vendored three.js (r170, MIT; see `vendor/three/README.md`).
+const THREE_JS: &str = include_str!("../../vendor/three/three.module.min.js");
+/// The viewer script.
+const VIEWER_JS: &str = include_str!("viewer.js");
+
+/// A shape as the viewer builds it: kind and dimensions (half extents; radius; radius and
+/// half length).
+#[derive(Debug, Serialize)]
+struct ShapeData {
+    k: &'static str,
+    d: Vec<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    m: Option<[f64; 12]>,
+}
+
+/// One animation frame.
+#[derive(Debug, Serialize)]
+struct FrameData {
+    /// The segment (its colour).
+    s: usize,
+    label: String,
+    /// Every robot shape's pose.
+    m: Vec<[f64; 12]>,
+}
+
+/// Everything the viewer reads.
+#[derive(Debug, Serialize)]
+struct PageData {
+    robot: Vec<ShapeData>,
+    obstacles: Vec<ShapeData>,
+    frames: Vec<FrameData>,
+    colours: Vec<&'static str>,
+    bounds: [[f64; 3]; 2],
+    frame_ms: u32,
+}
+
+/// The page of `plan`.
+pub fn render(plan: &Plan3d<'_>) -> String {
+    let data = page_data(plan);
+    let json = serde_json::to_string(&data).unwrap_or_else(|_| "{}".to_string());
+    let title = escape(plan.title);
+    let svg = three_view::render(plan);
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{title}</title>
+<style>
+body {{ font-family: sans-serif; background: #fafafa; color: #222; margin: 16px; }}
+#controls {{ display: flex; gap: 12px; align-items: center; margin: 8px 0; }}
+#t {{ width: 50%; }}
+#view {{ width: 800px; height: 520px; border: 1px solid #ccc; background: #fafafa; }}
+</style>
+</head>
+<body>
+<h1 style="font-size: 16px">{title}</h1>
+<div id="controls">
+<button id="play" type="button">Pause</button>
+<input id="t" type="range" min="0" max="0" value="0">
+<span id="label"></span>
+</div>
+<div id="view"></div>
+<h2 style="font-size: 14px">Three views</h2>
+{svg}<script type="application/json" id="plan-data">{data}</script>
+<script type="text/plain" id="three-src">{three}</script>
+<script type="module">
+{viewer}</script>
+</body>
+</html>
+"#,
+        data = script_safe(&json),
+        three = THREE_JS,
+        viewer = VIEWER_JS,
+    )
+}
+
+/// The viewer's data: shapes, frames, colours and the bounds of everything drawn.
+fn page_data(plan: &Plan3d<'_>) -> PageData {
+    let mut frames_ws = Frames::new(plan.robot);
+    let mut bounds = [[f64::INFINITY; 3], [f64::NEG_INFINITY; 3]];
+    let mut grow = |placed: &[Placed]| {
+        for p in placed {
+            let t = p.pose.translation;
+            let r = bounding_radius(&p.geometry);
+            for a in 0..3 {
+                bounds[0][a] = bounds[0][a].min(t[a] - r);
+                bounds[1][a] = bounds[1][a].max(t[a] + r);
+            }
+        }
+    };
+    let obstacles = obstacle_shapes(plan.obstacles);
+    grow(&obstacles);
+    let mut frames = Vec::new();
+    for (s, k) in key_frames(plan.segments, MAX_FRAMES) {
+        let seg = &plan.segments[s];
+        let Ok(shapes) = robot_shapes_at(plan.robot, &mut frames_ws, &seg.configurations[k]) else {
+            continue;
+        };
+        grow(&shapes);
+        frames.push(FrameData {
+            s,
+            label: format!(
+                "segment {}/{}: {}{} \u{b7} configuration {}/{}",
+                s + 1,
+                plan.segments.len(),
+                seg.family,
+                theta_text(&seg.theta),
+                k + 1,
+                seg.configurations.len()
+            ),
+            m: shapes.iter().map(matrix).collect(),
+        });
+    }
+    if !bounds.iter().flatten().all(|v| v.is_finite()) {
+        bounds = [[-1.0; 3], [1.0; 3]];
+    }
+    let robot_shapes = plan
+        .robot
+        .links()
+        .iter()
+        .flat_map(|l| &l.collision)
+        .map(|s| shape_data(&s.geometry, None))
+        .collect();
+    PageData {
+        robot: robot_shapes,
+        obstacles: obstacles
+            .iter()
+            .map(|p| shape_data(&p.geometry, Some(matrix(p))))
+            .collect(),
+        frames,
+        colours: (0..plan.segments.len().max(1))
+            .map(segment_colour)
+            .collect(),
+        bounds,
+        frame_ms: FRAME_MS,
+    }
+}
+
+/// A shape's kind and dimensions for the viewer.
+fn shape_data(g: &Geometry, m: Option<[f64; 12]>) -> ShapeData {
+    let (k, d) = match *g {
+        Geometry::Box { half_extents } => ("box", half_extents.to_vec()),
+        Geometry::Sphere { radius } => ("sphere", vec![radius]),
+        Geometry::Cylinder {
+            radius,
+            half_length,
+        } => ("cylinder", vec![radius, half_length]),
+        Geometry::Capsule {
+            radius,
+            half_length,
+        } => ("capsule", vec![radius, half_length]),
+    };
+    ShapeData { k, d, m }
+}
+
+/// A radius that contains the shape around its origin.
+fn bounding_radius(g: &Geometry) -> f64 {
+    match *g {
+        Geometry::Box { half_extents: h } => (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt(),
+        Geometry::Sphere { radius } => radius,
+        Geometry::Cylinder {
+            radius,
+            half_length,
+        }
+        | Geometry::Capsule {
+            radius,
+            half_length,
+        } => radius + half_length,
+    }
+}
+
+/// The pose of `p` as a row-major 3 x 4 matrix, five decimals.
+fn matrix(p: &Placed) -> [f64; 12] {
+    let r = &p.pose.rotation.0;
+    let t = p.pose.translation;
+    let round = |x: f64| (x * 1e5).round() / 1e5;
+    let mut m = [0.0; 12];
+    for i in 0..3 {
+        for j in 0..3 {
+            m[4 * i + j] = round(r[i][j]);
+        }
+        m[4 * i + 3] = round(t[i]);
+    }
+    m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan_file::SegmentRecord;
+
+    #[test]
+    fn the_page_embeds_three_js_the_frames_and_the_three_views() {
+        let arm = robot3d::shipped::load("arm7").unwrap().unwrap();
+        let q = |a: f64| vec![a, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
+        let segments = vec![SegmentRecord {
+            family: "Reach".into(),
+            theta: vec![0.5],
+            configurations: (0..5).map(|i| q(0.2 * f64::from(i))).collect(),
+        }];
+        let page = render(&Plan3d {
+            title: "arm",
+            robot: &arm,
+            obstacles: &[],
+            segments: &segments,
+        });
+        assert!(page.contains("Copyright 2010-2024 Three.js Authors"));
+        // Embedded as it is: nothing in it may end its script element early.
+        for text in [THREE_JS, VIEWER_JS] {
+            assert!(!text.to_ascii_lowercase().contains("</script"));
+        }
+        assert!(page.contains("top (x, y)"));
+        let start = page.find("id=\"plan-data\">").unwrap() + "id=\"plan-data\">".len();
+        let end = start + page[start..].find("</script>").unwrap();
+        let data: serde_json::Value = serde_json::from_str(&page[start..end]).unwrap();
+        let shapes: usize = arm.links().iter().map(|l| l.collision.len()).sum();
+        assert_eq!(data["robot"].as_array().unwrap().len(), shapes);
+        let frames = data["frames"].as_array().unwrap();
+        assert_eq!(frames.len(), 5);
+        assert_eq!(frames[0]["m"].as_array().unwrap().len(), shapes);
+        let label = frames[4]["label"].as_str().unwrap();
+        assert!(label.starts_with("segment 1/1: Reach") && label.ends_with("configuration 5/5"));
+    }
+}
