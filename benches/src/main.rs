@@ -4,6 +4,7 @@
 
 use clap::{Parser, Subcommand};
 use leadplan_bench::experience::{self, ExperienceArgs};
+use leadplan_bench::figures::merge::{self, MergeArgs};
 use leadplan_bench::figures::{self, FiguresArgs};
 use leadplan_bench::gate::{self, GateArgs};
 use leadplan_bench::single_mode::{self, SingleModeArgs};
@@ -24,6 +25,9 @@ enum Command {
     SingleMode(SingleModeArgs),
     /// Reproduce the paper's Figs. 3-5: every scene x planner x trial, resumable.
     Figures(FiguresArgs),
+    /// Merge the shards of `figures --shard I/N` into one run's trials.csv, summary, figures
+    /// and OMPL logs.
+    Merge(MergeArgs),
     /// CI regression gate: fixed-seed work counts against benches/baseline.toml.
     Gate(GateArgs),
     /// Second-query speed-up of kept experience (weights and roadmaps) on seeded pairs.
@@ -35,6 +39,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::SingleMode(args) => single_mode::run(args),
         Command::Figures(args) => figures::run(args).map_err(|e| e.to_string()),
+        Command::Merge(args) => merge::run(args).map_err(|e| e.to_string()),
         Command::Gate(args) => gate::run(args).map_err(|e| e.to_string()),
         Command::Experience(args) => experience::run(args),
     };

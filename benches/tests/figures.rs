@@ -2,32 +2,15 @@
 //! every output is written, the SVG is well formed, and a rerun after an interruption
 //! resumes without losing or repeating a trial.
 
+mod common;
+
+use common::{args, temp_dir};
 use leadplan_bench::figures::csv::read_existing;
 use leadplan_bench::figures::svg::check_well_formed;
 use leadplan_bench::figures::{FiguresArgs, FiguresError, run_figures};
 use multimodal_planner::LeafPlannerKind;
 use std::collections::HashSet;
-use std::path::{Path, PathBuf};
-
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("leadplan-bench-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
-
-fn args(out: &Path) -> FiguresArgs {
-    FiguresArgs {
-        trials: 2,
-        scenes: vec!["toy-lines".into(), "long-monkey-6".into()],
-        planners: Vec::new(),
-        time_limit: 30.0,
-        leaf_planner: LeafPlannerKind::Prm,
-        jobs: Some(2),
-        out: Some(out.to_path_buf()),
-        quiet: true,
-        no_simplify: false,
-    }
-}
+use std::path::Path;
 
 #[test]
 fn writes_every_output_and_resumes_after_an_interruption() {

@@ -210,16 +210,22 @@ enum Layout {
     Legacy,
 }
 
+/// One row of a `trials.csv` and the line it starts on (1-based), for messages.
+pub type Located = (usize, TrialRecord);
+
 /// Parses the complete lines of a `trials.csv` (header first). Empty lines are skipped.
 /// Cells are matched to fields by the header's names, so a legacy file reads with the
 /// new columns empty.
-fn parse(path: &Path, complete: &[u8]) -> Result<(Vec<TrialRecord>, Layout), CsvError> {
+fn parse(path: &Path, complete: &[u8]) -> Result<(Vec<Located>, Layout), CsvError> {
     let mut rdr = ::csv::ReaderBuilder::new().from_reader(complete);
-    let header = rdr.headers().map_err(|e| CsvError::Row {
-        path: path.to_owned(),
-        line: 1,
-        reason: e.to_string(),
-    })?;
+    let header = rdr
+        .headers()
+        .map_err(|e| CsvError::Row {
+            path: path.to_owned(),
+            line: 1,
+            reason: e.to_string(),
+        })?
+        .clone();
     if header.is_empty() {
         return Ok((Vec::new(), Layout::Current));
     }
@@ -232,17 +238,46 @@ fn parse(path: &Path, complete: &[u8]) -> Result<(Vec<TrialRecord>, Layout), Csv
             path: path.to_owned(),
         });
     };
+    // The line a row starts on, counting empty lines (the crate's own count and position
+    // leave out the empty lines before a row).
+    let line_at = |p: Option<&::csv::Position>| {
+        p.map_or(0, |p| {
+            let mut at = usize::try_from(p.byte()).map_or(complete.len(), |b| b.min(complete.len()));
+            while complete.get(at).is_some_and(|b| matches!(b, b'\n' | b'\r')) {
+                at += 1;
+            }
+            1 + complete[..at].iter().filter(|&&b| b == b'\n').count()
+        })
+    };
+    let row_error = |e: ::csv::Error| CsvError::Row {
+        path: path.to_owned(),
+        line: line_at(e.position()),
+        reason: row_reason(&e),
+    };
     let records = rdr
-        .deserialize::<RowIn>()
+        .records()
         .map(|row| {
-            row.map(|RowIn(r)| r).map_err(|e| CsvError::Row {
-                path: path.to_owned(),
-                line: e.position().map_or(0, |p| p.line() as usize),
-                reason: row_reason(&e),
-            })
+            let row = row.map_err(row_error)?;
+            let line = line_at(row.position());
+            let RowIn(r) = row.deserialize(Some(&header)).map_err(row_error)?;
+            Ok((line, r))
         })
         .collect::<Result<_, _>>()?;
     Ok((records, layout))
+}
+
+/// The records of `located`, without their lines.
+fn unlocated(located: Vec<Located>) -> Vec<TrialRecord> {
+    located.into_iter().map(|(_, r)| r).collect()
+}
+
+/// The complete lines of `bytes`: all up to the last line break (a last line without one
+/// is a write torn by an interruption).
+fn complete_lines(bytes: &[u8]) -> &[u8] {
+    bytes
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(&bytes[..0], |i| &bytes[..=i])
 }
 
 /// Reads the records of a `trials.csv` of this version or of the earlier layout (the
@@ -255,7 +290,26 @@ pub fn read_records(path: &Path) -> Result<Vec<TrialRecord>, CsvError> {
         path: path.to_owned(),
         source,
     })?;
-    parse(path, &bytes).map(|(records, _)| records)
+    parse(path, &bytes).map(|(records, _)| unlocated(records))
+}
+
+/// Reads the rows of a shard's `trials.csv` for `merge`, each with its line, without
+/// changing the file: a torn last line is left out (its trial counts as not run).
+///
+/// # Errors
+/// [`CsvError`] for I/O, a foreign header, a file of the earlier layout
+/// ([`CsvError::LegacyHeader`]) or a malformed complete row.
+pub fn read_rows(path: &Path) -> Result<Vec<Located>, CsvError> {
+    let bytes = std::fs::read(path).map_err(|source| CsvError::Io {
+        path: path.to_owned(),
+        source,
+    })?;
+    match parse(path, complete_lines(&bytes))? {
+        (_, Layout::Legacy) => Err(CsvError::LegacyHeader {
+            path: path.to_owned(),
+        }),
+        (rows, Layout::Current) => Ok(rows),
+    }
 }
 
 /// Reads the records of an existing `trials.csv` to resume a run (an empty list when it
@@ -275,10 +329,7 @@ pub fn read_existing(path: &Path) -> Result<Vec<TrialRecord>, CsvError> {
         Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(Vec::new()),
         Err(e) => return Err(io(e)),
     };
-    let complete = bytes
-        .iter()
-        .rposition(|&b| b == b'\n')
-        .map_or(&bytes[..0], |i| &bytes[..=i]);
+    let complete = complete_lines(&bytes);
     let (records, layout) = parse(path, complete)?;
     if layout == Layout::Legacy {
         return Err(CsvError::LegacyHeader {
@@ -289,7 +340,7 @@ pub fn read_existing(path: &Path) -> Result<Vec<TrialRecord>, CsvError> {
         let f = OpenOptions::new().write(true).open(path).map_err(io)?;
         f.set_len(complete.len() as u64).map_err(io)?;
     }
-    Ok(records)
+    Ok(unlocated(records))
 }
 
 /// Appends rows to `trials.csv`, writing the header first when the file is new or empty.
@@ -345,6 +396,32 @@ impl TrialWriter {
         let written = self.out.serialize(RowOut(r));
         self.flushed(written)
     }
+}
+
+/// The columns in which the rows of `a` and `b` differ, as `trials.csv` writes them.
+#[must_use]
+pub fn differing_columns(a: &TrialRecord, b: &TrialRecord) -> Vec<&'static str> {
+    let cells = |r: &TrialRecord| -> Vec<String> {
+        let mut w = csv_writer(Vec::new());
+        // Serializing to memory fails only on a bug in the remote derive.
+        let _ = w.serialize(RowOut(r));
+        let line = w.into_inner().unwrap_or_default();
+        let mut rdr = ::csv::ReaderBuilder::new()
+            .has_headers(false)
+            .from_reader(line.as_slice());
+        rdr.records()
+            .next()
+            .and_then(Result::ok)
+            .map(|rec| rec.iter().map(str::to_owned).collect())
+            .unwrap_or_default()
+    };
+    let (x, y) = (cells(a), cells(b));
+    COLUMNS
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| x.get(i) != y.get(i))
+        .map(|(_, c)| *c)
+        .collect()
 }
 
 /// Whether `records` already holds (scene, planner, trial).
@@ -468,7 +545,7 @@ mod tests {
             r.lead_s = 1e-9;
             assert_eq!(rows(std::slice::from_ref(&r)), format!("{line}\n"));
             let back = parse(Path::new("t"), (header_line() + line + "\n").as_bytes());
-            let (back, _) = back.expect("parses");
+            let back = unlocated(back.expect("parses").0);
             assert_eq!((&back[0].scene, &back[0].failure), (&r.scene, &r.failure));
             assert_eq!(rows(&back), format!("{line}\n"));
         }
@@ -513,8 +590,8 @@ mod tests {
         let line = rows(std::slice::from_ref(&r));
         assert!(line.ends_with(",12.500000,2,0.333333,0.250000\n"), "{line}");
         let back = parse(Path::new("t"), (header_line() + &line).as_bytes()).expect("parses");
-        assert_eq!(back.0[0].simplified_transitions, Some(2));
-        assert_eq!(back.0[0].simplified_length, Some(0.333333));
+        assert_eq!(back.0[0].1.simplified_transitions, Some(2));
+        assert_eq!(back.0[0].1.simplified_length, Some(0.333333));
     }
 
     #[test]
@@ -586,5 +663,35 @@ mod tests {
         std::fs::write(&path, "x,y\n1,2\n").expect("write");
         assert!(matches!(read_existing(&path), Err(CsvError::Header { .. })));
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn merge_reads_rows_with_their_lines_and_leaves_the_file_alone() {
+        let dir = std::env::temp_dir().join(format!("leadplan-csv-rows-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let path = dir.join("trials.csv");
+        let a = record("a", StrategyKind::Uniform, 0);
+        let mut b = record("a", StrategyKind::Uniform, 1);
+        let text = header_line() + &rows(&[a.clone()]) + "\n" + &rows(&[b.clone()]) + "a,unif";
+        std::fs::write(&path, &text).expect("write");
+        let got = read_rows(&path).expect("reads");
+        assert_eq!(got, vec![(2, a.clone()), (4, b.clone())]);
+        assert_eq!(
+            std::fs::read_to_string(&path).expect("text"),
+            text,
+            "not cut"
+        );
+        std::fs::write(&path, COLUMNS[..LEGACY_COLUMNS].join(",") + "\n").expect("write");
+        assert!(matches!(
+            read_rows(&path),
+            Err(CsvError::LegacyHeader { .. })
+        ));
+        let _ = std::fs::remove_dir_all(&dir);
+
+        assert!(differing_columns(&a, &a).is_empty());
+        b.trial = 0;
+        b.time_s = 0.5;
+        b.simplify_s = Some(0.1);
+        assert_eq!(differing_columns(&a, &b), vec!["time_s", "simplify_s"]);
     }
 }

@@ -7,11 +7,16 @@
 //! - Seeds: [`trial::seed_for`], a function of (scene name, trial index) only.
 //! - Time limit: [`DEFAULT_TIME_LIMIT_S`] per trial; a failed trial is recorded with
 //!   `solved = false` and `time_s` = the limit, as the paper plots failures.
+//! - Clusters: `--shard I/N` ([`shard`]) runs one share of the triples; [`merge`] checks
+//!   the shards' rows and writes the outputs from them as one run would.
 
 pub mod csv;
+pub mod merge;
 pub mod ompl_log;
+pub mod outputs;
 pub mod protocol;
 pub mod settings;
+pub mod shard;
 pub mod stats;
 pub mod summary;
 pub mod svg;
@@ -19,11 +24,11 @@ pub mod trial;
 
 use crate::machine;
 use crate::profile::peak_rss_mib;
-use crate::scenes::{self, Figure, PAPER_SCENES, Scene, SceneError};
+use crate::scenes::{self, PAPER_SCENES, Scene, SceneError};
 use clap::Args;
 use multimodal_planner::{LeafPlannerKind, StrategyKind};
-use settings::RunSettings;
-use std::collections::HashMap;
+use settings::{RunSettings, Sharding};
+use shard::Shard;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use thiserror::Error;
@@ -73,6 +78,9 @@ pub enum FiguresError {
     /// The worker pool could not be built.
     #[error("thread pool: {0}")]
     Pool(String),
+    /// `merge` refused its shards.
+    #[error(transparent)]
+    Merge(#[from] merge::MergeError),
 }
 
 /// The options of a figure run (the command line of `leadplan-bench figures`).
@@ -107,6 +115,11 @@ pub struct FiguresArgs {
     /// Do not simplify the plans (the simplification columns stay empty).
     #[arg(long)]
     pub no_simplify: bool,
+    /// Run only shard I of N (1-based: 1 <= I <= N) of the scene x planner x trial
+    /// triples, for a cluster; writes trials.csv and settings.toml only (the summary,
+    /// figures and logs are `leadplan-bench merge`'s).
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<Shard>,
 }
 
 impl Default for FiguresArgs {
@@ -121,6 +134,7 @@ impl Default for FiguresArgs {
             out: None,
             quiet: false,
             no_simplify: false,
+            shard: None,
         }
     }
 }
@@ -153,9 +167,13 @@ pub fn run(args: &FiguresArgs) -> Result<(), FiguresError> {
     let out = run_figures(args)?;
     // Writes to a closed pipe (`| head`) are not errors of the run: ignore them.
     let mut o = std::io::stdout().lock();
+    let share = args
+        .shard
+        .map(|s| format!("shard {s}: "))
+        .unwrap_or_default();
     let _ = writeln!(
         o,
-        "{} trials ({} resumed, {} run now, {} failures now) in {:.1} s",
+        "{share}{} trials ({} resumed, {} run now, {} failures now) in {:.1} s",
         out.records.len(),
         out.resumed,
         out.ran,
@@ -168,10 +186,16 @@ pub fn run(args: &FiguresArgs) -> Result<(), FiguresError> {
     for f in &out.files {
         let _ = writeln!(o, "wrote {}", f.display());
     }
+    if args.shard.is_some() {
+        let _ = writeln!(
+            o,
+            "summary, figures and OMPL logs: `leadplan-bench merge DIR... --out OUT` over every shard's directory"
+        );
+    }
     Ok(())
 }
 
-fn parse_planners(names: &[String]) -> Result<Vec<StrategyKind>, FiguresError> {
+pub(crate) fn parse_planners(names: &[String]) -> Result<Vec<StrategyKind>, FiguresError> {
     if names.is_empty() {
         return Ok(StrategyKind::ALL.to_vec());
     }
@@ -185,7 +209,7 @@ fn parse_planners(names: &[String]) -> Result<Vec<StrategyKind>, FiguresError> {
     Ok(out)
 }
 
-fn load_scenes(names: &[String]) -> Result<Vec<Scene>, FiguresError> {
+pub(crate) fn load_scenes(names: &[String]) -> Result<Vec<Scene>, FiguresError> {
     let names: Vec<String> = if names.is_empty() {
         PAPER_SCENES.iter().map(|s| (*s).to_owned()).collect()
     } else {
@@ -203,18 +227,11 @@ fn load_scenes(names: &[String]) -> Result<Vec<Scene>, FiguresError> {
         .collect()
 }
 
-fn write(path: PathBuf, text: &str, files: &mut Vec<PathBuf>) -> Result<(), FiguresError> {
-    std::fs::write(&path, text).map_err(|source| FiguresError::Write {
-        path: path.clone(),
-        source,
-    })?;
-    files.push(path);
-    Ok(())
-}
-
 /// Runs the protocol: loads the scenes, runs the pending trials (resuming from an existing
 /// `trials.csv` in the output directory), then writes `summary.md`, the figures whose
-/// scenes were run, `ompl.log` and `ompl/<scene>.log`.
+/// scenes were run, `ompl.log` and `ompl/<scene>.log` ([`outputs::write_reports`]). With
+/// `args.shard`, only that shard's triples run, the shard is recorded in `settings.toml`,
+/// and no summary, figure or log is written (they are [`merge`]'s).
 ///
 /// # Errors
 /// [`FiguresError`]: bad options or names (before anything runs), I/O.
@@ -236,7 +253,12 @@ pub fn run_figures(args: &FiguresArgs) -> Result<FiguresOutcome, FiguresError> {
     let planners = parse_planners(&args.planners)?;
     let scenes = load_scenes(&args.scenes)?;
     let out_dir = args.out.clone().unwrap_or_else(default_out_dir);
-    std::fs::create_dir_all(out_dir.join("ompl")).map_err(|source| FiguresError::Write {
+    // A shard writes no OMPL logs: no `ompl/` folder in its directory.
+    let folder = match args.shard {
+        None => out_dir.join("ompl"),
+        Some(_) => out_dir.clone(),
+    };
+    std::fs::create_dir_all(folder).map_err(|source| FiguresError::Write {
         path: out_dir.clone(),
         source,
     })?;
@@ -244,6 +266,12 @@ pub fn run_figures(args: &FiguresArgs) -> Result<FiguresOutcome, FiguresError> {
         leaf_planner: args.leaf_planner,
         time_limit_s: args.time_limit,
         simplify: !args.no_simplify,
+        sharding: args.shard.map(|shard| Sharding {
+            shard,
+            trials: args.trials,
+            scenes: scenes.iter().map(|s| s.name.clone()).collect(),
+            planners: planners.clone(),
+        }),
     };
     settings.check_or_record(&out_dir)?;
     let csv_path = out_dir.join("trials.csv");
@@ -251,7 +279,7 @@ pub fn run_figures(args: &FiguresArgs) -> Result<FiguresOutcome, FiguresError> {
         &scenes,
         &planners,
         args.trials,
-        settings,
+        &settings,
         jobs,
         &csv_path,
         !args.quiet,
@@ -260,89 +288,37 @@ pub fn run_figures(args: &FiguresArgs) -> Result<FiguresOutcome, FiguresError> {
     let records: Vec<TrialRecord> = all
         .into_iter()
         .filter(|r| {
-            names.contains(&r.scene) && planners.contains(&r.planner) && r.trial < args.trials
+            names.contains(&r.scene)
+                && planners.contains(&r.planner)
+                && r.trial < args.trials
+                && args
+                    .shard
+                    .is_none_or(|s| s.owns(&r.scene, r.planner, r.trial))
         })
         .collect();
     let wall_s = started.elapsed().as_secs_f64();
     let mut files = vec![csv_path];
 
-    let mins: HashMap<String, Option<usize>> = scenes
-        .iter()
-        .map(|s| (s.name.clone(), s.min_transitions))
-        .collect();
-    let info = summary::RunInfo {
-        date: machine::now_utc(),
-        machine: machine::describe(),
-        command: std::env::args().collect::<Vec<_>>().join(" "),
-        trials: args.trials,
-        jobs,
-        time_limit_s: args.time_limit,
-        wall_s,
-    };
-    let md = summary::render(
-        &records,
-        &names,
-        &planners,
-        &|s| mins.get(s).copied().flatten(),
-        &info,
-    );
-    write(out_dir.join("summary.md"), &md, &mut files)?;
-
-    for fig in Figure::ALL {
-        let in_run: Vec<&str> = fig
-            .scenes()
-            .iter()
-            .copied()
-            .filter(|s| names.iter().any(|n| n == s))
-            .collect();
-        if in_run.is_empty() {
-            continue;
-        }
-        let svg = svg::render(fig.title(), &in_run, &records, &planners);
-        write(
-            out_dir.join(format!("{}.svg", fig.stem())),
-            &svg,
-            &mut files,
-        )?;
-    }
-
-    let host = machine::hostname();
-    let cpu = machine::describe();
-    let setup = format!(
-        "leadplan figure protocol: scenes {}; planners {}; PlannerConfig::default() with time_limit_s = {}, leaf_planner = {}; seeds = seed_for(scene, trial)",
-        names.join(","),
-        planners
-            .iter()
-            .map(|p| p.name())
-            .collect::<Vec<_>>()
-            .join(","),
-        args.time_limit,
-        args.leaf_planner
-    );
-    let base = ompl_log::Experiment {
-        name: "leadplan-figures",
-        host: &host,
-        date: &info.date,
-        cpu: &cpu,
-        setup: &setup,
-        time_limit_s: args.time_limit,
-        runs: args.trials,
-    };
-    let all_planners = ompl_log::planners_of(&records, &names, &planners, None);
-    write(
-        out_dir.join("ompl.log"),
-        &ompl_log::render(&base, &all_planners),
-        &mut files,
-    )?;
-    for scene in &names {
-        let ps = ompl_log::planners_of(&records, &names, &planners, Some(scene));
-        let e = ompl_log::Experiment {
-            name: scene,
-            ..base.clone()
+    // A shard's rows are a biased subset of every cell (its trial indices only): its
+    // summary, figures and logs are merge's, written from all the shards' rows.
+    if args.shard.is_none() {
+        let info = summary::RunInfo {
+            date: machine::now_utc(),
+            machine: machine::describe(),
+            command: std::env::args().collect::<Vec<_>>().join(" "),
+            trials: args.trials,
+            jobs,
+            time_limit_s: args.time_limit,
+            wall_s,
+            merged_shards: None,
         };
-        write(
-            out_dir.join("ompl").join(format!("{scene}.log")),
-            &ompl_log::render(&e, &ps),
+        outputs::write_reports(
+            &out_dir,
+            &records,
+            &scenes,
+            &planners,
+            args.leaf_planner,
+            &info,
             &mut files,
         )?;
     }

@@ -2,11 +2,13 @@
 //! rayon pool of `jobs` threads (each trial single-threaded and seeded by
 //! [`seed_for`](super::trial::seed_for)), with each finished trial sent to the main thread,
 //! appended to `trials.csv` and flushed at once. Trials already in `trials.csv` are
-//! skipped, so a rerun with the same output directory resumes.
+//! skipped, so a rerun with the same output directory resumes. A sharded run
+//! (`--shard I/N`) runs the triples its [`Shard`] owns and no other.
 
 use super::FiguresError;
 use super::csv::{TrialWriter, contains, read_existing};
 use super::settings::RunSettings;
+use super::shard::Shard;
 use super::trial::{TrialRecord, TrialSpec, run_trial, seed_for};
 use crate::scenes::{Scene, SharedProblem};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -26,30 +28,44 @@ struct Job {
     seed: u64,
 }
 
-/// The trials of `scenes` x `planners` x `0..trials` not yet in `done`, ordered by trial
-/// index, then scene, then planner, so a partial run covers every (scene, planner) evenly.
+/// The (scene index, planner, trial) triples of `scenes` x `planners` x `0..trials` that
+/// `shard` owns (all of them when `None`), in run order: by trial index, then scene, then
+/// planner, so a partial run covers every (scene, planner) evenly.
+pub fn triples<'a, S: AsRef<str>>(
+    scenes: &'a [S],
+    planners: &'a [StrategyKind],
+    trials: u32,
+    shard: Option<Shard>,
+) -> impl Iterator<Item = (usize, StrategyKind, u32)> + 'a {
+    (0..trials)
+        .flat_map(move |trial| {
+            scenes
+                .iter()
+                .enumerate()
+                .flat_map(move |(i, _)| planners.iter().map(move |&planner| (i, planner, trial)))
+        })
+        .filter(move |&(i, planner, trial)| {
+            shard.is_none_or(|s| s.owns(scenes[i].as_ref(), planner, trial))
+        })
+}
+
+/// The triples of [`triples`] not yet in `done`, as jobs.
 fn pending(
-    scenes: &[Scene],
+    names: &[&str],
     planners: &[StrategyKind],
     trials: u32,
+    shard: Option<Shard>,
     done: &[TrialRecord],
 ) -> Vec<Job> {
-    let mut jobs = Vec::new();
-    for trial in 0..trials {
-        for (i, s) in scenes.iter().enumerate() {
-            for &planner in planners {
-                if !contains(done, &s.name, planner, trial) {
-                    jobs.push(Job {
-                        scene: i,
-                        planner,
-                        trial,
-                        seed: seed_for(&s.name, trial),
-                    });
-                }
-            }
-        }
-    }
-    jobs
+    triples(names, planners, trials, shard)
+        .filter(|&(i, planner, trial)| !contains(done, names[i], planner, trial))
+        .map(|(i, planner, trial)| Job {
+            scene: i,
+            planner,
+            trial,
+            seed: seed_for(names[i], trial),
+        })
+        .collect()
 }
 
 /// The progress display: an indicatif bar on a terminal, a line every 5% otherwise.
@@ -122,8 +138,8 @@ pub struct RunCounts {
     pub failures: usize,
 }
 
-/// Runs every pending trial and appends it to `csv_path`; returns all records of the file
-/// (earlier and new) and the counts.
+/// Runs every pending trial (of `settings`' shard, when sharded) and appends it to
+/// `csv_path`; returns all records of the file (earlier and new) and the counts.
 ///
 /// # Errors
 /// [`FiguresError`] for I/O on the CSV, an unreadable CSV, or a thread-pool failure. When
@@ -133,15 +149,18 @@ pub fn run_trials(
     scenes: &[Scene],
     planners: &[StrategyKind],
     trials: u32,
-    settings: RunSettings,
+    settings: &RunSettings,
     jobs: usize,
     csv_path: &Path,
     show_progress: bool,
 ) -> Result<(Vec<TrialRecord>, RunCounts), FiguresError> {
     let mut records = read_existing(csv_path)?;
-    let todo = pending(scenes, planners, trials, &records);
+    let shard = settings.shard();
+    let names: Vec<&str> = scenes.iter().map(|s| s.name.as_str()).collect();
+    let todo = pending(&names, planners, trials, shard, &records);
+    let share = triples(&names, planners, trials, shard).count();
     let mut counts = RunCounts {
-        resumed: scenes.len() * planners.len() * trials as usize - todo.len(),
+        resumed: share - todo.len(),
         ..RunCounts::default()
     };
     if show_progress && counts.resumed > 0 {
@@ -162,7 +181,6 @@ pub fn run_trials(
         .build()
         .map_err(|e| FiguresError::Pool(e.to_string()))?;
     let problems: Vec<SharedProblem> = scenes.iter().map(|s| s.problem.clone()).collect();
-    let names: Vec<&str> = scenes.iter().map(|s| s.name.as_str()).collect();
     let stop = AtomicBool::new(false);
     let (tx, rx) = mpsc::channel::<TrialRecord>();
     let mut progress = Progress::new(todo.len() as u64, show_progress);
@@ -220,8 +238,7 @@ mod tests {
 
     #[test]
     fn pending_skips_done_and_interleaves() {
-        let toy = crate::scenes::load(crate::toy::TOY_SCENE).expect("toy");
-        let scenes = vec![toy];
+        let scenes = [crate::toy::TOY_SCENE];
         let mut done = Vec::new();
         let mut r = crate::figures::csv::tests_support::record(
             crate::toy::TOY_SCENE,
@@ -231,7 +248,7 @@ mod tests {
         done.push(r.clone());
         r.trial = 1;
         done.push(r);
-        let jobs = pending(&scenes, &StrategyKind::ALL, 2, &done);
+        let jobs = pending(&scenes, &StrategyKind::ALL, 2, None, &done);
         let got: Vec<(StrategyKind, u32)> = jobs.iter().map(|j| (j.planner, j.trial)).collect();
         use StrategyKind::{Augmented, Dijkstra};
         assert_eq!(
@@ -242,5 +259,17 @@ mod tests {
             jobs.iter()
                 .all(|j| j.seed == seed_for(crate::toy::TOY_SCENE, j.trial))
         );
+        // The shards' pending jobs are the unsharded ones, each in exactly one shard, in the
+        // same order.
+        let mut sharded: Vec<(StrategyKind, u32, u32)> = Shard::all(3)
+            .flat_map(|shard| {
+                pending(&scenes, &StrategyKind::ALL, 2, Some(shard), &done)
+                    .into_iter()
+                    .map(move |j| (j.planner, j.trial, shard.index()))
+            })
+            .collect();
+        sharded.sort_by_key(|&(p, t, _)| (t, p));
+        let plain: Vec<(StrategyKind, u32)> = sharded.iter().map(|&(p, t, _)| (p, t)).collect();
+        assert_eq!(plain, got);
     }
 }

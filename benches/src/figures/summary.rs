@@ -29,6 +29,9 @@ pub struct RunInfo {
     pub time_limit_s: f64,
     /// Wall-clock seconds of this invocation (resumed trials not included).
     pub wall_s: f64,
+    /// The number of shards, when this summary is `merge`'s of a sharded run (whose
+    /// trials ran elsewhere: `jobs` and `wall_s` are then the merge's own).
+    pub merged_shards: Option<u32>,
 }
 
 /// The records of one (scene, planner), sorted by trial.
@@ -165,11 +168,22 @@ pub fn render(
     let _ = writeln!(s, "- date: {}", info.date);
     let _ = writeln!(s, "- machine: {}", info.machine);
     let _ = writeln!(s, "- command: `{}`", info.command);
+    let threads = match info.merged_shards {
+        None => format!(", {} worker threads", info.jobs),
+        Some(_) => String::new(),
+    };
     let _ = writeln!(
         s,
-        "- {} trials per scene and planner, time limit {} s per trial (failures are plotted and ranked at the limit), {} worker threads",
-        info.trials, info.time_limit_s, info.jobs
+        "- {} trials per scene and planner, time limit {} s per trial (failures are plotted and ranked at the limit){threads}",
+        info.trials, info.time_limit_s
     );
+    if let Some(n) = info.merged_shards {
+        let _ = writeln!(
+            s,
+            "- merged from {n} shards (`leadplan-bench merge`); each shard's machine, worker \
+             threads and wall-clock time are not recorded here"
+        );
+    }
     let _ = writeln!(
         s,
         "- wall-clock time of this invocation: {:.0} s; trials in the table: {}\n",

@@ -91,6 +91,23 @@ impl TrialRecord {
         self.solved && self.valid
     }
 
+    /// This record with its wall-clock columns zeroed (`time_s` of a solved trial, the
+    /// per-layer seconds, `simplify_s`): what is the same for a seed however the trial was
+    /// scheduled, so two runs of one trial compare equal on it (while no trial hit the
+    /// time limit, the only wall-clock budget).
+    #[must_use]
+    pub fn without_timing(&self) -> TrialRecord {
+        TrialRecord {
+            time_s: if self.solved { 0.0 } else { self.time_s },
+            lead_s: 0.0,
+            transition_s: 0.0,
+            single_mode_s: 0.0,
+            collision_s: 0.0,
+            simplify_s: self.simplify_s.map(|_| 0.0),
+            ..self.clone()
+        }
+    }
+
     /// An unsolved record with zero work (setup failures, panics).
     fn failed(scene: &str, planner: StrategyKind, trial: u32, seed: u64, limit: f64) -> Self {
         Self {
@@ -315,5 +332,16 @@ mod tests {
             (a.simplified_transitions, a.simplified_length),
             (b.simplified_transitions, b.simplified_length)
         );
+        assert_eq!(a.without_timing(), b.without_timing());
+        assert_eq!(a.without_timing().without_timing(), a.without_timing());
+        let other = run_trial(
+            &toy,
+            &TrialSpec {
+                trial: 1,
+                seed: seed_for("toy-lines", 1),
+                ..spec
+            },
+        );
+        assert_ne!(a.without_timing(), other.without_timing());
     }
 }
