@@ -37,7 +37,7 @@ fn merge_err(dirs: &[&Path], out: &Path) -> (MergeError, String) {
     match run_merge(&merge_args(dirs, out)) {
         Err(FiguresError::Merge(e)) => {
             let text = e.to_string();
-            (e, text)
+            (*e, text)
         }
         other => panic!("expected a merge error, got {other:?}"),
     }

@@ -242,7 +242,8 @@ fn parse(path: &Path, complete: &[u8]) -> Result<(Vec<Located>, Layout), CsvErro
     // leave out the empty lines before a row).
     let line_at = |p: Option<&::csv::Position>| {
         p.map_or(0, |p| {
-            let mut at = usize::try_from(p.byte()).map_or(complete.len(), |b| b.min(complete.len()));
+            let mut at =
+                usize::try_from(p.byte()).map_or(complete.len(), |b| b.min(complete.len()));
             while complete.get(at).is_some_and(|b| matches!(b, b'\n' | b'\r')) {
                 at += 1;
             }
@@ -672,7 +673,11 @@ mod tests {
         let path = dir.join("trials.csv");
         let a = record("a", StrategyKind::Uniform, 0);
         let mut b = record("a", StrategyKind::Uniform, 1);
-        let text = header_line() + &rows(&[a.clone()]) + "\n" + &rows(&[b.clone()]) + "a,unif";
+        let text = header_line()
+            + &rows(std::slice::from_ref(&a))
+            + "\n"
+            + &rows(std::slice::from_ref(&b))
+            + "a,unif";
         std::fs::write(&path, &text).expect("write");
         let got = read_rows(&path).expect("reads");
         assert_eq!(got, vec![(2, a.clone()), (4, b.clone())]);

@@ -78,9 +78,15 @@ pub enum FiguresError {
     /// The worker pool could not be built.
     #[error("thread pool: {0}")]
     Pool(String),
-    /// `merge` refused its shards.
+    /// `merge` refused its shards (boxed: the variant is large).
     #[error(transparent)]
-    Merge(#[from] merge::MergeError),
+    Merge(Box<merge::MergeError>),
+}
+
+impl From<merge::MergeError> for FiguresError {
+    fn from(e: merge::MergeError) -> Self {
+        Self::Merge(Box::new(e))
+    }
 }
 
 /// The options of a figure run (the command line of `leadplan-bench figures`).

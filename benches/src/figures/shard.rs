@@ -187,17 +187,16 @@ mod tests {
                 }
             }
         }
-        // Pinned: changing the rule would change which shard runs what.
-        let third = Shard::new(1, 3).unwrap();
-        let owners: Vec<u32> = (0..6)
-            .map(|t| {
-                third
-                    .owner("long-monkey-6", StrategyKind::Augmented, t)
-                    .index()
-            })
-            .collect();
-        assert_eq!(owners.len(), 6);
-        assert_eq!(owners[0..3], owners[3..6]);
+        // Pinned (checked against an independent Python FNV-1a): changing the rule would
+        // change which shard runs what.
+        let owners = |scene: &str, planner, count, n| -> Vec<u32> {
+            let s = Shard::new(1, count).unwrap();
+            (0..n).map(|t| s.owner(scene, planner, t).index()).collect()
+        };
+        use StrategyKind::{Augmented, Uniform};
+        assert_eq!(owners("long-monkey-6", Augmented, 3, 6), [1, 2, 3, 1, 2, 3]);
+        assert_eq!(owners("long-monkey-6", Augmented, 7, 3), [7, 1, 2]);
+        assert_eq!(owners("toy-lines", Uniform, 3, 3), [2, 3, 1]);
     }
 
     #[test]
