@@ -395,47 +395,49 @@ fn shards_of_other_runs_and_foreign_files_are_refused() {
     assert!(text.contains("not this version's"), "{text}");
 }
 
+/// Runs `leadplan-bench` with `args`: (succeeded, stdout, stderr).
+fn leadplan_bench<I, S>(args: I) -> (bool, String, String)
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<std::ffi::OsStr>,
+{
+    let o = Command::new(env!("CARGO_BIN_EXE_leadplan-bench"))
+        .args(args)
+        .output()
+        .expect("runs");
+    let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
+    (o.status.success(), text(&o.stdout), text(&o.stderr))
+}
+
 #[test]
 fn the_command_line_validates_shards_and_merges() {
     let s = shards();
-    let bin = env!("CARGO_BIN_EXE_leadplan-bench");
     let out = s.out("cli");
+    let path = |p: &Path| p.as_os_str().to_owned();
     for bad in ["0/3", "4/3", "3", "x/3"] {
-        let o = Command::new(bin)
-            .args(["figures", "--quiet", "--shard", bad, "--out"])
-            .arg(&out)
-            .output()
-            .expect("runs");
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert!(
-            !o.status.success() && err.contains("1-based"),
-            "{bad}: {err}"
+        let (ok, _, err) = leadplan_bench(
+            ["figures", "--quiet", "--shard", bad, "--out"]
+                .map(std::ffi::OsString::from)
+                .into_iter()
+                .chain([path(&out)]),
         );
+        assert!(!ok && err.contains("1-based"), "{bad}: {err}");
         assert!(!out.exists(), "nothing written for {bad}");
     }
-    let o = Command::new(bin)
-        .arg("merge")
-        .args(s.all())
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .expect("runs");
-    let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut args = vec!["merge".into()];
+    args.extend(s.all().into_iter().map(path));
+    args.extend(["--out".into(), path(&out)]);
+    let (ok, stdout, err) = leadplan_bench(args);
+    assert!(ok, "{err}");
     assert!(
         stdout.contains("merged 18 trials of 3 shard directories (3 shards)"),
         "{stdout}"
     );
-    let o = Command::new(bin)
-        .arg("merge")
-        .arg(s.dir(0))
-        .arg("-o")
-        .arg(s.out("cli-incomplete"))
-        .output()
-        .expect("runs");
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        !o.status.success() && err.contains("shard 2/3 was not given"),
-        "{err}"
-    );
+    let (ok, _, err) = leadplan_bench([
+        "merge".into(),
+        path(s.dir(0)),
+        "-o".into(),
+        path(&s.out("cli-incomplete")),
+    ]);
+    assert!(!ok && err.contains("shard 2/3 was not given"), "{err}");
 }
