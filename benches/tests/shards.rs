@@ -248,6 +248,15 @@ fn missing_trials_are_listed_and_an_error_unless_allowed() {
     assert_eq!(m.records.len() + inc.missing(), 18);
     assert_eq!(inc.total, 18);
     assert!(out.join("summary.md").is_file());
+    // The merged directory is an unsharded run: resuming it runs just the missing trials,
+    // which replay the unsharded run's.
+    let filled = run_figures(&shard_args(&out, None)).expect("resumes");
+    assert_eq!(
+        (filled.ran, filled.resumed),
+        (inc.missing(), m.records.len())
+    );
+    let rows = read_existing(&out.join("trials.csv")).expect("reads");
+    assert_eq!(deterministic(&rows), deterministic(&s.unsharded));
 }
 
 #[test]
