@@ -134,6 +134,25 @@ impl Error {
         }
     }
 
+    /// The error for a file of kind `what` at `file` whose `format_version` is `got`, where
+    /// this leadplan reads `supported`; `fix` says how to get a current file.
+    pub fn format_version(
+        what: &'static str,
+        file: &str,
+        got: u32,
+        supported: u32,
+        fix: &str,
+    ) -> Self {
+        Error::Malformed {
+            what,
+            location: file.to_string(),
+            message: format!(
+                "format_version {got} is not supported (this leadplan reads version {supported})"
+            ),
+            fix: fix.to_string(),
+        }
+    }
+
     /// The exit code this error ends the process with.
     pub fn exit_code(&self) -> ExitCode {
         match self {

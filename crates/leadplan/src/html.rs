@@ -88,7 +88,11 @@ pub fn render(scene: &LoadedScene, plan: &PlanFile) -> String {
     page(&layers.title, &doc, &script_safe(&json))
 }
 
-fn page(title: &str, svg: &str, frames_json: &str) -> String {
+/// The start of a plan page up to and including its controls (play/pause, slider, frame
+/// label): the document head with `title` (escaped here) and the shared style plus
+/// `extra_style`, the heading, the controls. The 2-D and 3-D pages both begin so.
+pub(crate) fn page_start(title: &str, extra_style: &str) -> String {
+    let title = escape(title);
     format!(
         r#"<!DOCTYPE html>
 <html lang="en">
@@ -99,7 +103,7 @@ fn page(title: &str, svg: &str, frames_json: &str) -> String {
 body {{ font-family: sans-serif; background: #fafafa; color: #222; margin: 16px; }}
 #controls {{ display: flex; gap: 12px; align-items: center; margin: 8px 0; }}
 #t {{ width: 50%; }}
-</style>
+{extra_style}</style>
 </head>
 <body>
 <h1 style="font-size: 16px">{title}</h1>
@@ -108,7 +112,14 @@ body {{ font-family: sans-serif; background: #fafafa; color: #222; margin: 16px;
 <input id="t" type="range" min="0" max="0" value="0">
 <span id="label"></span>
 </div>
-{svg}<script>
+"#
+    )
+}
+
+fn page(title: &str, svg: &str, frames_json: &str) -> String {
+    let start = page_start(title, "");
+    format!(
+        r#"{start}{svg}<script>
 const FRAMES = {frames_json};
 const robot = document.getElementById("robot"), slider = document.getElementById("t");
 const button = document.getElementById("play"), label = document.getElementById("label");
@@ -124,7 +135,6 @@ show(0);
 </script>
 </body>
 </html>
-"#,
-        title = escape(title),
+"#
     )
 }

@@ -264,16 +264,13 @@ impl PlanFile {
             )
         })?;
         if plan.format_version != FORMAT_VERSION {
-            return Err(Error::Malformed {
-                what: "plan file",
-                location: file.to_string(),
-                message: format!(
-                    "format_version {} is not supported (this leadplan reads version \
-                     {FORMAT_VERSION})",
-                    plan.format_version
-                ),
-                fix: "solve again with this leadplan to write a current plan file".to_string(),
-            });
+            return Err(Error::format_version(
+                "plan file",
+                file,
+                plan.format_version,
+                FORMAT_VERSION,
+                "solve again with this leadplan to write a current plan file",
+            ));
         }
         Ok(plan)
     }

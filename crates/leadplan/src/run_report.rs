@@ -130,16 +130,13 @@ impl RunReport {
         let report: RunReport =
             serde_json::from_str(text).map_err(|e| Error::json("run report", file, &e, fix))?;
         if report.format_version != RUN_REPORT_VERSION {
-            return Err(Error::Malformed {
-                what: "run report",
-                location: file.to_string(),
-                message: format!(
-                    "format_version {} is not supported (this leadplan reads version \
-                     {RUN_REPORT_VERSION})",
-                    report.format_version
-                ),
-                fix: "solve again with this leadplan and --report".to_string(),
-            });
+            return Err(Error::format_version(
+                "run report",
+                file,
+                report.format_version,
+                RUN_REPORT_VERSION,
+                "solve again with this leadplan and --report",
+            ));
         }
         Ok(report)
     }

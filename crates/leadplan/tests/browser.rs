@@ -229,6 +229,13 @@ fn long_plan_page(dir: &Path) -> PathBuf {
     page
 }
 
+/// The size of `page` in bytes, asserted under the pages' budget of 2 MB.
+fn assert_under_2_mb(page: &Path) -> u64 {
+    let size = std::fs::metadata(page).expect("page").len();
+    assert!(size < 2 * 1024 * 1024, "page of {size} bytes");
+    size
+}
+
 /// The text of the frame label in a dumped DOM.
 fn frame_label(dom: &str) -> &str {
     let start =
@@ -303,8 +310,7 @@ fn the_3d_plan_page_draws_the_robot_with_webgl_and_animates() {
         return;
     };
     let page = arm_page(&browser.dir);
-    let size = std::fs::metadata(&page).expect("page").len();
-    assert!(size < 2 * 1024 * 1024, "page of {size} bytes");
+    assert_under_2_mb(&page);
     let webgl: Vec<String> = WEBGL.iter().map(|f| (*f).to_owned()).collect();
     let dump = |ms: u32| {
         let mut flags = webgl.clone();
@@ -423,8 +429,7 @@ fn a_long_plan_page_is_small_and_loads_fast() {
         return;
     };
     let page = long_plan_page(&browser.dir);
-    let size = std::fs::metadata(&page).expect("page").len();
-    assert!(size < 2 * 1024 * 1024, "page of {size} bytes");
+    let size = assert_under_2_mb(&page);
     let blank = browser.dir.join("blank.html");
     std::fs::write(&blank, "<html><body></body></html>").expect("page written");
     // The browser's own start is the same for both; the difference is the page.

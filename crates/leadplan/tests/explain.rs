@@ -30,20 +30,24 @@ fn diagnosis(text: &str) -> String {
     text[start..line_end].to_string()
 }
 
+/// `leadplan solve SCENE --seed 1 --report DIR/report.json`, with the iteration budget of
+/// [`budget`] when `budgeted`, in a fresh folder for test `name`; the output and the
+/// report's path.
+fn solve_with_report(name: &str, scene: &str, budgeted: bool) -> (std::process::Output, PathBuf) {
+    let dir = temp("explain", name);
+    let report = dir.join("report.json");
+    let config = budget(&dir);
+    let mut args = vec!["solve", scene, "--seed", "1", "--report", s(&report)];
+    if budgeted {
+        args.extend(["--config", s(&config)]);
+    }
+    (leadplan(&args), report)
+}
+
 #[test]
 fn the_failure_report_of_an_impossible_scene_names_the_impossible_edge() {
-    let dir = temp("explain", "impossible");
-    let report = dir.join("report.json");
-    let out = leadplan(&[
-        "solve",
-        s(&out_of_reach()),
-        "--seed",
-        "1",
-        "--config",
-        s(&budget(&dir)),
-        "--report",
-        s(&report),
-    ]);
+    let scene = out_of_reach();
+    let (out, report) = solve_with_report("impossible", s(&scene), true);
     assert_eq!(code(&out), 1, "{}", stdout(&out));
     let text = stdout(&out);
     assert_contains(
@@ -85,16 +89,7 @@ fn the_failure_report_of_an_impossible_scene_names_the_impossible_edge() {
 
 #[test]
 fn a_solved_run_reports_its_progress_too() {
-    let dir = temp("explain", "solved");
-    let report = dir.join("report.json");
-    let out = leadplan(&[
-        "solve",
-        "simple-monkey",
-        "--seed",
-        "1",
-        "--report",
-        s(&report),
-    ]);
+    let (out, report) = solve_with_report("solved", "simple-monkey", false);
     assert_eq!(code(&out), 0, "{}", stdout(&out));
     assert!(
         !stdout(&out).contains("diagnosis"),

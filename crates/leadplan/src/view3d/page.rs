@@ -6,9 +6,9 @@
 //! shape's world pose as a row-major 3 x 4 matrix with five decimals.
 
 use super::{Placed, Plan3d, key_frames, obstacle_shapes, robot_shapes_at, three_view};
-use crate::html::{FRAME_MS, MAX_FRAMES, script_safe};
+use crate::html::{FRAME_MS, MAX_FRAMES, page_start, script_safe};
 use crate::svg::scene::theta_text;
-use crate::svg::{escape, segment_colour};
+use crate::svg::segment_colour;
 use robot3d::{Frames, Geometry};
 use serde::Serialize;
 
@@ -52,29 +52,13 @@ struct PageData {
 pub fn render(plan: &Plan3d<'_>) -> String {
     let data = page_data(plan);
     let json = serde_json::to_string(&data).unwrap_or_else(|_| "{}".to_string());
-    let title = escape(plan.title);
+    let start = page_start(
+        plan.title,
+        "#view { width: 800px; height: 520px; border: 1px solid #ccc; }\n",
+    );
     let svg = three_view::render(plan);
     format!(
-        r#"<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<title>{title}</title>
-<style>
-body {{ font-family: sans-serif; background: #fafafa; color: #222; margin: 16px; }}
-#controls {{ display: flex; gap: 12px; align-items: center; margin: 8px 0; }}
-#t {{ width: 50%; }}
-#view {{ width: 800px; height: 520px; border: 1px solid #ccc; background: #fafafa; }}
-</style>
-</head>
-<body>
-<h1 style="font-size: 16px">{title}</h1>
-<div id="controls">
-<button id="play" type="button">Pause</button>
-<input id="t" type="range" min="0" max="0" value="0">
-<span id="label"></span>
-</div>
-<div id="view"></div>
+        r#"{start}<div id="view"></div>
 <h2 style="font-size: 14px">Three views</h2>
 {svg}<script type="application/json" id="plan-data">{data}</script>
 <script type="text/plain" id="three-src">{three}</script>
