@@ -36,6 +36,8 @@ pub enum Error {
         message: String,
         /// Whether the scene was not found at all (neither shipped nor a file).
         unknown: bool,
+        /// How to fix it (from the loader: specific to what went wrong).
+        fix: String,
     },
     /// A file could not be read.
     Read {
@@ -222,9 +224,7 @@ impl Error {
     /// How to fix it.
     pub fn fix(&self) -> String {
         match self {
-            Error::Scene { .. } => "give a shipped scene name (`leadplan scenes` lists them) or \
-                 the path of a scene TOML file; see domains/README.md for the format"
-                .to_string(),
+            Error::Scene { fix, .. } => fix.clone(),
             Error::Read { .. } => "check that the path exists and is readable".to_string(),
             Error::Malformed { fix, .. } | Error::Usage { fix, .. } => fix.clone(),
             Error::WrongScene { .. } => "validate against the scene the plan was solved on, or \

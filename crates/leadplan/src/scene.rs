@@ -29,10 +29,11 @@ pub use crate::scene_digest::{bytes_digest, meaning_digest};
 
 /// Loads `arg`: a shipped scene name first, else a path to a scene TOML file.
 pub fn load(arg: &str) -> Result<LoadedScene, Error> {
-    let err = |message: String, unknown: bool| Error::Scene {
+    let err = |message: String, unknown: bool, fix: String| Error::Scene {
         scene: arg.to_string(),
         message,
         unknown,
+        fix,
     };
     let (text, file, source) = if let Some(text) = domains::shipped_scene_text(arg) {
         (
@@ -47,15 +48,16 @@ pub fn load(arg: &str) -> Result<LoadedScene, Error> {
     } else {
         // Not shipped, no such file: the loader's own message lists the shipped names.
         return Err(match domains::load_scene(arg) {
-            Err(e) => err(e.to_string(), true),
+            Err(e) => err(e.to_string(), true, e.fix()),
             Ok(_) => err(
                 "the scene appeared while it was being loaded; try again".into(),
                 false,
+                "run the command again".into(),
             ),
         });
     };
     from_text(&text, &file, source).map_err(|e| match e {
-        Error::Scene { message, .. } => err(message, false),
+        Error::Scene { message, fix, .. } => err(message, false, fix),
         other => other,
     })
 }
@@ -67,6 +69,7 @@ pub fn from_text(text: &str, file: &str, source: String) -> Result<LoadedScene, 
         scene: file.to_string(),
         message: e.to_string(),
         unknown: false,
+        fix: e.fix(),
     })?;
     Ok(LoadedScene {
         name: scene.name().to_string(),

@@ -45,6 +45,67 @@ pub enum SceneError {
     },
 }
 
+impl SceneError {
+    /// How to fix this error, as one line for a report's `fix:`: specific to what went
+    /// wrong (a collision at the start, an unreachable goal, an unknown name, a number out
+    /// of range, a TOML key), not one sentence for every error.
+    pub fn fix(&self) -> String {
+        match self {
+            SceneError::UnknownScene { .. } => "give a shipped scene name (`leadplan scenes` \
+                lists them) or the path of a scene TOML file"
+                .to_string(),
+            SceneError::Io { .. } => "check that the scene file exists and is readable".to_string(),
+            SceneError::Parse { message, .. } => parse_fix(message).to_string(),
+            SceneError::Invalid { item, message, .. } => invalid_fix(item, message),
+        }
+    }
+}
+
+/// The fix for a TOML error: an unknown key, a missing key, or the syntax.
+fn parse_fix(message: &str) -> &'static str {
+    if message.contains("unknown field") {
+        "remove or rename the key: the keys of every table are listed in domains/README.md"
+    } else if message.contains("missing field") {
+        "add the missing key (domains/README.md lists the keys every table needs)"
+    } else if message.contains("invalid type") || message.contains("invalid length") {
+        "give the value the type and length the key takes (domains/README.md)"
+    } else {
+        "fix the TOML at that line and column (domains/README.md documents the format)"
+    }
+}
+
+/// The fix for an item that parses but is impossible, from the item and what is wrong.
+fn invalid_fix(item: &str, message: &str) -> String {
+    let has = |needle: &str| message.contains(needle);
+    let fix = if item == "start" && has("in collision") {
+        "move the start out of collision: change its joint values (`leadplan render SCENE \
+         -o start.svg` draws the start and the obstacles)"
+    } else if item == "start" && has("off its leaf") {
+        "set the start's joint values so that it lies on its family's leaf (for a grasp, the \
+         end-effector on its bar), or start in the family it is on"
+    } else if item == "goal" && has("cannot be reached") {
+        "add edges, or give a rule a larger reach, so that a path of families leads from the \
+         start family to the goal family (`leadplan info SCENE` lists the edges)"
+    } else if has("defined twice") {
+        "give each item a name of its own"
+    } else if has("unknown ") {
+        "use a name defined in this file (check the spelling and the section it is in)"
+    } else if has("finite number") {
+        "write a finite number (no nan or inf)"
+    } else if has("must be within") || has("at most") || has("too many") {
+        "keep the value within the limit named above (every limit is documented in \
+         domains/README.md)"
+    } else if has("zero length") || has("must not be zero") {
+        "give the segment or axis a length: its two ends must differ"
+    } else if item.starts_with("edge") {
+        "make every edge lead between two different families of the scene, and give each \
+         rule its reach (`bar_reach`, `box_reach`)"
+    } else {
+        return format!("fix {item} as the message says (domains/README.md documents it)");
+    };
+    fix.to_string()
+}
+
 /// 1-based line and column (in characters) of byte offset `at` in `text`.
 pub fn line_column(text: &str, at: usize) -> (usize, usize) {
     let mut at = at.min(text.len());
@@ -60,6 +121,57 @@ pub fn line_column(text: &str, at: usize) -> (usize, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn invalid(item: &str, message: &str) -> SceneError {
+        SceneError::Invalid {
+            file: "s.toml".into(),
+            item: item.into(),
+            message: message.into(),
+        }
+    }
+
+    #[test]
+    fn fixes_are_specific_to_the_error() {
+        let collision = invalid(
+            "start",
+            "in collision: body 'base' overlaps obstacle 'ledge'",
+        );
+        assert!(collision.fix().contains("move the start out of collision"));
+        let unreachable = invalid(
+            "goal",
+            "family 'G' cannot be reached from the start family 'S'",
+        );
+        assert!(
+            unreachable
+                .fix()
+                .contains("`leadplan info SCENE` lists the edges")
+        );
+        assert!(
+            invalid("bar 'B'", "defined twice")
+                .fix()
+                .contains("a name of its own")
+        );
+        assert!(
+            invalid("goal", "unknown family 'Nope'")
+                .fix()
+                .contains("name defined in this file")
+        );
+        let parse = SceneError::Parse {
+            file: "s.toml".into(),
+            line: 3,
+            column: 1,
+            message: "unknown field `colour`, expected one of ...".into(),
+        };
+        assert!(parse.fix().starts_with("remove or rename the key"));
+        // No two kinds of error share one fix.
+        let fixes = [collision.fix(), unreachable.fix(), parse.fix()];
+        assert!(fixes[0] != fixes[1] && fixes[1] != fixes[2]);
+        assert!(
+            invalid("robot", "something new")
+                .fix()
+                .starts_with("fix robot as")
+        );
+    }
 
     #[test]
     fn lines_and_columns() {
