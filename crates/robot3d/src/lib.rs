@@ -7,8 +7,8 @@
 //! ([`Robot::point_jacobian`], [`PointJacobian`]), the unit-quaternion rows of floating
 //! joints ([`UnitQuaternions`], a `constraint_manifold::Constraint`), the [`Collider`]
 //! (obstacles, self-collision with adjacent and listed exemptions, `is_valid(q)`) and the
-//! robots shipped with the project ([`shipped`]), and the first 3-D mode family
-//! ([`families::PointOnSegment`]). It knows no planner, mode or scene file.
+//! robots shipped with the project ([`shipped`]), and the 3-D mode families
+//! ([`families::PointOnSegment`], [`families::FrameInBox`]). It knows no planner, mode or scene file.
 //!
 #![doc = include_str!("../README.md")]
 

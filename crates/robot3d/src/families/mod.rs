@@ -1,10 +1,15 @@
 //! Mode-family constraints of 3-D robots, as `constraint_manifold::Constraint`s with
-//! analytic Jacobians and co-parameter maps into [0, 1]^d. Only the first family exists so
-//! far: a link point on a segment ([`PointOnSegment`]).
+//! analytic Jacobians and co-parameter maps into [0, 1]^d: a link point on a segment
+//! ([`PointOnSegment`], grasp a bar; its co-parameter map [`SegmentPosition`]) and a link
+//! point in an axis-aligned box ([`FrameInBox`], a goal region; no rows, the map is the
+//! position in the box). Each is generic over how it holds the robot (`&Robot` or
+//! `Arc<Robot>`), so a problem can own its families.
 
+mod frame_in_box;
 mod point_on_segment;
 
-pub use point_on_segment::{FamilyError, PointOnSegment};
+pub use frame_in_box::FrameInBox;
+pub use point_on_segment::{FamilyError, PointOnSegment, PointOnSegmentOf, SegmentPosition};
 
 use crate::kinematics::Frames;
 use crate::robot::Robot;

@@ -6,6 +6,7 @@ use super::with_kinematics;
 use crate::math::{Vec3, cross, dot, norm, scale, sub};
 use crate::robot::Robot;
 use constraint_manifold::Constraint;
+use std::ops::Deref;
 
 /// Why a family could not be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -21,9 +22,12 @@ pub enum FamilyError {
 /// F(q) = [n1 . (p(q) - a), n2 . (p(q) - a), (optionally) (R(q) g) . u], with p the link
 /// point in the world, u the unit segment direction and n1, n2 unit normals of it; the
 /// co-parameter is theta(q) = (p(q) - a) . u / |b - a|.
+///
+/// Generic over how the robot is held: [`PointOnSegment`] borrows it, and
+/// `PointOnSegmentOf<Arc<Robot>>` owns a share of it (for problems that outlive a borrow).
 #[derive(Debug, Clone)]
-pub struct PointOnSegment<'r> {
-    robot: &'r Robot,
+pub struct PointOnSegmentOf<R> {
+    robot: R,
     link: usize,
     point: Vec3,
     a: Vec3,
@@ -34,11 +38,14 @@ pub struct PointOnSegment<'r> {
     perpendicular: Option<Vec3>,
 }
 
-impl<'r> PointOnSegment<'r> {
+/// A point on a segment of a borrowed robot.
+pub type PointOnSegment<'r> = PointOnSegmentOf<&'r Robot>;
+
+impl<R: Deref<Target = Robot>> PointOnSegmentOf<R> {
     /// `point` (in the frame of `link`) on the segment from `a` to `b`; with
     /// `perpendicular`, that link-frame axis stays perpendicular to the segment.
     pub fn new(
-        robot: &'r Robot,
+        robot: R,
         link: usize,
         point: Vec3,
         (a, b): (Vec3, Vec3),
@@ -76,7 +83,7 @@ impl<'r> PointOnSegment<'r> {
                 ));
             }
         };
-        Ok(PointOnSegment {
+        Ok(PointOnSegmentOf {
             robot,
             link,
             point,
@@ -96,7 +103,7 @@ impl<'r> PointOnSegment<'r> {
     /// theta(q): the point's position along the segment, 0 at a and 1 at b (outside [0, 1]
     /// when the point is beyond an end).
     pub fn coparameter(&self, q: &[f64]) -> f64 {
-        with_kinematics(self.robot, q, self.link, self.point, false, |f, _, _| {
+        with_kinematics(&self.robot, q, self.link, self.point, false, |f, _, _| {
             let p = f.link(self.link).transform_point(self.point);
             dot(sub(p, self.a), self.u) / self.length
         })
@@ -105,16 +112,46 @@ impl<'r> PointOnSegment<'r> {
     /// d theta / d q into `out` (length dof).
     pub fn coparameter_jacobian(&self, q: &[f64], out: &mut [f64]) {
         let n = self.robot.dof();
-        with_kinematics(self.robot, q, self.link, self.point, true, |_, jp, _| {
+        with_kinematics(&self.robot, q, self.link, self.point, true, |_, jp, _| {
             for (j, o) in out.iter_mut().enumerate().take(n) {
                 let col = [jp[j], jp[n + j], jp[2 * n + j]];
                 *o = dot(col, self.u) / self.length;
             }
         })
     }
+
+    /// The co-parameter map theta(q) as a one-row [`Constraint`] (a copy of this family).
+    pub fn position_map(&self) -> SegmentPosition<R>
+    where
+        R: Clone,
+    {
+        SegmentPosition(self.clone())
+    }
 }
 
-impl Constraint for PointOnSegment<'_> {
+/// The co-parameter map of a [`PointOnSegmentOf`] as a one-row constraint: theta(q).
+#[derive(Debug, Clone)]
+pub struct SegmentPosition<R>(PointOnSegmentOf<R>);
+
+impl<R: Deref<Target = Robot>> Constraint for SegmentPosition<R> {
+    fn ambient_dim(&self) -> usize {
+        self.0.robot.dof()
+    }
+
+    fn codim(&self) -> usize {
+        1
+    }
+
+    fn function(&self, q: &[f64], out: &mut [f64]) {
+        out[0] = self.0.coparameter(q);
+    }
+
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        self.0.coparameter_jacobian(q, out);
+    }
+}
+
+impl<R: Deref<Target = Robot>> Constraint for PointOnSegmentOf<R> {
     fn ambient_dim(&self) -> usize {
         self.robot.dof()
     }
@@ -124,7 +161,7 @@ impl Constraint for PointOnSegment<'_> {
     }
 
     fn function(&self, q: &[f64], out: &mut [f64]) {
-        with_kinematics(self.robot, q, self.link, self.point, false, |f, _, _| {
+        with_kinematics(&self.robot, q, self.link, self.point, false, |f, _, _| {
             let frame = f.link(self.link);
             let r = sub(frame.transform_point(self.point), self.a);
             out[0] = dot(self.normals[0], r);
@@ -137,7 +174,7 @@ impl Constraint for PointOnSegment<'_> {
 
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
         let n = self.robot.dof();
-        with_kinematics(self.robot, q, self.link, self.point, true, |f, jp, jr| {
+        with_kinematics(&self.robot, q, self.link, self.point, true, |f, jp, jr| {
             // d (R g) . u / d q_j = (w_j x R g) . u = w_j . (R g x u).
             let lever = self
                 .perpendicular
