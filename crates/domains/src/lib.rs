@@ -11,6 +11,9 @@
 //! - [`scene`]: the file format, the loader and its errors; [`Scene`] implements
 //!   [`MultiModalProblem`](multimodal_planner::MultiModalProblem).
 //! - [`draw`]: world-space item lists ([`DrawItem`], [`Role`]) for renderers.
+//! - [`spatial`]: 3-D scenes ([`SpatialScene`]): a URDF robot of `robot3d` among parry3d
+//!   obstacles, with 3-D bars and families, from the same scene format and loader;
+//!   [`AnyScene`] is a loaded scene of either kind, one `MultiModalProblem`.
 //!
 //! No sampler or planner lives here: a scene supplies constraints, co-parameter maps,
 //! validity and the transition graph, and the planner's generic projection does the rest.
@@ -21,6 +24,7 @@
     deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+mod any_scene;
 pub mod collision;
 pub mod draw;
 pub mod families;
@@ -30,9 +34,15 @@ mod problem;
 pub mod scene;
 pub mod shapes;
 mod shipped;
+pub mod spatial;
 
 pub use draw::{DrawItem, Role};
 pub use problem::{EndEffector, FamilyKind, NamedSegment, Scene};
-pub use scene::{SceneError, load_scene, load_scene_file, parse_scene};
+pub use any_scene::AnyScene;
+pub use scene::{
+    RobotFiles, SceneError, load_any_scene, load_scene, load_scene_file, parse_any_scene,
+    parse_any_scene_with, parse_scene,
+};
 pub use shapes::Shape;
-pub use shipped::{shipped_scene_text, shipped_scenes};
+pub use shipped::{shipped_scene_text, shipped_scenes, shipped_spatial_scenes};
+pub use spatial::SpatialScene;

@@ -1,5 +1,7 @@
 //! The scenes shipped with the crate: the files of the workspace's top-level `domains/`
-//! folder, compiled into the binary so that loading by name works from anywhere.
+//! folder, compiled into the binary so that loading by name works from anywhere. A 3-D
+//! scene's `robot.urdf = "robots/NAME.urdf"` is robot `NAME` shipped with `robot3d`
+//! (`domains/robots` links `crates/robot3d/robots`, so the same file loads from disk too).
 
 /// (name, one-line description) of every shipped scene, in a stable order.
 const SCENES: &[(&str, &str)] = &[
@@ -37,9 +39,22 @@ const SCENES: &[(&str, &str)] = &[
     ),
 ];
 
-/// The shipped scenes as (name, one-line description).
+/// The shipped 3-D scenes (loaded by [`load_any_scene`](crate::load_any_scene)).
+const SPATIAL_SCENES: &[(&str, &str)] = &[(
+    "monkey-3d",
+    "A floating 3-D monkey (URDF) swings along bars at different heights and depths, past dead ends",
+)];
+
+/// The shipped planar scenes as (name, one-line description): the ones
+/// [`load_scene`](crate::load_scene) loads.
 pub fn shipped_scenes() -> &'static [(&'static str, &'static str)] {
     SCENES
+}
+
+/// The shipped 3-D scenes as (name, one-line description), loaded by
+/// [`load_any_scene`](crate::load_any_scene) like every shipped scene.
+pub fn shipped_spatial_scenes() -> &'static [(&'static str, &'static str)] {
+    SPATIAL_SCENES
 }
 
 /// The file text of shipped scene `name`.
@@ -53,6 +68,7 @@ pub fn shipped_scene_text(name: &str) -> Option<&'static str> {
         "lateral-monkey-2" => include_str!("../scenes/lateral-monkey-2.toml"),
         "lateral-monkey-3" => include_str!("../scenes/lateral-monkey-3.toml"),
         "tall-handoff" => include_str!("../scenes/tall-handoff.toml"),
+        "monkey-3d" => include_str!("../scenes/monkey-3d.toml"),
         _ => return None,
     })
 }
@@ -63,7 +79,7 @@ mod tests {
 
     #[test]
     fn every_listed_scene_has_text() {
-        for (name, _) in shipped_scenes() {
+        for (name, _) in shipped_scenes().iter().chain(shipped_spatial_scenes()) {
             assert!(shipped_scene_text(name).is_some(), "{name}");
         }
         assert!(shipped_scene_text("nope").is_none());

@@ -5,6 +5,7 @@
 
 use crate::scene::LoadedScene;
 use domains::kinematics::JointKind;
+use domains::{AnyScene, Scene, SpatialScene};
 use multimodal_planner::MultiModalProblem;
 use std::fmt;
 use transition_graph::{FamilyId, TransitionGraph};
@@ -16,7 +17,8 @@ pub struct BodyInfo {
     pub name: String,
     /// Its parent's name (`None`: attached to the world).
     pub parent: Option<String>,
-    /// The joint's kind (`fixed`, `revolute`, `prismatic`, `planar`).
+    /// The joint's kind (`fixed`, `revolute`, `prismatic`, `planar`; for a 3-D robot's
+    /// link, URDF's kinds and `root`).
     pub joint: &'static str,
     /// The joint's coordinates' limits.
     pub limits: Vec<(f64, f64)>,
@@ -73,19 +75,14 @@ impl SceneInfo {
     pub fn of(loaded: &LoadedScene) -> Self {
         let scene = &loaded.scene;
         let graph = scene.graph();
-        let tree = scene.tree();
-        let name_of = |i: usize| tree.body_name(i).unwrap_or("?").to_owned();
-        let bodies = (0..tree.body_count())
-            .map(|i| {
-                let joint = tree.joint(i);
-                BodyInfo {
-                    name: name_of(i),
-                    parent: tree.parent(i).map(name_of),
-                    joint: joint.map_or("fixed", |j| joint_name(&j.kind)),
-                    limits: joint.map(|j| j.limits.clone()).unwrap_or_default(),
-                }
-            })
-            .collect();
+        let (bodies, end_effectors) = match scene {
+            AnyScene::Planar(s) => planar_robot(s),
+            AnyScene::Spatial(s) => spatial_robot(s),
+        };
+        let kind = |id: FamilyId| match scene {
+            AnyScene::Planar(s) => s.family_kind(id).map_or("?", |k| k.kind_name()),
+            AnyScene::Spatial(s) => s.family_kind(id).map_or("?", |k| k.kind_name()),
+        };
         let family_name = |id: FamilyId| {
             graph
                 .family(id)
@@ -96,7 +93,7 @@ impl SceneInfo {
             .iter()
             .map(|f| FamilyInfo {
                 name: f.name().to_owned(),
-                kind: scene.family_kind(f.id()).map_or("?", |k| k.kind_name()),
+                kind: kind(f.id()),
                 dim: f.dim(),
                 cells_per_dim: f.grid().cells_per_dim(),
                 cells: f.cell_count(),
@@ -111,11 +108,7 @@ impl SceneInfo {
             digest: loaded.digest.clone(),
             bodies,
             dof: scene.dof(),
-            end_effectors: scene
-                .end_effectors()
-                .iter()
-                .map(|e| (e.name.clone(), name_of(e.body)))
-                .collect(),
+            end_effectors,
             families,
             edges: graph
                 .edges()
@@ -144,6 +137,75 @@ impl SceneInfo {
             )],
             Some(_) => Vec::new(),
         }
+    }
+}
+
+/// The bodies and end-effectors (name, body) of a planar scene.
+fn planar_robot(scene: &Scene) -> (Vec<BodyInfo>, Vec<(String, String)>) {
+    let tree = scene.tree();
+    let name_of = |i: usize| tree.body_name(i).unwrap_or("?").to_owned();
+    let bodies = (0..tree.body_count())
+        .map(|i| {
+            let joint = tree.joint(i);
+            BodyInfo {
+                name: name_of(i),
+                parent: tree.parent(i).map(name_of),
+                joint: joint.map_or("fixed", |j| joint_name(&j.kind)),
+                limits: joint.map(|j| j.limits.clone()).unwrap_or_default(),
+            }
+        })
+        .collect();
+    let end_effectors = scene
+        .end_effectors()
+        .iter()
+        .map(|e| (e.name.clone(), name_of(e.body)))
+        .collect();
+    (bodies, end_effectors)
+}
+
+/// The links (as bodies, with their joint's kind and coordinate limits) and end-effectors
+/// (name, link) of a 3-D scene.
+fn spatial_robot(scene: &SpatialScene) -> (Vec<BodyInfo>, Vec<(String, String)>) {
+    let robot = scene.robot();
+    let (lower, upper) = (scene.bounds().lower(), scene.bounds().upper());
+    let bodies = robot
+        .links()
+        .iter()
+        .map(|link| {
+            let joint = link.parent_joint.and_then(|j| robot.joints().get(j));
+            BodyInfo {
+                name: link.name.clone(),
+                parent: joint.and_then(|j| robot.links().get(j.parent)).map(|p| p.name.clone()),
+                joint: joint.map_or("root", |j| urdf_joint_name(j.kind)),
+                limits: joint.map_or_else(Vec::new, |j| {
+                    let first = j.first_coordinate;
+                    (first..first + j.kind.coordinates())
+                        .map(|i| (lower[i], upper[i]))
+                        .collect()
+                }),
+            }
+        })
+        .collect();
+    let end_effectors = scene
+        .end_effectors()
+        .iter()
+        .map(|e| {
+            let link = robot.links().get(e.link).map_or("?", |l| l.name.as_str());
+            (e.name.clone(), link.to_owned())
+        })
+        .collect();
+    (bodies, end_effectors)
+}
+
+/// A URDF joint kind as URDF names it.
+fn urdf_joint_name(kind: robot3d::JointKind) -> &'static str {
+    use robot3d::JointKind as K;
+    match kind {
+        K::Fixed => "fixed",
+        K::Revolute => "revolute",
+        K::Continuous => "continuous",
+        K::Prismatic => "prismatic",
+        K::Floating => "floating",
     }
 }
 

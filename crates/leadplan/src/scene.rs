@@ -4,7 +4,7 @@
 //! pictures).
 
 use crate::error::Error;
-use domains::{DrawItem, Scene};
+use domains::{AnyScene, DrawItem, RobotFiles};
 use multimodal_planner::{Mode, MultiModalProblem};
 use std::path::Path;
 use transition_graph::FamilyId;
@@ -12,8 +12,8 @@ use transition_graph::FamilyId;
 /// A loaded scene with where it came from and the digest of its file.
 #[derive(Debug)]
 pub struct LoadedScene {
-    /// The scene (a [`MultiModalProblem`]).
-    pub scene: Scene,
+    /// The scene (a [`MultiModalProblem`]), planar or 3-D.
+    pub scene: AnyScene,
     /// The scene's own name (from the file).
     pub name: String,
     /// Where it came from: `shipped scene 'NAME'` or the path.
@@ -34,16 +34,17 @@ pub fn load(arg: &str) -> Result<LoadedScene, Error> {
         message,
         unknown,
     };
-    let (text, file, source) = if let Some(text) = domains::shipped_scene_text(arg) {
+    let (text, file, source, robots) = if let Some(text) = domains::shipped_scene_text(arg) {
         (
             text.to_string(),
             format!("{arg}.toml"),
             format!("shipped scene '{arg}'"),
+            RobotFiles::Shipped,
         )
     } else if Path::new(arg).exists() {
         let text = std::fs::read_to_string(arg)
             .map_err(|e| Error::read("scene file", Path::new(arg), &e))?;
-        (text, arg.to_string(), arg.to_string())
+        (text, arg.to_string(), arg.to_string(), RobotFiles::Disk)
     } else {
         // Not shipped, no such file: the loader's own message lists the shipped names.
         return Err(match domains::load_scene(arg) {
@@ -54,16 +55,26 @@ pub fn load(arg: &str) -> Result<LoadedScene, Error> {
             ),
         });
     };
-    from_text(&text, &file, source).map_err(|e| match e {
+    from_text_with(&text, &file, source, robots).map_err(|e| match e {
         Error::Scene { message, .. } => err(message, false),
         other => other,
     })
 }
 
-/// Parses scene text (TOML); `file` names it in errors and `source` says where it came from
-/// in reports.
+/// Parses scene text (TOML); `file` names it in errors (and locates a 3-D scene's URDF,
+/// relative to its folder) and `source` says where it came from in reports.
 pub fn from_text(text: &str, file: &str, source: String) -> Result<LoadedScene, Error> {
-    let scene = domains::parse_scene(text, file).map_err(|e| Error::Scene {
+    from_text_with(text, file, source, RobotFiles::Disk)
+}
+
+/// [`from_text`] with a 3-D scene's URDF read from `robots`.
+fn from_text_with(
+    text: &str,
+    file: &str,
+    source: String,
+    robots: RobotFiles,
+) -> Result<LoadedScene, Error> {
+    let scene = domains::parse_any_scene_with(text, file, robots).map_err(|e| Error::Scene {
         scene: file.to_string(),
         message: e.to_string(),
         unknown: false,
@@ -77,9 +88,10 @@ pub fn from_text(text: &str, file: &str, source: String) -> Result<LoadedScene, 
     })
 }
 
-/// The shipped scenes as (name, one-line description).
+/// The shipped scenes, planar then 3-D, as (name, one-line description).
 pub fn shipped() -> Vec<(&'static str, &'static str)> {
-    domains::shipped_scenes().to_vec()
+    let planar = domains::shipped_scenes().iter();
+    planar.chain(domains::shipped_spatial_scenes()).copied().collect()
 }
 
 impl LoadedScene {
@@ -116,12 +128,18 @@ impl LoadedScene {
         self.scene.start_mode().clone()
     }
 
-    /// Obstacles, bars, surfaces and regions, in world coordinates.
+    /// Whether the scene is 3-D (its pictures are not drawn yet: issue 13).
+    pub fn is_spatial(&self) -> bool {
+        self.scene.spatial().is_some()
+    }
+
+    /// Obstacles, bars, surfaces and regions, in world coordinates (empty for a 3-D scene).
     pub fn static_items(&self) -> Vec<DrawItem> {
         self.scene.static_geometry()
     }
 
-    /// Robot and object shapes and end-effector points at configuration `q`.
+    /// Robot and object shapes and end-effector points at configuration `q` (empty for a
+    /// 3-D scene).
     pub fn shapes_at(&self, q: &[f64]) -> Vec<DrawItem> {
         self.scene.shapes_at(q)
     }

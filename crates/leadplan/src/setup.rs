@@ -428,7 +428,7 @@ impl Setup {
     }
 
     /// A planner of the scene's own query with the current settings.
-    fn planner(&self) -> Result<Planner<'_, domains::Scene>, Error> {
+    fn planner(&self) -> Result<Planner<'_, domains::AnyScene>, Error> {
         Planner::new(&self.scene.scene, self.config.clone(), self.strategy)
             .map_err(|e| self.problem_error(e))
     }
@@ -502,6 +502,27 @@ impl Setup {
     /// Robot and object shapes and end-effector points at configuration `q`.
     pub fn shapes_at(&self, q: &[f64]) -> Vec<DrawItem> {
         self.scene.shapes_at(q)
+    }
+
+    /// Refuses pictures of a 3-D scene: they are not drawn yet (issue 13). The command
+    /// calls it before `--svg`, `--html` and `render`; [`svg`](Self::svg) and
+    /// [`html`](Self::html) of a 3-D scene draw no geometry.
+    ///
+    /// # Errors
+    /// [`Error::Usage`] (exit code 2) for a 3-D scene.
+    pub fn check_pictures(&self) -> Result<(), Error> {
+        if self.scene.is_spatial() {
+            return Err(Error::Usage {
+                message: format!(
+                    "scene '{}' is 3-D: pictures of 3-D scenes are not supported yet",
+                    self.scene.name
+                ),
+                fix: "drop --svg / --html (and `render`); plan files and `leadplan validate` \
+                      work for 3-D scenes"
+                    .to_string(),
+            });
+        }
+        Ok(())
     }
 
     /// The SVG picture of `plan` (of the scene alone with `None`).

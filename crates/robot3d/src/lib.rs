@@ -20,7 +20,9 @@ mod robot;
 pub mod shipped;
 mod urdf;
 
-pub use collision::{Collider, CollisionError, CollisionWorkspace, Contact, Obstacle};
+pub use collision::{
+    Collider, CollisionError, CollisionWorkspace, Contact, Obstacle, segment_distance,
+};
 pub use kinematics::{Frames, KinematicsError, PointJacobian, UnitQuaternions};
 pub use math::{Mat3, Transform, Vec3};
 pub use robot::{CollisionShape, Coordinate, Geometry, Joint, JointKind, Link, Robot};

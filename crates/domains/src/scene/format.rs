@@ -2,7 +2,10 @@
 //! `deny_unknown_fields`, so that a misspelt key is an error and not a silent default, and
 //! every fixed-length array read by [`Exact`], so that `to = [1, 2, 3.1]` for a point is an
 //! error too (serde's arrays ignore extra elements of a TOML array).
-//! Meaning and checks live in the loader (`build.rs`); see `domains/README.md` for a guide.
+//! Meaning and checks live in the loader (`build/`); see `domains/README.md` for a guide.
+//! A 3-D scene (one whose `[robot]` names a URDF) shares the top-level keys, the edges,
+//! start, goal and grasp rules, and the segment type, and is read by
+//! [`spatial_format`](super::spatial_format).
 
 use crate::shapes::Shape;
 use serde::de::{self, MapAccess, Visitor};
@@ -263,7 +266,7 @@ impl<'de, T: Deserialize<'de>, const N: usize> Deserialize<'de> for Exact<T, N> 
 }
 
 /// `deserialize_with` for a `[f64; N]` field read as an [`Exact`].
-fn exact<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
+pub(crate) fn exact<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
     Exact::<f64, N>::deserialize(d).map(|e| e.0)
 }
 
@@ -273,7 +276,7 @@ fn exact_rows<'de, D: Deserializer<'de>>(d: D) -> Result<[[f64; 2]; 3], D::Error
 }
 
 /// `deserialize_with` for a list of `[from, to]` pairs, each exactly two names.
-fn exact_pairs<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<[String; 2]>, D::Error> {
+pub(crate) fn exact_pairs<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<[String; 2]>, D::Error> {
     Vec::<Exact<String, 2>>::deserialize(d).map(|v| v.into_iter().map(|e| e.0).collect())
 }
 
@@ -290,18 +293,19 @@ pub struct EndEffectorFile {
     pub point: [f64; 2],
 }
 
-/// A named segment (a bar or a surface).
+/// A named segment (a bar or a surface) with end points of `N` coordinates: 2 in planar
+/// scenes, 3 in 3-D ones.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct SegmentFile {
+pub struct SegmentFile<const N: usize = 2> {
     /// Unique name.
     pub name: String,
     /// Start point.
     #[serde(deserialize_with = "exact")]
-    pub from: [f64; 2],
+    pub from: [f64; N],
     /// End point.
     #[serde(deserialize_with = "exact")]
-    pub to: [f64; 2],
+    pub to: [f64; N],
 }
 
 /// A mode family: `kind = "grasp_bar" | "in_box" | "on_surface" | "held"`.

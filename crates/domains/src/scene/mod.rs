@@ -6,8 +6,12 @@ mod build;
 mod error;
 pub mod format;
 pub mod limits;
-mod rules;
+pub(crate) mod rules;
+pub mod spatial_format;
 
-pub use build::{load_scene, load_scene_file, parse_scene};
+pub use build::{
+    RobotFiles, load_any_scene, load_scene, load_scene_file, parse_any_scene, parse_any_scene_with,
+    parse_scene,
+};
 pub use error::{SceneError, line_column};
 pub use rules::EDGE_RULES;

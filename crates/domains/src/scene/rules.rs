@@ -5,7 +5,8 @@
 //!   itself is at distance 0, so one hand can join the other on the same bar), and from every
 //!   `grasp_bar` family whose bar is at most `box_reach` from an `in_box` family's box into
 //!   that family. Never from a family to itself, never between two families of the same
-//!   end-effector.
+//!   end-effector. The rule is written once for both dimensions: [`Reach`] supplies the
+//!   segment-segment and segment-box distances of the scene's space.
 //! - `pick_place_handoff`: for each object, every `on_surface` family to every `held` family
 //!   and back (pick and place), and between `held` families of different end-effectors
 //!   (handoff).
@@ -15,23 +16,40 @@ use crate::geometry::{Aabb, Vec2, segment_box_distance, segment_segment_distance
 /// The names of the known edge rules.
 pub const EDGE_RULES: &[&str] = &["bars_within_reach", "pick_place_handoff"];
 
-/// What the rules need to know about a family.
+/// What the rules need to know about a family: bars as segments of points `P`, boxes as
+/// `B` (planar scenes: [`Vec2`] and [`Aabb`]; 3-D scenes: three coordinates and a pair of
+/// corners).
 #[derive(Debug, Clone)]
-pub(crate) enum RuleInfo {
+pub(crate) enum RuleInfo<P = Vec2, B = Aabb> {
     /// End-effector index and bar segment.
-    Bar { ee: usize, from: Vec2, to: Vec2 },
+    Bar { ee: usize, from: P, to: P },
     /// The box.
-    Box(Aabb),
+    Box(B),
     /// Object body on a surface.
     Surface { object: usize },
     /// End-effector index holding object body.
     Held { ee: usize, object: usize },
 }
 
+/// The distances `bars_within_reach` measures, in the space of a scene.
+pub(crate) struct Reach<P, B> {
+    /// Closest distance between two segments.
+    pub(crate) segments: fn(P, P, P, P) -> f64,
+    /// Closest distance between a segment and a box.
+    pub(crate) segment_box: fn(P, P, &B) -> f64,
+}
+
+/// The planar distances.
+pub(crate) const PLANAR: Reach<Vec2, Aabb> = Reach {
+    segments: segment_segment_distance,
+    segment_box: segment_box_distance,
+};
+
 /// Edges (by family index) of `bars_within_reach`; it stops after `limit + 1` edges (the
 /// caller refuses more than `limit`), so a file cannot make it collect millions.
-pub(crate) fn bars_within_reach(
-    info: &[RuleInfo],
+pub(crate) fn bars_within_reach<P: Copy, B>(
+    info: &[RuleInfo<P, B>],
+    reach: &Reach<P, B>,
     bar_reach: f64,
     box_reach: Option<f64>,
     limit: usize,
@@ -53,10 +71,10 @@ pub(crate) fn bars_within_reach(
                     from: fb,
                     to: tb,
                 } => {
-                    a != b && ea != eb && segment_segment_distance(*fa, *ta, *fb, *tb) <= bar_reach
+                    a != b && ea != eb && (reach.segments)(*fa, *ta, *fb, *tb) <= bar_reach
                 }
                 RuleInfo::Box(bx) => {
-                    box_reach.is_some_and(|r| segment_box_distance(*fa, *ta, bx) <= r)
+                    box_reach.is_some_and(|r| (reach.segment_box)(*fa, *ta, bx) <= r)
                 }
                 _ => false,
             };
@@ -72,7 +90,7 @@ pub(crate) fn bars_within_reach(
 }
 
 /// Edges (by family index) of `pick_place_handoff`; it stops after `limit + 1` edges.
-pub(crate) fn pick_place_handoff(info: &[RuleInfo], limit: usize) -> Vec<(usize, usize)> {
+pub(crate) fn pick_place_handoff<P, B>(info: &[RuleInfo<P, B>], limit: usize) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     for (a, ia) in info.iter().enumerate() {
         for (b, ib) in info.iter().enumerate() {
@@ -120,20 +138,20 @@ mod tests {
                 max: [1.0, 3.0],
             }),
         ];
-        let e = bars_within_reach(&info, 2.5, Some(1.0), usize::MAX);
+        let e = bars_within_reach(&info, &PLANAR, 2.5, Some(1.0), usize::MAX);
         // Same bar, other hand; other bar, other hand; never same hand.
         assert!(e.contains(&(0, 1)) && e.contains(&(0, 3)) && e.contains(&(3, 0)));
         assert!(!e.contains(&(0, 2)) && !e.contains(&(1, 3)));
         // Into the box from the upper bar only.
         assert!(e.contains(&(2, 4)) && e.contains(&(3, 4)) && !e.contains(&(0, 4)));
-        let far = bars_within_reach(&info, 1.5, None, usize::MAX);
-        assert_eq!(bars_within_reach(&info, 2.5, Some(1.0), 2).len(), 3);
+        let far = bars_within_reach(&info, &PLANAR, 1.5, None, usize::MAX);
+        assert_eq!(bars_within_reach(&info, &PLANAR, 2.5, Some(1.0), 2).len(), 3);
         assert!(!far.contains(&(0, 3)) && !far.iter().any(|&(_, b)| b == 4));
     }
 
     #[test]
     fn handoff_rule() {
-        let info = vec![
+        let info: Vec<RuleInfo> = vec![
             RuleInfo::Surface { object: 5 },
             RuleInfo::Held { ee: 0, object: 5 },
             RuleInfo::Held { ee: 1, object: 5 },

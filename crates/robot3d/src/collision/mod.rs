@@ -10,6 +10,7 @@ mod solid;
 use crate::kinematics::{Frames, KinematicsError};
 use crate::math::Transform;
 use crate::robot::{Geometry, Robot};
+pub use narrow::segment_distance;
 use narrow::{Solid, intersects};
 use parry3d::partitioning::{Bvh, BvhBuildStrategy};
 use solid::Placed;

@@ -3,6 +3,7 @@
 //! per chosen bar for each `[[grasp_rule]]`.
 
 use super::Builder;
+use super::graph::Vertex;
 use super::robot::Robot;
 use crate::collision::Collider;
 use crate::families::{FrameInBox, NoRows, SegmentContact, SegmentContactSpec};
@@ -28,6 +29,16 @@ pub(super) struct FamilyBuild {
 }
 
 impl FamilyBuild {
+    /// The family as the graph step sees it.
+    pub(super) fn vertex(&self) -> Vertex<'_, Vec2, Aabb> {
+        Vertex {
+            name: &self.name,
+            dim: self.map.codim(),
+            cells: self.cells,
+            rule: &self.rule,
+        }
+    }
+
     /// The scene's family, with the shape pairs `collider` checks in its modes.
     pub(super) fn into_family(self, collider: &Collider, tree: &KinematicTree) -> Family {
         Family {

@@ -2,22 +2,32 @@
 //! of the named rules and the listed edges, each edge once.
 
 use super::Builder;
-use super::families::FamilyBuild;
 use crate::scene::SceneError;
 use crate::scene::format::EdgesFile;
 use crate::scene::limits::MAX_EDGES;
-use crate::scene::rules::{self, EDGE_RULES, RuleInfo};
+use crate::scene::rules::{self, EDGE_RULES, Reach, RuleInfo};
 use transition_graph::{
     CellLayout, DEFAULT_CELLS_PER_DIM, FamilyId, TransitionGraph, TransitionWeights,
 };
 
+/// A family as the graph sees it: name, co-parameter dimension, cells (`None`: the
+/// scene's), and what the edge rules need to know about it.
+pub(super) struct Vertex<'a, P, B> {
+    pub(super) name: &'a str,
+    pub(super) dim: usize,
+    pub(super) cells: Option<u32>,
+    pub(super) rule: &'a RuleInfo<P, B>,
+}
+
 impl Builder<'_> {
-    /// The graph of `families` (cells: a family's own, else `cells`, else the default).
-    pub(super) fn graph(
+    /// The graph of `families` (cells: a family's own, else `cells`, else the default);
+    /// `reach` measures the distances of the reach rule in the scene's space.
+    pub(super) fn graph<P: Copy, B: Clone>(
         &self,
         cells: Option<u32>,
         edges: &EdgesFile,
-        families: &[FamilyBuild],
+        families: &[Vertex<'_, P, B>],
+        reach: &Reach<P, B>,
     ) -> Result<TransitionGraph, SceneError> {
         let default_cells = cells.unwrap_or(DEFAULT_CELLS_PER_DIM);
         let mut graph = TransitionGraph::with_default_cells(default_cells)
@@ -25,13 +35,12 @@ impl Builder<'_> {
         for f in families {
             let item = format!("family '{}'", f.name);
             self.cells(&item, f.cells)?;
-            let dim = f.map.codim();
             graph
-                .add_family_with_cells(f.name.clone(), dim, f.cells.unwrap_or(default_cells))
+                .add_family_with_cells(f.name.to_string(), f.dim, f.cells.unwrap_or(default_cells))
                 .map_err(|e| self.err(&item, e.to_string()))?;
         }
-        let info: Vec<RuleInfo> = families.iter().map(|f| f.rule.clone()).collect();
-        let mut all = self.rule_edges(edges, &info)?;
+        let info: Vec<RuleInfo<P, B>> = families.iter().map(|f| f.rule.clone()).collect();
+        let mut all = self.rule_edges(edges, &info, reach)?;
         all.extend(self.listed_edges(edges, &graph)?);
         for (a, b) in all {
             let (a, b) = (FamilyId(a as u32), FamilyId(b as u32));
@@ -66,23 +75,24 @@ impl Builder<'_> {
     }
 
     /// The edges (by family index) of the rules named in `[edges]`, in the rules' order.
-    fn rule_edges(
+    fn rule_edges<P: Copy, B>(
         &self,
         edges: &EdgesFile,
-        info: &[RuleInfo],
+        info: &[RuleInfo<P, B>],
+        reach: &Reach<P, B>,
     ) -> Result<Vec<(usize, usize)>, SceneError> {
         let mut out = Vec::new();
         for rule in &edges.rules {
             match rule.as_str() {
                 "bars_within_reach" => {
-                    let reach = edges.bar_reach.ok_or_else(|| {
+                    let bar_reach = edges.bar_reach.ok_or_else(|| {
                         self.err("edges", "rule 'bars_within_reach' needs bar_reach")
                     })?;
-                    self.finite("edges", "bar_reach", &[reach])?;
+                    self.finite("edges", "bar_reach", &[bar_reach])?;
                     if let Some(r) = edges.box_reach {
                         self.finite("edges", "box_reach", &[r])?;
                     }
-                    let made = rules::bars_within_reach(info, reach, edges.box_reach, MAX_EDGES);
+                    let made = rules::bars_within_reach(info, reach, bar_reach, edges.box_reach, MAX_EDGES);
                     self.count(
                         "edges",
                         "edges from rule 'bars_within_reach'",

@@ -10,25 +10,35 @@
 //! 6. here: the scene, its start checked for collisions and its goal for reachability.
 //!
 //! Every semantic check names the item it is about ([`checks`]); the steps run in the
-//! order above, so the first error of a file is always the same one.
+//! order above, so the first error of a file is always the same one. A 3-D scene (its
+//! `[robot]` names a URDF) goes through the same builder with a URDF robot instead of
+//! steps 1 and 2 ([`spatial`]); [`parse_any_scene`] tells the two apart.
 
 mod checks;
 mod families;
 mod graph;
 mod robot;
+mod spatial;
 mod start_goal;
 mod world;
+
+pub use spatial::RobotFiles;
 
 use super::error::{SceneError, line_column};
 use super::format::SceneFile;
 use super::limits::{
     MAX_BODIES, MAX_END_EFFECTORS, MAX_FAMILIES, MAX_FILE_BYTES, MAX_OBSTACLES, MAX_SEGMENTS,
 };
+use super::spatial_format::{SpatialSceneFile, is_spatial};
+use crate::any_scene::AnyScene;
 use crate::collision::Collider;
 use crate::families::NoRows;
 use crate::problem::{Family, FamilyKind, FusedLeaf, Scene};
-use crate::shipped::{shipped_scene_text, shipped_scenes};
+use crate::scene::rules;
+use crate::shipped::{shipped_scene_text, shipped_scenes, shipped_spatial_scenes};
+use multimodal_planner::{Goal, Mode};
 use std::path::Path;
+use transition_graph::TransitionGraph;
 
 /// Loads a shipped scene by name (e.g. `"long-monkey-6"`), or else the file at that path.
 pub fn load_scene(name_or_path: &str) -> Result<Scene, SceneError> {
@@ -43,6 +53,7 @@ pub fn load_scene(name_or_path: &str) -> Result<Scene, SceneError> {
         name: name_or_path.to_string(),
         available: shipped_scenes()
             .iter()
+            .chain(shipped_spatial_scenes())
             .map(|(n, _)| *n)
             .collect::<Vec<_>>()
             .join(", "),
@@ -59,8 +70,63 @@ pub fn load_scene_file(path: &Path) -> Result<Scene, SceneError> {
     parse_scene(&text, &file)
 }
 
-/// Parses and checks scene text; `file` names it in errors.
+/// Loads a shipped scene by name, or else the file at that path, planar or 3-D (a 3-D
+/// file's URDF is read relative to it; a shipped scene's is a robot shipped with
+/// `robot3d`).
+pub fn load_any_scene(name_or_path: &str) -> Result<AnyScene, SceneError> {
+    if let Some(text) = shipped_scene_text(name_or_path) {
+        return parse_any_scene_with(text, &format!("{name_or_path}.toml"), RobotFiles::Shipped);
+    }
+    let path = Path::new(name_or_path);
+    if path.exists() {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
+            file: file.clone(),
+            message: e.to_string(),
+        })?;
+        return parse_any_scene(&text, &file);
+    }
+    load_scene(name_or_path).map(AnyScene::from)
+}
+
+/// Parses and checks scene text of either kind; `file` names it in errors and locates a
+/// 3-D scene's URDF (relative to `file`'s folder).
+pub fn parse_any_scene(text: &str, file: &str) -> Result<AnyScene, SceneError> {
+    parse_any_scene_with(text, file, RobotFiles::Disk)
+}
+
+/// [`parse_any_scene`] with the URDF read from `robots`.
+pub fn parse_any_scene_with(
+    text: &str,
+    file: &str,
+    robots: RobotFiles,
+) -> Result<AnyScene, SceneError> {
+    if is_spatial(text) {
+        let raw: SpatialSceneFile = parse_toml(text, file)?;
+        Builder { file }.build_spatial(raw, robots).map(AnyScene::from)
+    } else {
+        parse_scene(text, file).map(AnyScene::from)
+    }
+}
+
+/// Parses and checks planar scene text; `file` names it in errors. A 3-D scene is an
+/// error here (load it with [`parse_any_scene`]).
 pub fn parse_scene(text: &str, file: &str) -> Result<Scene, SceneError> {
+    if text.len() <= MAX_FILE_BYTES && is_spatial(text) {
+        return Err(SceneError::Invalid {
+            file: file.to_string(),
+            item: "robot.urdf".to_string(),
+            message: "a 3-D scene (its robot is a URDF): load it with                       domains::parse_any_scene or load_any_scene"
+                .to_string(),
+        });
+    }
+    let raw: SceneFile = parse_toml(text, file)?;
+    Builder { file }.build(raw)
+}
+
+/// The TOML of a scene file as `T`, after the file-size limit; syntax and shape errors
+/// located by line and column.
+fn parse_toml<T: serde::de::DeserializeOwned>(text: &str, file: &str) -> Result<T, SceneError> {
     if text.len() > MAX_FILE_BYTES {
         return Err(SceneError::Invalid {
             file: file.to_string(),
@@ -71,7 +137,7 @@ pub fn parse_scene(text: &str, file: &str) -> Result<Scene, SceneError> {
             ),
         });
     }
-    let raw: SceneFile = toml::from_str(text).map_err(|e| {
+    toml::from_str(text).map_err(|e| {
         let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
         SceneError::Parse {
             file: file.to_string(),
@@ -79,8 +145,7 @@ pub fn parse_scene(text: &str, file: &str) -> Result<Scene, SceneError> {
             column,
             message: e.message().trim().to_string(),
         }
-    })?;
-    Builder { file }.build(raw)
+    })
 }
 
 /// Builds a scene from a parsed file; `file` names it in errors.
@@ -112,12 +177,13 @@ impl Builder<'_> {
             robot.shapes.clone(),
             obstacles.iter().map(|(_, s)| s.clone()).collect(),
         );
-        let graph = self.graph(raw.cells, &raw.edges, &families)?;
+        let vertices: Vec<_> = families.iter().map(|f| f.vertex()).collect();
+        let graph = self.graph(raw.cells, &raw.edges, &vertices, &rules::PLANAR)?;
         let families: Vec<Family> = families
             .into_iter()
             .map(|f| f.into_family(&collider, &robot.tree))
             .collect();
-        let goal = self.goal(&raw.goal, &graph, &families)?;
+        let goal = self.goal(&raw.goal, &graph)?;
         let (start, start_mode) = self.start(&raw.start, &robot, &graph, &families)?;
         let n = robot.tree.dof();
         let scene = Scene {
@@ -142,7 +208,13 @@ impl Builder<'_> {
             surfaces,
             fallback: fallback_family(n),
         };
-        self.check_start_and_goal(&scene, &raw.start.family, &raw.goal.family)?;
+        self.check_start_and_goal(
+            scene.is_collision_free(&scene.start, scene.start_mode.family),
+            || scene.collision_report(&scene.start, scene.start_mode.family),
+            &scene.graph,
+            (&scene.start_mode, &scene.goal),
+            (&raw.start.family, &raw.goal.family),
+        )?;
         Ok(scene)
     }
 
@@ -160,22 +232,20 @@ impl Builder<'_> {
         self.cells("cells", raw.cells)
     }
 
-    /// The start must be collision-free in its mode, and the goal family reachable from
-    /// the start family in the graph.
+    /// The start must be collision-free in its mode (`free`; `why` lists the contacts),
+    /// and the goal family reachable from the start family in the graph.
     fn check_start_and_goal(
         &self,
-        scene: &Scene,
-        start_family: &str,
-        goal_family: &str,
+        free: bool,
+        why: impl FnOnce() -> Vec<String>,
+        graph: &TransitionGraph,
+        (start, goal): (&Mode, &Goal),
+        (start_family, goal_family): (&str, &str),
     ) -> Result<(), SceneError> {
-        if !scene.is_collision_free(&scene.start, scene.start_mode.family) {
-            let why = scene.collision_report(&scene.start, scene.start_mode.family);
-            return Err(self.err("start", format!("in collision: {}", why.join("; "))));
+        if !free {
+            return Err(self.err("start", format!("in collision: {}", why().join("; "))));
         }
-        let reachable = scene
-            .graph
-            .is_reachable(scene.start_mode.family, scene.goal.family)
-            .unwrap_or(false);
+        let reachable = graph.is_reachable(start.family, goal.family).unwrap_or(false);
         if !reachable {
             return Err(self.err(
                 "goal",

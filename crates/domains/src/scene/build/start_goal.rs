@@ -16,14 +16,11 @@ pub const START_CORRECTION: f64 = 1e-2;
 
 impl Builder<'_> {
     /// The goal: a known family and a box in [0, 1]^d (default all of it), lower <= upper.
-    pub(super) fn goal(
-        &self,
-        g: &GoalFile,
-        graph: &TransitionGraph,
-        families: &[Family],
-    ) -> Result<Goal, SceneError> {
+    pub(super) fn goal(&self, g: &GoalFile, graph: &TransitionGraph) -> Result<Goal, SceneError> {
         let goal_family = self.family(graph, "goal", &g.family)?;
-        let gdim = families[goal_family].map.codim();
+        let gdim = graph
+            .family(FamilyId(goal_family as u32))
+            .map_or(0, |f| f.dim());
         let lower = g.lower.clone().unwrap_or_else(|| vec![0.0; gdim]);
         let upper = g.upper.clone().unwrap_or_else(|| vec![1.0; gdim]);
         for (what, v) in [("lower", &lower), ("upper", &upper)] {
@@ -67,9 +64,22 @@ impl Builder<'_> {
         let start_family = self.family(graph, "start", &s.family)?;
         let q0 = self.start_values(s, robot)?;
         let fam = &families[start_family];
-        let q = self.onto_leaf(fam, q0)?;
-        let mut theta = vec![0.0; fam.map.codim()];
-        fam.map.function(&q, &mut theta);
+        let q = self.onto_leaf(&*fam.rows, &fam.name, q0)?;
+        let theta = self.start_coparameter(&*fam.map, &fam.name, &q)?;
+        self.within_limits(robot, &q)?;
+        Ok((q, Mode::new(FamilyId(start_family as u32), theta)))
+    }
+
+    /// The start's co-parameter: `map` (of family `name`) at `q`, which must lie in
+    /// [0, 1]^d (up to 1e-9, then clamped).
+    pub(super) fn start_coparameter(
+        &self,
+        map: &dyn Constraint,
+        name: &str,
+        q: &[f64],
+    ) -> Result<Vec<f64>, SceneError> {
+        let mut theta = vec![0.0; map.codim()];
+        map.function(q, &mut theta);
         if theta
             .iter()
             .any(|t| !(t.is_finite() && (-1e-9..=1.0 + 1e-9).contains(t)))
@@ -77,15 +87,13 @@ impl Builder<'_> {
             return Err(self.err(
                 "start",
                 format!(
-                    "off its leaf: co-parameter {theta:?} of family '{}' is outside [0, 1] \
-                     (e.g. past the end of its bar)",
-                    fam.name
+                    "off its leaf: co-parameter {theta:?} of family '{name}' is outside [0, 1] \
+                     (e.g. past the end of its bar)"
                 ),
             ));
         }
         theta.iter_mut().for_each(|t| *t = t.clamp(0.0, 1.0));
-        self.within_limits(robot, &q)?;
-        Ok((q, Mode::new(FamilyId(start_family as u32), theta)))
+        Ok(theta)
     }
 
     /// The configuration the start's joint values spell: every body with coordinates has a
@@ -123,29 +131,31 @@ impl Builder<'_> {
         Ok(q0)
     }
 
-    /// `q0` projected onto family `fam`'s rows (when it has any), moved at most
+    /// `q0` projected onto the `rows` of family `name` (when it has any), moved at most
     /// [`START_CORRECTION`].
-    fn onto_leaf(&self, fam: &Family, q0: Vec<f64>) -> Result<Vec<f64>, SceneError> {
-        if fam.rows.codim() == 0 {
+    pub(super) fn onto_leaf(
+        &self,
+        rows: &dyn Constraint,
+        name: &str,
+        q0: Vec<f64>,
+    ) -> Result<Vec<f64>, SceneError> {
+        if rows.codim() == 0 {
             return Ok(q0);
         }
         let mut q = q0.clone();
-        Projector::default()
-            .project(&*fam.rows, &mut q)
-            .map_err(|e| {
-                self.err(
-                    "start",
-                    format!("cannot be put on a leaf of family '{}': {e}", fam.name),
-                )
-            })?;
+        Projector::default().project(rows, &mut q).map_err(|e| {
+            self.err(
+                "start",
+                format!("cannot be put on a leaf of family '{name}': {e}"),
+            )
+        })?;
         let moved = norm(&q.iter().zip(&q0).map(|(a, b)| a - b).collect::<Vec<_>>());
         if moved > START_CORRECTION {
             return Err(self.err(
                 "start",
                 format!(
-                    "off its leaf: the joint values are {moved:.3} away from family '{}' \
-                     (at most {START_CORRECTION} is corrected)",
-                    fam.name
+                    "off its leaf: the joint values are {moved:.3} away from family '{name}' \
+                     (at most {START_CORRECTION} is corrected)"
                 ),
             ));
         }

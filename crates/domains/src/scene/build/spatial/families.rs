@@ -1,0 +1,213 @@
+//! Step 3 of a 3-D scene: mode families — the file's `[[family]]` entries in order (an
+//! end-effector on a bar, a link point in a box), then one `grasp_bar` family per chosen
+//! bar for each `[[grasp_rule]]`. Every family's rows are stacked over the unit-quaternion
+//! rows of the robot's floating joints, so that every leaf keeps them unit.
+
+use crate::problem::SharedConstraint;
+use crate::scene::SceneError;
+use crate::scene::build::Builder;
+use crate::scene::build::graph::Vertex;
+use crate::scene::format::GraspRuleFile;
+use crate::scene::limits::MAX_FAMILIES;
+use crate::scene::rules::RuleInfo;
+use crate::scene::spatial_format::SpatialFamilyFile;
+use crate::spatial::{LinkPoint, Segment3, SpatialFamily, SpatialFamilyKind};
+use constraint_manifold::{Constraint, Stacked};
+use robot3d::families::{FamilyError, FrameInBox, PointOnSegmentOf};
+use robot3d::{Robot, UnitQuaternions, Vec3};
+use std::sync::Arc;
+
+/// A family and what the graph step needs to know about it.
+pub(super) struct SpatialFamilyBuild {
+    pub(super) family: SpatialFamily,
+    cells: Option<u32>,
+    rule: RuleInfo<Vec3, (Vec3, Vec3)>,
+}
+
+impl SpatialFamilyBuild {
+    /// The family as the graph step sees it.
+    pub(super) fn vertex(&self) -> Vertex<'_, Vec3, (Vec3, Vec3)> {
+        Vertex {
+            name: &self.family.name,
+            dim: self.family.map.codim(),
+            cells: self.cells,
+            rule: &self.rule,
+        }
+    }
+}
+
+/// What families are built from: the earlier steps' results.
+pub(super) struct Context<'a> {
+    pub(super) builder: &'a Builder<'a>,
+    pub(super) robot: &'a Arc<Robot>,
+    pub(super) end_effectors: &'a [LinkPoint],
+    pub(super) bars: &'a [Segment3],
+}
+
+impl Builder<'_> {
+    /// The file's families in order, then the grasp rules' ones; at least one.
+    pub(super) fn spatial_families(
+        &self,
+        cx: &Context<'_>,
+        listed: &[SpatialFamilyFile],
+        grasp_rules: &[GraspRuleFile],
+    ) -> Result<Vec<SpatialFamilyBuild>, SceneError> {
+        let mut families = listed
+            .iter()
+            .map(|f| cx.family(f))
+            .collect::<Result<Vec<_>, _>>()?;
+        for r in grasp_rules {
+            families.extend(cx.grasp_rule(r)?);
+            self.count("families", "families", families.len(), MAX_FAMILIES)?;
+        }
+        if families.is_empty() {
+            return Err(self.err("families", "the scene has no mode families"));
+        }
+        Ok(families)
+    }
+}
+
+impl Context<'_> {
+    /// One `[[family]]` entry.
+    fn family(&self, f: &SpatialFamilyFile) -> Result<SpatialFamilyBuild, SceneError> {
+        let item = format!("family '{}'", f.name());
+        match f {
+            SpatialFamilyFile::GraspBar {
+                name,
+                end_effector,
+                bar,
+                cells,
+            } => {
+                let e = self.end_effector(&item, end_effector)?;
+                let b = self
+                    .bars
+                    .iter()
+                    .find(|b| b.name == *bar)
+                    .ok_or_else(|| self.builder.err(&item, format!("unknown bar '{bar}'")))?;
+                self.grasp_bar(&item, name, e, b, *cells)
+            }
+            SpatialFamilyFile::InBox {
+                name,
+                link,
+                point,
+                min,
+                max,
+                cells,
+            } => {
+                let l = self.robot.link_index(link).ok_or_else(|| {
+                    self.builder
+                        .err(&item, format!("the URDF has no link '{link}'"))
+                })?;
+                self.builder
+                    .finite(&item, "point and box corners", &[*point, *min, *max].concat())?;
+                if (0..3).any(|i| !(min[i] < max[i])) {
+                    return Err(self
+                        .builder
+                        .err(&item, "empty box (need min < max in x, y and z)"));
+                }
+                let map = FrameInBox::new(self.robot.clone(), l, *point, (*min, *max))
+                    .map_err(|e| self.family_error(&item, e))?;
+                Ok(SpatialFamilyBuild {
+                    family: SpatialFamily {
+                        name: name.clone(),
+                        kind: SpatialFamilyKind::InBox {
+                            link: link.clone(),
+                            min: *min,
+                            max: *max,
+                        },
+                        rows: Box::new(UnitQuaternions::new(self.robot)),
+                        map: Box::new(map),
+                    },
+                    cells: *cells,
+                    rule: RuleInfo::Box((*min, *max)),
+                })
+            }
+        }
+    }
+
+    /// One `grasp_bar` family, named `prefix + bar name`, per chosen bar (default all).
+    fn grasp_rule(&self, r: &GraspRuleFile) -> Result<Vec<SpatialFamilyBuild>, SceneError> {
+        let item = format!("grasp rule for '{}'", r.end_effector);
+        let e = self.end_effector(&item, &r.end_effector)?;
+        let chosen: Vec<&Segment3> = match &r.bars {
+            None => self.bars.iter().collect(),
+            Some(names) => names
+                .iter()
+                .map(|b| {
+                    self.bars
+                        .iter()
+                        .find(|s| s.name == *b)
+                        .ok_or_else(|| self.builder.err(&item, format!("unknown bar '{b}'")))
+                })
+                .collect::<Result<_, _>>()?,
+        };
+        chosen
+            .into_iter()
+            .map(|b| self.grasp_bar(&item, &format!("{}{}", r.prefix, b.name), e, b, None))
+            .collect()
+    }
+
+    /// A `grasp_bar` family: end-effector `e`'s point on `bar` (its perpendicular axis,
+    /// if any, perpendicular to the bar).
+    fn grasp_bar(
+        &self,
+        item: &str,
+        name: &str,
+        e: usize,
+        bar: &Segment3,
+        cells: Option<u32>,
+    ) -> Result<SpatialFamilyBuild, SceneError> {
+        let eff = &self.end_effectors[e];
+        let contact = PointOnSegmentOf::new(
+            self.robot.clone(),
+            eff.link,
+            eff.point,
+            (bar.from, bar.to),
+            eff.perpendicular,
+        )
+        .map_err(|err| self.family_error(item, err))?;
+        let map = contact.position_map();
+        Ok(SpatialFamilyBuild {
+            family: SpatialFamily {
+                name: name.to_string(),
+                kind: SpatialFamilyKind::GraspBar {
+                    end_effector: eff.name.clone(),
+                    bar: bar.name.clone(),
+                },
+                rows: self.with_unit_quaternions(item, contact)?,
+                map: Box::new(map),
+            },
+            cells,
+            rule: RuleInfo::Bar {
+                ee: e,
+                from: bar.from,
+                to: bar.to,
+            },
+        })
+    }
+
+    /// `rows` (of family `item`) stacked over the robot's unit-quaternion rows.
+    fn with_unit_quaternions<C>(&self, item: &str, rows: C) -> Result<SharedConstraint, SceneError>
+    where
+        C: Constraint + Send + Sync + 'static,
+    {
+        let stacked = Stacked::new(rows, UnitQuaternions::new(self.robot))
+            .map_err(|e| self.builder.err(item, e.to_string()))?;
+        Ok(Box::new(stacked))
+    }
+
+    fn family_error(&self, item: &str, e: FamilyError) -> SceneError {
+        self.builder.err(item, e.to_string())
+    }
+
+    /// The index of the end-effector called `name`.
+    fn end_effector(&self, item: &str, name: &str) -> Result<usize, SceneError> {
+        self.end_effectors
+            .iter()
+            .position(|e| e.name == name)
+            .ok_or_else(|| {
+                self.builder
+                    .err(item, format!("unknown end-effector '{name}'"))
+            })
+    }
+}

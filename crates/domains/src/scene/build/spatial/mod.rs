@@ -1,0 +1,103 @@
+//! The loader of 3-D scenes: the planar loader's steps and checks (the same [`Builder`],
+//! errors, limits, graph step, goal and start projection), with a URDF robot:
+//!
+//! 1. [`robot`]: the URDF (resolved against the scene file, or a shipped robot for a
+//!    shipped scene) -> the robot, its configuration box (the floating joints' position
+//!    limits from the file) and the named link points.
+//! 2. [`world`]: obstacles (box, sphere, cylinder with a pose) and bars; the collider with
+//!    the disabled pairs.
+//! 3. [`families`]: the file's families and the grasp rules' ones, each with the
+//!    unit-quaternion rows.
+//! 4. the planar graph step, with the 3-D distances of the reach rule.
+//! 5. the planar goal step; [`start`]: joint values by URDF joint name, onto the start leaf.
+//! 6. here: the start checked for collisions and the goal for reachability.
+
+mod families;
+mod robot;
+mod start;
+mod world;
+
+pub use robot::RobotFiles;
+
+use super::Builder;
+use crate::scene::SceneError;
+use crate::scene::limits::{MAX_END_EFFECTORS, MAX_FAMILIES, MAX_OBSTACLES, MAX_SEGMENTS};
+use crate::scene::spatial_format::SpatialSceneFile;
+use crate::spatial::{SPATIAL, SpatialFamily, SpatialFamilyKind, SpatialScene};
+use crate::families::NoRows;
+
+impl Builder<'_> {
+    /// The steps in order, for a 3-D scene whose URDF is read from `robots`.
+    pub(super) fn build_spatial(
+        &self,
+        raw: SpatialSceneFile,
+        robots: RobotFiles,
+    ) -> Result<SpatialScene, SceneError> {
+        self.check_spatial_counts(&raw)?;
+        let robot = self.urdf_robot(&raw.robot, robots)?;
+        let bounds = self.spatial_bounds(&robot, &raw.robot)?;
+        let end_effectors = self.link_points(&robot, &raw.robot.end_effector)?;
+        let bars = self.bars(&raw.bar)?;
+        let collider = self.spatial_collider(&robot, &raw.obstacle, &raw.robot.disabled_collisions)?;
+        let families = self.spatial_families(
+            &families::Context {
+                builder: self,
+                robot: &robot,
+                end_effectors: &end_effectors,
+                bars: &bars,
+            },
+            &raw.family,
+            &raw.grasp_rule,
+        )?;
+        let vertices: Vec<_> = families.iter().map(|f| f.vertex()).collect();
+        let graph = self.graph(raw.cells, &raw.edges, &vertices, &SPATIAL)?;
+        let families: Vec<SpatialFamily> = families.into_iter().map(|f| f.family).collect();
+        let goal = self.goal(&raw.goal, &graph)?;
+        let (start, start_mode) = self.spatial_start(&raw.start, &robot, &bounds, &graph, &families)?;
+        let n = robot.dof();
+        let scene = SpatialScene {
+            name: raw.name,
+            description: raw.description,
+            min_transitions: raw.min_transitions as usize,
+            urdf: raw.robot.urdf,
+            robot,
+            collider,
+            end_effectors,
+            bars,
+            families,
+            fallback: SpatialFamily {
+                name: String::new(),
+                kind: SpatialFamilyKind::InBox {
+                    link: String::new(),
+                    min: [0.0; 3],
+                    max: [1.0; 3],
+                },
+                rows: Box::new(NoRows { n }),
+                map: Box::new(NoRows { n }),
+            },
+            graph,
+            bounds,
+            start,
+            start_mode,
+            goal,
+        };
+        self.check_start_and_goal(
+            scene.collider.is_valid(&scene.start),
+            || scene.collision_report(&scene.start),
+            &scene.graph,
+            (&scene.start_mode, &scene.goal),
+            (&raw.start.family, &raw.goal.family),
+        )?;
+        Ok(scene)
+    }
+
+    /// The counts of the file's lists and its default cells, within their limits.
+    fn check_spatial_counts(&self, raw: &SpatialSceneFile) -> Result<(), SceneError> {
+        let ee = raw.robot.end_effector.len();
+        self.count("robot", "end-effectors", ee, MAX_END_EFFECTORS)?;
+        self.count("obstacles", "obstacles", raw.obstacle.len(), MAX_OBSTACLES)?;
+        self.count("bars", "bars", raw.bar.len(), MAX_SEGMENTS)?;
+        self.count("families", "families", raw.family.len(), MAX_FAMILIES)?;
+        self.cells("cells", raw.cells)
+    }
+}

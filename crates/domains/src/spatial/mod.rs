@@ -1,0 +1,222 @@
+//! [`SpatialScene`]: a loaded 3-D scene (a URDF robot among parry3d obstacles, bars in
+//! space) and its implementation of
+//! [`MultiModalProblem`](multimodal_planner::MultiModalProblem). The robot, its kinematics,
+//! collision checking and family constraints are `robot3d`'s; this module holds them
+//! together as a problem, as [`Scene`](crate::Scene) does for planar robots. Every
+//! family's rows end with the unit-norm rows of the floating joints' quaternions
+//! ([`robot3d::UnitQuaternions`]), so every leaf and transition keeps them unit. Nothing
+//! here samples: the planner's generic projection does.
+
+mod reach;
+
+pub(crate) use reach::SPATIAL;
+
+use crate::problem::SharedConstraint;
+use constraint_manifold::{Bounds, Constraint};
+use multimodal_planner::{Goal, Mode, MultiModalProblem};
+use robot3d::{Collider, Contact, Robot, Vec3};
+use std::sync::Arc;
+use transition_graph::{FamilyId, TransitionGraph};
+
+/// What a 3-D family constrains, by name (for reports).
+#[derive(Debug, Clone, PartialEq)]
+pub enum SpatialFamilyKind {
+    /// An end-effector on a bar.
+    GraspBar {
+        /// The end-effector.
+        end_effector: String,
+        /// The bar.
+        bar: String,
+    },
+    /// A link point in an axis-aligned box.
+    InBox {
+        /// The link.
+        link: String,
+        /// Lower corner.
+        min: Vec3,
+        /// Upper corner.
+        max: Vec3,
+    },
+}
+
+impl SpatialFamilyKind {
+    /// The scene-file name of the kind.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            SpatialFamilyKind::GraspBar { .. } => "grasp_bar",
+            SpatialFamilyKind::InBox { .. } => "in_box",
+        }
+    }
+}
+
+/// One mode family of a 3-D scene.
+pub(crate) struct SpatialFamily {
+    pub(crate) name: String,
+    pub(crate) kind: SpatialFamilyKind,
+    /// The family's rows stacked over the unit-quaternion rows.
+    pub(crate) rows: SharedConstraint,
+    pub(crate) map: SharedConstraint,
+}
+
+/// A named link point of a 3-D scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinkPoint {
+    /// Name.
+    pub name: String,
+    /// Link index in the robot.
+    pub link: usize,
+    /// Point in the link frame.
+    pub point: Vec3,
+    /// Link-frame axis kept perpendicular to a grasped bar, if any.
+    pub perpendicular: Option<Vec3>,
+}
+
+/// A named 3-D segment (a bar).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Segment3 {
+    /// Name.
+    pub name: String,
+    /// Start.
+    pub from: Vec3,
+    /// End.
+    pub to: Vec3,
+}
+
+/// A loaded 3-D scene: a multi-modal planning problem of a URDF robot.
+pub struct SpatialScene {
+    pub(crate) name: String,
+    pub(crate) description: String,
+    pub(crate) min_transitions: usize,
+    /// The URDF as the scene file names it.
+    pub(crate) urdf: String,
+    pub(crate) robot: Arc<Robot>,
+    pub(crate) collider: Collider,
+    pub(crate) end_effectors: Vec<LinkPoint>,
+    pub(crate) bars: Vec<Segment3>,
+    pub(crate) families: Vec<SpatialFamily>,
+    pub(crate) fallback: SpatialFamily,
+    pub(crate) graph: TransitionGraph,
+    pub(crate) bounds: Bounds,
+    pub(crate) start: Vec<f64>,
+    pub(crate) start_mode: Mode,
+    pub(crate) goal: Goal,
+}
+
+impl std::fmt::Debug for SpatialScene {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SpatialScene")
+            .field("name", &self.name)
+            .field("urdf", &self.urdf)
+            .field("dof", &self.robot.dof())
+            .field("families", &self.families.len())
+            .field("edges", &self.graph.edge_count())
+            .finish_non_exhaustive()
+    }
+}
+
+impl SpatialScene {
+    /// The one-line description from the file.
+    pub fn description(&self) -> &str {
+        &self.description
+    }
+
+    /// The fewest mode transitions a solution needs, as the file states.
+    pub fn min_transitions(&self) -> usize {
+        self.min_transitions
+    }
+
+    /// The URDF file as the scene names it (relative to the scene file).
+    pub fn urdf(&self) -> &str {
+        &self.urdf
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Robot {
+        &self.robot
+    }
+
+    /// Number of configuration coordinates.
+    pub fn dof(&self) -> usize {
+        self.robot.dof()
+    }
+
+    /// The collision checker (robot and obstacles).
+    pub fn collider(&self) -> &Collider {
+        &self.collider
+    }
+
+    /// The named link points.
+    pub fn end_effectors(&self) -> &[LinkPoint] {
+        &self.end_effectors
+    }
+
+    /// The bars.
+    pub fn bars(&self) -> &[Segment3] {
+        &self.bars
+    }
+
+    /// What family `id` constrains (`None` for an id not in the graph).
+    pub fn family_kind(&self, id: FamilyId) -> Option<&SpatialFamilyKind> {
+        self.families.get(id.index()).map(|f| &f.kind)
+    }
+
+    fn family(&self, id: FamilyId) -> &SpatialFamily {
+        self.families.get(id.index()).unwrap_or(&self.fallback)
+    }
+
+    /// Human-readable contacts at `q` (empty when it is collision-free).
+    pub fn collision_report(&self, q: &[f64]) -> Vec<String> {
+        match self.collider.collisions(q) {
+            Err(e) => vec![e.to_string()],
+            Ok(contacts) => contacts
+                .into_iter()
+                .map(|c| match c {
+                    Contact::Obstacle { link, obstacle } => {
+                        format!("link '{link}' hits obstacle '{obstacle}'")
+                    }
+                    Contact::SelfCollision { a, b } => format!("link '{a}' hits link '{b}'"),
+                })
+                .collect(),
+        }
+    }
+}
+
+impl MultiModalProblem for SpatialScene {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+
+    fn graph(&self) -> &TransitionGraph {
+        &self.graph
+    }
+
+    fn family_constraint(&self, family: FamilyId) -> &dyn Constraint {
+        &*self.family(family).rows
+    }
+
+    fn coparameter_map(&self, family: FamilyId) -> &dyn Constraint {
+        &*self.family(family).map
+    }
+
+    /// Collision-free among the obstacles and with itself (the same in every mode: bars
+    /// are not obstacles). False for a `q` of the wrong length or with a non-finite entry.
+    fn is_valid(&self, q: &[f64], _mode: &Mode) -> bool {
+        self.collider.is_valid(q)
+    }
+
+    fn start_configuration(&self) -> &[f64] {
+        &self.start
+    }
+
+    fn start_mode(&self) -> &Mode {
+        &self.start_mode
+    }
+
+    fn goal(&self) -> &Goal {
+        &self.goal
+    }
+}
