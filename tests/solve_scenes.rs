@@ -18,6 +18,7 @@ const RUNS: &[(&str, u64, f64)] = &[
     ("lateral-monkey-2", 1, 180.0),
     ("lateral-monkey-3", 1, 240.0),
     ("tall-handoff", 1, 60.0),
+    ("monkey-3d", 1, 60.0),
 ];
 
 fn solve(name: &str, seed: u64, seconds: f64) {
@@ -104,4 +105,9 @@ fn lateral_monkey_3() {
 #[test]
 fn tall_handoff() {
     solve_named("tall-handoff");
+}
+
+#[test]
+fn monkey_3d() {
+    solve_named("monkey-3d");
 }
