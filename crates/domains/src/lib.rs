@@ -36,9 +36,9 @@ pub mod shapes;
 mod shipped;
 pub mod spatial;
 
+pub use any_scene::AnyScene;
 pub use draw::{DrawItem, Role};
 pub use problem::{EndEffector, FamilyKind, NamedSegment, Scene};
-pub use any_scene::AnyScene;
 pub use scene::{
     RobotFiles, SceneError, load_any_scene, load_scene, load_scene_file, parse_any_scene,
     parse_any_scene_with, parse_scene,

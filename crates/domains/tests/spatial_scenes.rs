@@ -2,7 +2,7 @@
 //! start is valid and on its leaf, every family's rows and co-parameter map have correct
 //! analytic Jacobians; and broken 3-D files are located errors naming the item.
 
-use constraint_manifold::{Constraint, check_jacobian};
+use constraint_manifold::check_jacobian;
 use domains::{
     AnyScene, RobotFiles, SceneError, SpatialScene, load_any_scene, parse_any_scene,
     parse_any_scene_with, parse_scene, shipped_scene_text, shipped_spatial_scenes,
@@ -38,7 +38,11 @@ fn every_shipped_3d_scene_loads_with_a_valid_start_on_its_leaf() {
         // Within the projection's tolerance (1e-4, as the planner's leaves).
         assert!(constraint_manifold::norm(&f) <= 1e-4, "{name}: {f:?}");
         let graph = scene.graph();
-        assert!(graph.is_reachable(mode.family, scene.goal().family).unwrap());
+        assert!(
+            graph
+                .is_reachable(mode.family, scene.goal().family)
+                .unwrap()
+        );
     }
 }
 
@@ -62,7 +66,10 @@ fn family_jacobians_are_analytic_and_correct() {
     for id in 0..scene.graph().family_count() {
         let id = FamilyId(id as u32);
         for _ in 0..4 {
-            let q: Vec<f64> = start.iter().map(|v| v + rng.random_range(-0.3..0.3)).collect();
+            let q: Vec<f64> = start
+                .iter()
+                .map(|v| v + rng.random_range(-0.3..0.3))
+                .collect();
             for c in [scene.family_constraint(id), scene.coparameter_map(id)] {
                 let report = check_jacobian(c, &q).unwrap();
                 assert!(report.within(1e-6), "family {id:?}: {report}");
@@ -74,7 +81,10 @@ fn family_jacobians_are_analytic_and_correct() {
 #[test]
 fn the_planar_loader_refuses_a_3d_scene_by_name() {
     let e = parse_scene(text(), "m.toml").unwrap_err();
-    assert!(matches!(&e, SceneError::Invalid { item, .. } if item == "robot.urdf"), "{e}");
+    assert!(
+        matches!(&e, SceneError::Invalid { item, .. } if item == "robot.urdf"),
+        "{e}"
+    );
     assert!(e.to_string().contains("parse_any_scene"), "{e}");
 }
 
@@ -105,27 +115,86 @@ fn broken_3d_files_are_located_errors() {
             "robot.floating_limits",
             "is empty",
         ),
-        ("link = \"left_grip\"", "link = \"left_gripp\"", "end-effector 'left_hand'", "no link 'left_gripp'"),
-        ("radius = 0.12", "radius = -1.0", "obstacle 'pillar'", "radius must be"),
-        ("xyz = [0.45, 1.35, 0.0]", "xyz = [0.45, 1.35, 1e9]", "obstacle 'pillar'", "scene scale"),
+        (
+            "link = \"left_grip\"",
+            "link = \"left_gripp\"",
+            "end-effector 'left_hand'",
+            "no link 'left_gripp'",
+        ),
+        (
+            "radius = 0.12",
+            "radius = -1.0",
+            "obstacle 'pillar'",
+            "radius must be",
+        ),
+        (
+            "xyz = [0.45, 1.35, 0.0]",
+            "xyz = [0.45, 1.35, 1e9]",
+            "obstacle 'pillar'",
+            "scene scale",
+        ),
         (
             "[robot]",
             "[robot]\ndisabled_collisions = [[\"body\", \"tail\"]]",
             "robot.disabled_collisions",
             "no link \"tail\"",
         ),
-        ("base = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]", "base = [0.0, 0.0, 0.0, 1.0]", "start", "needs 7 value(s)"),
-        ("left_shoulder_pitch = 0.5", "left_shoulder_pitch = 0.9", "start", "off its leaf"),
-        ("left_elbow = 0.3, ", "", "start", "no value for joint 'left_elbow'"),
-        ("left_elbow = 0.3", "left_knee = 0.3", "start", "unknown joint 'left_knee'"),
-        ("min = [-0.5, 5.7, 0.1]", "min = [-0.5, 6.7, 0.1]", "family 'Base_Goal'", "empty box"),
-        ("link = \"body\"", "link = \"tail\"", "family 'Base_Goal'", "no link 'tail'"),
-        ("family = \"L_B0\"", "family = \"L_B9\"", "start", "unknown family 'L_B9'"),
-        ("from = [1.3, 4.1, 0.3]", "from = [1.9, 4.1, 0.3]", "bar 'D3'", "zero length"),
+        (
+            "base = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]",
+            "base = [0.0, 0.0, 0.0, 1.0]",
+            "start",
+            "needs 7 value(s)",
+        ),
+        (
+            "left_shoulder_pitch = 0.5",
+            "left_shoulder_pitch = 0.9",
+            "start",
+            "off its leaf",
+        ),
+        (
+            "left_elbow = 0.3, ",
+            "",
+            "start",
+            "no value for joint 'left_elbow'",
+        ),
+        (
+            "left_elbow = 0.3",
+            "left_knee = 0.3",
+            "start",
+            "unknown joint 'left_knee'",
+        ),
+        (
+            "min = [-0.5, 5.7, 0.1]",
+            "min = [-0.5, 6.7, 0.1]",
+            "family 'Base_Goal'",
+            "empty box",
+        ),
+        (
+            "link = \"body\"",
+            "link = \"tail\"",
+            "family 'Base_Goal'",
+            "no link 'tail'",
+        ),
+        (
+            "family = \"L_B0\"",
+            "family = \"L_B9\"",
+            "start",
+            "unknown family 'L_B9'",
+        ),
+        (
+            "from = [1.3, 4.1, 0.3]",
+            "from = [1.9, 4.1, 0.3]",
+            "bar 'D3'",
+            "zero length",
+        ),
     ];
     for &(from, to, item, message) in cases {
         match load_edited(from, to) {
-            Err(SceneError::Invalid { file, item: i, message: m }) => {
+            Err(SceneError::Invalid {
+                file,
+                item: i,
+                message: m,
+            }) => {
                 assert_eq!(file, "m.toml");
                 assert_eq!(i, item, "{from} -> {to}: {m}");
                 assert!(m.contains(message), "{from} -> {to}: {m}");
@@ -139,13 +208,34 @@ fn broken_3d_files_are_located_errors() {
 #[test]
 fn syntax_and_shape_errors_have_lines() {
     for (from, to, message) in [
-        ("radius = 0.12", "radius = 0.12\ncolour = 1", "unknown field `colour`"),
-        ("from = [-0.3, 0.78673, 0.47626]", "from = [-0.3, 0.78673]", "invalid length 2"),
-        ("type = \"cylinder\"", "type = \"cone\"", "unknown variant `cone`"),
-        ("kind = \"in_box\"", "kind = \"on_surface\"", "unknown variant `on_surface`"),
+        (
+            "radius = 0.12",
+            "radius = 0.12\ncolour = 1",
+            "unknown field `colour`",
+        ),
+        (
+            "from = [-0.3, 0.78673, 0.47626]",
+            "from = [-0.3, 0.78673]",
+            "invalid length 2",
+        ),
+        (
+            "type = \"cylinder\"",
+            "type = \"cone\"",
+            "unknown variant `cone`",
+        ),
+        (
+            "kind = \"in_box\"",
+            "kind = \"on_surface\"",
+            "unknown variant `on_surface`",
+        ),
     ] {
         match load_edited(from, to) {
-            Err(SceneError::Parse { file, line, message: m, .. }) => {
+            Err(SceneError::Parse {
+                file,
+                line,
+                message: m,
+                ..
+            }) => {
                 assert_eq!(file, "m.toml");
                 assert!(line > 1, "{m}");
                 assert!(m.contains(message), "{from} -> {to}: {m}");
@@ -159,5 +249,8 @@ fn syntax_and_shape_errors_have_lines() {
 fn a_missing_urdf_on_disk_names_the_file() {
     let e = parse_any_scene(text(), "/nowhere/m.toml").unwrap_err();
     let s = e.to_string();
-    assert!(s.contains("robot.urdf") && s.contains("/nowhere/robots/monkey3d.urdf"), "{s}");
+    assert!(
+        s.contains("robot.urdf") && s.contains("/nowhere/robots/monkey3d.urdf"),
+        "{s}"
+    );
 }

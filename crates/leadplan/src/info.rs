@@ -175,7 +175,9 @@ fn spatial_robot(scene: &SpatialScene) -> (Vec<BodyInfo>, Vec<(String, String)>)
             let joint = link.parent_joint.and_then(|j| robot.joints().get(j));
             BodyInfo {
                 name: link.name.clone(),
-                parent: joint.and_then(|j| robot.links().get(j.parent)).map(|p| p.name.clone()),
+                parent: joint
+                    .and_then(|j| robot.links().get(j.parent))
+                    .map(|p| p.name.clone()),
                 joint: joint.map_or("root", |j| urdf_joint_name(j.kind)),
                 limits: joint.map_or_else(Vec::new, |j| {
                     let first = j.first_coordinate;

@@ -91,7 +91,10 @@ fn from_text_with(
 /// The shipped scenes, planar then 3-D, as (name, one-line description).
 pub fn shipped() -> Vec<(&'static str, &'static str)> {
     let planar = domains::shipped_scenes().iter();
-    planar.chain(domains::shipped_spatial_scenes()).copied().collect()
+    planar
+        .chain(domains::shipped_spatial_scenes())
+        .copied()
+        .collect()
 }
 
 impl LoadedScene {

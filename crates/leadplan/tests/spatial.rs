@@ -46,7 +46,11 @@ fn the_validator_checks_3d_collisions_and_leaves() {
     let path = solution.path().expect("solved").clone();
     // The same scene with a ball around the body's last position: the plan now collides,
     // and the independent validator says where.
-    let last = path.segments.last().and_then(|s| s.configurations.last()).expect("path");
+    let last = path
+        .segments
+        .last()
+        .and_then(|s| s.configurations.last())
+        .expect("path");
     let text = domains::shipped_scene_text(SCENE).expect("shipped");
     let ball = format!(
         "{text}\n[[obstacle]]\ntype = \"sphere\"\nname = \"ball\"\nradius = 0.2\nxyz = [{}, {}, {}]\n",
@@ -77,7 +81,11 @@ fn the_command_solves_validates_and_refuses_pictures() {
     let dir = common::temp("spatial", "command");
     let plan = dir.join("plan.json");
     let o = leadplan(&["scenes"]);
-    assert!(stdout(&o).lines().any(|l| l.starts_with(SCENE)), "{}", stdout(&o));
+    assert!(
+        stdout(&o).lines().any(|l| l.starts_with(SCENE)),
+        "{}",
+        stdout(&o)
+    );
     let o = leadplan(&["solve", SCENE, "--seed", "1", "--plan", s(&plan)]);
     assert_eq!(code(&o), 0, "{}", stdout(&o));
     let o = leadplan(&["validate", SCENE, s(&plan)]);

@@ -30,7 +30,11 @@ fn configuration(robot: &Robot, u: &[f64]) -> Vec<f64> {
             };
             let v = lo + (hi - lo) * (0.05 + 0.9 * u);
             // Keep every quaternion away from zero.
-            if quaternion_w.contains(&i) { v.abs() + 0.6 } else { v }
+            if quaternion_w.contains(&i) {
+                v.abs() + 0.6
+            } else {
+                v
+            }
         })
         .collect()
 }
@@ -79,7 +83,8 @@ fn frame_in_box_is_the_normalised_position() {
     let body = monkey.link_index("body").unwrap();
     let mut q = monkey.neutral();
     q[..3].copy_from_slice(&[0.5, 1.0, -1.0]);
-    let family = FrameInBox::new(&monkey, body, [0.0; 3], ([0.0, 0.0, -2.0], [2.0, 4.0, 2.0])).unwrap();
+    let family =
+        FrameInBox::new(&monkey, body, [0.0; 3], ([0.0, 0.0, -2.0], [2.0, 4.0, 2.0])).unwrap();
     let mut theta = [0.0; 3];
     family.function(&q, &mut theta);
     assert_eq!(theta, [0.25, 0.25, 0.25]);
@@ -90,11 +95,22 @@ fn frame_in_box_is_the_normalised_position() {
     // The grip of the left arm at the neutral pose: 0.96 m along +y from the body.
     let grip = monkey.link_index("left_grip").unwrap();
     let mut frames = Frames::new(&monkey);
-    monkey.forward_kinematics(&monkey.neutral(), &mut frames).unwrap();
+    monkey
+        .forward_kinematics(&monkey.neutral(), &mut frames)
+        .unwrap();
     let p = frames.link(grip).translation;
-    let at_grip = FrameInBox::new(&monkey, grip, [0.0; 3], ([-1.0, 0.0, -1.0], [1.0, 1.92, 1.0])).unwrap();
+    let at_grip = FrameInBox::new(
+        &monkey,
+        grip,
+        [0.0; 3],
+        ([-1.0, 0.0, -1.0], [1.0, 1.92, 1.0]),
+    )
+    .unwrap();
     at_grip.function(&monkey.neutral(), &mut theta);
-    assert!((theta[1] - p[1] / 1.92).abs() < 1e-12 && (theta[1] - 0.5).abs() < 1e-12, "{theta:?}");
+    assert!(
+        (theta[1] - p[1] / 1.92).abs() < 1e-12 && (theta[1] - 0.5).abs() < 1e-12,
+        "{theta:?}"
+    );
     assert_eq!(family.bounds(), ([0.0, 0.0, -2.0], [2.0, 4.0, 2.0]));
     let thin = FrameInBox::new(&monkey, body, [0.0; 3], ([0.0; 3], [1.0, 0.0, 1.0]));
     assert!(thin.is_err());

@@ -70,9 +70,7 @@ pub(crate) fn bars_within_reach<P: Copy, B>(
                     ee: eb,
                     from: fb,
                     to: tb,
-                } => {
-                    a != b && ea != eb && (reach.segments)(*fa, *ta, *fb, *tb) <= bar_reach
-                }
+                } => a != b && ea != eb && (reach.segments)(*fa, *ta, *fb, *tb) <= bar_reach,
                 RuleInfo::Box(bx) => {
                     box_reach.is_some_and(|r| (reach.segment_box)(*fa, *ta, bx) <= r)
                 }
@@ -90,7 +88,10 @@ pub(crate) fn bars_within_reach<P: Copy, B>(
 }
 
 /// Edges (by family index) of `pick_place_handoff`; it stops after `limit + 1` edges.
-pub(crate) fn pick_place_handoff<P, B>(info: &[RuleInfo<P, B>], limit: usize) -> Vec<(usize, usize)> {
+pub(crate) fn pick_place_handoff<P, B>(
+    info: &[RuleInfo<P, B>],
+    limit: usize,
+) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     for (a, ia) in info.iter().enumerate() {
         for (b, ib) in info.iter().enumerate() {
@@ -145,7 +146,10 @@ mod tests {
         // Into the box from the upper bar only.
         assert!(e.contains(&(2, 4)) && e.contains(&(3, 4)) && !e.contains(&(0, 4)));
         let far = bars_within_reach(&info, &PLANAR, 1.5, None, usize::MAX);
-        assert_eq!(bars_within_reach(&info, &PLANAR, 2.5, Some(1.0), 2).len(), 3);
+        assert_eq!(
+            bars_within_reach(&info, &PLANAR, 2.5, Some(1.0), 2).len(),
+            3
+        );
         assert!(!far.contains(&(0, 3)) && !far.iter().any(|&(_, b)| b == 4));
     }
 

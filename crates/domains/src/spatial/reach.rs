@@ -44,7 +44,10 @@ mod tests {
     fn segment_to_box() {
         let bx = ([0.0; 3], [1.0; 3]);
         // Through the box, beside it, and past a corner.
-        assert_eq!(segment_box_distance([-1.0, 0.5, 0.5], [2.0, 0.5, 0.5], &bx), 0.0);
+        assert_eq!(
+            segment_box_distance([-1.0, 0.5, 0.5], [2.0, 0.5, 0.5], &bx),
+            0.0
+        );
         let d = segment_box_distance([-1.0, 2.0, 0.5], [2.0, 2.0, 0.5], &bx);
         assert!((d - 1.0).abs() < 1e-9, "{d}");
         let d = segment_box_distance([2.0, 2.0, 2.0], [3.0, 3.0, 3.0], &bx);

@@ -2,8 +2,8 @@
 //! its own, and the co-parameter map is the point's position in the box, normalised to
 //! [0, 1]^3.
 
-use super::with_kinematics;
 use super::point_on_segment::FamilyError;
+use super::with_kinematics;
 use crate::math::Vec3;
 use crate::robot::Robot;
 use constraint_manifold::Constraint;
@@ -39,7 +39,7 @@ impl<R: Deref<Target = Robot>> FrameInBox<R> {
             return Err(FamilyError::NoLink(link));
         }
         let finite = point.iter().chain(&min).chain(&max).all(|v| v.is_finite());
-        if !finite || (0..3).any(|i| !(min[i] < max[i])) {
+        if !finite || (0..3).any(|i| min[i] >= max[i]) {
             return Err(FamilyError::Degenerate(
                 "the box must be finite with min < max on every axis",
             ));

@@ -92,7 +92,13 @@ impl Builder<'_> {
                     if let Some(r) = edges.box_reach {
                         self.finite("edges", "box_reach", &[r])?;
                     }
-                    let made = rules::bars_within_reach(info, reach, bar_reach, edges.box_reach, MAX_EDGES);
+                    let made = rules::bars_within_reach(
+                        info,
+                        reach,
+                        bar_reach,
+                        edges.box_reach,
+                        MAX_EDGES,
+                    );
                     self.count(
                         "edges",
                         "edges from rule 'bars_within_reach'",

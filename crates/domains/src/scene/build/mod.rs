@@ -103,7 +103,9 @@ pub fn parse_any_scene_with(
 ) -> Result<AnyScene, SceneError> {
     if is_spatial(text) {
         let raw: SpatialSceneFile = parse_toml(text, file)?;
-        Builder { file }.build_spatial(raw, robots).map(AnyScene::from)
+        Builder { file }
+            .build_spatial(raw, robots)
+            .map(AnyScene::from)
     } else {
         parse_scene(text, file).map(AnyScene::from)
     }
@@ -245,7 +247,9 @@ impl Builder<'_> {
         if !free {
             return Err(self.err("start", format!("in collision: {}", why().join("; "))));
         }
-        let reachable = graph.is_reachable(start.family, goal.family).unwrap_or(false);
+        let reachable = graph
+            .is_reachable(start.family, goal.family)
+            .unwrap_or(false);
         if !reachable {
             return Err(self.err(
                 "goal",

@@ -98,9 +98,12 @@ impl Context<'_> {
                     self.builder
                         .err(&item, format!("the URDF has no link '{link}'"))
                 })?;
-                self.builder
-                    .finite(&item, "point and box corners", &[*point, *min, *max].concat())?;
-                if (0..3).any(|i| !(min[i] < max[i])) {
+                self.builder.finite(
+                    &item,
+                    "point and box corners",
+                    &[*point, *min, *max].concat(),
+                )?;
+                if (0..3).any(|i| min[i] >= max[i]) {
                     return Err(self
                         .builder
                         .err(&item, "empty box (need min < max in x, y and z)"));

@@ -20,11 +20,11 @@ mod world;
 pub use robot::RobotFiles;
 
 use super::Builder;
+use crate::families::NoRows;
 use crate::scene::SceneError;
 use crate::scene::limits::{MAX_END_EFFECTORS, MAX_FAMILIES, MAX_OBSTACLES, MAX_SEGMENTS};
 use crate::scene::spatial_format::SpatialSceneFile;
 use crate::spatial::{SPATIAL, SpatialFamily, SpatialFamilyKind, SpatialScene};
-use crate::families::NoRows;
 
 impl Builder<'_> {
     /// The steps in order, for a 3-D scene whose URDF is read from `robots`.
@@ -38,7 +38,8 @@ impl Builder<'_> {
         let bounds = self.spatial_bounds(&robot, &raw.robot)?;
         let end_effectors = self.link_points(&robot, &raw.robot.end_effector)?;
         let bars = self.bars(&raw.bar)?;
-        let collider = self.spatial_collider(&robot, &raw.obstacle, &raw.robot.disabled_collisions)?;
+        let collider =
+            self.spatial_collider(&robot, &raw.obstacle, &raw.robot.disabled_collisions)?;
         let families = self.spatial_families(
             &families::Context {
                 builder: self,
@@ -53,7 +54,8 @@ impl Builder<'_> {
         let graph = self.graph(raw.cells, &raw.edges, &vertices, &SPATIAL)?;
         let families: Vec<SpatialFamily> = families.into_iter().map(|f| f.family).collect();
         let goal = self.goal(&raw.goal, &graph)?;
-        let (start, start_mode) = self.spatial_start(&raw.start, &robot, &bounds, &graph, &families)?;
+        let (start, start_mode) =
+            self.spatial_start(&raw.start, &robot, &bounds, &graph, &families)?;
         let n = robot.dof();
         let scene = SpatialScene {
             name: raw.name,

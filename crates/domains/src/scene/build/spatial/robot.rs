@@ -113,12 +113,19 @@ impl Builder<'_> {
                 .joint_index(name)
                 .is_some_and(|j| robot.joints()[j].kind == JointKind::Floating);
             if !floating {
-                return Err(self.err(item, format!("'{name}' is not a floating joint of the URDF")));
+                return Err(self.err(
+                    item,
+                    format!("'{name}' is not a floating joint of the URDF"),
+                ));
             }
         }
         let mut lower: Vec<f64> = robot.coordinates().iter().map(|c| c.lower).collect();
         let mut upper: Vec<f64> = robot.coordinates().iter().map(|c| c.upper).collect();
-        for j in robot.joints().iter().filter(|j| j.kind == JointKind::Floating) {
+        for j in robot
+            .joints()
+            .iter()
+            .filter(|j| j.kind == JointKind::Floating)
+        {
             let limits = r.floating_limits.get(&j.name).ok_or_else(|| {
                 self.err(
                     item,
@@ -152,9 +159,9 @@ impl Builder<'_> {
                 if !seen.insert(e.name.as_str()) {
                     return Err(self.err(&item, "defined twice"));
                 }
-                let link = robot.link_index(&e.link).ok_or_else(|| {
-                    self.err(&item, format!("the URDF has no link '{}'", e.link))
-                })?;
+                let link = robot
+                    .link_index(&e.link)
+                    .ok_or_else(|| self.err(&item, format!("the URDF has no link '{}'", e.link)))?;
                 self.finite(&item, "point", &e.point)?;
                 let perpendicular = match &e.perpendicular {
                     None => None,

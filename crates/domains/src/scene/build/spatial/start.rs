@@ -28,7 +28,7 @@ impl Builder<'_> {
         let q = self.onto_leaf(&*fam.rows, &fam.name, q0)?;
         let theta = self.start_coparameter(&*fam.map, &fam.name, &q)?;
         let (lo, hi) = (bounds.lower(), bounds.upper());
-        if let Some(i) = (0..q.len()).find(|&i| !(lo[i] <= q[i] && q[i] <= hi[i])) {
+        if let Some(i) = (0..q.len()).find(|&i| !(lo[i]..=hi[i]).contains(&q[i])) {
             let name = robot.coordinates().get(i).map_or("?", |c| c.name.as_str());
             return Err(self.err(
                 "start",
@@ -61,7 +61,11 @@ impl Builder<'_> {
                 Some(JointValue::Many(v)) => v.clone(),
             };
             if values.len() != n {
-                let hint = if n == 7 { " (x, y, z, qw, qx, qy, qz)" } else { "" };
+                let hint = if n == 7 {
+                    " (x, y, z, qw, qx, qy, qz)"
+                } else {
+                    ""
+                };
                 return Err(self.err(
                     "start",
                     format!(
