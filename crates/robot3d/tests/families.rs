@@ -1,10 +1,13 @@
 //! The 3-D mode families against finite differences and their defining properties: the
-//! frame-in-box map (every link of the floating monkey and the arm), and the owned
-//! (`Arc<Robot>`) point-on-segment family with its co-parameter map as a constraint.
+//! frame-in-box map (every link of the floating monkey), the owned (`Arc<Robot>`)
+//! point-on-segment family with its co-parameter map as a constraint, an object resting on
+//! a rectangle and an object held (rows and co-parameter maps).
 
 use constraint_manifold::{Constraint, check_jacobian};
 use proptest::prelude::*;
-use robot3d::families::{FrameInBox, PointOnSegmentOf};
+use robot3d::families::{
+    FrameInBox, Grip, ObjectHeld, ObjectOnRectangle, PointOnSegmentOf, Rectangle, RestingFrame,
+};
 use robot3d::{Frames, Robot, shipped};
 use std::sync::Arc;
 
@@ -75,6 +78,150 @@ proptest! {
         map.function(&q, &mut theta);
         prop_assert_eq!(theta[0], family.coparameter(&q));
     }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+    /// Resting on a (tilted) rectangle: rows and map against central differences, for the
+    /// floating body of the monkey and for its hand.
+    #[test]
+    fn on_rectangle_jacobians_match_finite_differences(u in proptest::collection::vec(0.0f64..1.0, 15), tilt in -0.5f64..0.5, point in proptest::array::uniform3(-0.2f64..0.2)) {
+        let monkey = robot("monkey3d");
+        let q = configuration(&monkey, &u);
+        let rectangle = Rectangle {
+            corner: [-1.0, -0.5, 0.2],
+            edge1: [2.0 * tilt.cos(), 0.0, 2.0 * tilt.sin()],
+            edge2: [0.0, 1.5, 0.0],
+        };
+        let frame = RestingFrame { point, up: [0.0, 0.0, 1.0], forward: [1.0, 0.0, 0.0] };
+        for link in ["body", "left_hand"] {
+            let link = monkey.link_index(link).unwrap();
+            let family = ObjectOnRectangle::new(&monkey, link, frame, rectangle, 0.1).unwrap();
+            let report = check_jacobian(&family, &q).unwrap();
+            prop_assert!(report.within(1e-6), "rows: {}", report);
+            let map = family.placement_map();
+            let report = check_jacobian(&map, &q).unwrap();
+            prop_assert!(report.within(1e-6), "map: {}", report);
+        }
+    }
+
+    /// Held: the hand of one arm holding the other arm's hand as the object (both move, so
+    /// every term of the relative Jacobian is exercised), rows and map.
+    #[test]
+    fn held_jacobians_match_finite_differences(u in proptest::collection::vec(0.0f64..1.0, 15), ends in proptest::array::uniform6(-0.3f64..0.3)) {
+        let monkey = robot("monkey3d");
+        let q = configuration(&monkey, &u);
+        let grip = Grip {
+            link: monkey.link_index("left_grip").unwrap(),
+            point: [0.0, 0.02, 0.0],
+            axis: [1.0, 0.0, 0.0],
+            reference: [0.0, 0.0, 1.0],
+        };
+        let object = monkey.link_index("right_hand").unwrap();
+        let a = [ends[0], ends[1], ends[2]];
+        let b = [ends[3] + 1.0, ends[4], ends[5]];
+        let family = ObjectHeld::new(&monkey, grip, object, (a, b)).unwrap();
+        prop_assert_eq!(family.codim(), 4);
+        let report = check_jacobian(&family, &q).unwrap();
+        prop_assert!(report.within(1e-6), "rows: {}", report);
+        let map = family.grasp_map();
+        let report = check_jacobian(&map, &q).unwrap();
+        prop_assert!(report.within(1e-6), "map: {}", report);
+    }
+}
+
+#[test]
+fn on_rectangle_rows_vanish_for_an_upright_object_at_its_height() {
+    let monkey = robot("monkey3d");
+    let body = monkey.link_index("body").unwrap();
+    let rectangle = Rectangle {
+        corner: [0.0, 0.0, 0.5],
+        edge1: [2.0, 0.0, 0.0],
+        edge2: [0.0, 1.0, 0.0],
+    };
+    let frame = RestingFrame {
+        point: [0.0, 0.0, -0.3],
+        up: [0.0, 0.0, 1.0],
+        forward: [1.0, 0.0, 0.0],
+    };
+    let family = ObjectOnRectangle::new(&monkey, body, frame, rectangle, 0.0).unwrap();
+    let mut q = monkey.neutral();
+    // Body at (0.5, 0.25, 0.8), yawed by +90 degrees: its base point is on the table.
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    q[..7].copy_from_slice(&[0.5, 0.25, 0.8, h, 0.0, 0.0, h]);
+    let mut rows = [1.0; 3];
+    family.function(&q, &mut rows);
+    assert!(rows.iter().all(|v| v.abs() < 1e-12), "{rows:?}");
+    let mut theta = [0.0; 3];
+    family.placement_map().function(&q, &mut theta);
+    assert!(
+        (theta[0] - 0.25).abs() < 1e-12 && (theta[1] - 0.25).abs() < 1e-12,
+        "{theta:?}"
+    );
+    assert!(
+        (theta[2] - 0.75).abs() < 1e-12,
+        "yaw +90 degrees: {theta:?}"
+    );
+    // Tilted, the rows see it.
+    q[3..7].copy_from_slice(&[0.98, 0.2, 0.0, 0.0]);
+    family.function(&q, &mut rows);
+    assert!(rows[2].abs() > 0.1, "{rows:?}");
+    let skew = Rectangle {
+        edge2: [1.0, 1.0, 0.0],
+        ..rectangle
+    };
+    assert!(ObjectOnRectangle::new(&monkey, body, frame, skew, 0.0).is_err());
+}
+
+#[test]
+fn held_rows_vanish_with_the_hand_on_the_grasp_axis() {
+    let monkey = robot("monkey3d");
+    let grip_link = monkey.link_index("left_grip").unwrap();
+    let object = monkey.link_index("right_grip").unwrap();
+    let q = monkey.neutral();
+    let mut frames = Frames::new(&monkey);
+    monkey.forward_kinematics(&q, &mut frames).unwrap();
+    // At the neutral pose both grips lie on the y axis with the same orientation; in the
+    // object's frame the left grip is at (0, 1.92, 0): a grasp segment along y through it.
+    let p = frames
+        .link(object)
+        .inverse()
+        .transform_point(frames.link(grip_link).translation);
+    assert!(
+        (p[1] - 1.92).abs() < 1e-12 && p[0].abs() < 1e-12 && p[2].abs() < 1e-12,
+        "{p:?}"
+    );
+    let grip = Grip {
+        link: grip_link,
+        point: [0.0; 3],
+        axis: [0.0, 1.0, 0.0],
+        reference: [0.0, 0.0, 1.0],
+    };
+    let family =
+        ObjectHeld::new(&monkey, grip, object, ([0.0, 1.0, 0.0], [0.0, 3.0, 0.0])).unwrap();
+    let mut rows = [1.0; 4];
+    family.function(&q, &mut rows);
+    assert!(rows.iter().all(|v| v.abs() < 1e-12), "{rows:?}");
+    let mut theta = [0.0; 2];
+    family.grasp_map().function(&q, &mut theta);
+    assert!((theta[0] - 0.46).abs() < 1e-12, "{theta:?}");
+    assert!(
+        ObjectHeld::new(
+            &monkey,
+            Grip {
+                link: object,
+                ..grip
+            },
+            object,
+            ([0.0; 3], [1.0; 3])
+        )
+        .is_err()
+    );
+    let skewed = Grip {
+        reference: [0.0, 1.0, 1.0],
+        ..grip
+    };
+    assert!(ObjectHeld::new(&monkey, skewed, object, ([0.0; 3], [1.0; 3])).is_err());
 }
 
 #[test]

@@ -2,25 +2,33 @@
 //! analytic Jacobians and co-parameter maps into [0, 1]^d: a link point on a segment
 //! ([`PointOnSegment`], grasp a bar; its co-parameter map [`SegmentPosition`]) and a link
 //! point in an axis-aligned box ([`FrameInBox`], a goal region; no rows, the map is the
-//! position in the box). Each is generic over how it holds the robot (`&Robot` or
-//! `Arc<Robot>`), so a problem can own its families.
+//! position in the box), an object resting on a planar rectangle ([`ObjectOnRectangle`]:
+//! height and tilt fixed; the map [`RectanglePlacement`] is the position and yaw) and an
+//! object held by a hand ([`ObjectHeld`]: the grasp frame fixed up to a slide along and a
+//! turn about the object's grasp axis, the map [`GraspPosition`]). Each is generic over how
+//! it holds the robot (`&Robot` or `Arc<Robot>`), so a problem can own its families.
 
 mod frame_in_box;
+mod held;
+mod on_rectangle;
 mod point_on_segment;
 
 pub use frame_in_box::FrameInBox;
+pub use held::{GraspPosition, Grip, ObjectHeld};
+pub use on_rectangle::{ObjectOnRectangle, Rectangle, RectanglePlacement, RestingFrame};
 pub use point_on_segment::{FamilyError, PointOnSegment, PointOnSegmentOf, SegmentPosition};
 
 use crate::kinematics::Frames;
+use crate::math::Vec3;
 use crate::robot::Robot;
 use std::cell::RefCell;
 
-/// Per-thread buffers for a family's evaluation: frames and two 3 x dof Jacobian blocks.
+/// Per-thread buffers for a family's evaluation: frames and, per point, two 3 x dof
+/// Jacobian blocks (position, orientation).
 #[derive(Debug, Default)]
 struct Scratch {
     frames: Option<Frames>,
-    position: Vec<f64>,
-    orientation: Vec<f64>,
+    jacobians: Vec<(Vec<f64>, Vec<f64>)>,
 }
 
 thread_local! {
@@ -34,10 +42,24 @@ fn with_kinematics<R>(
     robot: &Robot,
     q: &[f64],
     link: usize,
-    point: crate::math::Vec3,
+    point: Vec3,
     jacobian: bool,
     f: impl FnOnce(&Frames, &[f64], &[f64]) -> R,
 ) -> R {
+    with_points(robot, q, [(link, point)], jacobian, |fr, [(jp, jr)]| {
+        f(fr, jp, jr)
+    })
+}
+
+/// [`with_kinematics`] for `K` points at once: `f` gets the frames and, per (link, point),
+/// its (position, orientation) Jacobian blocks (zeros unless `jacobian`).
+fn with_points<T, const K: usize>(
+    robot: &Robot,
+    q: &[f64],
+    points: [(usize, Vec3); K],
+    jacobian: bool,
+    f: impl FnOnce(&Frames, [(&[f64], &[f64]); K]) -> T,
+) -> T {
     SCRATCH.with(|cell| {
         let mut fresh = Scratch::default();
         let mut guard = cell.try_borrow_mut();
@@ -51,13 +73,22 @@ fn with_kinematics<R>(
         };
         robot.fk_into(q, &mut frames.poses);
         let n = 3 * robot.dof();
-        s.position.resize(n, 0.0);
-        s.orientation.resize(n, 0.0);
-        if jacobian {
-            // Lengths were set just above, so this cannot fail.
-            let _ =
-                robot.point_jacobian(q, frames, link, point, &mut s.position, &mut s.orientation);
+        if s.jacobians.len() < K {
+            s.jacobians.resize_with(K, Default::default);
         }
-        f(frames, &s.position, &s.orientation)
+        for ((position, orientation), &(link, point)) in s.jacobians.iter_mut().zip(&points) {
+            position.resize(n, 0.0);
+            orientation.resize(n, 0.0);
+            if jacobian {
+                // Lengths were set just above, so this fails only for a link out of
+                // range, which the families' constructors refuse.
+                let _ = robot.point_jacobian(q, frames, link, point, position, orientation);
+            }
+        }
+        let blocks = std::array::from_fn(|i| {
+            let (p, o) = &s.jacobians[i];
+            (p.as_slice(), o.as_slice())
+        });
+        f(frames, blocks)
     })
 }

@@ -38,6 +38,19 @@ pub struct PointOnSegmentOf<R> {
     perpendicular: Option<Vec3>,
 }
 
+/// Two unit normals of the unit vector `u`, perpendicular to each other: the first from the
+/// coordinate axis least aligned with `u`, the second by cross product.
+pub(super) fn normals_of(u: Vec3) -> [Vec3; 2] {
+    let k = (0..3)
+        .min_by(|&i, &j| u[i].abs().total_cmp(&u[j].abs()))
+        .unwrap_or(0);
+    let mut e = [0.0; 3];
+    e[k] = 1.0;
+    let n1 = cross(u, e);
+    let n1 = scale(n1, 1.0 / norm(n1));
+    [n1, cross(u, n1)]
+}
+
 /// A point on a segment of a borrowed robot.
 pub type PointOnSegment<'r> = PointOnSegmentOf<&'r Robot>;
 
@@ -63,15 +76,7 @@ impl<R: Deref<Target = Robot>> PointOnSegmentOf<R> {
             ));
         }
         let u = scale(d, 1.0 / length);
-        // A normal from the coordinate axis least aligned with u, then the third by cross.
-        let k = (0..3)
-            .min_by(|&i, &j| u[i].abs().total_cmp(&u[j].abs()))
-            .unwrap_or(0);
-        let mut e = [0.0; 3];
-        e[k] = 1.0;
-        let n1 = cross(u, e);
-        let n1 = scale(n1, 1.0 / norm(n1));
-        let n2 = cross(u, n1);
+        let [n1, n2] = normals_of(u);
         let perpendicular = match perpendicular {
             None => None,
             Some(g) if norm(g) > 1e-12 && g.iter().all(|v| v.is_finite()) => {
