@@ -8,7 +8,8 @@
 //! joints ([`UnitQuaternions`], a `constraint_manifold::Constraint`), the [`Collider`]
 //! (obstacles, self-collision with adjacent and listed exemptions, `is_valid(q)`) and the
 //! robots shipped with the project ([`shipped`]), and the 3-D mode families
-//! ([`families::PointOnSegment`], [`families::FrameInBox`]). It knows no planner, mode or scene file.
+//! ([`families::PointOnSegment`], [`families::FrameInBox`], [`families::ObjectOnRectangle`],
+//! [`families::ObjectHeld`]). It knows no planner, mode or scene file.
 //!
 #![doc = include_str!("../README.md")]
 

@@ -69,12 +69,23 @@ impl Builder<'_> {
         listed: &[FamilyFile],
         grasp_rules: &[GraspRuleFile],
     ) -> Result<Vec<FamilyBuild>, SceneError> {
-        let mut families = listed
-            .iter()
-            .map(|f| cx.family(f))
-            .collect::<Result<Vec<_>, _>>()?;
+        self.listed_then_ruled(listed.iter().map(|f| cx.family(f)), grasp_rules, |r| {
+            cx.grasp_rule(r)
+        })
+    }
+
+    /// The families of both kinds of scene: the `listed` ones in order, then those each
+    /// grasp rule makes (`rule`), counted against [`MAX_FAMILIES`] as they are made; at
+    /// least one.
+    pub(super) fn listed_then_ruled<F>(
+        &self,
+        listed: impl Iterator<Item = Result<F, SceneError>>,
+        grasp_rules: &[GraspRuleFile],
+        mut rule: impl FnMut(&GraspRuleFile) -> Result<Vec<F>, SceneError>,
+    ) -> Result<Vec<F>, SceneError> {
+        let mut families = listed.collect::<Result<Vec<_>, _>>()?;
         for r in grasp_rules {
-            families.extend(cx.grasp_rule(r)?);
+            families.extend(rule(r)?);
             self.count("families", "families", families.len(), MAX_FAMILIES)?;
         }
         if families.is_empty() {

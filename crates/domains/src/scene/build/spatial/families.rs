@@ -8,7 +8,6 @@ use crate::scene::SceneError;
 use crate::scene::build::Builder;
 use crate::scene::build::graph::Vertex;
 use crate::scene::format::GraspRuleFile;
-use crate::scene::limits::MAX_FAMILIES;
 use crate::scene::rules::RuleInfo;
 use crate::scene::spatial_format::SpatialFamilyFile;
 use crate::spatial::{LinkPoint, Segment3, SpatialFamily, SpatialFamilyKind};
@@ -52,18 +51,9 @@ impl Builder<'_> {
         listed: &[SpatialFamilyFile],
         grasp_rules: &[GraspRuleFile],
     ) -> Result<Vec<SpatialFamilyBuild>, SceneError> {
-        let mut families = listed
-            .iter()
-            .map(|f| cx.family(f))
-            .collect::<Result<Vec<_>, _>>()?;
-        for r in grasp_rules {
-            families.extend(cx.grasp_rule(r)?);
-            self.count("families", "families", families.len(), MAX_FAMILIES)?;
-        }
-        if families.is_empty() {
-            return Err(self.err("families", "the scene has no mode families"));
-        }
-        Ok(families)
+        self.listed_then_ruled(listed.iter().map(|f| cx.family(f)), grasp_rules, |r| {
+            cx.grasp_rule(r)
+        })
     }
 }
 
