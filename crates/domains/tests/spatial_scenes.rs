@@ -254,3 +254,55 @@ fn a_missing_urdf_on_disk_names_the_file() {
         "{s}"
     );
 }
+
+/// The numbers and names a mutation writes in place of a value.
+const REPLACEMENTS: &[&str] = &[
+    "0.0",
+    "-1.0",
+    "1e7",
+    "1e300",
+    "-1e300",
+    "nan",
+    "inf",
+    "\"x\"",
+    "[]",
+    "[0.0, 0.0]",
+    "{}",
+];
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(256))]
+    /// Mutations of the shipped 3-D scene (a line dropped or doubled, a value replaced)
+    /// load or fail with an error, never panic; a scene that loads has a start in bounds,
+    /// collision-free and on its leaf.
+    #[test]
+    fn mutated_3d_scenes_never_panic(line in 0usize..400, kind in 0usize..3, pick in 0usize..64) {
+        let lines: Vec<&str> = text().lines().collect();
+        let at = line % lines.len();
+        let mut out: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+        match kind {
+            0 => {
+                out.remove(at);
+            }
+            1 => out.insert(at, lines[at].to_string()),
+            _ => {
+                if let Some(eq) = lines[at].find(" = ") {
+                    let value = REPLACEMENTS[pick % REPLACEMENTS.len()];
+                    out[at] = format!("{} = {value}", &lines[at][..eq]);
+                }
+            }
+        }
+        let mutated = out.join("\n");
+        if let Ok(AnyScene::Spatial(s)) =
+            parse_any_scene_with(&mutated, "m.toml", RobotFiles::Shipped)
+        {
+            let q = s.start_configuration();
+            proptest::prop_assert!(s.bounds().contains(q));
+            proptest::prop_assert!(s.is_valid(q, s.start_mode()));
+            let rows = s.family_constraint(s.start_mode().family);
+            let mut f = vec![0.0; rows.codim()];
+            rows.function(q, &mut f);
+            proptest::prop_assert!(constraint_manifold::norm(&f) <= 1e-4);
+        }
+    }
+}

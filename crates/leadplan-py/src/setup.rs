@@ -161,18 +161,28 @@ impl PySetup {
     }
 
     /// Writes the SVG picture of `plan` (the scene alone when `plan` is None) to `path`.
+    /// Raises `ValueError` for a 3-D scene (its pictures are not drawn yet).
     #[pyo3(signature = (plan, path))]
     fn render_svg(&self, plan: Option<PyRef<'_, Plan>>, path: PathBuf) -> PyResult<()> {
-        let svg = guarded(|| Ok(self.setup().svg(plan.as_deref().map(|p| &p.file))))?;
+        let setup = self.setup();
+        let svg = guarded(|| {
+            setup.check_pictures()?;
+            Ok(setup.svg(plan.as_deref().map(|p| &p.file)))
+        })?;
         write("SVG picture", &path, &svg)
     }
 
-    /// Writes the self-contained HTML page animating `plan` to `path`.
+    /// Writes the self-contained HTML page animating `plan` to `path`. Raises `ValueError`
+    /// for a 3-D scene (its pictures are not drawn yet).
     fn render_html(&self, plan: PyRef<'_, Plan>, path: PathBuf) -> PyResult<()> {
         if !plan.file.solved {
             return Err(bad_argument("the plan holds no path to animate"));
         }
-        let html = guarded(|| Ok(self.setup().html(&plan.file)))?;
+        let setup = self.setup();
+        let html = guarded(|| {
+            setup.check_pictures()?;
+            Ok(setup.html(&plan.file))
+        })?;
         write("HTML page", &path, &html)
     }
 
