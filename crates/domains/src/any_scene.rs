@@ -6,7 +6,7 @@ use crate::draw::DrawItem;
 use crate::problem::Scene;
 use crate::spatial::SpatialScene;
 use constraint_manifold::{Bounds, Constraint};
-use multimodal_planner::{Goal, Mode, MultiModalProblem};
+use multimodal_planner::{Mode, MultiModalProblem, Task};
 use transition_graph::{FamilyId, TransitionGraph};
 
 /// A planar or a 3-D scene.
@@ -121,15 +121,7 @@ impl MultiModalProblem for AnyScene {
         self.problem().is_valid(q, mode)
     }
 
-    fn start_configuration(&self) -> &[f64] {
-        self.problem().start_configuration()
-    }
-
-    fn start_mode(&self) -> &Mode {
-        self.problem().start_mode()
-    }
-
-    fn goal(&self) -> &Goal {
-        self.problem().goal()
+    fn task(&self) -> &Task {
+        self.problem().task()
     }
 }

@@ -13,7 +13,7 @@ pub(crate) use reach::SPATIAL;
 
 use crate::problem::SharedConstraint;
 use constraint_manifold::{Bounds, Constraint};
-use multimodal_planner::{Goal, Mode, MultiModalProblem};
+use multimodal_planner::{Mode, MultiModalProblem, Task};
 use robot3d::{Collider, Contact, Robot, Vec3};
 use std::sync::Arc;
 use transition_graph::{FamilyId, TransitionGraph};
@@ -97,9 +97,7 @@ pub struct SpatialScene {
     pub(crate) fallback: SpatialFamily,
     pub(crate) graph: TransitionGraph,
     pub(crate) bounds: Bounds,
-    pub(crate) start: Vec<f64>,
-    pub(crate) start_mode: Mode,
-    pub(crate) goal: Goal,
+    pub(crate) task: Task,
 }
 
 impl std::fmt::Debug for SpatialScene {
@@ -208,15 +206,7 @@ impl MultiModalProblem for SpatialScene {
         self.collider.is_valid(q)
     }
 
-    fn start_configuration(&self) -> &[f64] {
-        &self.start
-    }
-
-    fn start_mode(&self) -> &Mode {
-        &self.start_mode
-    }
-
-    fn goal(&self) -> &Goal {
-        &self.goal
+    fn task(&self) -> &Task {
+        &self.task
     }
 }

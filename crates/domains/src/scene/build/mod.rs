@@ -36,7 +36,7 @@ use crate::families::NoRows;
 use crate::problem::{Family, FamilyKind, FusedLeaf, Scene};
 use crate::scene::rules;
 use crate::shipped::{shipped_scene_text, shipped_scenes, shipped_spatial_scenes};
-use multimodal_planner::{Goal, Mode};
+use multimodal_planner::{QueryStart, Task};
 use std::path::Path;
 use transition_graph::TransitionGraph;
 
@@ -199,9 +199,13 @@ impl Builder<'_> {
             families,
             graph,
             bounds: robot.bounds,
-            start,
-            start_mode,
-            goal,
+            task: Task {
+                start: QueryStart {
+                    configuration: start,
+                    mode: start_mode,
+                },
+                goal,
+            },
             obstacles: obstacles
                 .into_iter()
                 .map(|(name, s)| (name, *s.spec()))
@@ -210,11 +214,12 @@ impl Builder<'_> {
             surfaces,
             fallback: fallback_family(n),
         };
+        let start = &scene.task.start;
         self.check_start_and_goal(
-            scene.is_collision_free(&scene.start, scene.start_mode.family),
-            || scene.collision_report(&scene.start, scene.start_mode.family),
+            scene.is_collision_free(&start.configuration, start.mode.family),
+            || scene.collision_report(&start.configuration, start.mode.family),
             &scene.graph,
-            (&scene.start_mode, &scene.goal),
+            &scene.task,
             (&raw.start.family, &raw.goal.family),
         )?;
         Ok(scene)
@@ -241,14 +246,14 @@ impl Builder<'_> {
         free: bool,
         why: impl FnOnce() -> Vec<String>,
         graph: &TransitionGraph,
-        (start, goal): (&Mode, &Goal),
+        task: &Task,
         (start_family, goal_family): (&str, &str),
     ) -> Result<(), SceneError> {
         if !free {
             return Err(self.err("start", format!("in collision: {}", why().join("; "))));
         }
         let reachable = graph
-            .is_reachable(start.family, goal.family)
+            .is_reachable(task.start.mode.family, task.goal.family)
             .unwrap_or(false);
         if !reachable {
             return Err(self.err(

@@ -25,6 +25,7 @@ use crate::scene::SceneError;
 use crate::scene::limits::{MAX_END_EFFECTORS, MAX_FAMILIES, MAX_OBSTACLES, MAX_SEGMENTS};
 use crate::scene::spatial_format::SpatialSceneFile;
 use crate::spatial::{SPATIAL, SpatialFamily, SpatialFamilyKind, SpatialScene};
+use multimodal_planner::{QueryStart, Task};
 
 impl Builder<'_> {
     /// The steps in order, for a 3-D scene whose URDF is read from `robots`.
@@ -79,15 +80,20 @@ impl Builder<'_> {
             },
             graph,
             bounds,
-            start,
-            start_mode,
-            goal,
+            task: Task {
+                start: QueryStart {
+                    configuration: start,
+                    mode: start_mode,
+                },
+                goal,
+            },
         };
+        let start = &scene.task.start.configuration;
         self.check_start_and_goal(
-            scene.collider.is_valid(&scene.start),
-            || scene.collision_report(&scene.start),
+            scene.collider.is_valid(start),
+            || scene.collision_report(start),
             &scene.graph,
-            (&scene.start_mode, &scene.goal),
+            &scene.task,
             (&raw.start.family, &raw.goal.family),
         )?;
         Ok(scene)
