@@ -1,6 +1,5 @@
 //! [`SpatialScene`]: a loaded 3-D scene (a URDF robot among parry3d obstacles, bars in
-//! space) and its implementation of
-//! [`MultiModalProblem`](multimodal_planner::MultiModalProblem). The robot, its kinematics,
+//! space) and its implementation of [`MultiModalProblem`]. The robot, its kinematics,
 //! collision checking and family constraints are `robot3d`'s; this module holds them
 //! together as a problem, as [`Scene`](crate::Scene) does for planar robots. Every
 //! family's rows end with the unit-norm rows of the floating joints' quaternions
