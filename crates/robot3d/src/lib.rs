@@ -7,8 +7,9 @@
 //! ([`Robot::point_jacobian`], [`PointJacobian`]), the unit-quaternion rows of floating
 //! joints ([`UnitQuaternions`], a `constraint_manifold::Constraint`), the [`Collider`]
 //! (obstacles, self-collision with adjacent and listed exemptions, `is_valid(q)`) and the
-//! robots shipped with the project ([`shipped`]), and the first 3-D mode family
-//! ([`families::PointOnSegment`]). It knows no planner, mode or scene file.
+//! robots shipped with the project ([`shipped`]), and the 3-D mode families
+//! ([`families::PointOnSegment`], [`families::FrameInBox`], [`families::ObjectOnRectangle`],
+//! [`families::ObjectHeld`]). It knows no planner, mode or scene file.
 //!
 #![doc = include_str!("../README.md")]
 
@@ -20,7 +21,9 @@ mod robot;
 pub mod shipped;
 mod urdf;
 
-pub use collision::{Collider, CollisionError, CollisionWorkspace, Contact, Obstacle};
+pub use collision::{
+    Collider, CollisionError, CollisionWorkspace, Contact, Obstacle, segment_distance,
+};
 pub use kinematics::{Frames, KinematicsError, PointJacobian, UnitQuaternions};
 pub use math::{Mat3, Transform, Vec3};
 pub use robot::{CollisionShape, Coordinate, Geometry, Joint, JointKind, Link, Robot};
