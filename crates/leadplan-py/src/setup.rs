@@ -160,29 +160,23 @@ impl PySetup {
         }
     }
 
-    /// Writes the SVG picture of `plan` (the scene alone when `plan` is None) to `path`.
-    /// Raises `ValueError` for a 3-D scene (its pictures are not drawn yet).
+    /// Writes the SVG picture of `plan` (the scene alone when `plan` is None) to `path`; for
+    /// a 3-D scene the three-view picture.
     #[pyo3(signature = (plan, path))]
     fn render_svg(&self, plan: Option<PyRef<'_, Plan>>, path: PathBuf) -> PyResult<()> {
         let setup = self.setup();
-        let svg = guarded(|| {
-            setup.check_pictures()?;
-            Ok(setup.svg(plan.as_deref().map(|p| &p.file)))
-        })?;
+        let svg = guarded(|| Ok(setup.svg(plan.as_deref().map(|p| &p.file))))?;
         write("SVG picture", &path, &svg)
     }
 
-    /// Writes the self-contained HTML page animating `plan` to `path`. Raises `ValueError`
-    /// for a 3-D scene (its pictures are not drawn yet).
+    /// Writes the self-contained HTML page animating `plan` to `path` (for a 3-D scene, the
+    /// three.js page).
     fn render_html(&self, plan: PyRef<'_, Plan>, path: PathBuf) -> PyResult<()> {
         if !plan.file.solved {
             return Err(bad_argument("the plan holds no path to animate"));
         }
         let setup = self.setup();
-        let html = guarded(|| {
-            setup.check_pictures()?;
-            Ok(setup.html(&plan.file))
-        })?;
+        let html = guarded(|| Ok(setup.html(&plan.file)))?;
         write("HTML page", &path, &html)
     }
 

@@ -53,6 +53,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         title: "arm7 over a table",
         robot: &arm,
         obstacles: &obstacles,
+        markers: &[],
         segments: &segments,
     };
     std::fs::write(&html, page::render(&plan))?;

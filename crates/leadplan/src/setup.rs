@@ -504,37 +504,24 @@ impl Setup {
         self.scene.shapes_at(q)
     }
 
-    /// Refuses pictures of a 3-D scene: they are not drawn yet (issue 13). The command
-    /// calls it before `--svg`, `--html` and `render`; [`svg`](Self::svg) and
-    /// [`html`](Self::html) of a 3-D scene draw no geometry.
-    ///
-    /// # Errors
-    /// [`Error::Usage`] (exit code 2) for a 3-D scene.
-    pub fn check_pictures(&self) -> Result<(), Error> {
-        if self.scene.is_spatial() {
-            return Err(Error::Usage {
-                message: format!(
-                    "scene '{}' is 3-D: pictures of 3-D scenes are not supported yet",
-                    self.scene.name
-                ),
-                fix: "drop --svg / --html (and `render`); plan files and `leadplan validate` \
-                      work for 3-D scenes"
-                    .to_string(),
-            });
-        }
-        Ok(())
-    }
-
-    /// The SVG picture of `plan` (of the scene alone with `None`).
+    /// The SVG picture of `plan` (of the scene alone with `None`); for a 3-D scene the
+    /// three-view picture ([`crate::view3d`]).
     pub fn svg(&self, plan: Option<&PlanFile>) -> String {
+        if let Some(spatial) = self.scene.scene.spatial() {
+            return crate::view3d::scene::svg(spatial, plan);
+        }
         match plan {
             Some(plan) => crate::svg::plan::render(&self.scene, plan),
             None => crate::svg::scene::render(&self.scene),
         }
     }
 
-    /// The self-contained HTML page animating `plan`.
+    /// The self-contained HTML page animating `plan`; for a 3-D scene the three.js page
+    /// ([`crate::view3d`]).
     pub fn html(&self, plan: &PlanFile) -> String {
+        if let Some(spatial) = self.scene.scene.spatial() {
+            return crate::view3d::scene::html(spatial, plan);
+        }
         crate::html::render(&self.scene, plan)
     }
 

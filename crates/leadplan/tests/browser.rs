@@ -285,6 +285,7 @@ fn arm_page(dir: &Path) -> PathBuf {
         title: "arm7 over a table",
         robot: &arm,
         obstacles: &obstacles,
+        markers: &[],
         segments: &segments,
     };
     let path = dir.join("arm.html");

@@ -1,7 +1,7 @@
 //! 3-D scenes end to end: the shipped `monkey-3d` solved with a fixed seed through the
 //! front door and through the command, its plan validated (and tampered plans refused for
 //! 3-D collisions and off-leaf configurations), the file on disk equal to the shipped
-//! scene, pictures refused with exit 2, and a scene with a missing URDF reported.
+//! scene, its pictures drawn (three views, the 3-D page), and a scene with a missing URDF reported.
 
 mod common;
 
@@ -95,16 +95,42 @@ fn the_command_solves_validates_and_refuses_pictures() {
     let file = domains_dir().join("monkey-3d.toml");
     let o = leadplan(&["validate", s(&file), s(&plan)]);
     assert_eq!(code(&o), 0, "{}", stdout(&o));
-    for flag in ["--svg", "--html"] {
-        let out = dir.join("picture");
-        let o = leadplan(&["solve", SCENE, "--seed", "1", flag, s(&out)]);
-        assert_eq!(code(&o), 2, "{flag}");
-        assert_report(&o, "pictures of 3-D scenes are not supported yet");
-        assert!(!out.exists(), "{flag} wrote a picture");
-    }
-    let o = leadplan(&["render", SCENE, "--output", s(&dir.join("scene.svg"))]);
-    assert_eq!(code(&o), 2);
-    assert_report(&o, "3-D");
+    // The pictures of a 3-D plan: the three-view SVG (well-formed, three panels, the bars
+    // and the goal box) and the three.js page; `render` draws the scene alone.
+    let (svg, html) = (dir.join("plan.svg"), dir.join("plan.html"));
+    let o = leadplan(&[
+        "solve",
+        SCENE,
+        "--seed",
+        "1",
+        "--svg",
+        s(&svg),
+        "--html",
+        s(&html),
+    ]);
+    assert_eq!(code(&o), 0, "{}", stdout(&o));
+    let picture = std::fs::read_to_string(&svg).expect("SVG written");
+    let doc = roxmltree::Document::parse(&picture).expect("well-formed SVG");
+    let panels: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text())
+        .collect();
+    assert_eq!(panels, ["top (x, y)", "front (x, z)", "side (y, z)"]);
+    assert!(
+        picture.contains(leadplan::view3d::BAR_COLOUR)
+            && picture.contains(leadplan::view3d::REGION_COLOUR)
+    );
+    let page = std::fs::read_to_string(&html).expect("page written");
+    assert!(page.contains("Three.js Authors") && page.contains("\"markers\""));
+    let scene_svg = dir.join("scene.svg");
+    let o = leadplan(&["render", SCENE, "--output", s(&scene_svg)]);
+    assert_eq!(code(&o), 0);
+    assert!(
+        std::fs::read_to_string(&scene_svg)
+            .expect("written")
+            .contains("side (y, z)")
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

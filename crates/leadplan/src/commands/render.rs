@@ -15,7 +15,6 @@ pub fn run(args: &RenderArgs) -> Result<ExitCode, Error> {
     let what = if html { "HTML page" } else { "SVG picture" };
     check_writable(what, &args.output)?;
     let setup = Setup::new(&args.scene)?;
-    setup.check_pictures()?;
     // Read and checked now, so that a broken plan is reported, not drawn.
     let plan = match &args.plan {
         Some(p) => Some(setup.read_plan(p)?),

@@ -12,9 +12,6 @@ use multimodal_planner::StrategyKind;
 pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
     check_arguments(args)?;
     let mut setup = Setup::new(&args.scene)?;
-    if args.svg.is_some() || args.html.is_some() {
-        setup.check_pictures()?;
-    }
     if let Some(p) = &args.config {
         setup.read_config(p)?;
     }

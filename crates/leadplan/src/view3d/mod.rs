@@ -7,10 +7,11 @@
 //! [`crate::html`].
 
 pub mod page;
+pub mod scene;
 pub mod three_view;
 
 use crate::plan_file::SegmentRecord;
-use robot3d::{Frames, Geometry, KinematicsError, Obstacle, Robot, Transform};
+use robot3d::{Frames, Geometry, KinematicsError, Mat3, Obstacle, Robot, Transform, Vec3};
 
 /// A 3-D plan to draw.
 #[derive(Debug, Clone, Copy)]
@@ -21,8 +22,127 @@ pub struct Plan3d<'a> {
     pub robot: &'a Robot,
     /// The fixed obstacles.
     pub obstacles: &'a [Obstacle],
+    /// What the robot grasps and where it must go: bars and goal regions.
+    pub markers: &'a [Marker],
     /// The path, one segment per mode (may be empty: the scene alone, robot nowhere).
     pub segments: &'a [SegmentRecord],
+}
+
+/// A part of the scene that is not an obstacle, drawn in its own colour.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Marker {
+    /// A bar (a segment the robot grasps), drawn green.
+    Bar {
+        /// One end.
+        from: Vec3,
+        /// The other end.
+        to: Vec3,
+    },
+    /// A region (a goal box), drawn orange and translucent.
+    Region {
+        /// Lower corner.
+        min: Vec3,
+        /// Upper corner.
+        max: Vec3,
+    },
+}
+
+/// The colour of bars (as in the 2-D pictures).
+pub const BAR_COLOUR: &str = "#2e8b57";
+/// The colour of regions.
+pub const REGION_COLOUR: &str = "#f39c12";
+
+impl Marker {
+    /// The marker as geometry at its pose: a bar as a thin capsule of radius `bar_radius`
+    /// from end to end, a region as a box.
+    pub fn placed(&self, bar_radius: f64) -> Placed {
+        match *self {
+            Marker::Bar { from, to } => {
+                let d = [to[0] - from[0], to[1] - from[1], to[2] - from[2]];
+                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                Placed {
+                    geometry: Geometry::Capsule {
+                        radius: bar_radius,
+                        half_length: length / 2.0,
+                    },
+                    pose: Transform {
+                        rotation: z_along(d),
+                        translation: [
+                            (from[0] + to[0]) / 2.0,
+                            (from[1] + to[1]) / 2.0,
+                            (from[2] + to[2]) / 2.0,
+                        ],
+                    },
+                }
+            }
+            Marker::Region { min, max } => Placed {
+                geometry: Geometry::Box {
+                    half_extents: [
+                        (max[0] - min[0]).abs() / 2.0,
+                        (max[1] - min[1]).abs() / 2.0,
+                        (max[2] - min[2]).abs() / 2.0,
+                    ],
+                },
+                pose: Transform {
+                    rotation: Transform::IDENTITY.rotation,
+                    translation: [
+                        (min[0] + max[0]) / 2.0,
+                        (min[1] + max[1]) / 2.0,
+                        (min[2] + max[2]) / 2.0,
+                    ],
+                },
+            },
+        }
+    }
+
+    /// Its colour.
+    pub fn colour(&self) -> &'static str {
+        match self {
+            Marker::Bar { .. } => BAR_COLOUR,
+            Marker::Region { .. } => REGION_COLOUR,
+        }
+    }
+}
+
+/// A rotation whose z axis points along `d` (the identity for a zero `d`).
+fn z_along(d: Vec3) -> Mat3 {
+    let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    if n == 0.0 || !n.is_finite() {
+        return Transform::IDENTITY.rotation;
+    }
+    let z = [d[0] / n, d[1] / n, d[2] / n];
+    // Any unit vector not along z, made perpendicular to it.
+    let seed = if z[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let x = robot3d::math::cross(seed, z);
+    let xn = robot3d::math::norm(x);
+    let x = [x[0] / xn, x[1] / xn, x[2] / xn];
+    let y = robot3d::math::cross(z, x);
+    Mat3([[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]])
+}
+
+/// The radius bars are drawn with: a hundredth of the scene's extent, at least 5 mm.
+pub fn bar_radius(plan: &Plan3d<'_>) -> f64 {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for m in plan.markers {
+        let (a, b) = match *m {
+            Marker::Bar { from, to } => (from, to),
+            Marker::Region { min, max } => (min, max),
+        };
+        for i in 0..3 {
+            lo[i] = lo[i].min(a[i].min(b[i]));
+            hi[i] = hi[i].max(a[i].max(b[i]));
+        }
+    }
+    let extent = (0..3)
+        .map(|i| hi[i] - lo[i])
+        .filter(|e| e.is_finite())
+        .fold(0.0, f64::max);
+    (extent / 100.0).max(0.005)
 }
 
 /// One geometry at its world pose.
@@ -104,6 +224,33 @@ mod tests {
         assert_eq!(moved.len(), count);
         assert!(zero.iter().zip(&moved).any(|(a, b)| a.pose != b.pose));
         assert!(robot_shapes_at(&arm, &mut frames, &[0.0]).is_err());
+    }
+
+    #[test]
+    fn a_bar_marker_is_a_capsule_from_end_to_end() {
+        let bar = Marker::Bar {
+            from: [1.0, 2.0, 3.0],
+            to: [1.0, 4.0, 3.0],
+        }
+        .placed(0.01);
+        let Geometry::Capsule { half_length, .. } = bar.geometry else {
+            panic!("a capsule");
+        };
+        assert!((half_length - 1.0).abs() < 1e-12);
+        let end = bar.pose.transform_point([0.0, 0.0, half_length]);
+        assert!((end[1] - 4.0).abs() < 1e-12 && (end[0] - 1.0).abs() < 1e-12);
+        let region = Marker::Region {
+            min: [0.0; 3],
+            max: [2.0, 2.0, 4.0],
+        }
+        .placed(0.01);
+        assert_eq!(
+            region.geometry,
+            Geometry::Box {
+                half_extents: [1.0, 1.0, 2.0]
+            }
+        );
+        assert_eq!(region.pose.translation, [1.0, 1.0, 2.0]);
     }
 
     #[test]

@@ -5,7 +5,9 @@
 //! plan is embedded as JSON: the robot's shapes once, then per frame the segment and every
 //! shape's world pose as a row-major 3 x 4 matrix with five decimals.
 
-use super::{Placed, Plan3d, key_frames, obstacle_shapes, robot_shapes_at, three_view};
+use super::{
+    Marker, Placed, Plan3d, bar_radius, key_frames, obstacle_shapes, robot_shapes_at, three_view,
+};
 use crate::html::{FRAME_MS, MAX_FRAMES, page_start, script_safe};
 use crate::svg::scene::theta_text;
 use crate::svg::segment_colour;
@@ -25,6 +27,11 @@ struct ShapeData {
     d: Vec<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     m: Option<[f64; 12]>,
+    /// Colour and opacity (markers only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    c: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    o: Option<f64>,
 }
 
 /// One animation frame.
@@ -42,6 +49,7 @@ struct FrameData {
 struct PageData {
     robot: Vec<ShapeData>,
     obstacles: Vec<ShapeData>,
+    markers: Vec<ShapeData>,
     frames: Vec<FrameData>,
     colours: Vec<&'static str>,
     bounds: [[f64; 3]; 2],
@@ -89,6 +97,24 @@ fn page_data(plan: &Plan3d<'_>) -> PageData {
     };
     let obstacles = obstacle_shapes(plan.obstacles);
     grow(&obstacles);
+    let radius = bar_radius(plan);
+    let markers: Vec<ShapeData> = plan
+        .markers
+        .iter()
+        .map(|marker| {
+            let placed = marker.placed(radius);
+            grow(std::slice::from_ref(&placed));
+            let opacity = match marker {
+                Marker::Region { .. } => 0.3,
+                Marker::Bar { .. } => 1.0,
+            };
+            ShapeData {
+                c: Some(marker.colour()),
+                o: Some(opacity),
+                ..shape_data(&placed.geometry, Some(matrix(&placed)))
+            }
+        })
+        .collect();
     let mut frames = Vec::new();
     for (s, k) in key_frames(plan.segments, MAX_FRAMES) {
         let seg = &plan.segments[s];
@@ -126,6 +152,7 @@ fn page_data(plan: &Plan3d<'_>) -> PageData {
             .iter()
             .map(|p| shape_data(&p.geometry, Some(matrix(p))))
             .collect(),
+        markers,
         frames,
         colours: (0..plan.segments.len().max(1))
             .map(segment_colour)
@@ -149,7 +176,13 @@ fn shape_data(g: &Geometry, m: Option<[f64; 12]>) -> ShapeData {
             half_length,
         } => ("capsule", vec![radius, half_length]),
     };
-    ShapeData { k, d, m }
+    ShapeData {
+        k,
+        d,
+        m,
+        c: None,
+        o: None,
+    }
 }
 
 /// A radius that contains the shape around its origin.
@@ -201,6 +234,7 @@ mod tests {
             title: "arm",
             robot: &arm,
             obstacles: &[],
+            markers: &[],
             segments: &segments,
         });
         assert!(page.contains("Copyright 2010-2024 Three.js Authors"));

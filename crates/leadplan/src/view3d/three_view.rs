@@ -6,7 +6,7 @@
 //! spheres (a disc) and capsules (a stadium) and the convex hull of its corners (boxes) or
 //! of 24 points on each rim (cylinders).
 
-use super::{Placed, Plan3d, key_frames, obstacle_shapes, robot_shapes_at};
+use super::{Marker, Placed, Plan3d, bar_radius, key_frames, obstacle_shapes, robot_shapes_at};
 use crate::svg::{Style, Svg, escape, num, segment_colour};
 use robot3d::{Frames, Geometry, Vec3};
 
@@ -55,10 +55,17 @@ struct Pose {
 /// The three-view SVG of `plan`.
 pub fn render(plan: &Plan3d<'_>) -> String {
     let obstacles = obstacle_shapes(plan.obstacles);
+    let radius = bar_radius(plan);
+    let markers: Vec<(Placed, &Marker)> =
+        plan.markers.iter().map(|m| (m.placed(radius), m)).collect();
     let poses = robot_poses(plan);
     let mut lower = [f64::INFINITY; 3];
     let mut upper = [f64::NEG_INFINITY; 3];
-    for placed in obstacles.iter().chain(poses.iter().flat_map(|p| &p.shapes)) {
+    let everything = obstacles
+        .iter()
+        .chain(markers.iter().map(|(p, _)| p))
+        .chain(poses.iter().flat_map(|p| &p.shapes));
+    for placed in everything {
         for p in outline_points(placed) {
             for a in 0..3 {
                 lower[a] = lower[a].min(p[a] - reach(placed));
@@ -94,6 +101,15 @@ pub fn render(plan: &Plan3d<'_>) -> String {
         let grey = Style::outlined("#9a9a9a", 1.0, "#6b6b6b", 0.6);
         for placed in &obstacles {
             draw(&mut svg, placed, &to_px, scale, &grey);
+        }
+        for (placed, marker) in &markers {
+            let style = match marker {
+                Marker::Region { .. } => {
+                    Style::outlined(marker.colour(), 0.25, marker.colour(), 0.8)
+                }
+                Marker::Bar { .. } => Style::fill(marker.colour(), 1.0),
+            };
+            draw(&mut svg, placed, &to_px, scale, &style);
         }
         for pose in poses.iter().filter(|p| !p.transition) {
             let style = Style::fill(segment_colour(pose.segment), 0.12);
@@ -297,10 +313,15 @@ mod tests {
             },
         ];
         let obstacles = [table];
+        let markers = [Marker::Bar {
+            from: [0.3, -0.4, 0.5],
+            to: [0.3, 0.4, 0.5],
+        }];
         let svg = render(&Plan3d {
             title: "arm <test>",
             robot: &arm,
             obstacles: &obstacles,
+            markers: &markers,
             segments: &segments,
         });
         let doc = roxmltree::Document::parse(&svg).expect("well-formed SVG");
@@ -318,6 +339,7 @@ mod tests {
             .count();
         assert_eq!(grey, 3);
         assert!(svg.contains(segment_colour(0)) && svg.contains(segment_colour(1)));
+        assert!(svg.contains(crate::view3d::BAR_COLOUR), "the bar is drawn");
         // Deterministic.
         assert_eq!(
             svg,
@@ -325,6 +347,7 @@ mod tests {
                 title: "arm <test>",
                 robot: &arm,
                 obstacles: &obstacles,
+                markers: &markers,
                 segments: &segments
             })
         );

@@ -60,6 +60,13 @@ if (!renderer) {
     place(mesh, o.m);
     scene.add(mesh);
   }
+  for (const m of DATA.markers) {
+    const material = new THREE.MeshLambertMaterial({ color: m.c, transparent: m.o < 1, opacity: m.o, depthWrite: m.o >= 1 });
+    const mesh = new THREE.Mesh(geometryOf(m), material);
+    mesh.matrixAutoUpdate = false;
+    place(mesh, m.m);
+    scene.add(mesh);
+  }
   const materials = DATA.colours.map((c) => new THREE.MeshLambertMaterial({ color: c }));
   const robot = DATA.robot.map((shape) => {
     const mesh = new THREE.Mesh(geometryOf(shape), materials[0]);

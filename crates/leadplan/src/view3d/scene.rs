@@ -1,0 +1,99 @@
+//! A 3-D scene's pictures: the robot, obstacles, bars and goal boxes of a
+//! [`SpatialScene`](domains::SpatialScene) and a plan file's path (or the robot at the start
+//! when there is no plan) as a [`Plan3d`], drawn by [`three_view`] and [`page`]. What
+//! [`Setup::svg`](crate::Setup::svg) and [`Setup::html`](crate::Setup::html) call for a 3-D
+//! scene.
+
+use super::{Marker, Plan3d, page, three_view};
+use crate::plan_file::{PlanFile, SegmentRecord};
+use domains::SpatialScene;
+use domains::spatial::SpatialFamilyKind;
+use multimodal_planner::MultiModalProblem;
+use robot3d::Obstacle;
+use transition_graph::FamilyId;
+
+/// The three-view SVG of `plan` on `scene` (the scene with the robot at the start when
+/// `plan` is `None` or holds no path).
+pub fn svg(scene: &SpatialScene, plan: Option<&PlanFile>) -> String {
+    let parts = Parts::of(scene, plan);
+    three_view::render(&parts.plan3d(scene))
+}
+
+/// The 3-D page of `plan` on `scene` (the robot at the start when the plan holds no path).
+pub fn html(scene: &SpatialScene, plan: &PlanFile) -> String {
+    let parts = Parts::of(scene, Some(plan));
+    page::render(&parts.plan3d(scene))
+}
+
+/// What a [`Plan3d`] borrows, owned.
+struct Parts {
+    title: String,
+    obstacles: Vec<Obstacle>,
+    markers: Vec<Marker>,
+    segments: Vec<SegmentRecord>,
+}
+
+impl Parts {
+    fn of(scene: &SpatialScene, plan: Option<&PlanFile>) -> Self {
+        let path = plan.and_then(|p| p.path.clone()).filter(|s| !s.is_empty());
+        let title = match (plan, &path) {
+            (Some(p), Some(segments)) => format!(
+                "{} \u{2014} {}, seed {}, {} mode changes",
+                p.scene,
+                p.planner,
+                p.seed,
+                segments.len().saturating_sub(1)
+            ),
+            (Some(p), None) => format!("{} \u{2014} not solved", p.scene),
+            (None, _) => scene.name().to_string(),
+        };
+        let segments = path.unwrap_or_else(|| vec![start_segment(scene)]);
+        Self {
+            title,
+            obstacles: scene.collider().obstacles().cloned().collect(),
+            markers: markers(scene),
+            segments,
+        }
+    }
+
+    fn plan3d<'a>(&'a self, scene: &'a SpatialScene) -> Plan3d<'a> {
+        Plan3d {
+            title: &self.title,
+            robot: scene.robot(),
+            obstacles: &self.obstacles,
+            markers: &self.markers,
+            segments: &self.segments,
+        }
+    }
+}
+
+/// The start configuration as a one-configuration segment of the start family.
+fn start_segment(scene: &SpatialScene) -> SegmentRecord {
+    let mode = scene.start_mode();
+    SegmentRecord {
+        family: scene
+            .graph()
+            .family(mode.family)
+            .map_or_else(|_| mode.family.to_string(), |f| f.name().to_string()),
+        theta: mode.theta.clone(),
+        configurations: vec![scene.start_configuration().to_vec()],
+    }
+}
+
+/// The bars and the boxes of the in-box families (the goal regions).
+fn markers(scene: &SpatialScene) -> Vec<Marker> {
+    let bars = scene.bars().iter().map(|b| Marker::Bar {
+        from: b.from,
+        to: b.to,
+    });
+    let boxes = (0..scene.graph().family_count()).filter_map(|i| {
+        match scene.family_kind(FamilyId(u32::try_from(i).ok()?))? {
+            SpatialFamilyKind::InBox { min, max, .. } => Some(Marker::Region {
+                min: *min,
+                max: *max,
+            }),
+            SpatialFamilyKind::GraspBar { .. } => None,
+        }
+    });
+    bars.chain(boxes).collect()
+}
