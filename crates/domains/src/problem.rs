@@ -6,7 +6,7 @@
 use crate::collision::Collider;
 use crate::families::{FrameInBox, SegmentContact};
 use crate::geometry::Vec2;
-use crate::kinematics::KinematicTree;
+use crate::kinematics::{Frames, KinematicTree};
 use crate::shapes::Shape;
 use constraint_manifold::{Bounds, Constraint};
 use multimodal_planner::{Goal, Mode, MultiModalProblem};
@@ -211,7 +211,8 @@ impl Scene {
         if q.len() != self.tree.dof() || q.iter().any(|x| !x.is_finite()) {
             return false;
         }
-        let frames = self.tree.forward(q);
+        let mut frames = Frames::new();
+        self.tree.forward_into(q, self.tree.body_count(), &mut frames);
         !self.collider.collides(&frames, &self.family(family).pairs)
     }
 

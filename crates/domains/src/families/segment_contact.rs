@@ -94,39 +94,60 @@ impl SegmentContact {
         1 + usize::from(self.spec.angle.is_some())
     }
 
-    fn local(&self, f: &Frames, jac: bool) -> Local {
+    /// Forward kinematics of the bodies the contact depends on (the point's body, the
+    /// segment's body and, bodies being parent first, everything before them) into `f`.
+    fn frames(&self, q: &[f64], f: &mut Frames) {
+        let last = self.spec.point_body.max(self.spec.segment_body.unwrap_or(0));
+        self.tree.forward_into(q, last + 1, f);
+    }
+
+    /// The contact point in the segment body's frame (the world's when there is none).
+    fn point(&self, f: &Frames) -> Vec2 {
+        let p = f.body(self.spec.point_body).transform_point(self.spec.point);
+        match self.spec.segment_body {
+            Some(b) => f.body(b).inverse_transform_point(p),
+            None => p,
+        }
+    }
+
+    /// The contact point with its Jacobian rows, into `out`.
+    fn local(&self, f: &Frames, out: &mut Local) {
         let n = self.tree.dof().min(MAX_DOF);
         let a = self.spec.point_body;
         let p = f.body(a).transform_point(self.spec.point);
-        let mut out = Local {
-            w: p,
-            jx: [0.0; MAX_DOF],
-            jy: [0.0; MAX_DOF],
-        };
-        if jac {
-            self.tree
-                .point_jacobian(f, a, p, &mut out.jx[..n], &mut out.jy[..n]);
-        }
+        out.w = p;
+        self.tree
+            .point_jacobian(f, a, p, &mut out.jx[..n], &mut out.jy[..n]);
         let Some(b) = self.spec.segment_body else {
-            return out;
+            return;
         };
         let pb = f.body(b);
         let w = pb.inverse_transform_point(p);
         out.w = w;
-        if jac {
-            let mut ox = [0.0; MAX_DOF];
-            let mut oy = [0.0; MAX_DOF];
-            let mut phi = [0.0; MAX_DOF];
-            self.tree
-                .point_jacobian(f, b, pb.origin(), &mut ox[..n], &mut oy[..n]);
-            self.tree.angle_jacobian(b, &mut phi[..n]);
-            for j in 0..n {
-                let r = pb.inverse_rotate([out.jx[j] - ox[j], out.jy[j] - oy[j]]);
-                out.jx[j] = r[0] + phi[j] * w[1];
-                out.jy[j] = r[1] - phi[j] * w[0];
-            }
+        let mut ox = [0.0; MAX_DOF];
+        let mut oy = [0.0; MAX_DOF];
+        let mut phi = [0.0; MAX_DOF];
+        self.tree
+            .point_jacobian(f, b, pb.origin(), &mut ox[..n], &mut oy[..n]);
+        self.tree.angle_jacobian(b, &mut phi[..n]);
+        for j in 0..n {
+            let r = pb.inverse_rotate([out.jx[j] - ox[j], out.jy[j] - oy[j]]);
+            out.jx[j] = r[0] + phi[j] * w[1];
+            out.jy[j] = r[1] - phi[j] * w[0];
         }
-        out
+    }
+
+    /// Forward kinematics and [`local`](Self::local) at `q`, for the Jacobians.
+    fn local_at(&self, q: &[f64]) -> Local {
+        let mut f = Frames::new();
+        self.frames(q, &mut f);
+        let mut l = Local {
+            w: [0.0; 2],
+            jx: [0.0; MAX_DOF],
+            jy: [0.0; MAX_DOF],
+        };
+        self.local(&f, &mut l);
+        l
     }
 
     fn relative_angle(&self, f: &Frames) -> f64 {
@@ -136,18 +157,18 @@ impl SegmentContact {
 }
 
 impl SegmentContact {
-    /// The family rows at the contact point `l` (1 or 2 values into `out`).
-    fn row_values(&self, f: &Frames, l: &Local, out: &mut [f64]) {
-        let rel = sub(l.w, self.spec.from);
+    /// The family rows at the contact point `w` (1 or 2 values into `out`).
+    fn row_values(&self, f: &Frames, w: Vec2, out: &mut [f64]) {
+        let rel = sub(w, self.spec.from);
         out[0] = dot(self.normal, rel) - self.spec.offset;
         if let Some(a) = self.spec.angle {
             out[1] = self.relative_angle(f) - a;
         }
     }
 
-    /// The co-parameter at the contact point `l`.
-    fn coparameter_value(&self, l: &Local) -> f64 {
-        dot(self.dir, sub(l.w, self.spec.from)) / self.len
+    /// The co-parameter at the contact point `w`.
+    fn coparameter_value(&self, w: Vec2) -> f64 {
+        dot(self.dir, sub(w, self.spec.from)) / self.len
     }
 
     /// One Jacobian row `scale * axis . d(local point)/dq` into `out` (length n).
@@ -203,18 +224,18 @@ impl Constraint for SegmentContact {
     }
 
     fn function(&self, q: &[f64], out: &mut [f64]) {
-        let f = self.tree.forward(q);
-        let l = self.local(&f, false);
+        let mut f = Frames::new();
+        self.frames(q, &mut f);
+        let w = self.point(&f);
         match self.part {
-            ContactPart::Rows => self.row_values(&f, &l, out),
-            ContactPart::Coparameter => out[0] = self.coparameter_value(&l),
+            ContactPart::Rows => self.row_values(&f, w, out),
+            ContactPart::Coparameter => out[0] = self.coparameter_value(w),
         }
     }
 
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
         let n = self.tree.dof().min(MAX_DOF);
-        let f = self.tree.forward(q);
-        let l = self.local(&f, true);
+        let l = self.local_at(q);
         match self.part {
             ContactPart::Rows => self.rows_jacobian(&l, n, out),
             ContactPart::Coparameter => self.coparameter_jacobian(&l, &mut out[..n]),
@@ -243,18 +264,18 @@ impl Constraint for SegmentContactLeaf<'_> {
     fn function(&self, q: &[f64], out: &mut [f64]) {
         let c = self.contact;
         let k = c.rows();
-        let f = c.tree.forward(q);
-        let l = c.local(&f, false);
-        c.row_values(&f, &l, &mut out[..k]);
-        out[k] = c.coparameter_value(&l) - self.theta;
+        let mut f = Frames::new();
+        c.frames(q, &mut f);
+        let w = c.point(&f);
+        c.row_values(&f, w, &mut out[..k]);
+        out[k] = c.coparameter_value(w) - self.theta;
     }
 
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
         let c = self.contact;
         let k = c.rows();
         let n = c.tree.dof().min(MAX_DOF);
-        let f = c.tree.forward(q);
-        let l = c.local(&f, true);
+        let l = c.local_at(q);
         let (rows, cop) = out.split_at_mut(k * n);
         c.rows_jacobian(&l, n, rows);
         c.coparameter_jacobian(&l, &mut cop[..n]);

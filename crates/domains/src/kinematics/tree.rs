@@ -3,6 +3,7 @@
 
 use super::joint::{Joint, JointKind};
 use crate::geometry::{Pose, Vec2};
+use arrayvec::ArrayVec;
 use thiserror::Error;
 
 /// Most bodies a tree may have (frames are computed on the stack).
@@ -58,40 +59,52 @@ pub struct KinematicTree {
 
 /// World poses of every body, and of every joint frame (the parent's pose composed with the
 /// joint origin, before the joint's own motion), for one configuration.
-#[derive(Debug, Clone, Copy)]
+///
+/// Only the tree's own bodies are written: the storage is a fixed-capacity
+/// [`ArrayVec`] on the stack, so a small robot does not pay for filling [`MAX_BODIES`]
+/// entries (forward kinematics runs before every validity check and constraint
+/// evaluation; filling and copying the full arrays was a third of a cluttered scene's
+/// planning time).
+#[derive(Debug, Clone)]
 pub struct Frames {
-    body: [Pose; MAX_BODIES],
-    joint: [Pose; MAX_BODIES],
-    len: usize,
+    body: ArrayVec<Pose, MAX_BODIES>,
+    joint: ArrayVec<Pose, MAX_BODIES>,
+}
+
+impl Default for Frames {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 impl Frames {
+    /// No bodies yet: the buffer [`KinematicTree::forward_into`] fills (cheap to make, the
+    /// storage is not initialised).
+    pub fn new() -> Self {
+        Self {
+            body: ArrayVec::new(),
+            joint: ArrayVec::new(),
+        }
+    }
+
     /// The world pose of body `i` (identity for an index out of range).
     pub fn body(&self, i: usize) -> Pose {
-        if i < self.len {
-            self.body[i]
-        } else {
-            Pose::IDENTITY
-        }
+        self.body.get(i).copied().unwrap_or(Pose::IDENTITY)
     }
 
     /// The world pose of body `i`'s joint frame.
     pub fn joint(&self, i: usize) -> Pose {
-        if i < self.len {
-            self.joint[i]
-        } else {
-            Pose::IDENTITY
-        }
+        self.joint.get(i).copied().unwrap_or(Pose::IDENTITY)
     }
 
     /// Number of bodies.
     pub fn len(&self) -> usize {
-        self.len
+        self.body.len()
     }
 
     /// Whether there are no bodies.
     pub fn is_empty(&self) -> bool {
-        self.len == 0
+        self.body.is_empty()
     }
 }
 
@@ -184,23 +197,32 @@ impl KinematicTree {
     /// Forward kinematics: world poses of every body at `q`. Coordinates missing from a
     /// short `q` are taken as 0.
     pub fn forward(&self, q: &[f64]) -> Frames {
-        let mut f = Frames {
-            body: [Pose::IDENTITY; MAX_BODIES],
-            joint: [Pose::IDENTITY; MAX_BODIES],
-            len: self.bodies.len(),
-        };
+        let mut f = Frames::new();
+        self.forward_into(q, self.bodies.len(), &mut f);
+        f
+    }
+
+    /// Forward kinematics of the first `bodies` bodies (all when `bodies` is larger) into
+    /// `frames`, replacing what it held: bodies come parent first, so these are exactly
+    /// the poses of those bodies, bit for bit the same as [`forward`](Self::forward)'s, at
+    /// the cost of their chain only. Writing into the caller's [`Frames`] instead of
+    /// returning one saves copying it.
+    #[inline]
+    pub fn forward_into(&self, q: &[f64], bodies: usize, frames: &mut Frames) {
+        frames.body.clear();
+        frames.joint.clear();
         let mut v = [0.0; 3];
-        for (i, b) in self.bodies.iter().enumerate() {
-            let parent = b.parent.map_or(Pose::IDENTITY, |p| f.body[p]);
+        // `new` caps the bodies at MAX_BODIES, so the pushes always fit.
+        for b in self.bodies.iter().take(bodies.min(MAX_BODIES)) {
+            let parent = b.parent.map_or(Pose::IDENTITY, |p| frames.body(p));
             let jf = parent.compose(&b.joint.origin);
             let d = b.joint.kind.dof();
             for (k, slot) in v.iter_mut().enumerate().take(d) {
                 *slot = q.get(b.offset + k).copied().unwrap_or(0.0);
             }
-            f.joint[i] = jf;
-            f.body[i] = jf.compose(&b.joint.kind.motion(&v[..d]));
+            frames.joint.push(jf);
+            frames.body.push(jf.compose(&b.joint.kind.motion(&v[..d])));
         }
-        f
     }
 
     /// Writes the Jacobian of the world point `p` (rigidly attached to body `body`) into the
