@@ -33,6 +33,20 @@ pub trait Constraint {
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
         finite_difference_jacobian(self, q, out);
     }
+
+    /// Writes F(q) into `f` and, when that is cheap, J(q) into `jacobian`; returns whether
+    /// it wrote J. The projector calls it after every Newton step, when it does not yet
+    /// know whether it will need J there, and asks for [`jacobian`](Constraint::jacobian)
+    /// separately when this returned false.
+    ///
+    /// The default writes F only and returns false. Override it when one evaluation of both
+    /// costs little more than F alone (both from one forward-kinematics pass, say); the
+    /// values must be those of `function` and `jacobian`, bit for bit, so that a projection
+    /// does not depend on which path computed them.
+    fn function_and_jacobian(&self, q: &[f64], f: &mut [f64], _jacobian: &mut [f64]) -> bool {
+        self.function(q, f);
+        false
+    }
 }
 
 /// Central finite-difference Jacobian of `c` at `q`, row major into `out`.
@@ -100,6 +114,9 @@ macro_rules! forward_constraint {
             }
             fn jacobian(&self, q: &[f64], out: &mut [f64]) {
                 (**self).jacobian(q, out);
+            }
+            fn function_and_jacobian(&self, q: &[f64], f: &mut [f64], j: &mut [f64]) -> bool {
+                (**self).function_and_jacobian(q, f, j)
             }
         }
     )*};

@@ -242,40 +242,66 @@ impl Constraint for PlanarChain {
     }
     fn function(&self, q: &[f64], out: &mut [f64]) {
         let (x, y) = self.tip(q);
+        self.write_function(x, y, out);
+    }
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        self.evaluate(q, None, out);
+    }
+
+    /// Both from one pass over the links (one cosine and one sine per link).
+    fn function_and_jacobian(&self, q: &[f64], f: &mut [f64], jacobian: &mut [f64]) -> bool {
+        self.evaluate(q, Some(f), jacobian);
+        true
+    }
+}
+
+impl PlanarChain {
+    /// The Jacobian into `jacobian` and, when given, F into `f`: the same values, bit for
+    /// bit, as [`function`](Constraint::function) (the tip summed from the base) and the
+    /// Jacobian alone.
+    fn evaluate(&self, q: &[f64], f: Option<&mut [f64]>, jacobian: &mut [f64]) {
+        // d tip / d q_j = sum_{i >= j} L (-sin phi_i, cos phi_i): accumulate from the tip.
+        let m = self.links;
+        let mut phi = 0.0;
+        let mut stack = [[0.0f64; 2]; 64];
+        let mut heap = Vec::new();
+        let trig: &mut [[f64; 2]] = if m <= 64 {
+            &mut stack[..m]
+        } else {
+            heap.resize(m, [0.0; 2]);
+            &mut heap
+        };
+        let (mut x, mut y) = (0.0, 0.0);
+        for (t, qi) in trig.iter_mut().zip(q) {
+            phi += qi;
+            *t = [phi.sin(), phi.cos()];
+            x += self.link_length * t[1];
+            y += self.link_length * t[0];
+        }
+        if let Some(out) = f {
+            self.write_function(x, y, out);
+        }
+        let (mut sx, mut sy) = (0.0, 0.0);
+        for j in (0..m).rev() {
+            sx -= self.link_length * trig[j][0];
+            sy += self.link_length * trig[j][1];
+            match self.target {
+                ChainTarget::OnHorizontalLine(_) => jacobian[j] = sy,
+                ChainTarget::AtPoint(..) => {
+                    jacobian[j] = sx;
+                    jacobian[m + j] = sy;
+                }
+            }
+        }
+    }
+
+    /// F from the tip position.
+    fn write_function(&self, x: f64, y: f64, out: &mut [f64]) {
         match self.target {
             ChainTarget::OnHorizontalLine(ly) => out[0] = y - ly,
             ChainTarget::AtPoint(tx, ty) => {
                 out[0] = x - tx;
                 out[1] = y - ty;
-            }
-        }
-    }
-    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        // d tip / d q_j = sum_{i >= j} L (-sin phi_i, cos phi_i): accumulate from the tip.
-        let m = self.links;
-        let mut phi = 0.0;
-        let mut phis = [0.0f64; 64];
-        let mut heap = Vec::new();
-        let phis: &mut [f64] = if m <= 64 {
-            &mut phis[..m]
-        } else {
-            heap.resize(m, 0.0);
-            &mut heap
-        };
-        for (p, qi) in phis.iter_mut().zip(q) {
-            phi += qi;
-            *p = phi;
-        }
-        let (mut sx, mut sy) = (0.0, 0.0);
-        for j in (0..m).rev() {
-            sx -= self.link_length * phis[j].sin();
-            sy += self.link_length * phis[j].cos();
-            match self.target {
-                ChainTarget::OnHorizontalLine(_) => out[j] = sy,
-                ChainTarget::AtPoint(..) => {
-                    out[j] = sx;
-                    out[m + j] = sy;
-                }
             }
         }
     }
@@ -300,6 +326,29 @@ mod tests {
         let point = PlanarChain::new(9, 0.1, ChainTarget::AtPoint(0.5, 0.2)).unwrap();
         assert!(check_jacobian(&line, &q).unwrap().within(1e-6));
         assert!(check_jacobian(&point, &q).unwrap().within(1e-6));
+    }
+
+    #[test]
+    fn fused_chain_evaluation_is_bit_identical() {
+        let q = [0.3, -0.2, 0.9, 0.1, -0.5, 0.2, 0.4, -0.8, 0.6];
+        for c in [
+            PlanarChain::tip_on_line(9, 0.1, 0.1).unwrap(),
+            PlanarChain::new(9, 0.1, ChainTarget::AtPoint(0.5, 0.2)).unwrap(),
+        ] {
+            let k = c.codim();
+            let (mut f, mut j) = (vec![0.0; k], vec![0.0; k * 9]);
+            let (mut f2, mut j2) = (vec![1.0; k], vec![1.0; k * 9]);
+            c.function(&q, &mut f);
+            c.jacobian(&q, &mut j);
+            assert!(c.function_and_jacobian(&q, &mut f2, &mut j2));
+            assert_eq!((f, j), (f2, j2));
+        }
+        // The default writes F only and says so.
+        let s = Sphere::unit(3);
+        let (mut f, mut j) = ([0.0], [7.0; 3]);
+        assert!(!s.function_and_jacobian(&[0.5, 0.5, 0.5], &mut f, &mut j));
+        assert_eq!(j, [7.0; 3]);
+        assert_eq!(f[0], 0.75f64.sqrt() - 1.0);
     }
 
     #[test]

@@ -233,7 +233,8 @@ impl Projector {
         self.jacobian.resize(k * n, 0.0);
         self.step.resize(n, 0.0);
         let tol = self.config.tolerance;
-        c.function(q, &mut self.residual);
+        // Whether `self.jacobian` already holds J(q) (from a fused evaluation).
+        let mut have_jacobian = c.function_and_jacobian(q, &mut self.residual, &mut self.jacobian);
         let mut r = norm(&self.residual);
         let bound = self.config.divergence_factor * r.max(1.0);
         for iteration in 0..self.config.max_iterations {
@@ -252,7 +253,9 @@ impl Projector {
                     residual: r,
                 });
             }
-            c.jacobian(q, &mut self.jacobian);
+            if !have_jacobian {
+                c.jacobian(q, &mut self.jacobian);
+            }
             if self.jacobian.iter().any(|x| !x.is_finite()) {
                 return Err(ProjectionError::NonFinite { iteration });
             }
@@ -272,7 +275,7 @@ impl Projector {
                 });
             }
             self.stats.newton_steps += 1;
-            c.function(q, &mut self.residual);
+            have_jacobian = c.function_and_jacobian(q, &mut self.residual, &mut self.jacobian);
             r = norm(&self.residual);
         }
         let iterations = self.config.max_iterations;

@@ -131,15 +131,7 @@ impl Shape {
                 half_extents,
                 angle,
             } => {
-                let p = frame.compose(&Pose::new(center[0], center[1], angle));
-                let (c, s) = (p.cos.abs(), p.sin.abs());
-                Aabb::around(
-                    p.origin(),
-                    [
-                        c * half_extents[0] + s * half_extents[1],
-                        s * half_extents[0] + c * half_extents[1],
-                    ],
-                )
+                cuboid_aabb(&frame.compose(&Pose::new(center[0], center[1], angle)), half_extents)
             }
             Shape::Ball { center, radius } => {
                 Aabb::around(frame.transform_point(center), [radius, radius])
@@ -153,6 +145,18 @@ impl Shape {
             Shape::Point { at } => Aabb::around(frame.transform_point(at), [0.0, 0.0]),
         }
     }
+}
+
+/// The box around a cuboid of `half_extents` whose centre frame is at `p`.
+fn cuboid_aabb(p: &Pose, half_extents: Vec2) -> Aabb {
+    let (c, s) = (p.cos.abs(), p.sin.abs());
+    Aabb::around(
+        p.origin(),
+        [
+            c * half_extents[0] + s * half_extents[1],
+            s * half_extents[0] + c * half_extents[1],
+        ],
+    )
 }
 
 /// A solid [`Shape`] with its parry2d form and the pose of the parry shape's own frame in
@@ -220,7 +224,11 @@ impl Collidable {
 
     /// The world-space bounding box when the local frame is at `frame`.
     pub fn aabb(&self, frame: &Pose) -> Aabb {
-        self.shape.aabb(frame)
+        match self.shape {
+            // The centre pose is cached in `local`: no sine and cosine per check.
+            Shape::Cuboid { half_extents, .. } => cuboid_aabb(&self.pose_in(frame), half_extents),
+            _ => self.shape.aabb(frame),
+        }
     }
 }
 

@@ -61,6 +61,16 @@ struct Local {
     jy: [f64; MAX_DOF],
 }
 
+impl Local {
+    fn zero() -> Self {
+        Self {
+            w: [0.0; 2],
+            jx: [0.0; MAX_DOF],
+            jy: [0.0; MAX_DOF],
+        }
+    }
+}
+
 impl SegmentContact {
     /// One part of the contact `spec` for robot `tree`.
     pub fn new(tree: Arc<KinematicTree>, spec: SegmentContactSpec, part: ContactPart) -> Self {
@@ -141,11 +151,7 @@ impl SegmentContact {
     fn local_at(&self, q: &[f64]) -> Local {
         let mut f = Frames::new();
         self.frames(q, &mut f);
-        let mut l = Local {
-            w: [0.0; 2],
-            jx: [0.0; MAX_DOF],
-            jy: [0.0; MAX_DOF],
-        };
+        let mut l = Local::zero();
         self.local(&f, &mut l);
         l
     }
@@ -192,6 +198,15 @@ impl SegmentContact {
                 *o = a - b;
             }
         }
+    }
+
+    /// The Jacobian of the leaf [family rows; co-parameter] at `l` into `out`.
+    fn leaf_jacobian(&self, l: &Local, out: &mut [f64]) {
+        let k = self.rows();
+        let n = self.tree.dof().min(MAX_DOF);
+        let (rows, cop) = out.split_at_mut(k * n);
+        self.rows_jacobian(l, n, rows);
+        self.coparameter_jacobian(l, &mut cop[..n]);
     }
 
     /// The Jacobian row of the co-parameter into `out` (length n).
@@ -252,6 +267,17 @@ pub struct SegmentContactLeaf<'a> {
     theta: f64,
 }
 
+impl SegmentContactLeaf<'_> {
+    /// The leaf's values at the frames `f`.
+    fn values(&self, f: &Frames, out: &mut [f64]) {
+        let c = self.contact;
+        let k = c.rows();
+        let w = c.point(f);
+        c.row_values(f, w, &mut out[..k]);
+        out[k] = c.coparameter_value(w) - self.theta;
+    }
+}
+
 impl Constraint for SegmentContactLeaf<'_> {
     fn ambient_dim(&self) -> usize {
         self.contact.tree.dof()
@@ -262,23 +288,26 @@ impl Constraint for SegmentContactLeaf<'_> {
     }
 
     fn function(&self, q: &[f64], out: &mut [f64]) {
-        let c = self.contact;
-        let k = c.rows();
         let mut f = Frames::new();
-        c.frames(q, &mut f);
-        let w = c.point(&f);
-        c.row_values(&f, w, &mut out[..k]);
-        out[k] = c.coparameter_value(w) - self.theta;
+        self.contact.frames(q, &mut f);
+        self.values(&f, out);
     }
 
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let l = self.contact.local_at(q);
+        self.contact.leaf_jacobian(&l, out);
+    }
+
+    /// Both from one forward-kinematics pass.
+    fn function_and_jacobian(&self, q: &[f64], out: &mut [f64], jacobian: &mut [f64]) -> bool {
         let c = self.contact;
-        let k = c.rows();
-        let n = c.tree.dof().min(MAX_DOF);
-        let l = c.local_at(q);
-        let (rows, cop) = out.split_at_mut(k * n);
-        c.rows_jacobian(&l, n, rows);
-        c.coparameter_jacobian(&l, &mut cop[..n]);
+        let mut f = Frames::new();
+        c.frames(q, &mut f);
+        self.values(&f, out);
+        let mut l = Local::zero();
+        c.local(&f, &mut l);
+        c.leaf_jacobian(&l, jacobian);
+        true
     }
 }
 
