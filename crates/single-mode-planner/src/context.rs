@@ -78,13 +78,16 @@ where
         resolution: f64,
         work: &mut crate::WorkCounters,
     ) -> bool {
-        let motion = crate::Motion {
-            from,
-            to,
-            length,
-            resolution,
-        };
-        self.motion
-            .check_motion(self.validity, self.space, motion, work)
+        self.motion.check_motion(crate::MotionCheck {
+            validity: self.validity,
+            space: self.space,
+            motion: crate::Motion {
+                from,
+                to,
+                length,
+                resolution,
+            },
+            work,
+        })
     }
 }

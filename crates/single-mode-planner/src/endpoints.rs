@@ -12,7 +12,7 @@ use std::time::Instant;
 
 /// A query under way: when it started, the projector's counters at that moment, the work
 /// done since, and the common dimension.
-pub(crate) struct Query {
+pub struct Query {
     /// When the query started (for the wall-clock cap and `elapsed`).
     pub started: Instant,
     /// The projector's counters when the query started.

@@ -313,7 +313,7 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::motion::{DiscreteMotionValidator, Motion};
+    use crate::motion::{DiscreteMotionValidator, Motion, MotionCheck};
     use crate::path_check::{PathCheck, check_path};
     use crate::space::Space;
     use crate::validity::AlwaysValid;
@@ -493,7 +493,12 @@ mod tests {
             length,
             resolution: 0.025,
         };
-        DiscreteMotionValidator::new().check_motion(validity, space, motion, work)
+        DiscreteMotionValidator::new().check_motion(MotionCheck {
+            validity,
+            space,
+            motion,
+            work,
+        })
     }
 
     /// Bit patterns of every point the validity checker sees.

@@ -29,6 +29,7 @@ mod path_check;
 mod prm;
 mod roadmap;
 mod rrt_connect;
+mod run;
 mod single_mode;
 mod space;
 mod stats;
@@ -41,7 +42,7 @@ pub use geodesic::{
     Geodesic, GeodesicConfig, GeodesicConfigError, GeodesicFailure, GeodesicStop, Walk, WalkEnd,
     discrete_geodesic,
 };
-pub use motion::{DiscreteMotionValidator, Motion, MotionValidator};
+pub use motion::{DiscreteMotionValidator, Motion, MotionCheck, MotionValidator};
 pub use nearest::KdTree;
 pub use path_check::{PathCheck, PathViolation, check_path};
 pub use prm::{Prm, PrmConfig};

@@ -20,21 +20,29 @@ pub struct Motion<'a> {
     pub resolution: f64,
 }
 
+/// One motion to check, with what checking it needs: the state validity, the space and the
+/// query's work counters (every validity call is counted in `work.validity_checks`).
+pub struct MotionCheck<'a, V: ?Sized> {
+    /// The state validity the motion must satisfy.
+    pub validity: &'a V,
+    /// The ambient space (interpolation).
+    pub space: &'a Space,
+    /// The motion.
+    pub motion: Motion<'a>,
+    /// Where the validity calls are counted.
+    pub work: &'a mut WorkCounters,
+}
+
 /// Decides whether a [`Motion`] between two good states is valid. The endpoints are the
 /// caller's to check; an implementation checks what lies between them and counts every
-/// validity call it makes in `work.validity_checks`, so that work counts stay honest.
+/// validity call it makes in the check's `work.validity_checks`, so that work counts stay
+/// honest.
 ///
 /// Implementations must be symmetric (`a -> b` valid exactly when `b -> a` is), because
 /// roadmap edges are traversed both ways without being checked again.
 pub trait MotionValidator {
-    /// Whether the interior of `motion` is valid under `validity` in `space`.
-    fn check_motion<V: StateValidity + ?Sized>(
-        &mut self,
-        validity: &V,
-        space: &Space,
-        motion: Motion<'_>,
-        work: &mut WorkCounters,
-    ) -> bool;
+    /// Whether the interior of `check.motion` is valid under `check.validity`.
+    fn check_motion<V: StateValidity + ?Sized>(&mut self, check: MotionCheck<'_, V>) -> bool;
 }
 
 /// The default [`MotionValidator`]: the interior points of the straight segment, spaced at
@@ -58,13 +66,13 @@ impl DiscreteMotionValidator {
 
 impl MotionValidator for DiscreteMotionValidator {
     #[inline]
-    fn check_motion<V: StateValidity + ?Sized>(
-        &mut self,
-        validity: &V,
-        space: &Space,
-        motion: Motion<'_>,
-        work: &mut WorkCounters,
-    ) -> bool {
+    fn check_motion<V: StateValidity + ?Sized>(&mut self, check: MotionCheck<'_, V>) -> bool {
+        let MotionCheck {
+            validity,
+            space,
+            motion,
+            work,
+        } = check;
         let pieces = (motion.length / motion.resolution).ceil();
         if !(pieces > 1.0) {
             return true;

@@ -2,20 +2,13 @@
 //! queries: a query inserts its start and goal (or reuses identical nodes), connects them to
 //! their k nearest neighbours, and grows the same roadmap with samples on the manifold until
 //! they are in one component or this query's budget runs out. Queries go through
-//! [`SingleModePlanner`].
+//! [`SingleModePlanner`](crate::SingleModePlanner).
 
-use crate::budget::{Budget, PlanFailure};
-use crate::context::LeafContext;
-use crate::endpoints::{begin_query, sample_once};
+use crate::budget::PlanFailure;
 use crate::geodesic::{Geodesic, GeodesicConfig, WalkEnd};
-use crate::motion::MotionValidator;
 use crate::roadmap::Roadmap;
-use crate::rrt_connect::path_length;
-use crate::single_mode::SingleModePlanner;
-use crate::stats::{PlanStats, SingleModePath, WorkCounters};
-use crate::validity::StateValidity;
-use constraint_manifold::Constraint;
-use rand::RngCore;
+use crate::run::{Outcome, PlannerCore, QueryLoop, QueryOps};
+use crate::stats::PlanStats;
 
 /// Settings of [`Prm`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,17 +38,16 @@ impl Default for PrmConfig {
 }
 
 /// A persistent constrained PRM: one per leaf, reused across queries. It stores only states
-/// and edges; the leaf's [`LeafContext`] is passed to every query through
-/// [`SingleModePlanner::plan`] (it must be the same leaf each time).
+/// and edges; the leaf's [`LeafContext`](crate::LeafContext) is passed to every query
+/// through [`SingleModePlanner::plan`](crate::SingleModePlanner::plan) (it must be the same
+/// leaf each time). Deterministic for a given roadmap and RNG state unless the budget's
+/// wall-clock cap stops a query.
 #[derive(Debug, Clone)]
 pub struct Prm {
     config: PrmConfig,
-    geodesic: Geodesic,
+    core: PlannerCore,
     roadmap: Option<Roadmap>,
-    sample: Vec<f64>,
-    walk: Vec<f64>,
     neighbours: Vec<(usize, f64)>,
-    total: PlanStats,
 }
 
 impl Prm {
@@ -70,16 +62,12 @@ impl Prm {
                 config.max_edge_length
             )));
         }
-        let geodesic =
-            Geodesic::new(config.geodesic).map_err(|e| PlanFailure::Config(e.to_string()))?;
+        let core = PlannerCore::new(config.geodesic)?;
         Ok(Self {
             config,
-            geodesic,
+            core,
             roadmap: None,
-            sample: Vec::new(),
-            walk: Vec::new(),
             neighbours: Vec::new(),
-            total: PlanStats::default(),
         })
     }
 
@@ -94,87 +82,60 @@ impl Prm {
     }
 
     /// Work of all queries so far, added up (roadmap sizes are the current ones); the
-    /// same as [`SingleModePlanner::total_stats`], callable without naming the leaf types.
+    /// same as [`SingleModePlanner::total_stats`](crate::SingleModePlanner::total_stats),
+    /// callable without naming the leaf types.
     pub fn total_stats(&self) -> PlanStats {
-        self.total
+        self.core.total
     }
 }
 
-impl<C, V, M> SingleModePlanner<C, V, M> for Prm
-where
-    C: Constraint + ?Sized,
-    V: StateValidity + ?Sized,
-    M: MotionValidator,
-{
-    /// Plans by growing the roadmap; start and goal may be new to the roadmap. Failed
-    /// queries keep what they added. Deterministic for a given roadmap and `rng` state
-    /// unless `budget.time_limit` stops it.
-    fn plan(
-        &mut self,
-        context: &mut LeafContext<'_, C, V, M>,
-        start: &[f64],
-        goal: &[f64],
-        budget: &Budget,
-        rng: &mut dyn RngCore,
-    ) -> Result<SingleModePath, PlanFailure> {
-        let mut query = begin_query(
-            context,
-            start,
-            goal,
-            self.roadmap.as_ref().map(Roadmap::dim),
-        )?;
-        let n = query.dim;
-        let work = &mut query.work;
-        self.sample.resize(n, 0.0);
-        let space = context.space;
-        let mut grower = Grower {
-            config: &self.config,
-            geodesic: &mut self.geodesic,
-            roadmap: self
-                .roadmap
-                .get_or_insert_with(|| Roadmap::new(n, space.weights())),
-            walk: &mut self.walk,
-            neighbours: &mut self.neighbours,
-        };
-        let s = grower.find_or_add(context, start, work);
-        let g = grower.find_or_add(context, goal, work);
-        let result = loop {
-            if grower.roadmap.connected(s, g) {
-                let states = grower
-                    .roadmap
-                    .shortest_path(space, s, g)
-                    .ok_or_else(|| PlanFailure::Config("roadmap inconsistent".into()))?;
-                break Ok(states);
-            }
-            if let Err(e) = budget.check(work, query.started) {
-                break Err(e);
-            }
-            if !sample_once(context, rng, &mut self.sample, work) {
-                continue;
-            }
-            work.validity_checks += 1;
-            if !context.validity.is_valid(&self.sample) {
-                continue;
-            }
-            grower.add_milestone(context, &self.sample, work);
-        };
-        let stats = query.stats(
-            context.projector,
-            grower.roadmap.node_count(),
-            grower.roadmap.edge_count(),
-        );
-        self.total += stats;
-        let states = result?;
-        Ok(SingleModePath {
-            length: path_length(space, &states),
-            states,
-            stats,
-            elapsed: query.started.elapsed(),
-        })
+impl QueryLoop for Prm {
+    fn bound_dim(&self) -> Option<usize> {
+        self.roadmap.as_ref().map(Roadmap::dim)
     }
 
-    fn total_stats(&self) -> PlanStats {
-        Prm::total_stats(self)
+    /// Grows the roadmap until start and goal (which may be new to it) are in one
+    /// component. Failed queries keep what they added.
+    fn run<R: QueryOps>(&mut self, run: &mut R, ends: [&[f64]; 2]) -> Outcome {
+        let [start, goal] = ends;
+        let n = run.dim();
+        self.core.sample.resize(n, 0.0);
+        let weights = run.space().weights();
+        let mut grower = Grower {
+            config: &self.config,
+            geodesic: &mut self.core.geodesic,
+            roadmap: self.roadmap.get_or_insert_with(|| Roadmap::new(n, weights)),
+            walk: &mut self.core.walk,
+            neighbours: &mut self.neighbours,
+        };
+        let s = grower.find_or_add(run, start);
+        let g = grower.find_or_add(run, goal);
+        loop {
+            if grower.roadmap.connected(s, g) {
+                return grower
+                    .roadmap
+                    .shortest_path(run.space(), s, g)
+                    .ok_or_else(|| PlanFailure::Config("roadmap inconsistent".into()));
+            }
+            run.go_on()?;
+            if run.sample(&mut self.core.sample) && run.is_valid(&self.core.sample) {
+                grower.add_milestone(run, &self.core.sample);
+            }
+        }
+    }
+
+    fn size(&self) -> (usize, usize) {
+        self.roadmap
+            .as_ref()
+            .map_or((0, 0), |r| (r.node_count(), r.edge_count()))
+    }
+
+    fn core(&self) -> &PlannerCore {
+        &self.core
+    }
+
+    fn core_mut(&mut self) -> &mut PlannerCore {
+        &mut self.core
     }
 }
 
@@ -189,18 +150,8 @@ struct Grower<'a> {
 
 impl Grower<'_> {
     /// The node identical to `q`, or a new node for it connected to its neighbours.
-    fn find_or_add<C, V, M>(
-        &mut self,
-        context: &mut LeafContext<'_, C, V, M>,
-        q: &[f64],
-        work: &mut WorkCounters,
-    ) -> usize
-    where
-        C: Constraint + ?Sized,
-        V: StateValidity + ?Sized,
-        M: MotionValidator,
-    {
-        work.nn_queries += 1;
+    fn find_or_add<R: QueryOps>(&mut self, run: &mut R, q: &[f64]) -> usize {
+        run.count_nn_query();
         if let Some((i, _)) = self
             .roadmap
             .nn
@@ -209,23 +160,13 @@ impl Grower<'_> {
         {
             return i;
         }
-        self.add_milestone(context, q, work)
+        self.add_milestone(run, q)
     }
 
     /// Adds `q` (good: on the leaf, in bounds, valid) and connects it to its k nearest
     /// neighbours by geodesic walks from `q`.
-    fn add_milestone<C, V, M>(
-        &mut self,
-        context: &mut LeafContext<'_, C, V, M>,
-        q: &[f64],
-        work: &mut WorkCounters,
-    ) -> usize
-    where
-        C: Constraint + ?Sized,
-        V: StateValidity + ?Sized,
-        M: MotionValidator,
-    {
-        work.nn_queries += 1;
+    fn add_milestone<R: QueryOps>(&mut self, run: &mut R, q: &[f64]) -> usize {
+        run.count_nn_query();
         self.roadmap.nn.k_nearest(q, self.config.k, self.neighbours);
         let m = self.roadmap.add_node(q);
         let max_sq = self.config.max_edge_length * self.config.max_edge_length;
@@ -237,14 +178,8 @@ impl Grower<'_> {
                 continue;
             }
             self.walk.clear();
-            let w = self.geodesic.walk(
-                context,
-                q,
-                self.roadmap.node(j),
-                f64::INFINITY,
-                self.walk,
-                work,
-            );
+            let ends = [q, self.roadmap.node(j)];
+            let w = run.walk(self.geodesic, ends, f64::INFINITY, self.walk);
             if w.end == WalkEnd::Reached && w.states > 0 {
                 self.roadmap.add_edge(m, j, self.walk, w.length);
             }

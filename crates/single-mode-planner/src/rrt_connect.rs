@@ -5,20 +5,13 @@
 //! length (keeping every good state walked, the last one becoming the new node), then walks
 //! from the other tree's nearest node toward the new node as far as it can (OMPL's "connect",
 //! in one walk); reaching it joins the trees. Then the trees swap roles. Queries go through
-//! [`SingleModePlanner`].
+//! [`SingleModePlanner`](crate::SingleModePlanner).
 
-use crate::budget::{Budget, PlanFailure};
-use crate::context::LeafContext;
-use crate::endpoints::{Query, begin_query, sample_once};
-use crate::geodesic::{Geodesic, GeodesicConfig, WalkEnd};
-use crate::motion::MotionValidator;
-use crate::single_mode::SingleModePlanner;
-use crate::space::Space;
-use crate::stats::{PlanStats, SingleModePath};
+use crate::budget::PlanFailure;
+use crate::geodesic::{GeodesicConfig, WalkEnd};
+use crate::run::{Outcome, PlannerCore, QueryLoop, QueryOps};
+use crate::stats::PlanStats;
 use crate::tree::Tree;
-use crate::validity::StateValidity;
-use constraint_manifold::Constraint;
-use rand::RngCore;
 
 /// Settings of [`RrtConnect`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -31,15 +24,13 @@ pub struct RrtConnectConfig {
 }
 
 /// Constrained RRT-Connect; reuse one value across queries to reuse its buffers (its trees
-/// are rebuilt for every query). Plans through [`SingleModePlanner::plan`].
+/// are rebuilt for every query). Plans through
+/// [`SingleModePlanner::plan`](crate::SingleModePlanner::plan).
 #[derive(Debug, Clone)]
 pub struct RrtConnect {
     config: RrtConnectConfig,
-    geodesic: Geodesic,
+    core: PlannerCore,
     trees: Option<[Tree; 2]>,
-    sample: Vec<f64>,
-    walk: Vec<f64>,
-    total: PlanStats,
 }
 
 impl RrtConnect {
@@ -50,15 +41,11 @@ impl RrtConnect {
                 "range must be finite and > 0, got {r}"
             )));
         }
-        let geodesic =
-            Geodesic::new(config.geodesic).map_err(|e| PlanFailure::Config(e.to_string()))?;
+        let core = PlannerCore::new(config.geodesic)?;
         Ok(Self {
             config,
-            geodesic,
+            core,
             trees: None,
-            sample: Vec::new(),
-            walk: Vec::new(),
-            total: PlanStats::default(),
         })
     }
 
@@ -68,122 +55,87 @@ impl RrtConnect {
     }
 
     /// Work of all queries so far, added up (tree sizes are those of the last query); the
-    /// same as [`SingleModePlanner::total_stats`], callable without naming the leaf types.
+    /// same as [`SingleModePlanner::total_stats`](crate::SingleModePlanner::total_stats),
+    /// callable without naming the leaf types.
     pub fn total_stats(&self) -> PlanStats {
-        self.total
+        self.core.total
     }
 }
 
-impl<C, V, M> SingleModePlanner<C, V, M> for RrtConnect
-where
-    C: Constraint + ?Sized,
-    V: StateValidity + ?Sized,
-    M: MotionValidator,
-{
-    /// Grows a tree from each end until they meet (the trees of earlier queries are
-    /// discarded). Failed queries add their work to [`total_stats`](Self::total_stats).
-    fn plan(
-        &mut self,
-        context: &mut LeafContext<'_, C, V, M>,
-        start: &[f64],
-        goal: &[f64],
-        budget: &Budget,
-        rng: &mut dyn RngCore,
-    ) -> Result<SingleModePath, PlanFailure> {
-        let mut query = begin_query(context, start, goal, None)?;
-        let result = self.grow(context, &mut query, [start, goal], budget, rng);
-        let nodes = self.trees.as_ref().map_or(0, |t| t[0].len() + t[1].len());
-        let stats = query.stats(context.projector, nodes, nodes.saturating_sub(2));
-        self.total += stats;
-        let states = result?;
-        Ok(SingleModePath {
-            length: path_length(context.space, &states),
-            states,
-            stats,
-            elapsed: query.started.elapsed(),
-        })
+impl QueryLoop for RrtConnect {
+    fn bound_dim(&self) -> Option<usize> {
+        None
     }
 
-    fn total_stats(&self) -> PlanStats {
-        RrtConnect::total_stats(self)
-    }
-}
-
-impl RrtConnect {
-    /// The RRT-Connect loop of one query whose endpoints (`[start, goal]`) `begin_query`
-    /// accepted: the path's states once the trees meet, or why the budget stopped it.
-    fn grow<C, V, M>(
-        &mut self,
-        context: &mut LeafContext<'_, C, V, M>,
-        query: &mut Query,
-        [start, goal]: [&[f64]; 2],
-        budget: &Budget,
-        rng: &mut dyn RngCore,
-    ) -> Result<Vec<Vec<f64>>, PlanFailure>
-    where
-        C: Constraint + ?Sized,
-        V: StateValidity + ?Sized,
-        M: MotionValidator,
-    {
-        let n = query.dim;
-        let space = context.space;
+    /// The RRT-Connect loop: grows a tree from each end until they meet (the trees of
+    /// earlier queries are discarded).
+    fn run<R: QueryOps>(&mut self, run: &mut R, ends: [&[f64]; 2]) -> Outcome {
+        let [start, goal] = ends;
+        let n = run.dim();
+        let space = run.space();
         let range = self.config.range.unwrap_or(0.2 * space.extent());
+        let weights = space.weights();
         let trees = match &mut self.trees {
-            Some(t) if t[0].nn.dim() == n && t[0].nn.weights() == space.weights() => t,
-            slot => slot.insert([Tree::new(n, space.weights()), Tree::new(n, space.weights())]),
+            Some(t) if t[0].nn.dim() == n && t[0].nn.weights() == weights => t,
+            slot => slot.insert([Tree::new(n, weights), Tree::new(n, weights)]),
         };
         trees[0].reset(start);
         trees[1].reset(goal);
-        self.sample.resize(n, 0.0);
-        let work = &mut query.work;
+        self.core.sample.resize(n, 0.0);
         let mut a = 0usize;
         loop {
-            budget.check(work, query.started)?;
-            if !sample_once(context, rng, &mut self.sample, work) {
+            run.go_on()?;
+            if !run.sample(&mut self.core.sample) {
                 continue;
             }
             let b = 1 - a;
             let [t0, t1] = &mut *trees;
             let (ta, tb) = if a == 0 { (t0, t1) } else { (t1, t0) };
             // Extend tree a toward the sample.
-            work.nn_queries += 1;
-            let Some((near, _)) = ta.nn.nearest(&self.sample) else {
+            run.count_nn_query();
+            let Some((near, _)) = ta.nn.nearest(&self.core.sample) else {
                 unreachable!("trees always hold their root")
             };
-            self.walk.clear();
-            let w = self.geodesic.walk(
-                context,
-                ta.nn.point(near),
-                &self.sample,
-                range,
-                &mut self.walk,
-                work,
-            );
+            self.core.walk.clear();
+            let ends = [ta.nn.point(near), &self.core.sample];
+            let w = run.walk(&mut self.core.geodesic, ends, range, &mut self.core.walk);
             if w.states > 0 {
-                let x = ta.add(near, &self.walk);
+                let x = ta.add(near, &self.core.walk);
                 // Connect tree b toward the new node.
-                work.nn_queries += 1;
+                run.count_nn_query();
                 let Some((near_b, _)) = tb.nn.nearest(ta.nn.point(x)) else {
                     unreachable!("trees always hold their root")
                 };
-                self.walk.clear();
-                let w = self.geodesic.walk(
-                    context,
-                    tb.nn.point(near_b),
-                    ta.nn.point(x),
+                self.core.walk.clear();
+                let ends = [tb.nn.point(near_b), ta.nn.point(x)];
+                let w = run.walk(
+                    &mut self.core.geodesic,
+                    ends,
                     f64::INFINITY,
-                    &mut self.walk,
-                    work,
+                    &mut self.core.walk,
                 );
                 if w.end == WalkEnd::Reached {
-                    return Ok(read_path(trees, a, x, near_b, &self.walk, n));
+                    return Ok(read_path(trees, a, x, near_b, &self.core.walk, n));
                 }
                 if w.states > 0 {
-                    tb.add(near_b, &self.walk);
+                    tb.add(near_b, &self.core.walk);
                 }
             }
             a = b;
         }
+    }
+
+    fn size(&self) -> (usize, usize) {
+        let nodes = self.trees.as_ref().map_or(0, |t| t[0].len() + t[1].len());
+        (nodes, nodes.saturating_sub(2))
+    }
+
+    fn core(&self) -> &PlannerCore {
+        &self.core
+    }
+
+    fn core_mut(&mut self) -> &mut PlannerCore {
+        &mut self.core
     }
 }
 
@@ -220,12 +172,4 @@ fn read_path(
         goal_tree.emit_to_root(x, &mut out);
     }
     out
-}
-
-/// Sum of the distances between consecutive states.
-pub(crate) fn path_length(space: &Space, states: &[Vec<f64>]) -> f64 {
-    states
-        .windows(2)
-        .map(|w| space.distance(&w[0], &w[1]))
-        .sum()
 }
