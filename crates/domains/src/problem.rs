@@ -212,7 +212,8 @@ impl Scene {
             return false;
         }
         let mut frames = Frames::new();
-        self.tree.forward_into(q, self.tree.body_count(), &mut frames);
+        self.tree
+            .forward_into(q, self.tree.body_count(), &mut frames);
         !self.collider.collides(&frames, &self.family(family).pairs)
     }
 

@@ -130,9 +130,10 @@ impl Shape {
                 center,
                 half_extents,
                 angle,
-            } => {
-                cuboid_aabb(&frame.compose(&Pose::new(center[0], center[1], angle)), half_extents)
-            }
+            } => cuboid_aabb(
+                &frame.compose(&Pose::new(center[0], center[1], angle)),
+                half_extents,
+            ),
             Shape::Ball { center, radius } => {
                 Aabb::around(frame.transform_point(center), [radius, radius])
             }

@@ -107,13 +107,18 @@ impl SegmentContact {
     /// Forward kinematics of the bodies the contact depends on (the point's body, the
     /// segment's body and, bodies being parent first, everything before them) into `f`.
     fn frames(&self, q: &[f64], f: &mut Frames) {
-        let last = self.spec.point_body.max(self.spec.segment_body.unwrap_or(0));
+        let last = self
+            .spec
+            .point_body
+            .max(self.spec.segment_body.unwrap_or(0));
         self.tree.forward_into(q, last + 1, f);
     }
 
     /// The contact point in the segment body's frame (the world's when there is none).
     fn point(&self, f: &Frames) -> Vec2 {
-        let p = f.body(self.spec.point_body).transform_point(self.spec.point);
+        let p = f
+            .body(self.spec.point_body)
+            .transform_point(self.spec.point);
         match self.spec.segment_body {
             Some(b) => f.body(b).inverse_transform_point(p),
             None => p,
