@@ -105,9 +105,11 @@ impl Grid {
     }
 
     fn cell_of(&self, p: [f64; 2]) -> (usize, usize) {
-        let fx = ((p[0] - self.min[0]) * self.inv_cell).floor();
-        let fy = ((p[1] - self.min[1]) * self.inv_cell).floor();
-        // `as usize` saturates (NaN -> 0), so this never indexes out of range.
+        // Clamped at 0 first, so truncation is the floor: `as usize` truncates without a
+        // libm call (floor() is one on the baseline x86-64 target, 4% of a cluttered
+        // trial), and it saturates (NaN -> 0), so this never indexes out of range.
+        let fx = (p[0] - self.min[0]) * self.inv_cell;
+        let fy = (p[1] - self.min[1]) * self.inv_cell;
         let cx = (fx.max(0.0) as usize).min(self.nx.saturating_sub(1));
         let cy = (fy.max(0.0) as usize).min(self.ny.saturating_sub(1));
         (cx, cy)
