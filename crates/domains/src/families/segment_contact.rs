@@ -410,6 +410,28 @@ mod tests {
     }
 
     #[test]
+    fn fused_leaf_evaluation_is_bit_identical_to_the_separate_calls() {
+        let t = tree();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+        let n = t.dof();
+        for spec in specs() {
+            let (rows, _) = SegmentContact::pair(t.clone(), spec);
+            let leaf = rows.leaf(0.4);
+            let k = leaf.codim();
+            for _ in 0..50 {
+                let q: Vec<f64> = (0..n).map(|_| rng.random_range(-2.0..2.0)).collect();
+                let (mut f, mut j) = (vec![0.0; k], vec![0.0; k * n]);
+                leaf.function(&q, &mut f);
+                leaf.jacobian(&q, &mut j);
+                let (mut f2, mut j2) = (vec![9.0; k], vec![9.0; k * n]);
+                assert!(leaf.function_and_jacobian(&q, &mut f2, &mut j2));
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!((bits(&f), bits(&j)), (bits(&f2), bits(&j2)));
+            }
+        }
+    }
+
+    #[test]
     fn values_by_hand() {
         let t = tree();
         // Base at (0.5, 0.3), arm straight along x: hand at (0.5 + 0.1 + 0.4 + 0.4, 0.3).
