@@ -19,46 +19,20 @@
 
 use leadplan::{Error, Setup, ValidatorConfig};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use serde_json::{Number, Value};
 use std::sync::OnceLock;
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
+
+#[path = "../../../tests/support/fuzz_runner.rs"]
+mod fuzz_runner;
+use fuzz_runner::{cases, memory_ok, runner};
 
 /// The longest a load or a read of one input may take.
 const LOAD_BUDGET: Duration = Duration::from_secs(2);
 /// The time limit a fuzzed solve gets, and how long after it it must be back.
 const SOLVE_LIMIT_S: f64 = 0.05;
 const SOLVE_GRACE: Duration = Duration::from_millis(500);
-/// The process's peak resident set may not pass this.
-const MEMORY_BUDGET_KB: u64 = 3 << 19; // 1.5 GiB
-
-/// Cases per file kind.
-fn cases() -> u32 {
-    std::env::var("LEADPLAN_FUZZ_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(96)
-}
-
-/// A runner with a fixed seed (or `LEADPLAN_FUZZ_SEED`), so the normal run is reproducible.
-fn runner(salt: u64) -> TestRunner {
-    let seed = std::env::var("LEADPLAN_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(18u64)
-        ^ salt;
-    let mut bytes = [0u8; 32];
-    bytes[..8].copy_from_slice(&seed.to_le_bytes());
-    TestRunner::new_with_rng(
-        Config {
-            cases: cases(),
-            failure_persistence: None,
-            ..Config::default()
-        },
-        TestRng::from_seed(RngAlgorithm::ChaCha, &bytes),
-    )
-}
 
 /// One mutation: what to do, where (an index into the nodes of its kind, modulo their
 /// number) and with which value (an index into the edge values or the file's names).
@@ -238,13 +212,6 @@ fn to_toml(doc: &Value) -> Option<String> {
     )
 }
 
-/// The peak resident set of this process in KiB, where the system says.
-fn peak_rss_kb() -> Option<u64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    line.split_whitespace().nth(1)?.parse().ok()
-}
-
 /// The property's checks on one result: not an internal error (a panic is one), in time,
 /// in memory.
 fn check<T>(
@@ -257,9 +224,8 @@ fn check<T>(
         prop_assert!(!matches!(e, Error::Internal { .. }), "{what}: exit 3: {e}");
     }
     prop_assert!(took <= budget, "{what}: took {took:?}, budget {budget:?}");
-    if let Some(kb) = peak_rss_kb() {
-        prop_assert!(kb <= MEMORY_BUDGET_KB, "{what}: peak memory {kb} KiB");
-    }
+    let (memory_ok, kb) = memory_ok();
+    prop_assert!(memory_ok, "{what}: peak memory {kb} KiB");
     Ok(())
 }
 
@@ -371,15 +337,13 @@ fn fuzz_weights_files() {
             check("read weights", &prior, took, LOAD_BUDGET)?;
             // As `leadplan weights` reads it: on its own, then listed and drawn.
             let (drawn, took) = timed(|| {
-                let saved: transition_graph::SavedWeights = serde_json::from_value(doc.clone())
-                    .map_err(|e| Error::Usage {
-                        message: e.to_string(),
-                        fix: String::new(),
-                    })?;
-                saved.check().map_err(|e| Error::Usage {
+                let usage = |e: &dyn std::fmt::Display| Error::Usage {
                     message: e.to_string(),
                     fix: String::new(),
-                })?;
+                };
+                let saved: transition_graph::SavedWeights =
+                    serde_json::from_value(doc.clone()).map_err(|e| usage(&e))?;
+                saved.check().map_err(|e| usage(&e))?;
                 Ok(saved
                     .edges
                     .iter()

@@ -2,7 +2,8 @@
 //! Jacobians, floating bodies in SE(3) and collision checking with parry3d.
 //!
 //! This crate owns the 3-D robot layer and nothing above it: [`Robot`] (links, joints and
-//! the configuration layout, read by [`Robot::from_urdf_file`] with typed [`UrdfError`]s),
+//! the configuration layout, read by [`Robot::from_urdf_file`] with typed [`UrdfError`]s
+//! within the ranges of [`urdf_limits`]),
 //! [`Frames`] (forward kinematics into a preallocated workspace), point Jacobians
 //! ([`Robot::point_jacobian`], [`PointJacobian`]), the unit-quaternion rows of floating
 //! joints ([`UnitQuaternions`], a `constraint_manifold::Constraint`), the [`Collider`]
@@ -25,3 +26,4 @@ pub use kinematics::{Frames, KinematicsError, PointJacobian, UnitQuaternions};
 pub use math::{Mat3, Transform, Vec3};
 pub use robot::{CollisionShape, Coordinate, Geometry, Joint, JointKind, Link, Robot};
 pub use urdf::UrdfError;
+pub use urdf::limits as urdf_limits;

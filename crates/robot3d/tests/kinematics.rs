@@ -32,62 +32,62 @@ fn fk(robot: &Robot, q: &[f64]) -> Frames {
     f
 }
 
-/// The world position of a point on a link, as a constraint (3 rows).
-struct PointPosition<'r> {
-    robot: &'r Robot,
-    link: usize,
-    point: [f64; 3],
+/// What of a link a [`LinkQuantity`] measures.
+#[derive(Clone, Copy)]
+enum Quantity {
+    /// The world position of a point on the link (3 rows).
+    Position([f64; 3]),
+    /// The nine entries of the link's world rotation (rows), whose Jacobian column j is
+    /// [w_j]x R with w_j the orientation rows.
+    Rotation,
 }
 
-impl Constraint for PointPosition<'_> {
+/// A quantity of one link as a constraint, so that `check_jacobian` compares the analytic
+/// Jacobian with finite differences.
+struct LinkQuantity<'r> {
+    robot: &'r Robot,
+    link: usize,
+    quantity: Quantity,
+}
+
+impl Constraint for LinkQuantity<'_> {
     fn ambient_dim(&self) -> usize {
         self.robot.dof()
     }
     fn codim(&self) -> usize {
-        3
+        match self.quantity {
+            Quantity::Position(_) => 3,
+            Quantity::Rotation => 9,
+        }
     }
     fn function(&self, q: &[f64], out: &mut [f64]) {
         let f = fk(self.robot, q);
-        out.copy_from_slice(&f.link(self.link).transform_point(self.point));
-    }
-    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        let f = fk(self.robot, q);
-        let mut rot = vec![0.0; out.len()];
-        self.robot
-            .point_jacobian(q, &f, self.link, self.point, out, &mut rot)
-            .unwrap();
-    }
-}
-
-/// The nine entries of a link's world rotation (rows), whose Jacobian column j is
-/// [w_j]x R with w_j the orientation rows.
-struct LinkRotation<'r> {
-    robot: &'r Robot,
-    link: usize,
-}
-
-impl Constraint for LinkRotation<'_> {
-    fn ambient_dim(&self) -> usize {
-        self.robot.dof()
-    }
-    fn codim(&self) -> usize {
-        9
-    }
-    fn function(&self, q: &[f64], out: &mut [f64]) {
-        let f = fk(self.robot, q);
-        let r = f.link(self.link).rotation.0;
-        for i in 0..9 {
-            out[i] = r[i / 3][i % 3];
+        let pose = f.link(self.link);
+        match self.quantity {
+            Quantity::Position(point) => out.copy_from_slice(&pose.transform_point(point)),
+            Quantity::Rotation => {
+                for i in 0..9 {
+                    out[i] = pose.rotation.0[i / 3][i % 3];
+                }
+            }
         }
     }
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
         let n = self.robot.dof();
         let f = fk(self.robot, q);
+        let point = match self.quantity {
+            Quantity::Position(point) => point,
+            Quantity::Rotation => [0.0; 3],
+        };
         let mut pos = vec![0.0; 3 * n];
         let mut rot = vec![0.0; 3 * n];
         self.robot
-            .point_jacobian(q, &f, self.link, [0.0; 3], &mut pos, &mut rot)
+            .point_jacobian(q, &f, self.link, point, &mut pos, &mut rot)
             .unwrap();
+        if let Quantity::Position(_) = self.quantity {
+            out.copy_from_slice(&pos);
+            return;
+        }
         let r: Mat3 = f.link(self.link).rotation;
         for j in 0..n {
             let w = [rot[j], rot[n + j], rot[2 * n + j]];
@@ -130,7 +130,11 @@ fn configuration(robot: &Robot, u: &[f64]) -> Vec<f64> {
 fn check_all_links(robot: &Robot, u: &[f64], point: [f64; 3]) -> Result<(), TestCaseError> {
     let q = configuration(robot, u);
     for link in 0..robot.links().len() {
-        let pos = PointPosition { robot, link, point };
+        let pos = LinkQuantity {
+            robot,
+            link,
+            quantity: Quantity::Position(point),
+        };
         let report = check_jacobian(&pos, &q).unwrap();
         prop_assert!(
             report.within(1e-6),
@@ -138,7 +142,11 @@ fn check_all_links(robot: &Robot, u: &[f64], point: [f64; 3]) -> Result<(), Test
             robot.name(),
             robot.links()[link].name
         );
-        let rot = LinkRotation { robot, link };
+        let rot = LinkQuantity {
+            robot,
+            link,
+            quantity: Quantity::Rotation,
+        };
         let report = check_jacobian(&rot, &q).unwrap();
         prop_assert!(
             report.within(1e-6),

@@ -8,6 +8,15 @@ fn load(text: &str) -> Result<Robot, UrdfError> {
     Robot::from_urdf_str(text, "test.urdf")
 }
 
+/// Asserts that `text` is refused with an error matching the pattern; returns the error.
+macro_rules! refused {
+    ($text:expr, $pattern:pat $(if $guard:expr)?) => {{
+        let err = load(&$text).unwrap_err();
+        assert!(matches!(&err, $pattern $(if $guard)?), "{err:?}");
+        err
+    }};
+}
+
 /// A robot document around `body`.
 fn doc(body: &str) -> String {
     format!("<robot name=\"t\">\n{body}\n</robot>\n")
@@ -76,11 +85,7 @@ fn missing_parent_link_names_joint_and_link() {
         "<link name=\"a\"/>\n{}",
         revolute("j1", "ghost", "a")
     ));
-    let err = load(&text).unwrap_err();
-    assert!(
-        matches!(&err, UrdfError::MissingLink { joint, role: "parent", link, line: 3, .. } if joint == "j1" && link == "ghost"),
-        "{err:?}"
-    );
+    let err = refused!(text, UrdfError::MissingLink { joint, role: "parent", link, line: 3, .. } if joint == "j1" && link == "ghost");
     assert!(
         err.to_string().starts_with("test.urdf:3: joint \"j1\""),
         "{err}"
@@ -96,10 +101,7 @@ fn joint_cycle_lists_its_joints() {
         "<link name=\"c\"/>"
     ));
     // root and c have no parents: two roots are reported before the cycle is reached.
-    assert!(matches!(
-        load(&text).unwrap_err(),
-        UrdfError::MultipleRoots { .. }
-    ));
+    refused!(text, UrdfError::MultipleRoots { .. });
     let text = doc(&format!(
         "<link name=\"root\"/><link name=\"a\"/><link name=\"b\"/>\n{}\n{}",
         revolute("ja", "b", "a"),
@@ -122,10 +124,7 @@ fn a_cycle_through_every_link_is_found() {
         revolute("ja", "b", "a"),
         revolute("jb", "a", "b")
     ));
-    assert!(matches!(
-        load(&text).unwrap_err(),
-        UrdfError::JointCycle { .. }
-    ));
+    refused!(text, UrdfError::JointCycle { .. });
 }
 
 #[test]
@@ -133,19 +132,12 @@ fn unknown_and_unsupported_joint_types() {
     let text = doc(
         "<link name=\"a\"/><link name=\"b\"/>\n<joint name=\"j\" type=\"ball\"><parent link=\"a\"/><child link=\"b\"/></joint>",
     );
-    let err = load(&text).unwrap_err();
-    assert!(
-        matches!(&err, UrdfError::UnknownJointType { kind, line: 3, .. } if kind == "ball"),
-        "{err:?}"
-    );
+    let err = refused!(text, UrdfError::UnknownJointType { kind, line: 3, .. } if kind == "ball");
     assert!(err.to_string().contains("joint \"j\""));
     let text = doc(
         "<link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"planar\"><parent link=\"a\"/><child link=\"b\"/></joint>",
     );
-    assert!(matches!(
-        load(&text).unwrap_err(),
-        UrdfError::UnsupportedJointType { .. }
-    ));
+    refused!(text, UrdfError::UnsupportedJointType { .. });
 }
 
 #[test]
@@ -153,11 +145,7 @@ fn missing_and_existing_mesh_files_name_the_link() {
     let text = doc(
         "<link name=\"base\">\n<collision><geometry><mesh filename=\"meshes/nowhere.stl\"/></geometry></collision></link>",
     );
-    let err = load(&text).unwrap_err();
-    assert!(
-        matches!(&err, UrdfError::MissingMesh { link, .. } if link == "base"),
-        "{err:?}"
-    );
+    let err = refused!(text, UrdfError::MissingMesh { link, .. } if link == "base");
     assert!(err.to_string().contains("nowhere.stl"), "{err}");
     // A mesh that exists is rejected as unsupported (this test file itself stands in for it).
     let here = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/urdf_errors.rs");
@@ -177,28 +165,17 @@ fn non_finite_and_malformed_numbers_are_located() {
         let text = doc(&format!(
             "<link name=\"a\"/><link name=\"b\"/>\n<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>\n<origin xyz=\"{bad}\"/></joint>"
         ));
-        let err = load(&text).unwrap_err();
-        assert!(
-            matches!(&err, UrdfError::BadNumber { line: 4, attribute, element, .. } if attribute == "xyz" && element == "joint \"j\" <origin>"),
-            "{bad}: {err:?}"
-        );
+        refused!(text, UrdfError::BadNumber { line: 4, attribute, element, .. } if attribute == "xyz" && element == "joint \"j\" <origin>");
     }
     let text = doc(
         "<link name=\"a\"><collision><geometry><sphere radius=\"-inf\"/></geometry></collision></link>",
     );
-    assert!(matches!(
-        load(&text).unwrap_err(),
-        UrdfError::BadNumber { .. }
-    ));
+    refused!(text, UrdfError::BadNumber { .. });
 }
 
 #[test]
 fn multiple_roots_are_listed() {
-    let err = load(&doc("<link name=\"a\"/><link name=\"b\"/>")).unwrap_err();
-    assert!(
-        matches!(&err, UrdfError::MultipleRoots { roots, .. } if roots == &["a", "b"]),
-        "{err:?}"
-    );
+    refused!(doc("<link name=\"a\"/><link name=\"b\"/>"), UrdfError::MultipleRoots { roots, .. } if roots == &["a", "b"]);
 }
 
 #[test]
@@ -208,30 +185,22 @@ fn tree_shape_errors() {
         revolute("j1", "a", "c"),
         revolute("j2", "b", "c")
     ));
-    assert!(
-        matches!(load(&two_parents).unwrap_err(), UrdfError::TwoParents { joint, other, .. } if joint == "j2" && other == "j1")
-    );
+    refused!(two_parents, UrdfError::TwoParents { joint, other, .. } if joint == "j2" && other == "j1");
     let dup = doc("<link name=\"a\"/>\n<link name=\"a\"/>");
-    assert!(matches!(
-        load(&dup).unwrap_err(),
+    refused!(
+        dup,
         UrdfError::DuplicateName {
             what: "link",
             line: 3,
             ..
         }
-    ));
-    assert!(matches!(
-        load("<robot name=\"t\"></robot>").unwrap_err(),
-        UrdfError::NoLinks { .. }
-    ));
+    );
+    refused!("<robot name=\"t\"></robot>", UrdfError::NoLinks { .. });
     let missing_child = doc(&format!(
         "<link name=\"a\"/>{}",
         revolute("j", "a", "ghost")
     ));
-    assert!(matches!(
-        load(&missing_child).unwrap_err(),
-        UrdfError::MissingLink { role: "child", .. }
-    ));
+    refused!(missing_child, UrdfError::MissingLink { role: "child", .. });
 }
 
 #[test]
@@ -241,40 +210,127 @@ fn joint_detail_errors() {
             "<link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>{inner}</joint>"
         ))
     };
-    assert!(matches!(
-        load(&joint("<axis xyz=\"0 0 1\"/>")).unwrap_err(),
+    refused!(
+        joint("<axis xyz=\"0 0 1\"/>"),
         UrdfError::MissingLimit { .. }
-    ));
+    );
     let limit = "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/>";
-    assert!(matches!(
-        load(&joint(limit)).unwrap_err(),
-        UrdfError::BadLimit { .. }
-    ));
+    refused!(joint(limit), UrdfError::BadLimit { .. });
     let zero = "<axis xyz=\"0 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
-    assert!(matches!(
-        load(&joint(zero)).unwrap_err(),
-        UrdfError::ZeroAxis { .. }
-    ));
+    refused!(joint(zero), UrdfError::ZeroAxis { .. });
     let bad_box = doc(
         "<link name=\"a\"><collision><geometry><box size=\"1 0 1\"/></geometry></collision></link>",
     );
-    assert!(
-        matches!(load(&bad_box).unwrap_err(), UrdfError::BadGeometry { link, .. } if link == "a")
-    );
+    refused!(bad_box, UrdfError::BadGeometry { link, .. } if link == "a");
 }
 
 #[test]
 fn xml_and_io_errors() {
-    let err = load("<robot name=\"t\">\n<link name=\"a\">\n</robot>").unwrap_err();
-    assert!(matches!(err, UrdfError::Xml { line: 3, .. }), "{err:?}");
+    refused!(
+        "<robot name=\"t\">\n<link name=\"a\">\n</robot>",
+        UrdfError::Xml { line: 3, .. }
+    );
     let err = Robot::from_urdf_file("/no/such/robot.urdf").unwrap_err();
     assert!(matches!(err, UrdfError::Io { .. }));
     assert!(err.to_string().contains("/no/such/robot.urdf"));
     // A document urdf-rs rejects (a link without a name).
-    assert!(matches!(
-        load(&doc("<link/>")).unwrap_err(),
-        UrdfError::Parse { .. }
-    ));
+    refused!(doc("<link/>"), UrdfError::Parse { .. });
+}
+
+#[test]
+fn numbers_beyond_the_scene_scale_are_out_of_range() {
+    // Finite numbers that would overflow parry3d's f32 narrow phase (1e50) or make a joint
+    // range infinite (upper - lower of +-1e308), as issue 18 found in the 2-D scenes.
+    let joint = |inner: &str| {
+        doc(&format!(
+            "<link name=\"a\"/><link name=\"b\"/>\n<joint name=\"j\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/>\n{inner}</joint>"
+        ))
+    };
+    let axis = "<axis xyz=\"1 0 0\"/>";
+    let limit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
+    for (inner, attribute) in [
+        (format!("<origin xyz=\"0 1e50 0\"/>{axis}{limit}"), "xyz"),
+        (format!("<origin rpy=\"0 0 1000001\"/>{axis}{limit}"), "rpy"),
+        (format!("<axis xyz=\"1e50 0 0\"/>{limit}"), "xyz"),
+        (
+            format!("{axis}<limit lower=\"-1e308\" upper=\"1e308\" effort=\"1\" velocity=\"1\"/>"),
+            "lower",
+        ),
+    ] {
+        let err = refused!(joint(&inner), UrdfError::OutOfRange { line: 4, attribute: a, limit, .. } if a == attribute && *limit == 1e6);
+        assert!(err.to_string().contains("MAX_COORDINATE"), "{err}");
+    }
+    let shape = |geometry: &str| {
+        doc(&format!(
+            "<link name=\"a\"><collision><geometry>{geometry}</geometry></collision></link>"
+        ))
+    };
+    for geometry in [
+        "<box size=\"1 1e50 1\"/>",
+        "<sphere radius=\"1e308\"/>",
+        "<cylinder radius=\"1\" length=\"2e6\"/>",
+        "<capsule radius=\"1e7\" length=\"1\"/>",
+    ] {
+        let err = refused!(
+            shape(geometry),
+            UrdfError::OutOfRange {
+                limit_name: "MAX_SIZE",
+                ..
+            }
+        );
+        assert!(
+            err.to_string().starts_with("test.urdf:2: link \"a\""),
+            "{err}"
+        );
+    }
+    // At the limit is accepted.
+    load(&joint(&format!(
+        "<origin xyz=\"1e6 -1e6 0\"/>{axis}{limit}"
+    )))
+    .unwrap();
+}
+
+#[test]
+fn more_links_joints_or_shapes_than_the_limits_are_refused() {
+    use robot3d::urdf_limits::{MAX_LINKS, MAX_SHAPES};
+    let links: String = (0..=MAX_LINKS)
+        .map(|i| format!("<link name=\"l{i}\"/>"))
+        .collect();
+    refused!(doc(&links), UrdfError::TooMany { element: "link", count, .. } if *count == MAX_LINKS + 1);
+    let sphere = "<collision><geometry><sphere radius=\"1\"/></geometry></collision>";
+    let shapes = format!("<link name=\"a\">{}</link>", sphere.repeat(MAX_SHAPES + 1));
+    refused!(
+        doc(&shapes),
+        UrdfError::TooMany {
+            element: "collision",
+            ..
+        }
+    );
+    // A chain of MAX_LINKS links loads.
+    let chain: String = (1..MAX_LINKS)
+        .map(|i| {
+            format!(
+                "<link name=\"l{i}\"/><joint name=\"j{i}\" type=\"fixed\"><parent link=\"l{}\"/><child link=\"l{i}\"/></joint>",
+                i - 1
+            )
+        })
+        .collect();
+    let robot = load(&doc(&format!("<link name=\"l0\"/>{chain}"))).unwrap();
+    assert_eq!(robot.links().len(), MAX_LINKS);
+}
+
+#[test]
+fn a_file_larger_than_max_file_bytes_is_refused_before_parsing() {
+    use robot3d::urdf_limits::MAX_FILE_BYTES;
+    let text = doc(&format!("<!--{}-->", " ".repeat(MAX_FILE_BYTES)));
+    refused!(text, UrdfError::TooLarge { bytes, .. } if *bytes as usize == text.len());
+    let dir = std::env::temp_dir().join(format!("robot3d-large-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("large.urdf");
+    std::fs::write(&path, &text).unwrap();
+    let err = Robot::from_urdf_file(&path).unwrap_err();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(matches!(err, UrdfError::TooLarge { .. }), "{err:?}");
 }
 
 proptest! {

@@ -281,22 +281,30 @@ fn disabled_bodies(
 }
 
 /// Pairs of shapes on different bodies that are not joined by one joint nor disabled.
+/// Each shape's body and its parent body are found once (a walk up the fixed joints), so
+/// the pairs cost O(shapes^2), not O(shapes^2 x depth): a chain of 1000 fixed links made
+/// this take seconds (issue 18).
 fn self_pairs(
     robot: &Robot,
     shapes: &[RobotShape],
     disabled: &[(usize, usize)],
 ) -> Vec<(u32, u32)> {
-    let body = |s: &RobotShape| robot.rigid_root(s.link);
     let parent_body = |b: usize| {
         robot.links()[b]
             .parent_joint
             .map(|j| robot.rigid_root(robot.joints()[j].parent))
     };
+    let bodies: Vec<(usize, Option<usize>)> = shapes
+        .iter()
+        .map(|s| {
+            let body = robot.rigid_root(s.link);
+            (body, parent_body(body))
+        })
+        .collect();
     let mut pairs = Vec::new();
-    for (i, a) in shapes.iter().enumerate() {
-        for (j, b) in shapes.iter().enumerate().skip(i + 1) {
-            let (x, y) = (body(a), body(b));
-            let joined = x == y || parent_body(x) == Some(y) || parent_body(y) == Some(x);
+    for (i, &(x, x_parent)) in bodies.iter().enumerate() {
+        for (j, &(y, y_parent)) in bodies.iter().enumerate().skip(i + 1) {
+            let joined = x == y || x_parent == Some(y) || y_parent == Some(x);
             if !joined && !disabled.contains(&(x.min(y), x.max(y))) {
                 pairs.push((i as u32, j as u32));
             }

@@ -83,6 +83,50 @@ pub enum UrdfError {
         /// How many numbers the attribute holds.
         expected: usize,
     },
+    /// A number is finite but outside its range in [`urdf_limits`](crate::urdf_limits).
+    #[error(
+        "{file}:{line}: {element}: attribute \"{attribute}\" = \"{value}\" is out of range: \
+         every value must have magnitude at most {limit} (robot3d::urdf_limits::{limit_name})"
+    )]
+    OutOfRange {
+        /// The file.
+        file: PathBuf,
+        /// Line of the element holding the attribute.
+        line: u32,
+        /// The element, e.g. `joint "j1" <origin>`.
+        element: String,
+        /// The attribute.
+        attribute: String,
+        /// Its text.
+        value: String,
+        /// The largest magnitude allowed.
+        limit: f64,
+        /// The name of the limit's constant.
+        limit_name: &'static str,
+    },
+    /// The document has more elements of a kind than [`urdf_limits`](crate::urdf_limits)
+    /// allows.
+    #[error("{file}: {count} <{element}> elements; a robot may have at most {limit}")]
+    TooMany {
+        /// The file.
+        file: PathBuf,
+        /// The element: "link", "joint" or "collision".
+        element: &'static str,
+        /// How many the document has.
+        count: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// The file is larger than [`MAX_FILE_BYTES`](crate::urdf_limits::MAX_FILE_BYTES).
+    #[error("{file}: {bytes} bytes; a URDF file may have at most {limit}")]
+    TooLarge {
+        /// The file.
+        file: PathBuf,
+        /// Its size.
+        bytes: u64,
+        /// The limit.
+        limit: usize,
+    },
     /// A revolute or prismatic joint has no `<limit>`.
     #[error("{file}:{line}: joint \"{joint}\": a {kind} joint needs <limit lower upper>")]
     MissingLimit {

@@ -1,31 +1,36 @@
 //! The first pass over a URDF text (roxmltree): well-formedness with a position, the line of
 //! every link and joint (urdf-rs reports none), duplicate names, joint types, the presence
-//! of `<limit>`, and every number the model reads parsed strictly as finite f64 (urdf-rs
-//! accepts NaN and infinity and silently skips unparsable tokens in vectors).
+//! of `<limit>`, the counts and every number the model reads checked against
+//! [`limits`](super::limits): parsed strictly as finite f64 (urdf-rs accepts NaN and
+//! infinity and silently skips unparsable tokens in vectors) within the documented range.
 
 use super::UrdfError;
+use super::limits::{MAX_COORDINATE, MAX_JOINTS, MAX_LINKS, MAX_SHAPES, MAX_SIZE};
 use std::collections::HashMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Joint types this crate models.
 const SUPPORTED: [&str; 5] = ["revolute", "continuous", "prismatic", "fixed", "floating"];
 /// URDF joint types it does not.
 const UNSUPPORTED: [&str; 2] = ["planar", "spherical"];
 
-/// (element, attribute, number of values) of every number the model reads.
-const NUMBERS: [(&str, &str, usize); 11] = [
-    ("origin", "xyz", 3),
-    ("origin", "rpy", 3),
-    ("axis", "xyz", 3),
-    ("limit", "lower", 1),
-    ("limit", "upper", 1),
-    ("box", "size", 3),
-    ("cylinder", "radius", 1),
-    ("cylinder", "length", 1),
-    ("capsule", "radius", 1),
-    ("capsule", "length", 1),
-    ("sphere", "radius", 1),
+/// (element, attribute, number of values, largest magnitude and its name) of every number
+/// the model reads.
+const NUMBERS: [(&str, &str, usize, (f64, &str)); 11] = [
+    ("origin", "xyz", 3, COORDINATE),
+    ("origin", "rpy", 3, COORDINATE),
+    ("axis", "xyz", 3, COORDINATE),
+    ("limit", "lower", 1, COORDINATE),
+    ("limit", "upper", 1, COORDINATE),
+    ("box", "size", 3, SIZE),
+    ("cylinder", "radius", 1, SIZE),
+    ("cylinder", "length", 1, SIZE),
+    ("capsule", "radius", 1, SIZE),
+    ("capsule", "length", 1, SIZE),
+    ("sphere", "radius", 1, SIZE),
 ];
+const COORDINATE: (f64, &str) = (MAX_COORDINATE, "MAX_COORDINATE");
+const SIZE: (f64, &str) = (MAX_SIZE, "MAX_SIZE");
 
 /// Lines (1-based) of the links and joints, by name.
 #[derive(Debug, Default)]
@@ -54,6 +59,7 @@ pub(crate) fn scan(text: &str, file: &Path) -> Result<Positions, UrdfError> {
         column: e.pos().col,
         message: e.to_string(),
     })?;
+    check_counts(&doc, file)?;
     let line_of = |node: roxmltree::Node| doc.text_pos_at(node.range().start).row;
     let mut positions = Positions::default();
     for node in doc.root_element().children().filter(|n| n.is_element()) {
@@ -81,42 +87,81 @@ pub(crate) fn scan(text: &str, file: &Path) -> Result<Positions, UrdfError> {
     Ok(positions)
 }
 
+/// At most [`MAX_LINKS`] links, [`MAX_JOINTS`] joints and [`MAX_SHAPES`] collision
+/// elements.
+fn check_counts(doc: &roxmltree::Document, file: &Path) -> Result<(), UrdfError> {
+    let top = |tag: &str| {
+        doc.root_element()
+            .children()
+            .filter(|n| n.has_tag_name(tag))
+            .count()
+    };
+    let shapes = doc
+        .root_element()
+        .children()
+        .filter(|n| n.has_tag_name("link"))
+        .flat_map(|l| l.children().filter(|n| n.has_tag_name("collision")))
+        .count();
+    let counts = [
+        ("link", top("link"), MAX_LINKS),
+        ("joint", top("joint"), MAX_JOINTS),
+        ("collision", shapes, MAX_SHAPES),
+    ];
+    match counts.into_iter().find(|&(_, count, limit)| count > limit) {
+        Some((element, count, limit)) => Err(UrdfError::TooMany {
+            file: file.to_path_buf(),
+            element,
+            count,
+            limit,
+        }),
+        None => Ok(()),
+    }
+}
+
+/// The constructor of a joint error: (file, line, joint, kind).
+type JointFault = fn(PathBuf, u32, String, String) -> UrdfError;
+
 /// The joint's type is known and modelled, and revolute and prismatic joints have limits.
 fn check_joint(node: roxmltree::Node, name: &str, line: u32, file: &Path) -> Result<(), UrdfError> {
     let kind = node.attribute("type").unwrap_or("");
-    let named = |kind: &str| (file.to_path_buf(), line, name.to_string(), kind.to_string());
-    if UNSUPPORTED.contains(&kind) {
-        let (file, line, joint, kind) = named(kind);
-        return Err(UrdfError::UnsupportedJointType {
-            file,
-            line,
-            joint,
-            kind,
-        });
-    }
-    if !SUPPORTED.contains(&kind) {
-        let (file, line, joint, kind) = named(kind);
-        return Err(UrdfError::UnknownJointType {
-            file,
-            line,
-            joint,
-            kind,
-        });
-    }
     let has_limit = node.children().any(|c| c.has_tag_name("limit"));
-    if matches!(kind, "revolute" | "prismatic") && !has_limit {
-        let (file, line, joint, kind) = named(kind);
-        return Err(UrdfError::MissingLimit {
+    let fault: Option<JointFault> = if UNSUPPORTED.contains(&kind) {
+        Some(|file, line, joint, kind| UrdfError::UnsupportedJointType {
             file,
             line,
             joint,
             kind,
-        });
+        })
+    } else if !SUPPORTED.contains(&kind) {
+        Some(|file, line, joint, kind| UrdfError::UnknownJointType {
+            file,
+            line,
+            joint,
+            kind,
+        })
+    } else if matches!(kind, "revolute" | "prismatic") && !has_limit {
+        Some(|file, line, joint, kind| UrdfError::MissingLimit {
+            file,
+            line,
+            joint,
+            kind,
+        })
+    } else {
+        None
+    };
+    match fault {
+        Some(make) => Err(make(
+            file.to_path_buf(),
+            line,
+            name.to_string(),
+            kind.to_string(),
+        )),
+        None => Ok(()),
     }
-    Ok(())
 }
 
-/// Every number of [`NUMBERS`] below `top` is the right count of finite floats.
+/// Every number of [`NUMBERS`] below `top` is the right count of finite floats within
+/// its range.
 fn check_numbers(
     top: roxmltree::Node,
     what: &str,
@@ -126,38 +171,68 @@ fn check_numbers(
 ) -> Result<(), UrdfError> {
     for node in top.descendants().filter(|n| n.is_element()) {
         let tag = node.tag_name().name();
-        for &(element, attribute, count) in &NUMBERS {
+        for &(element, attribute, count, (limit, limit_name)) in &NUMBERS {
             if tag != element {
                 continue;
             }
             let Some(value) = node.attribute(attribute) else {
                 continue;
             };
-            if !finite_numbers(value, count) {
-                return Err(UrdfError::BadNumber {
-                    file: file.to_path_buf(),
-                    line: line_of(node),
-                    element: format!("{what} \"{name}\" <{tag}>"),
-                    attribute: attribute.to_string(),
-                    value: value.to_string(),
-                    expected: count,
-                });
+            let at = || {
+                (
+                    file.to_path_buf(),
+                    line_of(node),
+                    format!("{what} \"{name}\" <{tag}>"),
+                    attribute.to_string(),
+                    value.to_string(),
+                )
+            };
+            match finite_numbers(value, count) {
+                None => {
+                    let (file, line, element, attribute, value) = at();
+                    return Err(UrdfError::BadNumber {
+                        file,
+                        line,
+                        element,
+                        attribute,
+                        value,
+                        expected: count,
+                    });
+                }
+                Some(largest) if largest > limit => {
+                    let (file, line, element, attribute, value) = at();
+                    return Err(UrdfError::OutOfRange {
+                        file,
+                        line,
+                        element,
+                        attribute,
+                        value,
+                        limit,
+                        limit_name,
+                    });
+                }
+                Some(_) => {}
             }
         }
     }
     Ok(())
 }
 
-/// Whether `text` is exactly `count` whitespace-separated finite f64 values.
-fn finite_numbers(text: &str, count: usize) -> bool {
+/// The largest magnitude of `text` when it is exactly `count` whitespace-separated finite
+/// f64 values.
+fn finite_numbers(text: &str, count: usize) -> Option<f64> {
     let mut n = 0;
+    let mut largest = 0.0_f64;
     for token in text.split_whitespace() {
         match token.parse::<f64>() {
-            Ok(v) if v.is_finite() => n += 1,
-            _ => return false,
+            Ok(v) if v.is_finite() => {
+                n += 1;
+                largest = largest.max(v.abs());
+            }
+            _ => return None,
         }
     }
-    n == count
+    (n == count).then_some(largest)
 }
 
 #[cfg(test)]
@@ -166,12 +241,12 @@ mod tests {
 
     #[test]
     fn numbers_are_strict() {
-        assert!(finite_numbers(" 1 -2.5e-3  3 ", 3));
-        assert!(!finite_numbers("1 2", 3));
-        assert!(!finite_numbers("1 x 2 3", 3));
-        assert!(!finite_numbers("1 nan 3", 3));
-        assert!(!finite_numbers("inf", 1));
-        assert!(!finite_numbers("1 2 3 4", 3));
+        assert_eq!(finite_numbers(" 1 -2.5e-3  -3 ", 3), Some(3.0));
+        for (bad, count) in [("1 2", 3), ("1 x 2 3", 3), ("1 nan 3", 3), ("inf", 1)] {
+            assert_eq!(finite_numbers(bad, count), None, "{bad}");
+        }
+        assert_eq!(finite_numbers("1 2 3 4", 3), None);
+        assert_eq!(finite_numbers("1e308", 1), Some(1e308));
     }
 
     #[test]
