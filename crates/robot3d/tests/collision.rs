@@ -250,3 +250,27 @@ fn a_collider_is_shared_across_threads() {
         }
     });
 }
+
+#[test]
+fn a_far_away_body_is_checked_as_precisely_as_near_the_origin() {
+    // Finding of the URDF fuzz harness (issue 18): monkey3d's floating body at 1e6 m made
+    // parry3d's f32 narrow phase (6 cm steps there) see its box touch its hand, so
+    // `collisions` reported a contact that `is_valid` (f64 boxes first) did not. The
+    // narrow phase now sees each pair in a frame at one of its shapes.
+    let monkey = robot("monkey3d");
+    let checker = Collider::new(monkey.clone(), vec![], &[]).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(18);
+    for _ in 0..200 {
+        let mut q = monkey.neutral();
+        for (c, v) in monkey.coordinates().iter().zip(q.iter_mut()).skip(7) {
+            *v = rng.random_range(c.lower..=c.upper);
+        }
+        let near = checker.collisions(&q).unwrap();
+        for far in [[1e6, 1e6, -1e6], [-4e5, 1e6, 2.5e5]] {
+            q[..3].copy_from_slice(&far);
+            assert_eq!(checker.collisions(&q).unwrap(), near, "{q:?}");
+            assert_eq!(checker.is_valid(&q), near.is_empty(), "{q:?}");
+        }
+        q[..3].copy_from_slice(&[0.0; 3]);
+    }
+}

@@ -637,3 +637,19 @@ fn a_chain_of_1000_fixed_links_is_checked_within_2_s() {
     let verdict = check_case(name, &text, 0);
     assert!(matches!(verdict, Ok(true)), "{verdict:?}");
 }
+
+#[test]
+fn a_floating_body_at_1e6_agrees_in_both_collision_checks() {
+    // Finding of this harness (long mode, seed 18): monkey3d with a joint type changed,
+    // its floating body sampled at (4e5, 1e6, -5e5): `collisions` saw a self-contact of
+    // body and left_hand that `is_valid` did not (parry3d's f32 at 1e6 m).
+    let (name, doc, names) = &shipped_docs()[2];
+    let retyped = Mutation {
+        kind: 7,
+        at: 500076354162779858,
+        with: 5581092574175164111,
+    };
+    let text = mutated_text(doc, &[retyped], names);
+    let verdict = check_case(name, &text, 6455395224180751998);
+    assert!(matches!(verdict, Ok(true)), "{verdict:?}");
+}

@@ -22,15 +22,18 @@ impl Solid {
     }
 }
 
-/// Whether `a` placed at `pa` and `b` at `pb` intersect (touching counts).
+/// Whether `a` placed at `pa` and `b` at `pb` intersect (touching counts). parry3d sees
+/// the pair in a frame at `a`'s position, so its f32 precision does not depend on how far
+/// from the world origin the pair is.
 pub(crate) fn intersects(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> bool {
     if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
         return segment_distance(a0, a1, b0, b1) <= ra + rb;
     }
+    let origin = pa.pose.translation;
     parry3d::query::intersection_test(
-        &pa.parry_pose(&a.geometry),
+        &pa.parry_pose(&a.geometry, origin),
         a.parry.as_shape(),
-        &pb.parry_pose(&b.geometry),
+        &pb.parry_pose(&b.geometry, origin),
         b.parry.as_shape(),
     )
     .map_or(true, |r| r.intersecting)

@@ -122,14 +122,17 @@ impl Placed {
         )
     }
 
-    /// The parry pose of the geometry (for a cylinder, with parry's y axis turned onto z).
-    pub(crate) fn parry_pose(&self, g: &Geometry) -> Pose {
+    /// The parry pose of the geometry relative to `origin` (for a cylinder, with parry's y
+    /// axis turned onto z). The translation is taken relative to `origin` in f64 before it
+    /// becomes f32, so a pair placed far from the world origin (1e6 m, where f32 steps are
+    /// 6 cm) is decided as precisely as near it.
+    pub(crate) fn parry_pose(&self, g: &Geometry, origin: Vec3) -> Pose {
         let rotation = match g {
             Geometry::Cylinder { .. } => self.pose.rotation.mul(&Y_TO_Z),
             _ => self.pose.rotation,
         };
         let [w, x, y, z] = rotation.to_quaternion();
-        let t = self.pose.translation;
+        let t = sub(self.pose.translation, origin);
         Pose::from_parts(
             PVec3::new(t[0] as f32, t[1] as f32, t[2] as f32),
             parry3d::math::Rot3::from_xyzw(x as f32, y as f32, z as f32, w as f32).normalize(),
