@@ -5,6 +5,7 @@ use crate::errors::{InvalidPlan, bad_argument, guarded, to_py};
 use crate::interrupt;
 use crate::plan::Plan;
 use leadplan::{Error, StopFlag, StrategyKind, ValidatorConfig};
+use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, MutexGuard, PoisonError};
@@ -105,21 +106,17 @@ impl PySetup {
     /// runs out of time or iterations returns an unsolved plan (`plan.failure` says why).
     /// `simplify` (default True) shortens the first solution with the multi-modal path
     /// simplifier, as `leadplan solve` does; False returns the first solution as found.
-    #[pyo3(signature = (planner = "augmented", seed = 1, time_limit = None, simplify = true))]
+    #[pyo3(signature = (planner = "augmented", seed = Seed(1), time_limit = None, simplify = true))]
     fn solve(
         &mut self,
         py: Python<'_>,
         planner: &str,
-        seed: i128,
-        time_limit: Option<f64>,
+        seed: Seed,
+        time_limit: Option<Seconds>,
         simplify: bool,
     ) -> PyResult<Plan> {
         let kind: StrategyKind = planner.parse().map_err(|e| bad_argument(format!("{e}")))?;
-        let seed = u64::try_from(seed).map_err(|_| {
-            bad_argument(format!(
-                "seed must be an integer from 0 to 2**64 - 1, got {seed}"
-            ))
-        })?;
+        let (Seed(seed), time_limit) = (seed, time_limit.map(|t| t.0));
         if let Some(t) = time_limit.filter(|t| !(t.is_finite() && *t > 0.0)) {
             return Err(bad_argument(format!(
                 "time_limit must be a positive number of seconds, got {t}"
@@ -185,6 +182,44 @@ impl PySetup {
             setup.families().len()
         )
     }
+}
+
+/// A seed: a Python int from 0 to 2**64 - 1.
+struct Seed(u64);
+
+/// A time limit in seconds: a Python float or int (checked positive by `solve`).
+struct Seconds(f64);
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Seed {
+    type Error = PyErr;
+
+    fn extract(value: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        in_range(&value, "seed must be an integer from 0 to 2**64 - 1").map(Seed)
+    }
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Seconds {
+    type Error = PyErr;
+
+    fn extract(value: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        in_range(&value, "time_limit must be a positive number of seconds").map(Seconds)
+    }
+}
+
+/// `value` as a `T`: a `TypeError` for a value of the wrong type, a `ValueError` saying
+/// `expected` for a number out of `T`'s range (Python raises `OverflowError` for those,
+/// e.g. a seed of 2**200 or a time limit of 2**2000, which is no documented error here).
+fn in_range<'py, T>(value: &Bound<'py, PyAny>, expected: &str) -> PyResult<T>
+where
+    T: for<'a> FromPyObject<'a, 'py, Error = PyErr>,
+{
+    value.extract::<T>().map_err(|e| {
+        if e.is_instance_of::<PyOverflowError>(value.py()) {
+            bad_argument(format!("{expected}, got {value}"))
+        } else {
+            e
+        }
+    })
 }
 
 /// Writes `text` to `path`; `what` names the output in the error.

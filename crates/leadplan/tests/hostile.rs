@@ -128,3 +128,15 @@ fn hostile_scenes_are_exit_2_with_file_item_and_limit() {
         );
     }
 }
+
+#[test]
+fn a_time_limit_of_1e300_seconds_is_no_internal_error() {
+    // Found by the Python argument fuzzing (issue 18): a finite, positive time limit too
+    // long for a Duration (1e300 s) panicked converting it (exit 3, RuntimeError in
+    // Python). Such a limit is now no deadline.
+    let o = leadplan(&["solve", "simple-monkey", "--time-limit", "1e300"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let mut setup = Setup::new("simple-monkey").expect("shipped");
+    setup.set_time_limit(1e300).expect("a positive limit");
+    assert!(setup.solve(1).expect("solves").solved());
+}

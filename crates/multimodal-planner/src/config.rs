@@ -238,9 +238,30 @@ impl PlannerConfig {
     }
 }
 
+/// The instant `limit_s` seconds after `started` (`None` without a limit). A limit too
+/// long for a `Duration` or an `Instant` (say 1e300 s) is no deadline: converting it
+/// unchecked panicked (issue 18).
+pub(crate) fn deadline(
+    started: std::time::Instant,
+    limit_s: Option<f64>,
+) -> Option<std::time::Instant> {
+    let limit = std::time::Duration::try_from_secs_f64(limit_s?).ok()?;
+    started.checked_add(limit)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_time_limit_of_1e300_seconds_is_no_deadline() {
+        let now = std::time::Instant::now();
+        assert_eq!(deadline(now, None), None);
+        assert_eq!(deadline(now, Some(1e300)), None);
+        assert_eq!(deadline(now, Some(f64::MAX)), None);
+        let in_a_second = deadline(now, Some(1.0)).unwrap();
+        assert_eq!(in_a_second - now, std::time::Duration::from_secs(1));
+    }
 
     #[test]
     fn leaf_planner_names_parse_back_and_match_serde() {
@@ -309,3 +330,4 @@ mod tests {
         }
     }
 }
+

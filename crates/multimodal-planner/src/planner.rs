@@ -24,7 +24,7 @@ use lead_planner::{
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use single_mode_planner::Space;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 use transition_graph::{CellIndex, FamilyId, Outcome, TransitionGraph, TransitionWeights};
 
 /// The multi-modal planner for one problem: checks the problem once, then solves it for
@@ -295,7 +295,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             leaves,
             stats: SearchStats::default(),
             started,
-            deadline: c.time_limit_s.map(|s| started + Duration::from_secs_f64(s)),
+            deadline: crate::config::deadline(started, c.time_limit_s),
         }
     }
 

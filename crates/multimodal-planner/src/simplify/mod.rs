@@ -277,9 +277,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
             self.planner.config(),
             self.planner.fresh_projector(),
             ChaCha8Rng::seed_from_u64(seed),
-            self.config
-                .time_limit_s
-                .map(|s| started + Duration::from_secs_f64(s)),
+            crate::config::deadline(started, self.config.time_limit_s),
         );
         let mut segments = path.segments.clone();
         let rounds = self.run_rounds(&mut work, &mut segments);
