@@ -355,3 +355,23 @@ def mangle(text, rng):
         edge = rng.choice(["nan", "inf", "-inf", "1e50", "1e308", "-1", "0", "1024", "4294967296"])
         words[i] = words[i].replace(words[i].strip(",[]\n"), edge)
     return " ".join(words)
+
+
+# ---- the findings, one regression test each -------------------------------------------
+
+
+def test_a_seed_of_2_to_the_200_is_a_value_error():
+    # Was OverflowError ("Python int too large to convert to C long"), undocumented.
+    with pytest.raises(ValueError, match="seed must be an integer from 0 to 2\\*\\*64 - 1"):
+        leadplan.Setup("simple-monkey").solve(seed=2**200)
+
+
+def test_a_time_limit_of_2_to_the_2000_is_a_value_error():
+    # Was OverflowError ("int too large to convert to float").
+    with pytest.raises(ValueError, match="time_limit must be a positive number"):
+        leadplan.Setup("simple-monkey").solve(time_limit=2**2000)
+
+
+def test_a_time_limit_of_1e300_seconds_solves():
+    # Was RuntimeError: a panic converting 1e300 s to a Duration.
+    assert leadplan.Setup("simple-monkey").solve(seed=1, time_limit=1e300).solved

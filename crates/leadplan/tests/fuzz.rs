@@ -21,38 +21,17 @@ use leadplan::{Error, Setup, ValidatorConfig};
 use proptest::prelude::*;
 use serde_json::{Number, Value};
 use std::sync::OnceLock;
-use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
 #[path = "../../../tests/support/fuzz_runner.rs"]
 mod fuzz_runner;
-use fuzz_runner::{cases, memory_ok, runner};
+use fuzz_runner::{Document, Mutation, fuzz_documents, memory_ok, mutations, paths, runner};
 
 /// The longest a load or a read of one input may take.
 const LOAD_BUDGET: Duration = Duration::from_secs(2);
 /// The time limit a fuzzed solve gets, and how long after it it must be back.
 const SOLVE_LIMIT_S: f64 = 0.05;
 const SOLVE_GRACE: Duration = Duration::from_millis(500);
-
-/// One mutation: what to do, where (an index into the nodes of its kind, modulo their
-/// number) and with which value (an index into the edge values or the file's names).
-#[derive(Debug, Clone, Copy)]
-struct Mutation {
-    kind: u8,
-    at: usize,
-    with: usize,
-}
-
-fn mutations() -> impl Strategy<Value = Vec<Mutation>> {
-    prop::collection::vec(
-        (0u8..9, any::<usize>(), any::<usize>()).prop_map(|(kind, at, with)| Mutation {
-            kind,
-            at,
-            with,
-        }),
-        1..5,
-    )
-}
 
 /// Stand-ins for the numbers JSON cannot hold; written into TOML as `nan`, `inf`, `-inf`.
 const NAN: &str = "\u{1}nan";
@@ -102,29 +81,14 @@ fn edge_value(i: usize) -> Value {
 
 /// Paths (as child indices) to every node of `v` that `pick` accepts, in document order.
 fn nodes(v: &Value, pick: &dyn Fn(&Value) -> bool) -> Vec<Vec<usize>> {
-    fn walk(
-        v: &Value,
-        path: &mut Vec<usize>,
-        pick: &dyn Fn(&Value) -> bool,
-        out: &mut Vec<Vec<usize>>,
-    ) {
-        if pick(v) {
-            out.push(path.clone());
-        }
-        let children: Vec<&Value> = match v {
+    fn children(v: &Value) -> Vec<&Value> {
+        match v {
             Value::Array(a) => a.iter().collect(),
             Value::Object(o) => o.values().collect(),
             _ => vec![],
-        };
-        for (i, c) in children.into_iter().enumerate() {
-            path.push(i);
-            walk(c, path, pick, out);
-            path.pop();
         }
     }
-    let mut out = Vec::new();
-    walk(v, &mut Vec::new(), pick, &mut out);
-    out
+    paths(v, &children, pick)
 }
 
 /// The node at `path`.
@@ -146,6 +110,9 @@ fn strings(v: &Value) -> Vec<String> {
         })
         .collect()
 }
+
+/// The number of mutation kinds [`mutate`] knows.
+const KINDS: u8 = 9;
 
 /// Applies `m` to `doc` (a no-op when the document has no node of the kind).
 fn mutate(doc: &mut Value, m: Mutation, names: &[String]) {
@@ -237,8 +204,8 @@ fn timed<T>(work: impl FnOnce() -> Result<T, Error>) -> (Result<T, Error>, Durat
 }
 
 /// The shipped scenes as JSON documents, with their names.
-fn scene_docs() -> &'static [(String, Value, Vec<String>)] {
-    static DOCS: OnceLock<Vec<(String, Value, Vec<String>)>> = OnceLock::new();
+fn scene_docs() -> &'static [Document<Value>] {
+    static DOCS: OnceLock<Vec<Document<Value>>> = OnceLock::new();
     DOCS.get_or_init(|| {
         domains::shipped_scenes()
             .iter()
@@ -267,37 +234,27 @@ fn solved() -> &'static (String, String) {
 
 #[test]
 fn fuzz_scene_files() {
-    let docs = scene_docs();
-    let strategy = (0..docs.len(), mutations(), any::<bool>());
-    let loaded = AtomicU32::new(0);
-    runner(1)
-        .run(&strategy, |(which, muts, solve)| {
-            let (name, doc, names) = &docs[which];
-            let doc = mutated(doc, &muts, names);
-            let Some(text) = to_toml(&doc) else {
-                return Ok(());
-            };
-            let file = format!("{name}-fuzzed.toml");
-            let (setup, took) = timed(|| Setup::from_toml(&text, &file));
-            check("load", &setup, took, LOAD_BUDGET)?;
-            if setup.is_ok() {
-                loaded.fetch_add(1, Ordering::Relaxed);
-            }
-            if let (Ok(mut setup), true) = (setup, solve) {
-                let (solution, took) = timed(|| {
-                    setup.set_time_limit(SOLVE_LIMIT_S)?;
-                    setup.solve(7)
-                });
-                let budget = Duration::from_secs_f64(SOLVE_LIMIT_S) + SOLVE_GRACE;
-                check("solve", &solution, took, budget)?;
-            }
-            Ok(())
-        })
-        .expect("no scene file crashes, hangs or exhausts memory");
+    let case = |name: &str, doc: &Value, names: &[String], muts: &[Mutation], solve| {
+        let doc = mutated(doc, muts, names);
+        let Some(text) = to_toml(&doc) else {
+            return Ok(false);
+        };
+        let file = format!("{name}-fuzzed.toml");
+        let (setup, took) = timed(|| Setup::from_toml(&text, &file));
+        check("load", &setup, took, LOAD_BUDGET)?;
+        let loaded = setup.is_ok();
+        if let (Ok(mut setup), true) = (setup, solve) {
+            let (solution, took) = timed(|| {
+                setup.set_time_limit(SOLVE_LIMIT_S)?;
+                setup.solve(7)
+            });
+            let budget = Duration::from_secs_f64(SOLVE_LIMIT_S) + SOLVE_GRACE;
+            check("solve", &solution, took, budget)?;
+        }
+        Ok(loaded)
+    };
     // Not vacuous: some mutants are accepted (and so solved), not all refused.
-    let loaded = loaded.into_inner();
-    eprintln!("fuzzed scenes: {loaded} of {} accepted", cases());
-    assert!(loaded > 0 || cases() < 20, "no mutated scene loaded");
+    fuzz_documents("scene", 1, scene_docs(), KINDS, any::<bool>(), case);
 }
 
 #[test]
@@ -307,7 +264,7 @@ fn fuzz_plan_files() {
     let names = strings(&doc);
     let setup = Setup::new("simple-monkey").expect("shipped");
     runner(2)
-        .run(&mutations(), |muts| {
+        .run(&mutations(KINDS), |muts| {
             let doc = mutated(&doc, &muts, &names);
             let text = doc.to_string();
             let (verdict, took) = timed(|| {
@@ -329,7 +286,7 @@ fn fuzz_weights_files() {
     std::fs::create_dir_all(&dir).expect("temp dir");
     let path = dir.join("w.json");
     runner(3)
-        .run(&mutations(), |muts| {
+        .run(&mutations(KINDS), |muts| {
             let doc = mutated(&doc, &muts, &names);
             std::fs::write(&path, doc.to_string()).expect("write");
             // As `solve --prior` reads it: against the scene's graph.

@@ -25,5 +25,5 @@ pub use collision::{Collider, CollisionError, CollisionWorkspace, Contact, Obsta
 pub use kinematics::{Frames, KinematicsError, PointJacobian, UnitQuaternions};
 pub use math::{Mat3, Transform, Vec3};
 pub use robot::{CollisionShape, Coordinate, Geometry, Joint, JointKind, Link, Robot};
-pub use urdf::UrdfError;
 pub use urdf::limits as urdf_limits;
+pub use urdf::{RangeLimit, UrdfError};

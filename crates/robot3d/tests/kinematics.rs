@@ -66,8 +66,8 @@ impl Constraint for LinkQuantity<'_> {
         match self.quantity {
             Quantity::Position(point) => out.copy_from_slice(&pose.transform_point(point)),
             Quantity::Rotation => {
-                for i in 0..9 {
-                    out[i] = pose.rotation.0[i / 3][i % 3];
+                for (o, v) in out.iter_mut().zip(pose.rotation.0.iter().flatten()) {
+                    *o = *v;
                 }
             }
         }

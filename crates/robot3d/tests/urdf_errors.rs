@@ -2,7 +2,7 @@
 //! the file, the line and the element; and mutated shipped files never panic.
 
 use proptest::prelude::*;
-use robot3d::{JointKind, Robot, UrdfError, shipped};
+use robot3d::{JointKind, RangeLimit, Robot, UrdfError, shipped};
 
 fn load(text: &str) -> Result<Robot, UrdfError> {
     Robot::from_urdf_str(text, "test.urdf")
@@ -257,7 +257,7 @@ fn numbers_beyond_the_scene_scale_are_out_of_range() {
             "lower",
         ),
     ] {
-        let err = refused!(joint(&inner), UrdfError::OutOfRange { line: 4, attribute: a, limit, .. } if a == attribute && *limit == 1e6);
+        let err = refused!(joint(&inner), UrdfError::OutOfRange { line: 4, attribute: a, limit: RangeLimit::MAX_COORDINATE, .. } if a == attribute);
         assert!(err.to_string().contains("MAX_COORDINATE"), "{err}");
     }
     let shape = |geometry: &str| {
@@ -274,7 +274,7 @@ fn numbers_beyond_the_scene_scale_are_out_of_range() {
         let err = refused!(
             shape(geometry),
             UrdfError::OutOfRange {
-                limit_name: "MAX_SIZE",
+                limit: RangeLimit::MAX_SIZE,
                 ..
             }
         );

@@ -24,14 +24,13 @@
 #[path = "../../../tests/support/fuzz_runner.rs"]
 mod fuzz_runner;
 
-use fuzz_runner::{cases, memory_ok, runner};
+use fuzz_runner::{Document, Mutation, fuzz_documents, memory_ok, paths};
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use robot3d::urdf_limits::{MAX_COORDINATE, MAX_LINKS, MAX_SHAPES, MAX_SIZE};
 use robot3d::{Collider, Frames, Geometry, JointKind, Obstacle, Robot, Transform, shipped};
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
 /// The longest a load, or forward kinematics with the collision checks, may take.
@@ -111,24 +110,7 @@ impl Element {
 
     /// Paths (child indices) of the elements `pick` accepts, in document order.
     fn find(&self, pick: &dyn Fn(&Element) -> bool) -> Vec<Vec<usize>> {
-        fn walk(
-            e: &Element,
-            path: &mut Vec<usize>,
-            pick: &dyn Fn(&Element) -> bool,
-            out: &mut Vec<Vec<usize>>,
-        ) {
-            if pick(e) {
-                out.push(path.clone());
-            }
-            for (i, c) in e.children.iter().enumerate() {
-                path.push(i);
-                walk(c, path, pick, out);
-                path.pop();
-            }
-        }
-        let mut out = Vec::new();
-        walk(self, &mut Vec::new(), pick, &mut out);
-        out
+        paths(self, &|e| e.children.iter().collect(), pick)
     }
 
     fn at(&mut self, path: &[usize]) -> &mut Element {
@@ -198,26 +180,6 @@ const MESHES: [&str; 7] = [
     "arm7.urdf",
 ];
 
-/// One mutation: what (`kind`), where (an index into the candidates, modulo their number)
-/// and with what (an index into the values).
-#[derive(Debug, Clone, Copy)]
-struct Mutation {
-    kind: u8,
-    at: usize,
-    with: usize,
-}
-
-fn mutations() -> impl Strategy<Value = Vec<Mutation>> {
-    prop::collection::vec(
-        (0u8..11, any::<usize>(), any::<usize>()).prop_map(|(kind, at, with)| Mutation {
-            kind,
-            at,
-            with,
-        }),
-        1..5,
-    )
-}
-
 /// The names of a document (link and joint names and the links joints name).
 fn names(doc: &Element) -> Vec<String> {
     let mut out = Vec::new();
@@ -245,6 +207,9 @@ fn attributes(doc: &Element, pick: &dyn Fn(&str) -> bool) -> Vec<(Vec<usize>, us
     }
     out
 }
+
+/// The number of mutation kinds [`mutate`] knows.
+const KINDS: u8 = 11;
 
 /// Applies `m` to `doc` (a no-op when the document has nothing of the kind).
 fn mutate(doc: &mut Element, m: Mutation, names: &[String]) {
@@ -397,14 +362,14 @@ fn append_chain(doc: &mut Element, m: Mutation) {
 }
 
 /// The shipped robots as element trees, with their names.
-fn shipped_docs() -> Vec<(&'static str, Element, Vec<String>)> {
+fn shipped_docs() -> Vec<Document<Element>> {
     shipped::names()
         .map(|name| {
             let text = shipped::urdf(name).expect("shipped");
             let xml = roxmltree::Document::parse(text).expect("shipped URDF parses");
             let doc = Element::read(xml.root_element());
             let names = names(&doc);
-            (name, doc, names)
+            (name.to_string(), doc, names)
         })
         .collect()
 }
@@ -587,22 +552,10 @@ fn mutated_text(doc: &Element, muts: &[Mutation], names: &[String]) -> String {
 
 #[test]
 fn fuzz_urdf_files() {
-    let docs = shipped_docs();
-    let strategy = (0..docs.len(), mutations(), any::<u64>());
-    let accepted = AtomicU32::new(0);
-    runner(4)
-        .run(&strategy, |(which, muts, seed)| {
-            let (name, doc, names) = &docs[which];
-            let text = mutated_text(doc, &muts, names);
-            if check_case(name, &text, seed)? {
-                accepted.fetch_add(1, Ordering::Relaxed);
-            }
-            Ok(())
-        })
-        .expect("no URDF file panics, hangs or passes out-of-range numbers");
-    let accepted = accepted.into_inner();
-    eprintln!("fuzzed URDFs: {accepted} of {} accepted", cases());
-    assert!(accepted > 0 || cases() < 20, "no mutated URDF loaded");
+    let check = |name: &str, doc: &Element, names: &[String], muts: &[Mutation], seed| {
+        check_case(name, &mutated_text(doc, muts, names), seed)
+    };
+    fuzz_documents("URDF", 4, &shipped_docs(), KINDS, any::<u64>(), check);
 }
 
 #[test]
@@ -612,7 +565,7 @@ fn unmutated_shipped_robots_pass_the_property() {
     for (name, doc, _) in shipped_docs() {
         let text = mutated_text(&doc, &[], &[]);
         for seed in 0..64 {
-            let verdict = check_case(name, &text, seed);
+            let verdict = check_case(&name, &text, seed);
             assert!(
                 matches!(verdict, Ok(true)),
                 "{name}, seed {seed}: {verdict:?}"
@@ -621,21 +574,28 @@ fn unmutated_shipped_robots_pass_the_property() {
     }
 }
 
+/// Replays one case of `fuzz_urdf_files` on shipped robot `robot` (an index into
+/// [`shipped_docs`]): it must load and pass the property.
+fn replay(robot: usize, mutation: Mutation, seed: u64) -> String {
+    let (name, doc, names) = &shipped_docs()[robot];
+    let text = mutated_text(doc, &[mutation], names);
+    let verdict = check_case(name, &text, seed);
+    assert!(matches!(verdict, Ok(true)), "{verdict:?}");
+    text
+}
+
 #[test]
 fn a_chain_of_1000_fixed_links_is_checked_within_2_s() {
     // Finding of this harness (seed 18): monkey3d with 1000 copies of a one-shape link
     // hung on fixed joints took 3.2 s to make its collider, whose self-collision pairs
     // walked the fixed chain up for both shapes of each of the ~500,000 pairs.
-    let (name, doc, names) = &shipped_docs()[2];
     let chain = Mutation {
         kind: 10,
         at: 4590200000012518215,
         with: 7263041474043870883,
     };
-    let text = mutated_text(doc, &[chain], names);
+    let text = replay(2, chain, 0);
     assert!(text.matches("<link").count() > 1000);
-    let verdict = check_case(name, &text, 0);
-    assert!(matches!(verdict, Ok(true)), "{verdict:?}");
 }
 
 #[test]
@@ -643,13 +603,10 @@ fn a_floating_body_at_1e6_agrees_in_both_collision_checks() {
     // Finding of this harness (long mode, seed 18): monkey3d with a joint type changed,
     // its floating body sampled at (4e5, 1e6, -5e5): `collisions` saw a self-contact of
     // body and left_hand that `is_valid` did not (parry3d's f32 at 1e6 m).
-    let (name, doc, names) = &shipped_docs()[2];
     let retyped = Mutation {
         kind: 7,
         at: 500076354162779858,
         with: 5581092574175164111,
     };
-    let text = mutated_text(doc, &[retyped], names);
-    let verdict = check_case(name, &text, 6455395224180751998);
-    assert!(matches!(verdict, Ok(true)), "{verdict:?}");
+    replay(2, retyped, 6455395224180751998);
 }

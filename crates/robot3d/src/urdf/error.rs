@@ -1,7 +1,28 @@
 //! The typed errors of URDF loading: every variant names the file, and where it can the
 //! line and the element (link or joint) at fault.
 
+use super::limits::{MAX_COORDINATE, MAX_SIZE};
 use std::path::PathBuf;
+
+/// The range limit an [`UrdfError::OutOfRange`] number broke (named as its constant).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(non_camel_case_types)]
+pub enum RangeLimit {
+    /// [`MAX_COORDINATE`]: origins, axes and joint limits.
+    MAX_COORDINATE,
+    /// [`MAX_SIZE`]: box sizes, radii and lengths.
+    MAX_SIZE,
+}
+
+impl RangeLimit {
+    /// The largest magnitude allowed.
+    pub fn value(self) -> f64 {
+        match self {
+            RangeLimit::MAX_COORDINATE => MAX_COORDINATE,
+            RangeLimit::MAX_SIZE => MAX_SIZE,
+        }
+    }
+}
 
 /// Why a URDF file could not be turned into a [`Robot`](crate::Robot).
 #[derive(Debug, thiserror::Error)]
@@ -86,7 +107,8 @@ pub enum UrdfError {
     /// A number is finite but outside its range in [`urdf_limits`](crate::urdf_limits).
     #[error(
         "{file}:{line}: {element}: attribute \"{attribute}\" = \"{value}\" is out of range: \
-         every value must have magnitude at most {limit} (robot3d::urdf_limits::{limit_name})"
+         every value must have magnitude at most {} (robot3d::urdf_limits::{limit:?})",
+        limit.value()
     )]
     OutOfRange {
         /// The file.
@@ -99,10 +121,8 @@ pub enum UrdfError {
         attribute: String,
         /// Its text.
         value: String,
-        /// The largest magnitude allowed.
-        limit: f64,
-        /// The name of the limit's constant.
-        limit_name: &'static str,
+        /// The limit broken.
+        limit: RangeLimit,
     },
     /// The document has more elements of a kind than [`urdf_limits`](crate::urdf_limits)
     /// allows.

@@ -8,7 +8,7 @@ mod error;
 pub mod limits;
 mod scan;
 
-pub use error::UrdfError;
+pub use error::{RangeLimit, UrdfError};
 
 use crate::robot::Robot;
 use std::path::Path;

@@ -5,7 +5,8 @@
 //! infinity and silently skips unparsable tokens in vectors) within the documented range.
 
 use super::UrdfError;
-use super::limits::{MAX_COORDINATE, MAX_JOINTS, MAX_LINKS, MAX_SHAPES, MAX_SIZE};
+use super::error::RangeLimit;
+use super::limits::{MAX_JOINTS, MAX_LINKS, MAX_SHAPES};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -16,7 +17,7 @@ const UNSUPPORTED: [&str; 2] = ["planar", "spherical"];
 
 /// (element, attribute, number of values, largest magnitude and its name) of every number
 /// the model reads.
-const NUMBERS: [(&str, &str, usize, (f64, &str)); 11] = [
+const NUMBERS: [(&str, &str, usize, RangeLimit); 11] = [
     ("origin", "xyz", 3, COORDINATE),
     ("origin", "rpy", 3, COORDINATE),
     ("axis", "xyz", 3, COORDINATE),
@@ -29,8 +30,8 @@ const NUMBERS: [(&str, &str, usize, (f64, &str)); 11] = [
     ("capsule", "length", 1, SIZE),
     ("sphere", "radius", 1, SIZE),
 ];
-const COORDINATE: (f64, &str) = (MAX_COORDINATE, "MAX_COORDINATE");
-const SIZE: (f64, &str) = (MAX_SIZE, "MAX_SIZE");
+const COORDINATE: RangeLimit = RangeLimit::MAX_COORDINATE;
+const SIZE: RangeLimit = RangeLimit::MAX_SIZE;
 
 /// Lines (1-based) of the links and joints, by name.
 #[derive(Debug, Default)]
@@ -171,48 +172,38 @@ fn check_numbers(
 ) -> Result<(), UrdfError> {
     for node in top.descendants().filter(|n| n.is_element()) {
         let tag = node.tag_name().name();
-        for &(element, attribute, count, (limit, limit_name)) in &NUMBERS {
+        for &(element, attribute, count, limit) in &NUMBERS {
             if tag != element {
                 continue;
             }
             let Some(value) = node.attribute(attribute) else {
                 continue;
             };
-            let at = || {
-                (
-                    file.to_path_buf(),
-                    line_of(node),
-                    format!("{what} \"{name}\" <{tag}>"),
-                    attribute.to_string(),
-                    value.to_string(),
-                )
-            };
-            match finite_numbers(value, count) {
-                None => {
-                    let (file, line, element, attribute, value) = at();
-                    return Err(UrdfError::BadNumber {
-                        file,
-                        line,
-                        element,
-                        attribute,
-                        value,
-                        expected: count,
-                    });
-                }
-                Some(largest) if largest > limit => {
-                    let (file, line, element, attribute, value) = at();
-                    return Err(UrdfError::OutOfRange {
-                        file,
-                        line,
-                        element,
-                        attribute,
-                        value,
-                        limit,
-                        limit_name,
-                    });
-                }
-                Some(_) => {}
+            let largest = finite_numbers(value, count);
+            if largest.is_some_and(|l| l <= limit.value()) {
+                continue;
             }
+            let (file, line, value) = (file.to_path_buf(), line_of(node), value.to_string());
+            let (element, attribute) =
+                (format!("{what} \"{name}\" <{tag}>"), attribute.to_string());
+            return Err(match largest {
+                None => UrdfError::BadNumber {
+                    expected: count,
+                    file,
+                    line,
+                    element,
+                    attribute,
+                    value,
+                },
+                Some(_) => UrdfError::OutOfRange {
+                    limit,
+                    file,
+                    line,
+                    element,
+                    attribute,
+                    value,
+                },
+            });
         }
     }
     Ok(())
