@@ -232,6 +232,14 @@ fn solved() -> &'static (String, String) {
     })
 }
 
+/// One of the files of [`solved`] as a document with its names, and the setup it belongs
+/// to.
+fn solved_document(text: &str) -> (Value, Vec<String>, Setup) {
+    let doc: Value = serde_json::from_str(text).expect("JSON");
+    let names = strings(&doc);
+    (doc, names, Setup::new("simple-monkey").expect("shipped"))
+}
+
 #[test]
 fn fuzz_scene_files() {
     let case = |name: &str, doc: &Value, names: &[String], muts: &[Mutation], solve| {
@@ -259,10 +267,7 @@ fn fuzz_scene_files() {
 
 #[test]
 fn fuzz_plan_files() {
-    let (plan, _) = solved();
-    let doc: Value = serde_json::from_str(plan).expect("plan JSON");
-    let names = strings(&doc);
-    let setup = Setup::new("simple-monkey").expect("shipped");
+    let (doc, names, setup) = solved_document(&solved().0);
     runner(2)
         .run(&mutations(KINDS), |muts| {
             let doc = mutated(&doc, &muts, &names);
@@ -278,10 +283,7 @@ fn fuzz_plan_files() {
 
 #[test]
 fn fuzz_weights_files() {
-    let (_, weights) = solved();
-    let doc: Value = serde_json::from_str(weights).expect("weights JSON");
-    let names = strings(&doc);
-    let setup = Setup::new("simple-monkey").expect("shipped");
+    let (doc, names, setup) = solved_document(&solved().1);
     let dir = std::env::temp_dir().join(format!("leadplan-fuzz-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let path = dir.join("w.json");

@@ -130,30 +130,23 @@ fn configuration(robot: &Robot, u: &[f64]) -> Vec<f64> {
 fn check_all_links(robot: &Robot, u: &[f64], point: [f64; 3]) -> Result<(), TestCaseError> {
     let q = configuration(robot, u);
     for link in 0..robot.links().len() {
-        let pos = LinkQuantity {
-            robot,
-            link,
-            quantity: Quantity::Position(point),
-        };
-        let report = check_jacobian(&pos, &q).unwrap();
-        prop_assert!(
-            report.within(1e-6),
-            "{} position of {}: {report}",
-            robot.name(),
-            robot.links()[link].name
-        );
-        let rot = LinkQuantity {
-            robot,
-            link,
-            quantity: Quantity::Rotation,
-        };
-        let report = check_jacobian(&rot, &q).unwrap();
-        prop_assert!(
-            report.within(1e-6),
-            "{} orientation of {}: {report}",
-            robot.name(),
-            robot.links()[link].name
-        );
+        for (what, quantity) in [
+            ("position", Quantity::Position(point)),
+            ("orientation", Quantity::Rotation),
+        ] {
+            let constraint = LinkQuantity {
+                robot,
+                link,
+                quantity,
+            };
+            let report = check_jacobian(&constraint, &q).unwrap();
+            prop_assert!(
+                report.within(1e-6),
+                "{} {what} of {}: {report}",
+                robot.name(),
+                robot.links()[link].name
+            );
+        }
     }
     Ok(())
 }
