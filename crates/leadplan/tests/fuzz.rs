@@ -19,66 +19,19 @@
 
 use leadplan::{Error, Setup, ValidatorConfig};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use serde_json::{Number, Value};
 use std::sync::OnceLock;
-use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
+
+#[path = "../../../tests/support/fuzz_runner.rs"]
+mod fuzz_runner;
+use fuzz_runner::{Document, Mutation, fuzz_documents, memory_ok, mutations, paths, runner};
 
 /// The longest a load or a read of one input may take.
 const LOAD_BUDGET: Duration = Duration::from_secs(2);
 /// The time limit a fuzzed solve gets, and how long after it it must be back.
 const SOLVE_LIMIT_S: f64 = 0.05;
 const SOLVE_GRACE: Duration = Duration::from_millis(500);
-/// The process's peak resident set may not pass this.
-const MEMORY_BUDGET_KB: u64 = 3 << 19; // 1.5 GiB
-
-/// Cases per file kind.
-fn cases() -> u32 {
-    std::env::var("LEADPLAN_FUZZ_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(96)
-}
-
-/// A runner with a fixed seed (or `LEADPLAN_FUZZ_SEED`), so the normal run is reproducible.
-fn runner(salt: u64) -> TestRunner {
-    let seed = std::env::var("LEADPLAN_FUZZ_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(18u64)
-        ^ salt;
-    let mut bytes = [0u8; 32];
-    bytes[..8].copy_from_slice(&seed.to_le_bytes());
-    TestRunner::new_with_rng(
-        Config {
-            cases: cases(),
-            failure_persistence: None,
-            ..Config::default()
-        },
-        TestRng::from_seed(RngAlgorithm::ChaCha, &bytes),
-    )
-}
-
-/// One mutation: what to do, where (an index into the nodes of its kind, modulo their
-/// number) and with which value (an index into the edge values or the file's names).
-#[derive(Debug, Clone, Copy)]
-struct Mutation {
-    kind: u8,
-    at: usize,
-    with: usize,
-}
-
-fn mutations() -> impl Strategy<Value = Vec<Mutation>> {
-    prop::collection::vec(
-        (0u8..9, any::<usize>(), any::<usize>()).prop_map(|(kind, at, with)| Mutation {
-            kind,
-            at,
-            with,
-        }),
-        1..5,
-    )
-}
 
 /// Stand-ins for the numbers JSON cannot hold; written into TOML as `nan`, `inf`, `-inf`.
 const NAN: &str = "\u{1}nan";
@@ -128,29 +81,14 @@ fn edge_value(i: usize) -> Value {
 
 /// Paths (as child indices) to every node of `v` that `pick` accepts, in document order.
 fn nodes(v: &Value, pick: &dyn Fn(&Value) -> bool) -> Vec<Vec<usize>> {
-    fn walk(
-        v: &Value,
-        path: &mut Vec<usize>,
-        pick: &dyn Fn(&Value) -> bool,
-        out: &mut Vec<Vec<usize>>,
-    ) {
-        if pick(v) {
-            out.push(path.clone());
-        }
-        let children: Vec<&Value> = match v {
+    fn children(v: &Value) -> Vec<&Value> {
+        match v {
             Value::Array(a) => a.iter().collect(),
             Value::Object(o) => o.values().collect(),
             _ => vec![],
-        };
-        for (i, c) in children.into_iter().enumerate() {
-            path.push(i);
-            walk(c, path, pick, out);
-            path.pop();
         }
     }
-    let mut out = Vec::new();
-    walk(v, &mut Vec::new(), pick, &mut out);
-    out
+    paths(v, &children, pick)
 }
 
 /// The node at `path`.
@@ -172,6 +110,9 @@ fn strings(v: &Value) -> Vec<String> {
         })
         .collect()
 }
+
+/// The number of mutation kinds [`mutate`] knows.
+const KINDS: u8 = 9;
 
 /// Applies `m` to `doc` (a no-op when the document has no node of the kind).
 fn mutate(doc: &mut Value, m: Mutation, names: &[String]) {
@@ -238,13 +179,6 @@ fn to_toml(doc: &Value) -> Option<String> {
     )
 }
 
-/// The peak resident set of this process in KiB, where the system says.
-fn peak_rss_kb() -> Option<u64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    line.split_whitespace().nth(1)?.parse().ok()
-}
-
 /// The property's checks on one result: not an internal error (a panic is one), in time,
 /// in memory.
 fn check<T>(
@@ -257,9 +191,8 @@ fn check<T>(
         prop_assert!(!matches!(e, Error::Internal { .. }), "{what}: exit 3: {e}");
     }
     prop_assert!(took <= budget, "{what}: took {took:?}, budget {budget:?}");
-    if let Some(kb) = peak_rss_kb() {
-        prop_assert!(kb <= MEMORY_BUDGET_KB, "{what}: peak memory {kb} KiB");
-    }
+    let (memory_ok, kb) = memory_ok();
+    prop_assert!(memory_ok, "{what}: peak memory {kb} KiB");
     Ok(())
 }
 
@@ -271,8 +204,8 @@ fn timed<T>(work: impl FnOnce() -> Result<T, Error>) -> (Result<T, Error>, Durat
 }
 
 /// The shipped scenes as JSON documents, with their names.
-fn scene_docs() -> &'static [(String, Value, Vec<String>)] {
-    static DOCS: OnceLock<Vec<(String, Value, Vec<String>)>> = OnceLock::new();
+fn scene_docs() -> &'static [Document<Value>] {
+    static DOCS: OnceLock<Vec<Document<Value>>> = OnceLock::new();
     DOCS.get_or_init(|| {
         domains::shipped_scenes()
             .iter()
@@ -299,49 +232,44 @@ fn solved() -> &'static (String, String) {
     })
 }
 
+/// One of the files of [`solved`] as a document with its names, and the setup it belongs
+/// to.
+fn solved_document(text: &str) -> (Value, Vec<String>, Setup) {
+    let doc: Value = serde_json::from_str(text).expect("JSON");
+    let names = strings(&doc);
+    (doc, names, Setup::new("simple-monkey").expect("shipped"))
+}
+
 #[test]
 fn fuzz_scene_files() {
-    let docs = scene_docs();
-    let strategy = (0..docs.len(), mutations(), any::<bool>());
-    let loaded = AtomicU32::new(0);
-    runner(1)
-        .run(&strategy, |(which, muts, solve)| {
-            let (name, doc, names) = &docs[which];
-            let doc = mutated(doc, &muts, names);
-            let Some(text) = to_toml(&doc) else {
-                return Ok(());
-            };
-            let file = format!("{name}-fuzzed.toml");
-            let (setup, took) = timed(|| Setup::from_toml(&text, &file));
-            check("load", &setup, took, LOAD_BUDGET)?;
-            if setup.is_ok() {
-                loaded.fetch_add(1, Ordering::Relaxed);
-            }
-            if let (Ok(mut setup), true) = (setup, solve) {
-                let (solution, took) = timed(|| {
-                    setup.set_time_limit(SOLVE_LIMIT_S)?;
-                    setup.solve(7)
-                });
-                let budget = Duration::from_secs_f64(SOLVE_LIMIT_S) + SOLVE_GRACE;
-                check("solve", &solution, took, budget)?;
-            }
-            Ok(())
-        })
-        .expect("no scene file crashes, hangs or exhausts memory");
+    let case = |name: &str, doc: &Value, names: &[String], muts: &[Mutation], solve| {
+        let doc = mutated(doc, muts, names);
+        let Some(text) = to_toml(&doc) else {
+            return Ok(false);
+        };
+        let file = format!("{name}-fuzzed.toml");
+        let (setup, took) = timed(|| Setup::from_toml(&text, &file));
+        check("load", &setup, took, LOAD_BUDGET)?;
+        let loaded = setup.is_ok();
+        if let (Ok(mut setup), true) = (setup, solve) {
+            let (solution, took) = timed(|| {
+                setup.set_time_limit(SOLVE_LIMIT_S)?;
+                setup.solve(7)
+            });
+            let budget = Duration::from_secs_f64(SOLVE_LIMIT_S) + SOLVE_GRACE;
+            check("solve", &solution, took, budget)?;
+        }
+        Ok(loaded)
+    };
     // Not vacuous: some mutants are accepted (and so solved), not all refused.
-    let loaded = loaded.into_inner();
-    eprintln!("fuzzed scenes: {loaded} of {} accepted", cases());
-    assert!(loaded > 0 || cases() < 20, "no mutated scene loaded");
+    fuzz_documents("scene", 1, scene_docs(), KINDS, any::<bool>(), case);
 }
 
 #[test]
 fn fuzz_plan_files() {
-    let (plan, _) = solved();
-    let doc: Value = serde_json::from_str(plan).expect("plan JSON");
-    let names = strings(&doc);
-    let setup = Setup::new("simple-monkey").expect("shipped");
+    let (doc, names, setup) = solved_document(&solved().0);
     runner(2)
-        .run(&mutations(), |muts| {
+        .run(&mutations(KINDS), |muts| {
             let doc = mutated(&doc, &muts, &names);
             let text = doc.to_string();
             let (verdict, took) = timed(|| {
@@ -355,15 +283,12 @@ fn fuzz_plan_files() {
 
 #[test]
 fn fuzz_weights_files() {
-    let (_, weights) = solved();
-    let doc: Value = serde_json::from_str(weights).expect("weights JSON");
-    let names = strings(&doc);
-    let setup = Setup::new("simple-monkey").expect("shipped");
+    let (doc, names, setup) = solved_document(&solved().1);
     let dir = std::env::temp_dir().join(format!("leadplan-fuzz-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let path = dir.join("w.json");
     runner(3)
-        .run(&mutations(), |muts| {
+        .run(&mutations(KINDS), |muts| {
             let doc = mutated(&doc, &muts, &names);
             std::fs::write(&path, doc.to_string()).expect("write");
             // As `solve --prior` reads it: against the scene's graph.
@@ -371,15 +296,13 @@ fn fuzz_weights_files() {
             check("read weights", &prior, took, LOAD_BUDGET)?;
             // As `leadplan weights` reads it: on its own, then listed and drawn.
             let (drawn, took) = timed(|| {
-                let saved: transition_graph::SavedWeights = serde_json::from_value(doc.clone())
-                    .map_err(|e| Error::Usage {
-                        message: e.to_string(),
-                        fix: String::new(),
-                    })?;
-                saved.check().map_err(|e| Error::Usage {
+                let usage = |e: &dyn std::fmt::Display| Error::Usage {
                     message: e.to_string(),
                     fix: String::new(),
-                })?;
+                };
+                let saved: transition_graph::SavedWeights =
+                    serde_json::from_value(doc.clone()).map_err(|e| usage(&e))?;
+                saved.check().map_err(|e| usage(&e))?;
                 Ok(saved
                     .edges
                     .iter()

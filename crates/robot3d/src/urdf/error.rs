@@ -1,7 +1,28 @@
 //! The typed errors of URDF loading: every variant names the file, and where it can the
 //! line and the element (link or joint) at fault.
 
+use super::limits::{MAX_COORDINATE, MAX_SIZE};
 use std::path::PathBuf;
+
+/// The range limit an [`UrdfError::OutOfRange`] number broke (named as its constant).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(non_camel_case_types)]
+pub enum RangeLimit {
+    /// [`MAX_COORDINATE`]: origins, axes and joint limits.
+    MAX_COORDINATE,
+    /// [`MAX_SIZE`]: box sizes, radii and lengths.
+    MAX_SIZE,
+}
+
+impl RangeLimit {
+    /// The largest magnitude allowed.
+    pub fn value(self) -> f64 {
+        match self {
+            RangeLimit::MAX_COORDINATE => MAX_COORDINATE,
+            RangeLimit::MAX_SIZE => MAX_SIZE,
+        }
+    }
+}
 
 /// Why a URDF file could not be turned into a [`Robot`](crate::Robot).
 #[derive(Debug, thiserror::Error)]
@@ -82,6 +103,49 @@ pub enum UrdfError {
         value: String,
         /// How many numbers the attribute holds.
         expected: usize,
+    },
+    /// A number is finite but outside its range in [`urdf_limits`](crate::urdf_limits).
+    #[error(
+        "{file}:{line}: {element}: attribute \"{attribute}\" = \"{value}\" is out of range: \
+         every value must have magnitude at most {} (robot3d::urdf_limits::{limit:?})",
+        limit.value()
+    )]
+    OutOfRange {
+        /// The file.
+        file: PathBuf,
+        /// Line of the element holding the attribute.
+        line: u32,
+        /// The element, e.g. `joint "j1" <origin>`.
+        element: String,
+        /// The attribute.
+        attribute: String,
+        /// Its text.
+        value: String,
+        /// The limit broken.
+        limit: RangeLimit,
+    },
+    /// The document has more elements of a kind than [`urdf_limits`](crate::urdf_limits)
+    /// allows.
+    #[error("{file}: {count} <{element}> elements; a robot may have at most {limit}")]
+    TooMany {
+        /// The file.
+        file: PathBuf,
+        /// The element: "link", "joint" or "collision".
+        element: &'static str,
+        /// How many the document has.
+        count: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// The file is larger than [`MAX_FILE_BYTES`](crate::urdf_limits::MAX_FILE_BYTES).
+    #[error("{file}: {bytes} bytes; a URDF file may have at most {limit}")]
+    TooLarge {
+        /// The file.
+        file: PathBuf,
+        /// Its size.
+        bytes: u64,
+        /// The limit.
+        limit: usize,
     },
     /// A revolute or prismatic joint has no `<limit>`.
     #[error("{file}:{line}: joint \"{joint}\": a {kind} joint needs <limit lower upper>")]
