@@ -20,6 +20,7 @@ pub mod config_file;
 pub mod error;
 pub mod html;
 pub mod info;
+mod json_file;
 pub mod panic;
 pub mod plan_file;
 pub mod progress;

@@ -33,6 +33,7 @@
 //! byte-identical file. One configuration per line keeps it readable and diffable.
 
 use crate::error::Error;
+use crate::json_file::{self, JsonKind, Versioned};
 use crate::scene::LoadedScene;
 use multimodal_planner::{
     Mode, MultiModalPath, PathSegment, PlanReport, Query, Simplified, SimplifyOutcome,
@@ -44,6 +45,20 @@ use std::path::Path;
 
 /// The format version this crate writes and reads.
 pub const FORMAT_VERSION: u32 = 1;
+
+/// Plan files for [`json_file`].
+const PLAN_FILE: JsonKind = JsonKind {
+    what: "plan file",
+    version: FORMAT_VERSION,
+    written_by: "give a file written by `leadplan solve <scene> --plan FILE`",
+    refresh: "solve again with this leadplan to write a current plan file",
+};
+
+impl Versioned for PlanFile {
+    fn format_version(&self) -> u32 {
+        self.format_version
+    }
+}
 
 /// A plan file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -255,30 +270,12 @@ impl PlanFile {
 
     /// Parses plan-file text; `file` names it in errors.
     pub fn parse(text: &str, file: &str) -> Result<Self, Error> {
-        let plan: PlanFile = serde_json::from_str(text).map_err(|e| {
-            Error::json(
-                "plan file",
-                file,
-                &e,
-                "give a file written by `leadplan solve <scene> --plan FILE`",
-            )
-        })?;
-        if plan.format_version != FORMAT_VERSION {
-            return Err(Error::format_version(
-                "plan file",
-                file,
-                plan.format_version,
-                FORMAT_VERSION,
-                "solve again with this leadplan to write a current plan file",
-            ));
-        }
-        Ok(plan)
+        json_file::parse(&PLAN_FILE, text, file)
     }
 
     /// Reads and parses the plan file at `path`.
     pub fn read(path: &Path) -> Result<Self, Error> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::read("plan file", path, &e))?;
-        Self::parse(&text, &path.display().to_string())
+        json_file::read(&PLAN_FILE, path)
     }
 
     /// Checks that this plan was made for `scene`: same name and the digest of the scene's

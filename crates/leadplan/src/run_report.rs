@@ -5,6 +5,7 @@
 //! most-failed edges with what their counts suggest.
 
 use crate::error::Error;
+use crate::json_file::{self, JsonKind, Versioned};
 use crate::setup::{Setup, Solution};
 use multimodal_planner::{EdgeProgress, MultiModalProblem, SearchProgress};
 use serde::{Deserialize, Serialize};
@@ -14,6 +15,20 @@ use transition_graph::{FamilyId, TransitionGraph};
 
 /// The version of the run-report format this leadplan writes and reads.
 pub const RUN_REPORT_VERSION: u32 = 1;
+
+/// Run reports for [`json_file`].
+const RUN_REPORT: JsonKind = JsonKind {
+    what: "run report",
+    version: RUN_REPORT_VERSION,
+    written_by: "give a file written by `leadplan solve <scene> --report FILE`",
+    refresh: "solve again with this leadplan and --report",
+};
+
+impl Versioned for RunReport {
+    fn format_version(&self) -> u32 {
+        self.format_version
+    }
+}
 
 /// How many of the most-failed edges a diagnosis names.
 const MOST_FAILED: usize = 3;
@@ -126,19 +141,7 @@ impl RunReport {
     /// # Errors
     /// [`Error::Malformed`] for text that is not a run report of this version.
     pub fn parse(text: &str, file: &str) -> Result<Self, Error> {
-        let fix = "give a file written by `leadplan solve <scene> --report FILE`";
-        let report: RunReport =
-            serde_json::from_str(text).map_err(|e| Error::json("run report", file, &e, fix))?;
-        if report.format_version != RUN_REPORT_VERSION {
-            return Err(Error::format_version(
-                "run report",
-                file,
-                report.format_version,
-                RUN_REPORT_VERSION,
-                "solve again with this leadplan and --report",
-            ));
-        }
-        Ok(report)
+        json_file::parse(&RUN_REPORT, text, file)
     }
 
     /// Reads and parses the run report at `path`.

@@ -14,6 +14,9 @@ use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
+#[path = "common/arm_demo.rs"]
+mod arm_demo;
+
 use leadplan::Setup;
 use leadplan::svg::segment_colour;
 
@@ -245,52 +248,31 @@ fn frame_label(dom: &str) -> &str {
 }
 
 /// The 3-D plan page of the shipped arm turning over a table and lowering its forearm (two
-/// segments), written into `dir`.
+/// segments, `tests/common/arm_demo.rs`), written into `dir`.
 fn arm_page(dir: &Path) -> PathBuf {
-    use leadplan::plan_file::SegmentRecord;
-    use leadplan::view3d::{Plan3d, page};
-    use robot3d::{Geometry, Obstacle, Transform};
-    let arm = robot3d::shipped::load("arm7")
-        .expect("shipped")
-        .expect("loads");
-    let table = Obstacle {
-        name: "table".into(),
-        pose: Transform::from_xyz_rpy([0.55, 0.0, 0.2], [0.0; 3]),
-        geometry: Geometry::Box {
-            half_extents: [0.3, 0.6, 0.02],
-        },
-    };
-    let q = |turn: f64, elbow: f64| vec![turn, -0.3, 0.0, elbow, 0.0, 1.9, 0.785];
-    let segment = |family: &str, configurations: Vec<Vec<f64>>| SegmentRecord {
-        family: family.into(),
-        theta: vec![],
-        configurations,
-    };
-    let segments = vec![
-        segment(
-            "Turn",
-            (0..=40)
-                .map(|i| q(-0.9 + 0.045 * f64::from(i), -2.2))
-                .collect(),
-        ),
-        segment(
-            "Lower",
-            (0..=30)
-                .map(|i| q(0.9, -2.2 + 0.02 * f64::from(i)))
-                .collect(),
-        ),
-    ];
-    let obstacles = [table];
-    let plan = Plan3d {
-        title: "arm7 over a table",
-        robot: &arm,
-        obstacles: &obstacles,
-        markers: &[],
-        segments: &segments,
-    };
+    let demo = arm_demo::ArmDemo::new();
     let path = dir.join("arm.html");
-    std::fs::write(&path, page::render(&plan)).expect("page written");
+    std::fs::write(&path, leadplan::view3d::page::render(&demo.plan())).expect("page written");
     path
+}
+
+/// Loads `page` (with `flags`) at two points of its clock, asserts that the console stays
+/// clean (but for the GL driver's notes, [`page_messages`]) and that the frame label moves
+/// on with the clock; the first label and the first DOM.
+fn assert_animates(browser: &Browser, page: &Path, flags: &[String]) -> (String, String) {
+    let mut flags = flags.to_vec();
+    flags.push("--dump-dom".to_owned());
+    let (start, later) = (
+        browser.visit(page, 100, &flags),
+        browser.visit(page, 3000, &flags),
+    );
+    for visit in [&start, &later] {
+        let messages = page_messages(&visit.console);
+        assert!(messages.is_empty(), "console: {messages:?}");
+    }
+    let (first, moved) = (frame_label(&start.dom), frame_label(&later.dom));
+    assert_ne!(first, moved, "the animation steps with the page's clock");
+    (first.to_string(), start.dom.clone())
 }
 
 /// Chromium's software WebGL (SwiftShader), off by default in headless runs.
@@ -313,26 +295,9 @@ fn the_3d_plan_page_draws_the_robot_with_webgl_and_animates() {
     let page = arm_page(&browser.dir);
     assert_under_2_mb(&page);
     let webgl: Vec<String> = WEBGL.iter().map(|f| (*f).to_owned()).collect();
-    let dump = |ms: u32| {
-        let mut flags = webgl.clone();
-        flags.push("--dump-dom".to_owned());
-        browser.visit(&page, ms, &flags)
-    };
-    let (start, later) = (dump(100), dump(3000));
-    for visit in [&start, &later] {
-        assert!(
-            page_messages(&visit.console).is_empty(),
-            "console: {:?}",
-            visit.console
-        );
-        assert!(
-            visit.dom.contains("<div id=\"view\"><canvas"),
-            "a WebGL canvas"
-        );
-    }
-    let (first, moved) = (frame_label(&start.dom), frame_label(&later.dom));
+    let (first, start) = assert_animates(&browser, &page, &webgl);
     assert!(first.starts_with("segment 1/2: Turn"), "{first}");
-    assert_ne!(first, moved, "the animation steps with the page's clock");
+    assert!(start.contains("<div id=\"view\"><canvas"), "a WebGL canvas");
 
     let png = browser.dir.join("arm.png");
     let mut flags = webgl.clone();
@@ -404,14 +369,8 @@ fn the_2d_plan_page_runs_clean_animates_and_draws_the_robot() {
     };
     let page = long_plan_page(&browser.dir);
 
-    let start = browser.dump_dom(&page, 10);
-    let later = browser.dump_dom(&page, 3000);
-    for visit in [&start, &later] {
-        assert!(visit.console.is_empty(), "console: {:?}", visit.console);
-    }
-    let (first, moved) = (frame_label(&start.dom), frame_label(&later.dom));
+    let (first, _) = assert_animates(&browser, &page, &[]);
     assert!(first.starts_with("segment 1/"), "{first}");
-    assert_ne!(first, moved, "the animation steps with the page's clock");
 
     let (shot, visit) = browser.screenshot(&page, 10);
     assert!(visit.console.is_empty(), "console: {:?}", visit.console);

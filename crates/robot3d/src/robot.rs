@@ -34,6 +34,51 @@ pub enum Geometry {
     },
 }
 
+impl Geometry {
+    /// The kind's URDF name: `box`, `cylinder`, `sphere` or `capsule`.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            Geometry::Box { .. } => "box",
+            Geometry::Cylinder { .. } => "cylinder",
+            Geometry::Sphere { .. } => "sphere",
+            Geometry::Capsule { .. } => "capsule",
+        }
+    }
+
+    /// The dimensions in order: a box's half extents; a sphere's radius; a cylinder's or
+    /// capsule's radius and half length.
+    pub fn dimensions(&self) -> Vec<f64> {
+        match *self {
+            Geometry::Box { half_extents } => half_extents.to_vec(),
+            Geometry::Sphere { radius } => vec![radius],
+            Geometry::Cylinder {
+                radius,
+                half_length,
+            }
+            | Geometry::Capsule {
+                radius,
+                half_length,
+            } => vec![radius, half_length],
+        }
+    }
+
+    /// The radius of a ball about the geometry's origin that contains it.
+    pub fn bounding_radius(&self) -> f64 {
+        match *self {
+            Geometry::Box { half_extents: h } => (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt(),
+            Geometry::Sphere { radius } => radius,
+            Geometry::Cylinder {
+                radius,
+                half_length,
+            } => (radius * radius + half_length * half_length).sqrt(),
+            Geometry::Capsule {
+                radius,
+                half_length,
+            } => radius + half_length,
+        }
+    }
+}
+
 /// A geometry placed in a frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CollisionShape {

@@ -88,7 +88,7 @@ fn page_data(plan: &Plan3d<'_>) -> PageData {
     let mut grow = |placed: &[Placed]| {
         for p in placed {
             let t = p.pose.translation;
-            let r = bounding_radius(&p.geometry);
+            let r = p.geometry.bounding_radius();
             for a in 0..3 {
                 bounds[0][a] = bounds[0][a].min(t[a] - r);
                 bounds[1][a] = bounds[1][a].max(t[a] + r);
@@ -164,40 +164,12 @@ fn page_data(plan: &Plan3d<'_>) -> PageData {
 
 /// A shape's kind and dimensions for the viewer.
 fn shape_data(g: &Geometry, m: Option<[f64; 12]>) -> ShapeData {
-    let (k, d) = match *g {
-        Geometry::Box { half_extents } => ("box", half_extents.to_vec()),
-        Geometry::Sphere { radius } => ("sphere", vec![radius]),
-        Geometry::Cylinder {
-            radius,
-            half_length,
-        } => ("cylinder", vec![radius, half_length]),
-        Geometry::Capsule {
-            radius,
-            half_length,
-        } => ("capsule", vec![radius, half_length]),
-    };
     ShapeData {
-        k,
-        d,
+        k: g.kind_name(),
+        d: g.dimensions(),
         m,
         c: None,
         o: None,
-    }
-}
-
-/// A radius that contains the shape around its origin.
-fn bounding_radius(g: &Geometry) -> f64 {
-    match *g {
-        Geometry::Box { half_extents: h } => (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt(),
-        Geometry::Sphere { radius } => radius,
-        Geometry::Cylinder {
-            radius,
-            half_length,
-        }
-        | Geometry::Capsule {
-            radius,
-            half_length,
-        } => radius + half_length,
     }
 }
 
