@@ -33,7 +33,7 @@
 //! byte-identical file. One configuration per line keeps it readable and diffable.
 
 use crate::error::Error;
-use crate::json_file::{self, JsonKind, Versioned};
+use crate::json_file::{self, PLAN_FILE};
 use crate::scene::LoadedScene;
 use multimodal_planner::{
     Mode, MultiModalPath, PathSegment, PlanReport, Query, Simplified, SimplifyOutcome,
@@ -45,20 +45,6 @@ use std::path::Path;
 
 /// The format version this crate writes and reads.
 pub const FORMAT_VERSION: u32 = 1;
-
-/// Plan files for [`json_file`].
-const PLAN_FILE: JsonKind = JsonKind {
-    what: "plan file",
-    version: FORMAT_VERSION,
-    written_by: "give a file written by `leadplan solve <scene> --plan FILE`",
-    refresh: "solve again with this leadplan to write a current plan file",
-};
-
-impl Versioned for PlanFile {
-    fn format_version(&self) -> u32 {
-        self.format_version
-    }
-}
 
 /// A plan file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -5,7 +5,7 @@
 //! most-failed edges with what their counts suggest.
 
 use crate::error::Error;
-use crate::json_file::{self, JsonKind, Versioned};
+use crate::json_file::{self, RUN_REPORT};
 use crate::setup::{Setup, Solution};
 use multimodal_planner::{EdgeProgress, MultiModalProblem, SearchProgress};
 use serde::{Deserialize, Serialize};
@@ -15,20 +15,6 @@ use transition_graph::{FamilyId, TransitionGraph};
 
 /// The version of the run-report format this leadplan writes and reads.
 pub const RUN_REPORT_VERSION: u32 = 1;
-
-/// Run reports for [`json_file`].
-const RUN_REPORT: JsonKind = JsonKind {
-    what: "run report",
-    version: RUN_REPORT_VERSION,
-    written_by: "give a file written by `leadplan solve <scene> --report FILE`",
-    refresh: "solve again with this leadplan and --report",
-};
-
-impl Versioned for RunReport {
-    fn format_version(&self) -> u32 {
-        self.format_version
-    }
-}
 
 /// How many of the most-failed edges a diagnosis names.
 const MOST_FAILED: usize = 3;
