@@ -3,7 +3,7 @@
 //! [0, 1]^3.
 
 use super::point_on_segment::FamilyError;
-use super::with_kinematics;
+use super::{check_links, with_kinematics};
 use crate::math::Vec3;
 use crate::robot::Robot;
 use constraint_manifold::Constraint;
@@ -35,9 +35,7 @@ impl<R: Deref<Target = Robot>> FrameInBox<R> {
         point: Vec3,
         (min, max): (Vec3, Vec3),
     ) -> Result<Self, FamilyError> {
-        if link >= robot.links().len() {
-            return Err(FamilyError::NoLink(link));
-        }
+        check_links(&robot, [link])?;
         let finite = point.iter().chain(&min).chain(&max).all(|v| v.is_finite());
         if !finite || (0..3).any(|i| min[i] >= max[i]) {
             return Err(FamilyError::Degenerate(

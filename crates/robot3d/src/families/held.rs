@@ -4,7 +4,7 @@
 //! and the turn about it, each normalised to [0, 1].
 
 use super::point_on_segment::{FamilyError, normals_of};
-use super::with_points;
+use super::{check_links, col, unit, with_points};
 use crate::math::{Vec3, cross, dot, norm, scale, sub};
 use crate::robot::Robot;
 use constraint_manifold::Constraint;
@@ -61,11 +61,7 @@ impl<R: Deref<Target = Robot>> ObjectHeld<R> {
         object: usize,
         (a, b): (Vec3, Vec3),
     ) -> Result<Self, FamilyError> {
-        for link in [grip.link, object] {
-            if link >= robot.links().len() {
-                return Err(FamilyError::NoLink(link));
-            }
-        }
+        check_links(&robot, [grip.link, object])?;
         let bad = FamilyError::Degenerate;
         let d = sub(b, a);
         let length = norm(d);
@@ -73,8 +69,6 @@ impl<R: Deref<Target = Robot>> ObjectHeld<R> {
         if !(length > 1e-12 && length.is_finite() && finite) {
             return Err(bad("the grasp segment must have a positive, finite length"));
         }
-        let unit =
-            |v: Vec3| (norm(v) > 1e-12 && norm(v).is_finite()).then(|| scale(v, 1.0 / norm(v)));
         let (axis, reference) = match (unit(grip.axis), unit(grip.reference)) {
             (Some(k), Some(m)) if dot(k, m).abs() < 1e-9 => (k, m),
             _ => {
@@ -131,11 +125,6 @@ impl<R: Deref<Target = Robot>> ObjectHeld<R> {
             f(&held, jac)
         })
     }
-}
-
-/// Column `j` of a 3 x n block.
-fn col(m: &[f64], n: usize, j: usize) -> Vec3 {
-    [m[j], m[n + j], m[2 * n + j]]
 }
 
 impl<R: Deref<Target = Robot>> Constraint for ObjectHeld<R> {

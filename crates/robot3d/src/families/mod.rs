@@ -19,9 +19,28 @@ pub use on_rectangle::{ObjectOnRectangle, Rectangle, RectanglePlacement, Resting
 pub use point_on_segment::{FamilyError, PointOnSegment, PointOnSegmentOf, SegmentPosition};
 
 use crate::kinematics::Frames;
-use crate::math::Vec3;
+use crate::math::{Vec3, norm, scale};
 use crate::robot::Robot;
 use std::cell::RefCell;
+
+/// Refuses the first of `links` out of range of `robot` (a family's constructor check).
+fn check_links<const K: usize>(robot: &Robot, links: [usize; K]) -> Result<(), FamilyError> {
+    match links.into_iter().find(|&l| l >= robot.links().len()) {
+        Some(link) => Err(FamilyError::NoLink(link)),
+        None => Ok(()),
+    }
+}
+
+/// A unit vector along `v`, if `v` is finite and nonzero.
+fn unit(v: Vec3) -> Option<Vec3> {
+    let n = norm(v);
+    (n > 1e-12 && n.is_finite()).then(|| scale(v, 1.0 / n))
+}
+
+/// Column `j` of a 3 x n block (a point Jacobian's position or orientation part).
+fn col(m: &[f64], n: usize, j: usize) -> Vec3 {
+    [m[j], m[n + j], m[2 * n + j]]
+}
 
 /// Per-thread buffers for a family's evaluation: frames and, per point, two 3 x dof
 /// Jacobian blocks (position, orientation).

@@ -4,8 +4,8 @@
 //! about the normal, each normalised to [0, 1].
 
 use super::point_on_segment::FamilyError;
-use super::with_points;
-use crate::math::{Vec3, cross, dot, norm, scale, sub};
+use super::{check_links, col, unit, with_points};
+use crate::math::{Vec3, cross, dot, norm, sub};
 use crate::robot::Robot;
 use constraint_manifold::Constraint;
 use std::f64::consts::PI;
@@ -51,12 +51,6 @@ pub struct ObjectOnRectangle<R> {
     height: f64,
 }
 
-/// A unit vector along `v`, if `v` is finite and nonzero.
-fn unit(v: Vec3) -> Option<Vec3> {
-    let n = norm(v);
-    (n > 1e-12 && n.is_finite()).then(|| scale(v, 1.0 / n))
-}
-
 impl<R: Deref<Target = Robot>> ObjectOnRectangle<R> {
     /// The object `link` resting on `rectangle` with its `frame.point` at `height` above
     /// the plane (on the side of e1 x e2).
@@ -67,9 +61,7 @@ impl<R: Deref<Target = Robot>> ObjectOnRectangle<R> {
         rectangle: Rectangle,
         height: f64,
     ) -> Result<Self, FamilyError> {
-        if link >= robot.links().len() {
-            return Err(FamilyError::NoLink(link));
-        }
+        check_links(&robot, [link])?;
         let bad = FamilyError::Degenerate;
         let (e1, e2) = match (unit(rectangle.edge1), unit(rectangle.edge2)) {
             (Some(a), Some(b)) if dot(a, b).abs() < 1e-9 => (a, b),
@@ -169,8 +161,7 @@ impl<R: Deref<Target = Robot>> Constraint for ObjectOnRectangle<R> {
             // d (R u) . e / d q_j = (w_j x R u) . e = w_j . (R u x e).
             let levers = [cross(u, self.e[0]), cross(u, self.e[1])];
             for j in 0..n {
-                let v = [jp[j], jp[n + j], jp[2 * n + j]];
-                let w = [jr[j], jr[n + j], jr[2 * n + j]];
+                let (v, w) = (col(jp, n, j), col(jr, n, j));
                 out[j] = dot(self.normal, v);
                 out[n + j] = dot(w, levers[0]);
                 out[2 * n + j] = dot(w, levers[1]);
@@ -211,8 +202,7 @@ impl<R: Deref<Target = Robot>> Constraint for RectanglePlacement<R> {
             let k = 1.0 / ((a * a + b * b) * 2.0 * PI);
             let (la, lb) = (cross(f, s.e[0]), cross(f, s.e[1]));
             for j in 0..n {
-                let v = [jp[j], jp[n + j], jp[2 * n + j]];
-                let w = [jr[j], jr[n + j], jr[2 * n + j]];
+                let (v, w) = (col(jp, n, j), col(jr, n, j));
                 out[j] = dot(v, s.e[0]) / s.lengths[0];
                 out[n + j] = dot(v, s.e[1]) / s.lengths[1];
                 out[2 * n + j] = (a * dot(w, lb) - b * dot(w, la)) * k;

@@ -2,7 +2,7 @@
 //! segment's line, an optional third keeps a link axis perpendicular to the segment, and the
 //! co-parameter is the point's position along the segment in [0, 1].
 
-use super::with_kinematics;
+use super::{check_links, col, unit, with_kinematics};
 use crate::math::{Vec3, cross, dot, norm, scale, sub};
 use crate::robot::Robot;
 use constraint_manifold::Constraint;
@@ -64,9 +64,7 @@ impl<R: Deref<Target = Robot>> PointOnSegmentOf<R> {
         (a, b): (Vec3, Vec3),
         perpendicular: Option<Vec3>,
     ) -> Result<Self, FamilyError> {
-        if link >= robot.links().len() {
-            return Err(FamilyError::NoLink(link));
-        }
+        check_links(&robot, [link])?;
         let d = sub(b, a);
         let length = norm(d);
         let finite = length.is_finite() && a.iter().chain(&point).all(|v| v.is_finite());
@@ -77,17 +75,13 @@ impl<R: Deref<Target = Robot>> PointOnSegmentOf<R> {
         }
         let u = scale(d, 1.0 / length);
         let [n1, n2] = normals_of(u);
-        let perpendicular = match perpendicular {
-            None => None,
-            Some(g) if norm(g) > 1e-12 && g.iter().all(|v| v.is_finite()) => {
-                Some(scale(g, 1.0 / norm(g)))
-            }
-            Some(_) => {
-                return Err(FamilyError::Degenerate(
+        let perpendicular = perpendicular
+            .map(|g| {
+                unit(g).ok_or(FamilyError::Degenerate(
                     "the perpendicular axis must be nonzero",
-                ));
-            }
-        };
+                ))
+            })
+            .transpose()?;
         Ok(PointOnSegmentOf {
             robot,
             link,
@@ -119,8 +113,7 @@ impl<R: Deref<Target = Robot>> PointOnSegmentOf<R> {
         let n = self.robot.dof();
         with_kinematics(&self.robot, q, self.link, self.point, true, |_, jp, _| {
             for (j, o) in out.iter_mut().enumerate().take(n) {
-                let col = [jp[j], jp[n + j], jp[2 * n + j]];
-                *o = dot(col, self.u) / self.length;
+                *o = dot(col(jp, n, j), self.u) / self.length;
             }
         })
     }
@@ -185,11 +178,11 @@ impl<R: Deref<Target = Robot>> Constraint for PointOnSegmentOf<R> {
                 .perpendicular
                 .map(|g| cross(f.link(self.link).transform_vector(g), self.u));
             for j in 0..n {
-                let col = [jp[j], jp[n + j], jp[2 * n + j]];
-                out[j] = dot(self.normals[0], col);
-                out[n + j] = dot(self.normals[1], col);
+                let v = col(jp, n, j);
+                out[j] = dot(self.normals[0], v);
+                out[n + j] = dot(self.normals[1], v);
                 if let Some(l) = lever {
-                    out[2 * n + j] = dot([jr[j], jr[n + j], jr[2 * n + j]], l);
+                    out[2 * n + j] = dot(col(jr, n, j), l);
                 }
             }
         })
