@@ -42,6 +42,14 @@ fn configuration(robot: &Robot, u: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// Fails the case unless `c`'s Jacobian at `q` matches central differences; `what` names
+/// the constraint in the message.
+fn jacobian_holds(c: &impl Constraint, q: &[f64], what: &str) -> Result<(), TestCaseError> {
+    let report = check_jacobian(c, q).unwrap();
+    prop_assert!(report.within(1e-6), "{}: {}", what, report);
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(32))]
     /// The frame-in-box map of every link of the monkey (floating base) against central
@@ -54,8 +62,7 @@ proptest! {
         for link in 0..monkey.links().len() {
             let family = FrameInBox::new(&monkey, link, point, (corner, max)).unwrap();
             prop_assert_eq!(family.codim(), 3);
-            let report = check_jacobian(&family, &q).unwrap();
-            prop_assert!(report.within(1e-6), "link {}: {}", link, report);
+            jacobian_holds(&family, &q, &format!("link {link}"))?;
         }
     }
 
@@ -68,12 +75,10 @@ proptest! {
         let a = [ends[0], ends[1], ends[2]];
         let b = [ends[3] + 2.0, ends[4], ends[5]];
         let family = PointOnSegmentOf::new(monkey.clone(), grip, [0.0; 3], (a, b), Some([1.0, 0.0, 0.0])).unwrap();
-        let report = check_jacobian(&family, &q).unwrap();
-        prop_assert!(report.within(1e-6), "{}", report);
+        jacobian_holds(&family, &q, "rows")?;
         let map = family.position_map();
         prop_assert_eq!(map.codim(), 1);
-        let report = check_jacobian(&map, &q).unwrap();
-        prop_assert!(report.within(1e-6), "{}", report);
+        jacobian_holds(&map, &q, "map")?;
         let mut theta = [0.0];
         map.function(&q, &mut theta);
         prop_assert_eq!(theta[0], family.coparameter(&q));
@@ -97,11 +102,8 @@ proptest! {
         for link in ["body", "left_hand"] {
             let link = monkey.link_index(link).unwrap();
             let family = ObjectOnRectangle::new(&monkey, link, frame, rectangle, 0.1).unwrap();
-            let report = check_jacobian(&family, &q).unwrap();
-            prop_assert!(report.within(1e-6), "rows: {}", report);
-            let map = family.placement_map();
-            let report = check_jacobian(&map, &q).unwrap();
-            prop_assert!(report.within(1e-6), "map: {}", report);
+            jacobian_holds(&family, &q, "rows")?;
+            jacobian_holds(&family.placement_map(), &q, "map")?;
         }
     }
 
@@ -122,11 +124,8 @@ proptest! {
         let b = [ends[3] + 1.0, ends[4], ends[5]];
         let family = ObjectHeld::new(&monkey, grip, object, (a, b)).unwrap();
         prop_assert_eq!(family.codim(), 4);
-        let report = check_jacobian(&family, &q).unwrap();
-        prop_assert!(report.within(1e-6), "rows: {}", report);
-        let map = family.grasp_map();
-        let report = check_jacobian(&map, &q).unwrap();
-        prop_assert!(report.within(1e-6), "map: {}", report);
+        jacobian_holds(&family, &q, "rows")?;
+        jacobian_holds(&family.grasp_map(), &q, "map")?;
     }
 }
 

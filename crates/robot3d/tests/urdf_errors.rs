@@ -29,6 +29,20 @@ fn revolute(name: &str, parent: &str, child: &str) -> String {
     )
 }
 
+/// A robot document of the named links (on one line) joined by revolute joints
+/// (name, parent, child), each joint on a line of its own after the links.
+fn tree(links: &[&str], joints: &[(&str, &str, &str)]) -> String {
+    let links: String = links
+        .iter()
+        .map(|l| format!("<link name=\"{l}\"/>"))
+        .collect();
+    let joints: String = joints
+        .iter()
+        .map(|&(name, parent, child)| format!("\n{}", revolute(name, parent, child)))
+        .collect();
+    doc(&format!("{links}{joints}"))
+}
+
 #[test]
 fn every_joint_kind_limits_origin_and_axis_load() {
     let text = doc(
@@ -68,11 +82,10 @@ fn every_joint_kind_limits_origin_and_axis_load() {
 
 #[test]
 fn links_are_ordered_root_first_whatever_the_file_order() {
-    let text = doc(&format!(
-        "<link name=\"tip\"/><link name=\"mid\"/><link name=\"root\"/>{}{}",
-        revolute("j2", "mid", "tip"),
-        revolute("j1", "root", "mid")
-    ));
+    let text = tree(
+        &["tip", "mid", "root"],
+        &[("j2", "mid", "tip"), ("j1", "root", "mid")],
+    );
     let robot = load(&text).unwrap();
     let names: Vec<&str> = robot.links().iter().map(|l| l.name.as_str()).collect();
     assert_eq!(names, ["root", "mid", "tip"]);
@@ -81,10 +94,7 @@ fn links_are_ordered_root_first_whatever_the_file_order() {
 
 #[test]
 fn missing_parent_link_names_joint_and_link() {
-    let text = doc(&format!(
-        "<link name=\"a\"/>\n{}",
-        revolute("j1", "ghost", "a")
-    ));
+    let text = tree(&["a"], &[("j1", "ghost", "a")]);
     let err = refused!(text, UrdfError::MissingLink { joint, role: "parent", link, line: 3, .. } if joint == "j1" && link == "ghost");
     assert!(
         err.to_string().starts_with("test.urdf:3: joint \"j1\""),
@@ -94,19 +104,11 @@ fn missing_parent_link_names_joint_and_link() {
 
 #[test]
 fn joint_cycle_lists_its_joints() {
-    let text = doc(&format!(
-        "<link name=\"root\"/><link name=\"a\"/><link name=\"b\"/>\n{}\n{}\n{}",
-        revolute("ja", "b", "a"),
-        revolute("jb", "a", "b"),
-        "<link name=\"c\"/>"
-    ));
+    let cycle = [("ja", "b", "a"), ("jb", "a", "b")];
+    let text = tree(&["root", "a", "b", "c"], &cycle);
     // root and c have no parents: two roots are reported before the cycle is reached.
     refused!(text, UrdfError::MultipleRoots { .. });
-    let text = doc(&format!(
-        "<link name=\"root\"/><link name=\"a\"/><link name=\"b\"/>\n{}\n{}",
-        revolute("ja", "b", "a"),
-        revolute("jb", "a", "b")
-    ));
+    let text = tree(&["root", "a", "b"], &cycle);
     let err = load(&text).unwrap_err();
     let UrdfError::JointCycle { joints, .. } = &err else {
         panic!("{err:?}")
@@ -119,11 +121,7 @@ fn joint_cycle_lists_its_joints() {
 
 #[test]
 fn a_cycle_through_every_link_is_found() {
-    let text = doc(&format!(
-        "<link name=\"a\"/><link name=\"b\"/>{}{}",
-        revolute("ja", "b", "a"),
-        revolute("jb", "a", "b")
-    ));
+    let text = tree(&["a", "b"], &[("ja", "b", "a"), ("jb", "a", "b")]);
     refused!(text, UrdfError::JointCycle { .. });
 }
 
@@ -180,11 +178,7 @@ fn multiple_roots_are_listed() {
 
 #[test]
 fn tree_shape_errors() {
-    let two_parents = doc(&format!(
-        "<link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>{}{}",
-        revolute("j1", "a", "c"),
-        revolute("j2", "b", "c")
-    ));
+    let two_parents = tree(&["a", "b", "c"], &[("j1", "a", "c"), ("j2", "b", "c")]);
     refused!(two_parents, UrdfError::TwoParents { joint, other, .. } if joint == "j2" && other == "j1");
     let dup = doc("<link name=\"a\"/>\n<link name=\"a\"/>");
     refused!(
@@ -196,10 +190,7 @@ fn tree_shape_errors() {
         }
     );
     refused!("<robot name=\"t\"></robot>", UrdfError::NoLinks { .. });
-    let missing_child = doc(&format!(
-        "<link name=\"a\"/>{}",
-        revolute("j", "a", "ghost")
-    ));
+    let missing_child = tree(&["a"], &[("j", "a", "ghost")]);
     refused!(missing_child, UrdfError::MissingLink { role: "child", .. });
 }
 
