@@ -128,6 +128,18 @@ def test_pictures_are_written(tmp_path, monkey, monkey_plan):
     assert "<svg" in page and "<script" in page
 
 
+def test_a_3d_scene_solves_and_draws_its_three_views_and_page(tmp_path):
+    arm = leadplan.Setup("monkey-3d")
+    plan = arm.solve(seed=1)
+    assert plan.solved and plan.configurations.shape[1] == arm.dof == 15
+    svg, html = tmp_path / "plan.svg", tmp_path / "plan.html"
+    arm.render_svg(plan, svg)
+    arm.render_html(plan, html)
+    texts = [t.text for t in ET.parse(svg).getroot().iter() if t.tag.endswith("text")]
+    assert texts == ["top (x, y)", "front (x, z)", "side (y, z)"]
+    assert "Three.js Authors" in html.read_text()
+
+
 def test_solving_releases_the_interpreter():
     hard = leadplan.Setup("lateral-monkey-3")
     worker = threading.Thread(target=hard.solve, kwargs=dict(planner="uniform", time_limit=1.0))
