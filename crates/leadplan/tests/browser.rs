@@ -389,21 +389,64 @@ fn a_long_plan_page_is_small_and_loads_fast() {
         return;
     };
     let page = long_plan_page(&browser.dir);
-    let size = assert_under_2_mb(&page);
+    assert_small_and_fast(&browser, &page, &[]);
+}
+
+/// Asserts that `page` is under 2 MB and loads (with `flags`) in under 2 s beyond the
+/// browser's own start, which is measured on a blank page (best of two runs each).
+fn assert_small_and_fast(browser: &Browser, page: &Path, flags: &[String]) {
+    let size = assert_under_2_mb(page);
     let blank = browser.dir.join("blank.html");
     std::fs::write(&blank, "<html><body></body></html>").expect("page written");
-    // The browser's own start is the same for both; the difference is the page.
+    let mut flags = flags.to_vec();
+    flags.push("--dump-dom".to_owned());
     let best = |p: &Path| {
         (0..2)
-            .map(|_| browser.dump_dom(p, 1).took)
+            .map(|_| browser.visit(p, 1, &flags).took)
             .min()
             .expect("two runs")
     };
-    let (plan, empty) = (best(&page), best(&blank));
+    let (plan, empty) = (best(page), best(&blank));
     let load = plan.saturating_sub(empty);
     eprintln!("page of {size} bytes: load {load:?} beyond the browser's start {empty:?}");
     assert!(
         load < Duration::from_secs(2),
         "page load {load:?} (browser start {empty:?})"
     );
+}
+
+#[test]
+fn the_3d_page_of_a_solved_monkey_3d_plan_runs_clean_and_loads_fast() {
+    let Some(browser) = Browser::find("monkey-3d") else {
+        return;
+    };
+    let mut setup = Setup::new("monkey-3d").expect("shipped scene");
+    let solution = setup.solve(1).expect("plannable");
+    assert!(solution.solved(), "monkey-3d seed 1 solves");
+    let configurations: usize = solution
+        .plan
+        .path
+        .as_deref()
+        .unwrap_or_default()
+        .iter()
+        .map(|s| s.configurations.len())
+        .sum();
+    assert!(
+        configurations >= 200,
+        "a plan of {configurations} configurations"
+    );
+    let page = browser.dir.join("monkey-3d.html");
+    std::fs::write(&page, setup.html(&solution.plan)).expect("page written");
+    let webgl: Vec<String> = WEBGL.iter().map(|f| (*f).to_owned()).collect();
+    let (first, dom) = assert_animates(&browser, &page, &webgl);
+    assert!(first.starts_with("segment 1/"), "{first}");
+    // The legend names every segment's mode.
+    for segment in solution.plan.path.as_deref().unwrap_or_default() {
+        assert!(
+            dom.contains(&segment.family),
+            "{} in the legend",
+            segment.family
+        );
+    }
+    assert_small_and_fast(&browser, &page, &webgl);
 }

@@ -10,7 +10,7 @@ use super::{
 };
 use crate::html::{FRAME_MS, MAX_FRAMES, page_start, script_safe};
 use crate::svg::scene::theta_text;
-use crate::svg::segment_colour;
+use crate::svg::{escape, segment_colour};
 use robot3d::{Frames, Geometry};
 use serde::Serialize;
 
@@ -39,6 +39,10 @@ struct ShapeData {
 struct FrameData {
     /// The segment (its colour).
     s: usize,
+    /// Whether this is a transition configuration (a segment's first or last): drawn as a
+    /// faint mark that stays.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    t: bool,
     label: String,
     /// Every robot shape's pose.
     m: Vec<[f64; 12]>,
@@ -65,8 +69,9 @@ pub fn render(plan: &Plan3d<'_>) -> String {
         "#view { width: 800px; height: 520px; border: 1px solid #ccc; }\n",
     );
     let svg = three_view::render(plan);
+    let legend = legend(plan);
     format!(
-        r#"{start}<div id="view"></div>
+        r#"{start}{legend}<div id="view"></div>
 <h2 style="font-size: 14px">Three views</h2>
 {svg}<script type="application/json" id="plan-data">{data}</script>
 <script type="text/plain" id="three-src">{three}</script>
@@ -79,6 +84,21 @@ pub fn render(plan: &Plan3d<'_>) -> String {
         three = THREE_JS,
         viewer = VIEWER_JS,
     )
+}
+
+/// The legend: one line per segment, its colour and its mode (family and co-parameter).
+fn legend(plan: &Plan3d<'_>) -> String {
+    let mut o = String::from("<ol id=\"legend\" style=\"font-size: 13px; columns: 2\">\n");
+    for (s, seg) in plan.segments.iter().enumerate() {
+        o.push_str(&format!(
+            "<li><span style=\"display: inline-block; width: 12px; height: 12px; background: {}\"></span> {}{}</li>\n",
+            segment_colour(s),
+            escape(&seg.family),
+            escape(&theta_text(&seg.theta))
+        ));
+    }
+    o.push_str("</ol>\n");
+    o
 }
 
 /// The viewer's data: shapes, frames, colours and the bounds of everything drawn.
@@ -124,6 +144,7 @@ fn page_data(plan: &Plan3d<'_>) -> PageData {
         grow(&shapes);
         frames.push(FrameData {
             s,
+            t: k == 0 || k + 1 == seg.configurations.len(),
             label: format!(
                 "segment {}/{}: {}{} \u{b7} configuration {}/{}",
                 s + 1,

@@ -106,6 +106,17 @@ if (!renderer) {
     aim();
   }, { passive: false });
 
+  // The transition configurations stay as faint marks in their segment's colour.
+  const marks = DATA.colours.map((c) => new THREE.MeshLambertMaterial({ color: c, transparent: true, opacity: 0.18, depthWrite: false }));
+  for (const frame of DATA.frames.filter((f) => f.t)) {
+    DATA.robot.forEach((shape, s) => {
+      const mesh = new THREE.Mesh(geometryOf(shape), marks[frame.s]);
+      mesh.matrixAutoUpdate = false;
+      place(mesh, frame.m[s]);
+      scene.add(mesh);
+    });
+  }
+
   let i = 0, playing = DATA.frames.length > 1;
   slider.max = Math.max(DATA.frames.length - 1, 0);
   function show(k) {
