@@ -17,8 +17,8 @@ use std::time::{Duration, Instant};
 #[path = "common/arm_demo.rs"]
 mod arm_demo;
 
-use leadplan::Setup;
 use leadplan::svg::segment_colour;
+use leadplan::{PlanFile, Setup};
 
 /// Set to 1 to make a missing Chromium a failure instead of a skip.
 const REQUIRE: &str = "LEADPLAN_BROWSER_TESTS";
@@ -208,13 +208,13 @@ fn hex(colour: &str) -> [u8; 3] {
     [byte(1), byte(3), byte(5)]
 }
 
-/// The page of long-monkey-6 solved with seed 1 (a plan of several hundred
-/// configurations, at least the 200 the page's budget is stated for), written into `dir`.
-fn long_plan_page(dir: &Path) -> PathBuf {
-    let mut setup = Setup::new("long-monkey-6").expect("shipped scene");
+/// The page of `scene` solved with seed 1, written into `dir`, and its plan; the plan has
+/// at least the 200 configurations the page's budget is stated for.
+fn solved_page(dir: &Path, scene: &str) -> (PathBuf, PlanFile) {
+    let mut setup = Setup::new(scene).expect("shipped scene");
     setup.set_time_limit(60.0).expect("positive");
     let solution = setup.solve(1).expect("plannable");
-    assert!(solution.solved(), "long-monkey-6 seed 1 solves");
+    assert!(solution.solved(), "{scene} seed 1 solves");
     let configurations: usize = solution
         .plan
         .path
@@ -227,9 +227,14 @@ fn long_plan_page(dir: &Path) -> PathBuf {
         configurations >= 200,
         "a plan of {configurations} configurations"
     );
-    let page = dir.join("long-monkey-6.html");
+    let page = dir.join(format!("{scene}.html"));
     std::fs::write(&page, setup.html(&solution.plan)).expect("page written");
-    page
+    (page, solution.plan)
+}
+
+/// The page of long-monkey-6 solved with seed 1 (several hundred configurations).
+fn long_plan_page(dir: &Path) -> PathBuf {
+    solved_page(dir, "long-monkey-6").0
 }
 
 /// The size of `page` in bytes, asserted under the pages' budget of 2 MB.
@@ -420,28 +425,12 @@ fn the_3d_page_of_a_solved_monkey_3d_plan_runs_clean_and_loads_fast() {
     let Some(browser) = Browser::find("monkey-3d") else {
         return;
     };
-    let mut setup = Setup::new("monkey-3d").expect("shipped scene");
-    let solution = setup.solve(1).expect("plannable");
-    assert!(solution.solved(), "monkey-3d seed 1 solves");
-    let configurations: usize = solution
-        .plan
-        .path
-        .as_deref()
-        .unwrap_or_default()
-        .iter()
-        .map(|s| s.configurations.len())
-        .sum();
-    assert!(
-        configurations >= 200,
-        "a plan of {configurations} configurations"
-    );
-    let page = browser.dir.join("monkey-3d.html");
-    std::fs::write(&page, setup.html(&solution.plan)).expect("page written");
+    let (page, plan) = solved_page(&browser.dir, "monkey-3d");
     let webgl: Vec<String> = WEBGL.iter().map(|f| (*f).to_owned()).collect();
     let (first, dom) = assert_animates(&browser, &page, &webgl);
     assert!(first.starts_with("segment 1/"), "{first}");
     // The legend names every segment's mode.
-    for segment in solution.plan.path.as_deref().unwrap_or_default() {
+    for segment in plan.path.as_deref().unwrap_or_default() {
         assert!(
             dom.contains(&segment.family),
             "{} in the legend",

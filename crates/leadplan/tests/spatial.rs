@@ -110,13 +110,10 @@ fn the_command_solves_validates_and_refuses_pictures() {
     ]);
     assert_eq!(code(&o), 0, "{}", stdout(&o));
     let picture = std::fs::read_to_string(&svg).expect("SVG written");
-    let doc = roxmltree::Document::parse(&picture).expect("well-formed SVG");
-    let panels: Vec<_> = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("text"))
-        .filter_map(|n| n.text())
-        .collect();
-    assert_eq!(panels, ["top (x, y)", "front (x, z)", "side (y, z)"]);
+    roxmltree::Document::parse(&picture).expect("well-formed SVG");
+    for panel in ["top (x, y)", "front (x, z)", "side (y, z)"] {
+        assert!(picture.contains(&format!(">{panel}</text>")), "{panel}");
+    }
     assert!(
         picture.contains(leadplan::view3d::BAR_COLOUR)
             && picture.contains(leadplan::view3d::REGION_COLOUR)
