@@ -308,22 +308,28 @@ pub struct SegmentFile<const N: usize = 2> {
     pub to: [f64; N],
 }
 
+/// A `grasp_bar` family, the same in 2-D and 3-D scenes: an end-effector point on a bar;
+/// co-parameter = position along the bar.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraspBarFile {
+    /// Family name.
+    pub name: String,
+    /// The end-effector.
+    pub end_effector: String,
+    /// The bar.
+    pub bar: String,
+    /// Co-parameter cells (default: the scene's).
+    #[serde(default)]
+    pub cells: Option<u32>,
+}
+
 /// A mode family: `kind = "grasp_bar" | "in_box" | "on_surface" | "held"`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum FamilyFile {
     /// An end-effector point on a bar; co-parameter = position along the bar.
-    GraspBar {
-        /// Family name.
-        name: String,
-        /// The end-effector.
-        end_effector: String,
-        /// The bar.
-        bar: String,
-        /// Co-parameter cells (default: the scene's).
-        #[serde(default)]
-        cells: Option<u32>,
-    },
+    GraspBar(GraspBarFile),
     /// A body point in a box; co-parameter = position in the box.
     InBox {
         /// Family name.
@@ -394,7 +400,7 @@ impl FamilyFile {
     /// The family's name.
     pub fn name(&self) -> &str {
         match self {
-            FamilyFile::GraspBar { name, .. }
+            FamilyFile::GraspBar(GraspBarFile { name, .. })
             | FamilyFile::InBox { name, .. }
             | FamilyFile::OnSurface { name, .. }
             | FamilyFile::Held { name, .. } => name,

@@ -8,7 +8,8 @@
 //! every fixed-length array is exact, as in the planar format.
 
 use super::format::{
-    EdgesFile, Exact, GoalFile, GraspRuleFile, SegmentFile, StartFile, exact, exact_pairs,
+    EdgesFile, Exact, GoalFile, GraspBarFile, GraspRuleFile, SegmentFile, StartFile, exact,
+    exact_pairs,
 };
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -165,17 +166,7 @@ impl SolidFile {
 pub enum SpatialFamilyFile {
     /// An end-effector point on a bar (its `perpendicular` axis, when given, perpendicular
     /// to the bar); co-parameter = position along the bar.
-    GraspBar {
-        /// Family name.
-        name: String,
-        /// The end-effector.
-        end_effector: String,
-        /// The bar.
-        bar: String,
-        /// Co-parameter cells (default: the scene's).
-        #[serde(default)]
-        cells: Option<u32>,
-    },
+    GraspBar(GraspBarFile),
     /// A link point in an axis-aligned box; co-parameters = position in the box.
     InBox {
         /// Family name.
@@ -201,9 +192,8 @@ impl SpatialFamilyFile {
     /// The family's name.
     pub fn name(&self) -> &str {
         match self {
-            SpatialFamilyFile::GraspBar { name, .. } | SpatialFamilyFile::InBox { name, .. } => {
-                name
-            }
+            SpatialFamilyFile::GraspBar(GraspBarFile { name, .. })
+            | SpatialFamilyFile::InBox { name, .. } => name,
         }
     }
 }

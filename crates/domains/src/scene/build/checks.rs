@@ -3,9 +3,31 @@
 //! ([`limits`](crate::scene::limits)), and family names looked up in the graph.
 
 use super::Builder;
+use crate::problem::NamedSegment;
 use crate::scene::SceneError;
+use crate::scene::format::SegmentFile;
 use crate::scene::limits::{MAX_CELLS_PER_DIM, MAX_COORDINATE};
+use crate::spatial::Segment3;
+use std::collections::HashSet;
 use transition_graph::TransitionGraph;
+
+/// A thing of the world a scene refers to by name (a bar or a surface, in 2-D or 3-D).
+pub(super) trait Named {
+    /// Its name in the file.
+    fn name(&self) -> &str;
+}
+
+impl Named for NamedSegment {
+    fn name(&self) -> &str {
+        &self.name
+    }
+}
+
+impl Named for Segment3 {
+    fn name(&self) -> &str {
+        &self.name
+    }
+}
 
 impl Builder<'_> {
     /// An [`SceneError::Invalid`] about `item` in this file.
@@ -30,6 +52,77 @@ impl Builder<'_> {
             }
             Some(x) => Err(self.err(item, out_of_scale(what, *x))),
             None => Ok(()),
+        }
+    }
+
+    /// The items of a list with unique names, each built by `build` from its item text
+    /// (`"{what} '{name}'"`) and itself; an item whose name came before is "defined twice".
+    pub(super) fn uniquely_named<'v, T, U>(
+        &self,
+        what: &str,
+        v: &'v [T],
+        name: impl Fn(&'v T) -> &'v str,
+        mut build: impl FnMut(&str, &'v T) -> Result<U, SceneError>,
+    ) -> Result<Vec<U>, SceneError> {
+        let mut seen = HashSet::new();
+        v.iter()
+            .map(|x| {
+                let n = name(x);
+                let item = format!("{what} '{n}'");
+                if !seen.insert(n) {
+                    return Err(self.err(&item, "defined twice"));
+                }
+                build(&item, x)
+            })
+            .collect()
+    }
+
+    /// Named segments of either dimension (`what` = "bar" or "surface"): unique names,
+    /// finite end points, non-zero `length` (of `to - from`).
+    pub(super) fn checked_segments<'v, const N: usize>(
+        &self,
+        what: &str,
+        v: &'v [SegmentFile<N>],
+        length: impl Fn([f64; N], [f64; N]) -> f64,
+    ) -> Result<Vec<&'v SegmentFile<N>>, SceneError> {
+        self.uniquely_named(
+            what,
+            v,
+            |s| s.name.as_str(),
+            |item, s| {
+                self.finite(item, "end point", &[s.from, s.to].concat())?;
+                if length(s.from, s.to) < 1e-9 {
+                    return Err(self.err(item, "has zero length (from == to)"));
+                }
+                Ok(s)
+            },
+        )
+    }
+
+    /// The thing called `name` among `v` (`what` = "bar" or "surface").
+    pub(super) fn named<'v, T: Named>(
+        &self,
+        item: &str,
+        what: &str,
+        v: &'v [T],
+        name: &str,
+    ) -> Result<&'v T, SceneError> {
+        v.iter()
+            .find(|s| s.name() == name)
+            .ok_or_else(|| self.err(item, format!("unknown {what} '{name}'")))
+    }
+
+    /// The things of `v` a rule chooses by `names` (all of them when it names none).
+    pub(super) fn chosen<'v, T: Named>(
+        &self,
+        item: &str,
+        what: &str,
+        v: &'v [T],
+        names: Option<&[String]>,
+    ) -> Result<Vec<&'v T>, SceneError> {
+        match names {
+            None => Ok(v.iter().collect()),
+            Some(names) => names.iter().map(|n| self.named(item, what, v, n)).collect(),
         }
     }
 

@@ -11,7 +11,7 @@ use crate::geometry::{Aabb, Vec2, length, sub};
 use crate::kinematics::KinematicTree;
 use crate::problem::{EndEffector, Family, FamilyKind, FusedLeaf, NamedSegment, SharedConstraint};
 use crate::scene::SceneError;
-use crate::scene::format::{FamilyFile, GraspRuleFile};
+use crate::scene::format::{FamilyFile, GraspBarFile, GraspRuleFile};
 use crate::scene::limits::MAX_FAMILIES;
 use crate::scene::rules::RuleInfo;
 
@@ -100,12 +100,12 @@ impl Context<'_> {
     fn family(&self, f: &FamilyFile) -> Result<FamilyBuild, SceneError> {
         let item = format!("family '{}'", f.name());
         match f {
-            FamilyFile::GraspBar {
+            FamilyFile::GraspBar(GraspBarFile {
                 name,
                 end_effector,
                 bar,
                 cells,
-            } => self.listed_grasp_bar(&item, name, end_effector, bar, *cells),
+            }) => self.listed_grasp_bar(&item, name, end_effector, bar, *cells),
             FamilyFile::InBox {
                 name,
                 body,
@@ -270,15 +270,11 @@ impl Context<'_> {
     fn grasp_rule(&self, r: &GraspRuleFile) -> Result<Vec<FamilyBuild>, SceneError> {
         let item = format!("grasp rule for '{}'", r.end_effector);
         let e = self.end_effector(&item, &r.end_effector)?;
-        let chosen: Vec<NamedSegment> = match &r.bars {
-            None => self.bars.to_vec(),
-            Some(names) => names
-                .iter()
-                .map(|b| self.find(&item, "bar", self.bars, b))
-                .collect::<Result<_, _>>()?,
-        };
+        let chosen = self
+            .builder
+            .chosen(&item, "bar", self.bars, r.bars.as_deref())?;
         Ok(chosen
-            .iter()
+            .into_iter()
             .map(|b| self.grasp_bar(&format!("{}{}", r.prefix, b.name), e, b, None))
             .collect())
     }
@@ -363,9 +359,6 @@ impl Context<'_> {
         v: &[NamedSegment],
         name: &str,
     ) -> Result<NamedSegment, SceneError> {
-        v.iter()
-            .find(|s| s.name == name)
-            .cloned()
-            .ok_or_else(|| self.builder.err(item, format!("unknown {what} '{name}'")))
+        self.builder.named(item, what, v, name).cloned()
     }
 }

@@ -168,23 +168,22 @@ impl Builder<'_> {
         robot: &Robot<'_>,
         v: &[EndEffectorFile],
     ) -> Result<Vec<EndEffector>, SceneError> {
-        let mut end_effectors: Vec<EndEffector> = Vec::new();
-        for e in v {
-            let item = format!("end-effector '{}'", e.name);
-            if end_effectors.iter().any(|x| x.name == e.name) {
-                return Err(self.err(&item, "defined twice"));
-            }
-            let body = *robot
-                .body_index
-                .get(e.body.as_str())
-                .ok_or_else(|| self.err(&item, format!("unknown body '{}'", e.body)))?;
-            self.finite(&item, "point", &e.point)?;
-            end_effectors.push(EndEffector {
-                name: e.name.clone(),
-                body,
-                point: e.point,
-            });
-        }
-        Ok(end_effectors)
+        self.uniquely_named(
+            "end-effector",
+            v,
+            |e| e.name.as_str(),
+            |item, e| {
+                let body = *robot
+                    .body_index
+                    .get(e.body.as_str())
+                    .ok_or_else(|| self.err(item, format!("unknown body '{}'", e.body)))?;
+                self.finite(item, "point", &e.point)?;
+                Ok(EndEffector {
+                    name: e.name.clone(),
+                    body,
+                    point: e.point,
+                })
+            },
+        )
     }
 }

@@ -7,7 +7,6 @@ use crate::problem::NamedSegment;
 use crate::scene::SceneError;
 use crate::scene::format::{SegmentFile, ShapeFile};
 use crate::shapes::Collidable;
-use std::collections::HashSet;
 
 impl Builder<'_> {
     /// `[[obstacle]]` -> (name, solid); an unnamed obstacle is "obstacle <number>".
@@ -35,27 +34,14 @@ impl Builder<'_> {
         what: &str,
         v: &[SegmentFile],
     ) -> Result<Vec<NamedSegment>, SceneError> {
-        let mut seen = HashSet::new();
-        v.iter()
-            .map(|s| {
-                let item = format!("{what} '{}'", s.name);
-                if !seen.insert(s.name.as_str()) {
-                    return Err(self.err(&item, "defined twice"));
-                }
-                self.finite(
-                    &item,
-                    "end point",
-                    &[s.from[0], s.from[1], s.to[0], s.to[1]],
-                )?;
-                if length(sub(s.to, s.from)) < 1e-9 {
-                    return Err(self.err(&item, "has zero length (from == to)"));
-                }
-                Ok(NamedSegment {
-                    name: s.name.clone(),
-                    from: s.from,
-                    to: s.to,
-                })
+        let checked = self.checked_segments(what, v, |from, to| length(sub(to, from)))?;
+        Ok(checked
+            .into_iter()
+            .map(|s| NamedSegment {
+                name: s.name.clone(),
+                from: s.from,
+                to: s.to,
             })
-            .collect()
+            .collect())
     }
 }

@@ -7,7 +7,7 @@ use crate::problem::SharedConstraint;
 use crate::scene::SceneError;
 use crate::scene::build::Builder;
 use crate::scene::build::graph::Vertex;
-use crate::scene::format::GraspRuleFile;
+use crate::scene::format::{GraspBarFile, GraspRuleFile};
 use crate::scene::rules::RuleInfo;
 use crate::scene::spatial_format::SpatialFamilyFile;
 use crate::spatial::{LinkPoint, Segment3, SpatialFamily, SpatialFamilyKind};
@@ -62,18 +62,14 @@ impl Context<'_> {
     fn family(&self, f: &SpatialFamilyFile) -> Result<SpatialFamilyBuild, SceneError> {
         let item = format!("family '{}'", f.name());
         match f {
-            SpatialFamilyFile::GraspBar {
+            SpatialFamilyFile::GraspBar(GraspBarFile {
                 name,
                 end_effector,
                 bar,
                 cells,
-            } => {
+            }) => {
                 let e = self.end_effector(&item, end_effector)?;
-                let b = self
-                    .bars
-                    .iter()
-                    .find(|b| b.name == *bar)
-                    .ok_or_else(|| self.builder.err(&item, format!("unknown bar '{bar}'")))?;
+                let b = self.builder.named(&item, "bar", self.bars, bar)?;
                 self.grasp_bar(&item, name, e, b, *cells)
             }
             SpatialFamilyFile::InBox {
@@ -122,18 +118,9 @@ impl Context<'_> {
     fn grasp_rule(&self, r: &GraspRuleFile) -> Result<Vec<SpatialFamilyBuild>, SceneError> {
         let item = format!("grasp rule for '{}'", r.end_effector);
         let e = self.end_effector(&item, &r.end_effector)?;
-        let chosen: Vec<&Segment3> = match &r.bars {
-            None => self.bars.iter().collect(),
-            Some(names) => names
-                .iter()
-                .map(|b| {
-                    self.bars
-                        .iter()
-                        .find(|s| s.name == *b)
-                        .ok_or_else(|| self.builder.err(&item, format!("unknown bar '{b}'")))
-                })
-                .collect::<Result<_, _>>()?,
-        };
+        let chosen = self
+            .builder
+            .chosen(&item, "bar", self.bars, r.bars.as_deref())?;
         chosen
             .into_iter()
             .map(|b| self.grasp_bar(&item, &format!("{}{}", r.prefix, b.name), e, b, None))

@@ -9,7 +9,6 @@ use crate::scene::spatial_format::{LinkPointFile, UrdfRobotFile};
 use crate::spatial::LinkPoint;
 use constraint_manifold::Bounds;
 use robot3d::{Geometry, JointKind, Robot};
-use std::collections::HashSet;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -152,23 +151,21 @@ impl Builder<'_> {
         robot: &Robot,
         v: &[LinkPointFile],
     ) -> Result<Vec<LinkPoint>, SceneError> {
-        let mut seen = HashSet::new();
-        v.iter()
-            .map(|e| {
-                let item = format!("end-effector '{}'", e.name);
-                if !seen.insert(e.name.as_str()) {
-                    return Err(self.err(&item, "defined twice"));
-                }
+        self.uniquely_named(
+            "end-effector",
+            v,
+            |e| e.name.as_str(),
+            |item, e| {
                 let link = robot
                     .link_index(&e.link)
-                    .ok_or_else(|| self.err(&item, format!("the URDF has no link '{}'", e.link)))?;
-                self.finite(&item, "point", &e.point)?;
+                    .ok_or_else(|| self.err(item, format!("the URDF has no link '{}'", e.link)))?;
+                self.finite(item, "point", &e.point)?;
                 let perpendicular = match &e.perpendicular {
                     None => None,
                     Some(axis) => {
-                        self.finite(&item, "perpendicular", &axis.0)?;
+                        self.finite(item, "perpendicular", &axis.0)?;
                         if axis.0.iter().all(|v| v.abs() < 1e-9) {
-                            return Err(self.err(&item, "the perpendicular axis is zero"));
+                            return Err(self.err(item, "the perpendicular axis is zero"));
                         }
                         Some(axis.0)
                     }
@@ -179,7 +176,7 @@ impl Builder<'_> {
                     point: e.point,
                     perpendicular,
                 })
-            })
-            .collect()
+            },
+        )
     }
 }

@@ -8,7 +8,6 @@ use crate::scene::format::SegmentFile;
 use crate::scene::spatial_format::SolidFile;
 use crate::spatial::Segment3;
 use robot3d::{Collider, CollisionError, Geometry, Obstacle, Robot, Transform};
-use std::collections::HashSet;
 
 impl Builder<'_> {
     /// `[[obstacle]]` -> obstacles; an unnamed one is "obstacle <number>".
@@ -78,23 +77,15 @@ impl Builder<'_> {
 
     /// `[[bar]]`: unique names, finite 3-D end points, non-zero length.
     pub(super) fn bars(&self, v: &[SegmentFile<3>]) -> Result<Vec<Segment3>, SceneError> {
-        let mut seen = HashSet::new();
-        v.iter()
-            .map(|s| {
-                let item = format!("bar '{}'", s.name);
-                if !seen.insert(s.name.as_str()) {
-                    return Err(self.err(&item, "defined twice"));
-                }
-                self.finite(&item, "end point", &[s.from, s.to].concat())?;
-                if robot3d::math::norm(robot3d::math::sub(s.to, s.from)) < 1e-9 {
-                    return Err(self.err(&item, "has zero length (from == to)"));
-                }
-                Ok(Segment3 {
-                    name: s.name.clone(),
-                    from: s.from,
-                    to: s.to,
-                })
+        let norm = |from, to| robot3d::math::norm(robot3d::math::sub(to, from));
+        let checked = self.checked_segments("bar", v, norm)?;
+        Ok(checked
+            .into_iter()
+            .map(|s| Segment3 {
+                name: s.name.clone(),
+                from: s.from,
+                to: s.to,
             })
-            .collect()
+            .collect())
     }
 }
