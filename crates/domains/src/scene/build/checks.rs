@@ -5,25 +5,34 @@
 use super::Builder;
 use crate::problem::NamedSegment;
 use crate::scene::SceneError;
-use crate::scene::format::SegmentFile;
+use crate::scene::format::{EndEffectorFile, SegmentFile};
 use crate::scene::limits::{MAX_CELLS_PER_DIM, MAX_COORDINATE};
+use crate::scene::spatial_format::LinkPointFile;
 use crate::spatial::Segment3;
 use std::collections::HashSet;
 use transition_graph::TransitionGraph;
 
-/// A thing of the world a scene refers to by name (a bar or a surface, in 2-D or 3-D).
+/// A thing a scene refers to by name (a bar, a surface or an end-effector, in 2-D or 3-D,
+/// as built or as written in the file).
 pub(super) trait Named {
     /// Its name in the file.
     fn name(&self) -> &str;
 }
 
-impl Named for NamedSegment {
-    fn name(&self) -> &str {
-        &self.name
-    }
+/// `Named` for the types whose name is their `name` field.
+macro_rules! named_by_field {
+    ($($t:ty),*) => {$(
+        impl Named for $t {
+            fn name(&self) -> &str {
+                &self.name
+            }
+        }
+    )*};
 }
 
-impl Named for Segment3 {
+named_by_field!(NamedSegment, Segment3, EndEffectorFile, LinkPointFile);
+
+impl<const N: usize> Named for SegmentFile<N> {
     fn name(&self) -> &str {
         &self.name
     }
@@ -57,17 +66,16 @@ impl Builder<'_> {
 
     /// The items of a list with unique names, each built by `build` from its item text
     /// (`"{what} '{name}'"`) and itself; an item whose name came before is "defined twice".
-    pub(super) fn uniquely_named<'v, T, U>(
+    pub(super) fn uniquely_named<'v, T: Named, U>(
         &self,
         what: &str,
         v: &'v [T],
-        name: impl Fn(&'v T) -> &'v str,
         mut build: impl FnMut(&str, &'v T) -> Result<U, SceneError>,
     ) -> Result<Vec<U>, SceneError> {
         let mut seen = HashSet::new();
         v.iter()
             .map(|x| {
-                let n = name(x);
+                let n = x.name();
                 let item = format!("{what} '{n}'");
                 if !seen.insert(n) {
                     return Err(self.err(&item, "defined twice"));
@@ -85,18 +93,13 @@ impl Builder<'_> {
         v: &'v [SegmentFile<N>],
         length: impl Fn([f64; N], [f64; N]) -> f64,
     ) -> Result<Vec<&'v SegmentFile<N>>, SceneError> {
-        self.uniquely_named(
-            what,
-            v,
-            |s| s.name.as_str(),
-            |item, s| {
-                self.finite(item, "end point", &[s.from, s.to].concat())?;
-                if length(s.from, s.to) < 1e-9 {
-                    return Err(self.err(item, "has zero length (from == to)"));
-                }
-                Ok(s)
-            },
-        )
+        self.uniquely_named(what, v, |item, s| {
+            self.finite(item, "end point", &[s.from, s.to].concat())?;
+            if length(s.from, s.to) < 1e-9 {
+                return Err(self.err(item, "has zero length (from == to)"));
+            }
+            Ok(s)
+        })
     }
 
     /// The thing called `name` among `v` (`what` = "bar" or "surface").

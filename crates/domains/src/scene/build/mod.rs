@@ -230,13 +230,32 @@ impl Builder<'_> {
     /// and edges the rules generate are counted as they are made).
     fn check_counts(&self, raw: &SceneFile) -> Result<(), SceneError> {
         self.count("robot", "bodies", raw.robot.body.len(), MAX_BODIES)?;
-        let ee = raw.robot.end_effector.len();
-        self.count("robot", "end-effectors", ee, MAX_END_EFFECTORS)?;
-        self.count("obstacles", "obstacles", raw.obstacle.len(), MAX_OBSTACLES)?;
-        self.count("bars", "bars", raw.bar.len(), MAX_SEGMENTS)?;
-        self.count("surfaces", "surfaces", raw.surface.len(), MAX_SEGMENTS)?;
-        self.count("families", "families", raw.family.len(), MAX_FAMILIES)?;
-        self.cells("cells", raw.cells)
+        let lists = [
+            raw.robot.end_effector.len(),
+            raw.obstacle.len(),
+            raw.bar.len(),
+        ];
+        let (surfaces, families) = (Some(raw.surface.len()), raw.family.len());
+        self.check_list_counts(lists, surfaces, families, raw.cells)
+    }
+
+    /// The counts both kinds of scene check, in this order: `[end-effectors, obstacles,
+    /// bars]`, the surfaces (planar scenes only), the families; then the default cells.
+    fn check_list_counts(
+        &self,
+        [end_effectors, obstacles, bars]: [usize; 3],
+        surfaces: Option<usize>,
+        families: usize,
+        cells: Option<u32>,
+    ) -> Result<(), SceneError> {
+        self.count("robot", "end-effectors", end_effectors, MAX_END_EFFECTORS)?;
+        self.count("obstacles", "obstacles", obstacles, MAX_OBSTACLES)?;
+        self.count("bars", "bars", bars, MAX_SEGMENTS)?;
+        if let Some(surfaces) = surfaces {
+            self.count("surfaces", "surfaces", surfaces, MAX_SEGMENTS)?;
+        }
+        self.count("families", "families", families, MAX_FAMILIES)?;
+        self.cells("cells", cells)
     }
 
     /// The start must be collision-free in its mode (`free`; `why` lists the contacts),

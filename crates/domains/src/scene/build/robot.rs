@@ -168,22 +168,17 @@ impl Builder<'_> {
         robot: &Robot<'_>,
         v: &[EndEffectorFile],
     ) -> Result<Vec<EndEffector>, SceneError> {
-        self.uniquely_named(
-            "end-effector",
-            v,
-            |e| e.name.as_str(),
-            |item, e| {
-                let body = *robot
-                    .body_index
-                    .get(e.body.as_str())
-                    .ok_or_else(|| self.err(item, format!("unknown body '{}'", e.body)))?;
-                self.finite(item, "point", &e.point)?;
-                Ok(EndEffector {
-                    name: e.name.clone(),
-                    body,
-                    point: e.point,
-                })
-            },
-        )
+        self.uniquely_named("end-effector", v, |item, e| {
+            let body = *robot
+                .body_index
+                .get(e.body.as_str())
+                .ok_or_else(|| self.err(item, format!("unknown body '{}'", e.body)))?;
+            self.finite(item, "point", &e.point)?;
+            Ok(EndEffector {
+                name: e.name.clone(),
+                body,
+                point: e.point,
+            })
+        })
     }
 }

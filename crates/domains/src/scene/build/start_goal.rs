@@ -6,6 +6,7 @@ use super::robot::Robot;
 use crate::problem::Family;
 use crate::scene::SceneError;
 use crate::scene::format::{GoalFile, JointValue, StartFile};
+use crate::spatial::SpatialFamily;
 use constraint_manifold::{Constraint, Projector, norm};
 use multimodal_planner::{Goal, Mode};
 use transition_graph::{FamilyId, TransitionGraph};
@@ -13,6 +14,24 @@ use transition_graph::{FamilyId, TransitionGraph};
 /// How far (Euclidean, in configuration space) the loader moves a start onto its leaf
 /// before calling it an error.
 pub const START_CORRECTION: f64 = 1e-2;
+
+/// A family a start is put onto, planar or 3-D: its leaf rows, co-parameter map and name.
+pub(super) trait StartFamily {
+    /// (rows, co-parameter map, name).
+    fn leaf_parts(&self) -> (&dyn Constraint, &dyn Constraint, &str);
+}
+
+impl StartFamily for Family {
+    fn leaf_parts(&self) -> (&dyn Constraint, &dyn Constraint, &str) {
+        (&*self.rows, &*self.map, &self.name)
+    }
+}
+
+impl StartFamily for SpatialFamily {
+    fn leaf_parts(&self) -> (&dyn Constraint, &dyn Constraint, &str) {
+        (&*self.rows, &*self.map, &self.name)
+    }
+}
 
 impl Builder<'_> {
     /// The goal: a known family and a box in [0, 1]^d (default all of it), lower <= upper.
@@ -63,9 +82,7 @@ impl Builder<'_> {
     ) -> Result<(Vec<f64>, Mode), SceneError> {
         let start_family = self.family(graph, "start", &s.family)?;
         let q0 = self.start_values(s, robot)?;
-        let fam = &families[start_family];
-        let q = self.onto_leaf(&*fam.rows, &fam.name, q0)?;
-        let theta = self.start_coparameter(&*fam.map, &fam.name, &q)?;
+        let (q, theta) = self.onto_start_leaf(&families[start_family], q0)?;
         self.within_limits(robot, &q)?;
         Ok((q, Mode::new(FamilyId(start_family as u32), theta)))
     }
@@ -129,6 +146,18 @@ impl Builder<'_> {
             q0[off..off + dof].copy_from_slice(&values);
         }
         Ok(q0)
+    }
+
+    /// `q0` put onto `family`'s leaf (see [`Self::onto_leaf`]), and its co-parameter there.
+    pub(super) fn onto_start_leaf(
+        &self,
+        family: &impl StartFamily,
+        q0: Vec<f64>,
+    ) -> Result<(Vec<f64>, Vec<f64>), SceneError> {
+        let (rows, map, name) = family.leaf_parts();
+        let q = self.onto_leaf(rows, name, q0)?;
+        let theta = self.start_coparameter(map, name, &q)?;
+        Ok((q, theta))
     }
 
     /// `q0` projected onto the `rows` of family `name` (when it has any), moved at most

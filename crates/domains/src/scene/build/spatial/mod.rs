@@ -22,7 +22,6 @@ pub use robot::RobotFiles;
 use super::Builder;
 use crate::families::NoRows;
 use crate::scene::SceneError;
-use crate::scene::limits::{MAX_END_EFFECTORS, MAX_FAMILIES, MAX_OBSTACLES, MAX_SEGMENTS};
 use crate::scene::spatial_format::SpatialSceneFile;
 use crate::spatial::{SPATIAL, SpatialFamily, SpatialFamilyKind, SpatialScene};
 use multimodal_planner::{QueryStart, Task};
@@ -101,11 +100,11 @@ impl Builder<'_> {
 
     /// The counts of the file's lists and its default cells, within their limits.
     fn check_spatial_counts(&self, raw: &SpatialSceneFile) -> Result<(), SceneError> {
-        let ee = raw.robot.end_effector.len();
-        self.count("robot", "end-effectors", ee, MAX_END_EFFECTORS)?;
-        self.count("obstacles", "obstacles", raw.obstacle.len(), MAX_OBSTACLES)?;
-        self.count("bars", "bars", raw.bar.len(), MAX_SEGMENTS)?;
-        self.count("families", "families", raw.family.len(), MAX_FAMILIES)?;
-        self.cells("cells", raw.cells)
+        let lists = [
+            raw.robot.end_effector.len(),
+            raw.obstacle.len(),
+            raw.bar.len(),
+        ];
+        self.check_list_counts(lists, None, raw.family.len(), raw.cells)
     }
 }

@@ -151,32 +151,27 @@ impl Builder<'_> {
         robot: &Robot,
         v: &[LinkPointFile],
     ) -> Result<Vec<LinkPoint>, SceneError> {
-        self.uniquely_named(
-            "end-effector",
-            v,
-            |e| e.name.as_str(),
-            |item, e| {
-                let link = robot
-                    .link_index(&e.link)
-                    .ok_or_else(|| self.err(item, format!("the URDF has no link '{}'", e.link)))?;
-                self.finite(item, "point", &e.point)?;
-                let perpendicular = match &e.perpendicular {
-                    None => None,
-                    Some(axis) => {
-                        self.finite(item, "perpendicular", &axis.0)?;
-                        if axis.0.iter().all(|v| v.abs() < 1e-9) {
-                            return Err(self.err(item, "the perpendicular axis is zero"));
-                        }
-                        Some(axis.0)
+        self.uniquely_named("end-effector", v, |item, e| {
+            let link = robot
+                .link_index(&e.link)
+                .ok_or_else(|| self.err(item, format!("the URDF has no link '{}'", e.link)))?;
+            self.finite(item, "point", &e.point)?;
+            let perpendicular = match &e.perpendicular {
+                None => None,
+                Some(axis) => {
+                    self.finite(item, "perpendicular", &axis.0)?;
+                    if axis.0.iter().all(|v| v.abs() < 1e-9) {
+                        return Err(self.err(item, "the perpendicular axis is zero"));
                     }
-                };
-                Ok(LinkPoint {
-                    name: e.name.clone(),
-                    link,
-                    point: e.point,
-                    perpendicular,
-                })
-            },
-        )
+                    Some(axis.0)
+                }
+            };
+            Ok(LinkPoint {
+                name: e.name.clone(),
+                link,
+                point: e.point,
+                perpendicular,
+            })
+        })
     }
 }

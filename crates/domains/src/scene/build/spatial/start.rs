@@ -24,9 +24,7 @@ impl Builder<'_> {
     ) -> Result<(Vec<f64>, Mode), SceneError> {
         let start_family = self.family(graph, "start", &s.family)?;
         let q0 = self.joint_values(s, robot)?;
-        let fam = &families[start_family];
-        let q = self.onto_leaf(&*fam.rows, &fam.name, q0)?;
-        let theta = self.start_coparameter(&*fam.map, &fam.name, &q)?;
+        let (q, theta) = self.onto_start_leaf(&families[start_family], q0)?;
         let (lo, hi) = (bounds.lower(), bounds.upper());
         if let Some(i) = (0..q.len()).find(|&i| !(lo[i]..=hi[i]).contains(&q[i])) {
             let name = robot.coordinates().get(i).map_or("?", |c| c.name.as_str());
