@@ -8,7 +8,7 @@ use crate::scene::limits::MAX_BODIES;
 use crate::scene::spatial_format::{LinkPointFile, UrdfRobotFile};
 use crate::spatial::LinkPoint;
 use constraint_manifold::Bounds;
-use robot3d::{Geometry, JointKind, Robot};
+use robot3d::{JointKind, Robot};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -79,20 +79,8 @@ impl Builder<'_> {
         }
         for l in robot.links() {
             for c in &l.collision {
-                let sizes = match c.geometry {
-                    Geometry::Box { half_extents } => half_extents.to_vec(),
-                    Geometry::Sphere { radius } => vec![radius],
-                    Geometry::Cylinder {
-                        radius,
-                        half_length,
-                    }
-                    | Geometry::Capsule {
-                        radius,
-                        half_length,
-                    } => vec![radius, half_length],
-                };
                 let mut v = c.origin.translation.to_vec();
-                v.extend(sizes);
+                v.extend(c.geometry.dimensions());
                 self.finite(ITEM, &format!("link '{}' collision geometry", l.name), &v)?;
             }
         }
