@@ -203,12 +203,21 @@ fn timed<T>(work: impl FnOnce() -> Result<T, Error>) -> (Result<T, Error>, Durat
     (result, started.elapsed())
 }
 
-/// The shipped scenes as JSON documents, with their names.
+/// The shipped scenes, planar and 3-D, as JSON documents, with their names; only those
+/// named in `LEADPLAN_FUZZ_SCENES` (comma separated) when it is set, for a long run on one
+/// kind of scene (e.g. `LEADPLAN_FUZZ_SCENES=monkey-3d`).
 fn scene_docs() -> &'static [Document<Value>] {
     static DOCS: OnceLock<Vec<Document<Value>>> = OnceLock::new();
     DOCS.get_or_init(|| {
+        let only = std::env::var("LEADPLAN_FUZZ_SCENES").ok();
+        let wanted = |name: &str| {
+            only.as_deref()
+                .is_none_or(|o| o.split(',').any(|n| n == name))
+        };
         domains::shipped_scenes()
             .iter()
+            .chain(domains::shipped_spatial_scenes())
+            .filter(|(name, _)| wanted(name))
             .map(|(name, _)| {
                 let text = domains::shipped_scene_text(name).expect("shipped");
                 let value: toml::Value = toml::from_str(text).expect("shipped scene parses");
@@ -247,7 +256,12 @@ fn fuzz_scene_files() {
         let Some(text) = to_toml(&doc) else {
             return Ok(false);
         };
-        let file = format!("{name}-fuzzed.toml");
+        // Named as if beside the shipped files in domains/, so that a 3-D scene's
+        // `robots/...` URDF path resolves (the fuzzed text itself is never written).
+        let file = format!(
+            "{}/../../domains/{name}-fuzzed.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
         let (setup, took) = timed(|| Setup::from_toml(&text, &file));
         check("load", &setup, took, LOAD_BUDGET)?;
         let loaded = setup.is_ok();
