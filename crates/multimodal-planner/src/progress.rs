@@ -6,7 +6,6 @@
 
 use crate::tree::SearchTree;
 use serde::{Deserialize, Serialize};
-use std::collections::VecDeque;
 use transition_graph::{FamilyId, Outcome, TransitionGraph};
 
 /// The attempts on one family edge `from -> to`.
@@ -86,7 +85,7 @@ impl ProgressTracker {
                 plans_succeeded: 0,
             })
             .collect();
-        let to_goal = edges_to(graph, goal);
+        let to_goal = graph.edges_to(goal);
         let start_distance = to_goal.get(start.index()).copied().flatten();
         Self {
             progress: SearchProgress {
@@ -153,32 +152,6 @@ impl ProgressTracker {
     }
 }
 
-/// Per family of `graph`, the fewest family edges to `goal` (breadth-first over the
-/// reversed edges); `None` where the goal cannot be reached.
-fn edges_to(graph: &TransitionGraph, goal: FamilyId) -> Vec<Option<usize>> {
-    let n = graph.family_count();
-    let mut into: Vec<Vec<FamilyId>> = vec![Vec::new(); n];
-    for (_, from, to) in graph.edges() {
-        into[to.index()].push(from);
-    }
-    let mut distance = vec![None; n];
-    let Some(slot) = distance.get_mut(goal.index()) else {
-        return distance;
-    };
-    *slot = Some(0);
-    let mut queue = VecDeque::from([goal]);
-    while let Some(f) = queue.pop_front() {
-        let next = distance[f.index()].map(|d| d + 1);
-        for &g in &into[f.index()] {
-            if distance[g.index()].is_none() {
-                distance[g.index()] = next;
-                queue.push_back(g);
-            }
-        }
-    }
-    distance
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -200,10 +173,10 @@ mod tests {
     fn distances_to_the_goal_follow_the_edges_backwards() {
         let (g, f) = chain();
         assert_eq!(
-            edges_to(&g, f[3]),
+            g.edges_to(f[3]),
             vec![Some(3), Some(2), Some(1), Some(0), Some(4)]
         );
-        assert_eq!(edges_to(&g, f[4]), vec![None, None, None, None, Some(0)]);
+        assert_eq!(g.edges_to(f[4]), vec![None, None, None, None, Some(0)]);
     }
 
     #[test]

@@ -9,8 +9,9 @@
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
-use petgraph::algo::has_path_connecting;
+use petgraph::algo::{dijkstra, has_path_connecting};
 use petgraph::graph::{DiGraph, NodeIndex};
+use petgraph::visit::Reversed;
 use rand::Rng;
 
 use crate::{
@@ -217,6 +218,20 @@ impl TransitionGraph {
     #[must_use]
     pub fn edge_count(&self) -> usize {
         self.endpoints.len()
+    }
+
+    /// Per family (in id order), the fewest edges from it to `goal`: `Some(0)` for the goal
+    /// itself, `None` where the goal cannot be reached (all `None` for an unknown goal).
+    /// Breadth first over the reversed edges, by petgraph's Dijkstra with unit weights.
+    pub fn edges_to(&self, goal: FamilyId) -> Vec<Option<usize>> {
+        let mut distance = vec![None; self.family_count()];
+        if goal.index() < distance.len() {
+            let found = dijkstra(Reversed(&self.graph), node(goal), None, |_| 1usize);
+            for (n, d) in found {
+                distance[n.index()] = Some(d);
+            }
+        }
+        distance
     }
 
     /// A path of fewest edges (at least one) from `from` to `to` with at most `limit`

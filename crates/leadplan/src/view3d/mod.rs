@@ -11,6 +11,7 @@ pub mod scene;
 pub mod three_view;
 
 use crate::plan_file::SegmentRecord;
+use robot3d::math::{add, cross, norm, scale, sub};
 use robot3d::{Frames, Geometry, KinematicsError, Mat3, Obstacle, Robot, Transform, Vec3};
 
 /// A 3-D plan to draw.
@@ -58,38 +59,25 @@ impl Marker {
     pub fn placed(&self, bar_radius: f64) -> Placed {
         match *self {
             Marker::Bar { from, to } => {
-                let d = [to[0] - from[0], to[1] - from[1], to[2] - from[2]];
-                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                let d = sub(to, from);
                 Placed {
                     geometry: Geometry::Capsule {
                         radius: bar_radius,
-                        half_length: length / 2.0,
+                        half_length: norm(d) / 2.0,
                     },
                     pose: Transform {
                         rotation: z_along(d),
-                        translation: [
-                            (from[0] + to[0]) / 2.0,
-                            (from[1] + to[1]) / 2.0,
-                            (from[2] + to[2]) / 2.0,
-                        ],
+                        translation: scale(add(from, to), 0.5),
                     },
                 }
             }
             Marker::Region { min, max } => Placed {
                 geometry: Geometry::Box {
-                    half_extents: [
-                        (max[0] - min[0]).abs() / 2.0,
-                        (max[1] - min[1]).abs() / 2.0,
-                        (max[2] - min[2]).abs() / 2.0,
-                    ],
+                    half_extents: scale(sub(max, min), 0.5).map(f64::abs),
                 },
                 pose: Transform {
                     rotation: Transform::IDENTITY.rotation,
-                    translation: [
-                        (min[0] + max[0]) / 2.0,
-                        (min[1] + max[1]) / 2.0,
-                        (min[2] + max[2]) / 2.0,
-                    ],
+                    translation: scale(add(min, max), 0.5),
                 },
             },
         }
@@ -106,21 +94,20 @@ impl Marker {
 
 /// A rotation whose z axis points along `d` (the identity for a zero `d`).
 fn z_along(d: Vec3) -> Mat3 {
-    let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    let n = norm(d);
     if n == 0.0 || !n.is_finite() {
         return Transform::IDENTITY.rotation;
     }
-    let z = [d[0] / n, d[1] / n, d[2] / n];
+    let z = scale(d, 1.0 / n);
     // Any unit vector not along z, made perpendicular to it.
     let seed = if z[0].abs() < 0.9 {
         [1.0, 0.0, 0.0]
     } else {
         [0.0, 1.0, 0.0]
     };
-    let x = robot3d::math::cross(seed, z);
-    let xn = robot3d::math::norm(x);
-    let x = [x[0] / xn, x[1] / xn, x[2] / xn];
-    let y = robot3d::math::cross(z, x);
+    let x = cross(seed, z);
+    let x = scale(x, 1.0 / norm(x));
+    let y = cross(z, x);
     Mat3([[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]])
 }
 
