@@ -19,41 +19,20 @@ pub const RUN_REPORT_VERSION: u32 = 1;
 /// How many of the most-failed edges a diagnosis names.
 const MOST_FAILED: usize = 3;
 
-/// The attempts on one family edge, by family name (see
-/// [`EdgeProgress`](multimodal_planner::EdgeProgress)).
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EdgeRecord {
-    /// The source family.
-    pub from: String,
-    /// The destination family.
-    pub to: String,
-    /// Lead steps along the edge (transition searches started).
-    pub attempts: u64,
-    /// Those that found a transition configuration (and then tried a single-mode plan).
-    pub transitions_found: u64,
-    /// Those whose single-mode plan succeeded (new tree nodes across the edge).
-    pub plans_succeeded: u64,
-}
+/// The attempts on one family edge, by family name.
+pub type EdgeRecord = EdgeProgress<String>;
 
-impl EdgeRecord {
-    /// Attempts that added no node.
-    pub fn failures(&self) -> u64 {
-        self.attempts.saturating_sub(self.plans_succeeded)
-    }
-
-    /// What the counts of an edge with failures suggest, as one sentence.
-    pub fn hint(&self) -> &'static str {
-        if self.transitions_found == 0 {
-            "no transition configuration was ever found: the two families' leaves may not \
+/// What the counts of an edge with failures suggest, as one sentence.
+pub fn hint(edge: &EdgeRecord) -> &'static str {
+    if edge.transitions_found == 0 {
+        "no transition configuration was ever found: the two families' leaves may not \
              meet within the robot's reach, or every meeting point is in collision (a grasp \
              that touches what it grasps counts as a collision)"
-        } else if self.plans_succeeded == 0 {
-            "transitions were found but no single-mode plan reached one: the source leaf may \
+    } else if edge.plans_succeeded == 0 {
+        "transitions were found but no single-mode plan reached one: the source leaf may \
              be cut off from them by obstacles or joint limits"
-        } else {
-            "some attempts succeeded: this edge is hard, not impossible"
-        }
+    } else {
+        "some attempts succeeded: this edge is hard, not impossible"
     }
 }
 
@@ -142,10 +121,7 @@ impl RunReport {
 
     /// The edges with the most failed attempts, most first (ties in edge order).
     pub fn most_failed(&self, n: usize) -> Vec<&EdgeRecord> {
-        let mut failed: Vec<&EdgeRecord> = self.edges.iter().filter(|e| e.failures() > 0).collect();
-        failed.sort_by_key(|e| std::cmp::Reverse(e.failures()));
-        failed.truncate(n);
-        failed
+        multimodal_planner::most_failed(&self.edges, n)
     }
 
     /// The short diagnosis: how the run ended, how far it got, the most-failed edges with
@@ -171,7 +147,7 @@ impl RunReport {
                 "{label:<12} {} -> {}: {} attempts, {} transitions found, {} plans succeeded",
                 e.from, e.to, e.attempts, e.transitions_found, e.plans_succeeded
             );
-            for line in wrap(e.hint(), 76) {
+            for line in wrap(hint(e), 76) {
                 let _ = writeln!(o, "{:<12}   {line}", "");
             }
         }
@@ -224,13 +200,7 @@ fn edge_records(graph: &TransitionGraph, progress: &SearchProgress) -> Vec<EdgeR
     progress
         .edges
         .iter()
-        .map(|e: &EdgeProgress| EdgeRecord {
-            from: family_name(graph, e.from),
-            to: family_name(graph, e.to),
-            attempts: e.attempts,
-            transitions_found: e.transitions_found,
-            plans_succeeded: e.plans_succeeded,
-        })
+        .map(|e| e.named(|&f| family_name(graph, f)))
         .collect()
 }
 

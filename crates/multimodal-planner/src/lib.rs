@@ -33,7 +33,7 @@ pub use leaf::{GenericLeaf, coparameter_of, leaf_of};
 pub use mode::{Goal, Mode, MultiModalPath, PathSegment};
 pub use planner::{Planner, planning_graph};
 pub use problem::MultiModalProblem;
-pub use progress::{EdgeProgress, SearchProgress};
+pub use progress::{EdgeProgress, SearchProgress, most_failed};
 pub use query::{Query, QueryStart, Task, WithQuery};
 pub use report::{PlanOutcome, PlanReport, ProblemError, SearchFailure, SearchStats};
 pub use simplify::{

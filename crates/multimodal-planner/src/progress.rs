@@ -8,13 +8,15 @@ use crate::tree::SearchTree;
 use serde::{Deserialize, Serialize};
 use transition_graph::{FamilyId, Outcome, TransitionGraph};
 
-/// The attempts on one family edge `from -> to`.
+/// The attempts on one family edge `from -> to`, its families named by `F` (their ids here;
+/// a report may name them by name).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub struct EdgeProgress {
+#[serde(deny_unknown_fields)]
+pub struct EdgeProgress<F = FamilyId> {
     /// The source family.
-    pub from: FamilyId,
+    pub from: F,
     /// The destination family.
-    pub to: FamilyId,
+    pub to: F,
     /// Lead steps along this edge (transition searches started).
     pub attempts: u64,
     /// Those that found a transition configuration (each then tried a single-mode plan on
@@ -24,11 +26,31 @@ pub struct EdgeProgress {
     pub plans_succeeded: u64,
 }
 
-impl EdgeProgress {
+impl<F> EdgeProgress<F> {
     /// Attempts that did not add a node (no transition, or no plan to it).
     pub fn failures(&self) -> u64 {
-        self.attempts - self.plans_succeeded
+        self.attempts.saturating_sub(self.plans_succeeded)
     }
+
+    /// The same counts with the families named by `name`.
+    pub fn named<G>(&self, name: impl Fn(&F) -> G) -> EdgeProgress<G> {
+        EdgeProgress {
+            from: name(&self.from),
+            to: name(&self.to),
+            attempts: self.attempts,
+            transitions_found: self.transitions_found,
+            plans_succeeded: self.plans_succeeded,
+        }
+    }
+}
+
+/// The `n` of `edges` with the most failed attempts, most first (ties in their order); only
+/// edges with at least one failure.
+pub fn most_failed<F>(edges: &[EdgeProgress<F>], n: usize) -> Vec<&EdgeProgress<F>> {
+    let mut failed: Vec<&EdgeProgress<F>> = edges.iter().filter(|e| e.failures() > 0).collect();
+    failed.sort_by_key(|e| std::cmp::Reverse(e.failures()));
+    failed.truncate(n);
+    failed
 }
 
 /// How far a solve got (see the [module documentation](self)).
@@ -49,11 +71,7 @@ impl SearchProgress {
     /// The `n` edges with the most failed attempts, most first (ties in edge order); only
     /// edges with at least one failure.
     pub fn most_failed(&self, n: usize) -> Vec<&EdgeProgress> {
-        let mut failed: Vec<&EdgeProgress> =
-            self.edges.iter().filter(|e| e.failures() > 0).collect();
-        failed.sort_by_key(|e| std::cmp::Reverse(e.failures()));
-        failed.truncate(n);
-        failed
+        most_failed(&self.edges, n)
     }
 
     /// Edges never tried.
