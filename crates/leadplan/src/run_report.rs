@@ -7,11 +7,10 @@
 use crate::error::Error;
 use crate::json_file::{self, RUN_REPORT};
 use crate::setup::{Setup, Solution};
-use multimodal_planner::{EdgeProgress, MultiModalProblem, SearchProgress};
+use multimodal_planner::{EdgeProgress, MultiModalProblem};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
-use transition_graph::{FamilyId, TransitionGraph};
 
 /// The version of the run-report format this leadplan writes and reads.
 pub const RUN_REPORT_VERSION: u32 = 1;
@@ -70,7 +69,7 @@ pub struct RunReport {
 impl RunReport {
     /// The report of `solution`, solved by `setup`.
     pub fn new(setup: &Setup, solution: &Solution) -> Self {
-        let graph = setup.scene().scene.graph();
+        let scene = setup.scene();
         let progress = &solution.report.progress;
         let plan = &solution.plan;
         Self {
@@ -82,14 +81,18 @@ impl RunReport {
             failure: plan.failure.clone(),
             iterations: solution.report.stats.iterations,
             tree_nodes: solution.report.stats.tree_nodes,
-            goal_family: family_name(graph, setup.scene().scene.goal().family),
+            goal_family: scene.family_name(scene.scene.goal().family),
             reached: progress
                 .closest_families
                 .iter()
-                .map(|&f| family_name(graph, f))
+                .map(|&f| scene.family_name(f))
                 .collect(),
             edges_left: progress.edges_left,
-            edges: edge_records(graph, progress),
+            edges: progress
+                .edges
+                .iter()
+                .map(|e| e.named(|&f| scene.family_name(f)))
+                .collect(),
         }
     }
 
@@ -193,22 +196,6 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
         }
     }
     lines
-}
-
-/// The progress's edges by family name.
-fn edge_records(graph: &TransitionGraph, progress: &SearchProgress) -> Vec<EdgeRecord> {
-    progress
-        .edges
-        .iter()
-        .map(|e| e.named(|&f| family_name(graph, f)))
-        .collect()
-}
-
-/// The name of `family` in `graph` (its id when the graph does not know it).
-fn family_name(graph: &TransitionGraph, family: FamilyId) -> String {
-    graph
-        .family(family)
-        .map_or_else(|_| family.to_string(), |f| f.name().to_string())
 }
 
 #[cfg(test)]

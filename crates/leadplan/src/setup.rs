@@ -508,7 +508,7 @@ impl Setup {
     /// three-view picture ([`crate::view3d`]).
     pub fn svg(&self, plan: Option<&PlanFile>) -> String {
         if let Some(spatial) = self.scene.scene.spatial() {
-            return crate::view3d::scene::svg(spatial, plan);
+            return crate::view3d::scene::svg(&self.scene, spatial, plan);
         }
         match plan {
             Some(plan) => crate::svg::plan::render(&self.scene, plan),
@@ -520,7 +520,7 @@ impl Setup {
     /// ([`crate::view3d`]).
     pub fn html(&self, plan: &PlanFile) -> String {
         if let Some(spatial) = self.scene.scene.spatial() {
-            return crate::view3d::scene::html(spatial, plan);
+            return crate::view3d::scene::html(&self.scene, spatial, plan);
         }
         crate::html::render(&self.scene, plan)
     }

@@ -6,22 +6,22 @@
 
 use super::{Marker, Plan3d, page, three_view};
 use crate::plan_file::{PlanFile, SegmentRecord};
+use crate::scene::LoadedScene;
 use domains::SpatialScene;
 use domains::spatial::SpatialFamilyKind;
 use multimodal_planner::MultiModalProblem;
 use robot3d::Obstacle;
-use transition_graph::FamilyId;
 
-/// The three-view SVG of `plan` on `scene` (the scene with the robot at the start when
+/// The three-view SVG of `plan` on `scene` (the 3-D scene of `loaded`) (the scene with the robot at the start when
 /// `plan` is `None` or holds no path).
-pub fn svg(scene: &SpatialScene, plan: Option<&PlanFile>) -> String {
-    let parts = Parts::of(scene, plan);
+pub fn svg(loaded: &LoadedScene, scene: &SpatialScene, plan: Option<&PlanFile>) -> String {
+    let parts = Parts::of(loaded, scene, plan);
     three_view::render(&parts.plan3d(scene))
 }
 
 /// The 3-D page of `plan` on `scene` (the robot at the start when the plan holds no path).
-pub fn html(scene: &SpatialScene, plan: &PlanFile) -> String {
-    let parts = Parts::of(scene, Some(plan));
+pub fn html(loaded: &LoadedScene, scene: &SpatialScene, plan: &PlanFile) -> String {
+    let parts = Parts::of(loaded, scene, Some(plan));
     page::render(&parts.plan3d(scene))
 }
 
@@ -34,7 +34,7 @@ struct Parts {
 }
 
 impl Parts {
-    fn of(scene: &SpatialScene, plan: Option<&PlanFile>) -> Self {
+    fn of(loaded: &LoadedScene, scene: &SpatialScene, plan: Option<&PlanFile>) -> Self {
         let path = plan.and_then(|p| p.path.clone()).filter(|s| !s.is_empty());
         let title = match (plan, &path) {
             (Some(p), Some(segments)) => format!(
@@ -47,7 +47,7 @@ impl Parts {
             (Some(p), None) => format!("{} \u{2014} not solved", p.scene),
             (None, _) => scene.name().to_string(),
         };
-        let segments = path.unwrap_or_else(|| vec![start_segment(scene)]);
+        let segments = path.unwrap_or_else(|| vec![start_segment(loaded, scene)]);
         Self {
             title,
             obstacles: scene.collider().obstacles().cloned().collect(),
@@ -68,13 +68,10 @@ impl Parts {
 }
 
 /// The start configuration as a one-configuration segment of the start family.
-fn start_segment(scene: &SpatialScene) -> SegmentRecord {
+fn start_segment(loaded: &LoadedScene, scene: &SpatialScene) -> SegmentRecord {
     let mode = scene.start_mode();
     SegmentRecord {
-        family: scene
-            .graph()
-            .family(mode.family)
-            .map_or_else(|_| mode.family.to_string(), |f| f.name().to_string()),
+        family: loaded.family_name(mode.family),
         theta: mode.theta.clone(),
         configurations: vec![scene.start_configuration().to_vec()],
     }
@@ -86,14 +83,17 @@ fn markers(scene: &SpatialScene) -> Vec<Marker> {
         from: b.from,
         to: b.to,
     });
-    let boxes = (0..scene.graph().family_count()).filter_map(|i| {
-        match scene.family_kind(FamilyId(u32::try_from(i).ok()?))? {
-            SpatialFamilyKind::InBox { min, max, .. } => Some(Marker::Region {
-                min: *min,
-                max: *max,
-            }),
-            SpatialFamilyKind::GraspBar { .. } => None,
-        }
-    });
+    let boxes =
+        scene
+            .graph()
+            .families()
+            .iter()
+            .filter_map(|f| match scene.family_kind(f.id())? {
+                SpatialFamilyKind::InBox { min, max, .. } => Some(Marker::Region {
+                    min: *min,
+                    max: *max,
+                }),
+                SpatialFamilyKind::GraspBar { .. } => None,
+            });
     bars.chain(boxes).collect()
 }
