@@ -47,17 +47,23 @@ const VIEWS: [View; 3] = [
 
 /// The robot at one key frame.
 struct Pose {
-    shapes: Vec<Placed>,
+    shapes: Vec<Outline>,
     segment: usize,
     transition: bool,
 }
 
 /// The three-view SVG of `plan`.
 pub fn render(plan: &Plan3d<'_>) -> String {
-    let obstacles = obstacle_shapes(plan.obstacles);
+    let obstacles: Vec<Outline> = obstacle_shapes(plan.obstacles)
+        .iter()
+        .map(Outline::of)
+        .collect();
     let radius = bar_radius(plan);
-    let markers: Vec<(Placed, &Marker)> =
-        plan.markers.iter().map(|m| (m.placed(radius), m)).collect();
+    let markers: Vec<(Outline, &Marker)> = plan
+        .markers
+        .iter()
+        .map(|m| (Outline::of(&m.placed(radius)), m))
+        .collect();
     let poses = robot_poses(plan);
     let mut lower = [f64::INFINITY; 3];
     let mut upper = [f64::NEG_INFINITY; 3];
@@ -65,11 +71,11 @@ pub fn render(plan: &Plan3d<'_>) -> String {
         .iter()
         .chain(markers.iter().map(|(p, _)| p))
         .chain(poses.iter().flat_map(|p| &p.shapes));
-    for placed in everything {
-        for p in outline_points(placed) {
+    for outline in everything {
+        for p in &outline.points {
             for a in 0..3 {
-                lower[a] = lower[a].min(p[a] - reach(placed));
-                upper[a] = upper[a].max(p[a] + reach(placed));
+                lower[a] = lower[a].min(p[a] - outline.reach);
+                upper[a] = upper[a].max(p[a] + outline.reach);
             }
         }
     }
@@ -99,28 +105,28 @@ pub fn render(plan: &Plan3d<'_>) -> String {
         svg.text([x0, MARGIN + 8.0], 13.0, "fill=\"#333\"", view.name);
         svg.rect(x0, top, w, h, "fill=\"#ffffff\" stroke=\"#cccccc\"");
         let grey = Style::outlined("#9a9a9a", 1.0, "#6b6b6b", 0.6);
-        for placed in &obstacles {
-            draw(&mut svg, placed, &to_px, scale, &grey);
+        for outline in &obstacles {
+            draw(&mut svg, outline, &to_px, scale, &grey);
         }
-        for (placed, marker) in &markers {
+        for (outline, marker) in &markers {
             let style = match marker {
                 Marker::Region { .. } => {
                     Style::outlined(marker.colour(), 0.25, marker.colour(), 0.8)
                 }
                 Marker::Bar { .. } => Style::fill(marker.colour(), 1.0),
             };
-            draw(&mut svg, placed, &to_px, scale, &style);
+            draw(&mut svg, outline, &to_px, scale, &style);
         }
         for pose in poses.iter().filter(|p| !p.transition) {
             let style = Style::fill(segment_colour(pose.segment), 0.12);
-            for placed in &pose.shapes {
-                draw(&mut svg, placed, &to_px, scale, &style);
+            for outline in &pose.shapes {
+                draw(&mut svg, outline, &to_px, scale, &style);
             }
         }
         for pose in poses.iter().filter(|p| p.transition) {
             let style = Style::outlined(segment_colour(pose.segment), 0.85, "#1a1a1a", 0.5);
-            for placed in &pose.shapes {
-                draw(&mut svg, placed, &to_px, scale, &style);
+            for outline in &pose.shapes {
+                draw(&mut svg, outline, &to_px, scale, &style);
             }
         }
         x0 += w + MARGIN;
@@ -138,6 +144,7 @@ fn robot_poses(plan: &Plan3d<'_>) -> Vec<Pose> {
         .filter_map(|(s, k)| {
             let seg = &plan.segments[s];
             let shapes = robot_shapes_at(plan.robot, &mut frames, &seg.configurations[k]).ok()?;
+            let shapes = shapes.iter().map(Outline::of).collect();
             Some(Pose {
                 shapes,
                 segment: s,
@@ -145,6 +152,24 @@ fn robot_poses(plan: &Plan3d<'_>) -> Vec<Pose> {
             })
         })
         .collect()
+}
+
+/// A shape ready to be projected: its kind, the world points of its outline and how far it
+/// reaches beyond them (computed once, projected in every view).
+struct Outline {
+    geometry: Geometry,
+    points: Vec<Vec3>,
+    reach: f64,
+}
+
+impl Outline {
+    fn of(placed: &Placed) -> Self {
+        Self {
+            geometry: placed.geometry,
+            points: outline_points(placed),
+            reach: reach(placed),
+        }
+    }
 }
 
 /// How far a shape reaches beyond its outline points (the radius of round shapes).
@@ -187,17 +212,17 @@ fn outline_points(placed: &Placed) -> Vec<Vec3> {
     }
 }
 
-/// Draws the projection of `placed` through `to_px` with `style`.
+/// Draws the projection of `outline` through `to_px` with `style`.
 fn draw(
     svg: &mut Svg,
-    placed: &Placed,
+    outline: &Outline,
     to_px: &dyn Fn(Vec3) -> [f64; 2],
     scale: f64,
     style: &Style,
 ) {
-    let points: Vec<[f64; 2]> = outline_points(placed).into_iter().map(to_px).collect();
-    let radius = reach(placed) * scale;
-    match placed.geometry {
+    let points: Vec<[f64; 2]> = outline.points.iter().map(|&p| to_px(p)).collect();
+    let radius = outline.reach * scale;
+    match outline.geometry {
         Geometry::Sphere { .. } => svg.circle(points[0], radius, &style.attrs()),
         Geometry::Capsule { .. } => {
             // A thick line with round caps is exactly the projected capsule.
