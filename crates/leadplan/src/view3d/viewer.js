@@ -88,6 +88,15 @@ if (!renderer) {
       centre.y + distance * Math.cos(elevation) * Math.sin(azimuth),
       centre.z + distance * Math.sin(elevation));
     camera.lookAt(centre);
+    draw();
+  }
+  // One frame is drawn when something changed (a step, a drag, a zoom), not continuously:
+  // a still page costs nothing, and software WebGL keeps up with the clock.
+  let pending = false;
+  function draw() {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => { pending = false; renderer.render(scene, camera); });
   }
   aim();
   let drag = null;
@@ -126,6 +135,7 @@ if (!renderer) {
     robot.forEach((mesh, s) => { mesh.material = materials[frame.s]; place(mesh, frame.m[s]); });
     slider.value = k;
     label.textContent = frame.label;
+    draw();
   }
   function setPlaying(p) { playing = p; button.textContent = p ? "Pause" : "Play"; }
   button.onclick = () => setPlaying(!playing);
@@ -133,7 +143,6 @@ if (!renderer) {
   robot.forEach((mesh) => { mesh.visible = DATA.frames.length > 0; });
   show(0);
   setPlaying(playing);
-  // The clock steps the frames (as on the 2-D page); every animation frame draws.
+  // The clock steps the frames (as on the 2-D page).
   setInterval(() => { if (playing) show((i + 1) % DATA.frames.length); }, DATA.frame_ms);
-  renderer.setAnimationLoop(() => renderer.render(scene, camera));
 }
