@@ -227,7 +227,7 @@ mod multimodal {
     //! includes setting up the run: fresh tree, weights and roadmaps).
     use constraint_manifold::{Constraint, Intersection, Projector};
     use criterion::Criterion;
-    use lead_planner::{Target, build_strategy};
+    use lead_planner::{LeadQuery, Target, build_strategy};
     use multimodal_planner::{
         Mode, MultiModalProblem, Planner, PlannerConfig, StrategyKind, coparameter_of, leaf_of,
     };
@@ -313,10 +313,12 @@ mod multimodal {
                 b.iter(|| {
                     black_box(strategy.lead(
                         graph,
-                        start_mode.family,
-                        &start_mode.theta,
-                        goal.family,
-                        Target::Theta(&goal_theta),
+                        LeadQuery::new(
+                            start_mode.family,
+                            &start_mode.theta,
+                            goal.family,
+                            Target::Theta(&goal_theta),
+                        ),
                         &mut rng,
                     ))
                 })

@@ -4,7 +4,9 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use lead_planner::{Augmented, Dijkstra, LeadStrategy, Outcome, Target, Uniform};
+use lead_planner::{
+    Attempt, Augmented, Dijkstra, LeadQuery, LeadStrategy, Outcome, Target, Uniform,
+};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use transition_graph::{CellIndex, FamilyId, TransitionGraph, WeightConfig};
@@ -27,7 +29,7 @@ fn learn(s: &mut dyn LeadStrategy, g: &TransitionGraph, n: usize) {
         let (_, a, b) = edges[rng.random_range(0..edges.len())];
         let cell = CellIndex(rng.random_range(0..g.family(b).unwrap().cell_count()));
         let o = outcomes[rng.random_range(0..3)];
-        s.record(g, a, &[rng.random::<f64>()], b, Some(cell), o)
+        s.record(g, Attempt::new(a, &[rng.random::<f64>()], b, Some(cell), o))
             .unwrap();
     }
 }
@@ -46,10 +48,12 @@ fn bench_bar1_to_goal(
             strategy
                 .lead(
                     g,
-                    black_box(start),
-                    black_box(&[0.35]),
-                    black_box(goal),
-                    target,
+                    LeadQuery::new(
+                        black_box(start),
+                        black_box(&[0.35]),
+                        black_box(goal),
+                        target,
+                    ),
                     rng,
                 )
                 .unwrap()
@@ -94,24 +98,34 @@ fn lead_query(c: &mut Criterion) {
             qi += 1;
             // Some random pairs are unreachable (the goal has no out-edges): that is a result too.
             black_box(
-                aug.lead(&g, from, &[ta], to, Target::Theta(&[tb]), &mut rng)
-                    .ok(),
+                aug.lead(
+                    &g,
+                    LeadQuery::new(from, &[ta], to, Target::Theta(&[tb])),
+                    &mut rng,
+                )
+                .ok(),
             )
         });
     });
     c.bench_function("lead_query/augmented/record_then_query", |b| {
         b.iter(|| {
             let lead = aug
-                .lead(&g, start, &[0.35], goal, Target::AnyCell, &mut rng)
+                .lead(
+                    &g,
+                    LeadQuery::new(start, &[0.35], goal, Target::AnyCell),
+                    &mut rng,
+                )
                 .unwrap();
             let step = lead.steps[0];
             aug.record(
                 &g,
-                start,
-                &[0.35],
-                step.family,
-                step.cell,
-                Outcome::PlanningFailed,
+                Attempt::new(
+                    start,
+                    &[0.35],
+                    step.family,
+                    step.cell,
+                    Outcome::PlanningFailed,
+                ),
             )
             .unwrap();
         });

@@ -12,7 +12,7 @@ pub type Augmented = Weighted<true>;
 mod tests {
     use super::*;
     use crate::LeadStrategy;
-    use crate::Target;
+    use crate::{Attempt, LeadQuery, Target};
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
     use transition_graph::{CellIndex, Outcome, TransitionGraph, WeightConfig};
@@ -25,14 +25,22 @@ mod tests {
         let s = Augmented::new(&g, WeightConfig::default()).unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(0);
         let lead = s
-            .lead(&g, a, &[0.1], b, Target::Theta(&[0.8]), &mut rng)
+            .lead(
+                &g,
+                LeadQuery::new(a, &[0.1], b, Target::Theta(&[0.8])),
+                &mut rng,
+            )
             .unwrap();
         assert_eq!(lead.steps.len(), 1);
         assert_eq!(lead.steps[0].family, b);
         assert_eq!(lead.steps[0].cell, Some(CellIndex(3)));
         // Same family, other cell: out and back (no self edge).
         let back = s
-            .lead(&g, a, &[0.1], a, Target::Cell(CellIndex(2)), &mut rng)
+            .lead(
+                &g,
+                LeadQuery::new(a, &[0.1], a, Target::Cell(CellIndex(2))),
+                &mut rng,
+            )
             .unwrap();
         assert_eq!(back.steps.len(), 2);
         assert_eq!(back.steps[1].cell, Some(CellIndex(2)));
@@ -40,11 +48,17 @@ mod tests {
         assert!(back.steps[0].cell.is_some());
         // Same vertex: out to B and back to that very cell (never an empty lead).
         let cycle = s
-            .lead(&g, a, &[0.1], a, Target::Cell(CellIndex(0)), &mut rng)
+            .lead(
+                &g,
+                LeadQuery::new(a, &[0.1], a, Target::Cell(CellIndex(0))),
+                &mut rng,
+            )
             .unwrap();
         assert_eq!(cycle.families().collect::<Vec<_>>(), vec![b, a]);
         assert_eq!(cycle.steps[1].cell, Some(CellIndex(0)));
-        let any = s.lead(&g, a, &[0.1], a, Target::AnyCell, &mut rng).unwrap();
+        let any = s
+            .lead(&g, LeadQuery::new(a, &[0.1], a, Target::AnyCell), &mut rng)
+            .unwrap();
         assert_eq!(any.families().collect::<Vec<_>>(), vec![b, a]);
     }
 
@@ -57,12 +71,17 @@ mod tests {
             ..Default::default()
         };
         let mut s = Augmented::new(&g, cfg).unwrap();
-        s.record(&g, a, &[], b, Some(CellIndex(0)), Outcome::Success)
-            .unwrap();
+        s.record(
+            &g,
+            Attempt::new(a, &[], b, Some(CellIndex(0)), Outcome::Success),
+        )
+        .unwrap();
         // Cells 1 and 2 are equally cheap; the penalised cell 0 is never chosen.
         let mut rng = ChaCha8Rng::seed_from_u64(0);
         for _ in 0..50 {
-            let lead = s.lead(&g, a, &[], b, Target::AnyCell, &mut rng).unwrap();
+            let lead = s
+                .lead(&g, LeadQuery::new(a, &[], b, Target::AnyCell), &mut rng)
+                .unwrap();
             assert!(matches!(lead.steps[0].cell, Some(CellIndex(1 | 2))));
             assert_eq!(lead.cost, 1.0);
         }

@@ -13,7 +13,7 @@ pub type Dijkstra = Weighted<false>;
 mod tests {
     use super::*;
     use crate::LeadStrategy;
-    use crate::Target;
+    use crate::{Attempt, LeadQuery, Target};
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
     use transition_graph::{CellIndex, Outcome, TransitionGraph, WeightConfig};
@@ -34,7 +34,11 @@ mod tests {
         assert_eq!(s.weights().unwrap().values().len(), 4);
         let mut rng = ChaCha8Rng::seed_from_u64(0);
         let lead = s
-            .lead(&g, a, &[0.2], d, Target::Theta(&[0.9]), &mut rng)
+            .lead(
+                &g,
+                LeadQuery::new(a, &[0.2], d, Target::Theta(&[0.9])),
+                &mut rng,
+            )
             .unwrap();
         assert_eq!(lead.families().collect::<Vec<_>>(), vec![b, d]);
         assert!(lead.steps.iter().all(|st| st.cell.is_none()));
@@ -42,23 +46,29 @@ mod tests {
         // Whatever cell the planner sampled, the single weight of A -> B learns.
         s.record(
             &g,
-            a,
-            &[0.7],
-            b,
-            Some(CellIndex(3)),
-            Outcome::PlanningFailed,
+            Attempt::new(a, &[0.7], b, Some(CellIndex(3)), Outcome::PlanningFailed),
         )
         .unwrap();
-        s.record(&g, a, &[0.1], b, None, Outcome::Success).unwrap();
+        s.record(&g, Attempt::new(a, &[0.1], b, None, Outcome::Success))
+            .unwrap();
         assert_eq!(s.weights().unwrap().values()[0], 9.0);
-        let lead = s.lead(&g, a, &[0.2], d, Target::AnyCell, &mut rng).unwrap();
+        let lead = s
+            .lead(&g, LeadQuery::new(a, &[0.2], d, Target::AnyCell), &mut rng)
+            .unwrap();
         assert_eq!(lead.families().collect::<Vec<_>>(), vec![c, d]);
         // Same family and D has no way out: no lead (never an empty one).
-        let same = s.lead(&g, d, &[0.0], d, Target::Theta(&[1.0]), &mut rng);
+        let same = s.lead(
+            &g,
+            LeadQuery::new(d, &[0.0], d, Target::Theta(&[1.0])),
+            &mut rng,
+        );
         assert!(same.unwrap_err().is_no_lead());
         assert!(
-            s.record(&g, a, &[0.1], b, Some(CellIndex(10)), Outcome::Success)
-                .is_err()
+            s.record(
+                &g,
+                Attempt::new(a, &[0.1], b, Some(CellIndex(10)), Outcome::Success)
+            )
+            .is_err()
         );
     }
 }

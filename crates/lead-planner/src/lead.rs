@@ -1,6 +1,93 @@
-//! What a lead query returns (a list of steps) and how a destination is given.
+//! A lead query and what it returns (a list of steps), how a destination is given, and the
+//! attempt a strategy is told about afterwards.
 
-use transition_graph::{CellIndex, FamilyId};
+use transition_graph::{CellIndex, EdgeId, FamilyId, GraphError, Outcome, TransitionGraph};
+
+/// One lead query: from the mode (`from`, `from_theta`) to the destination family `to`
+/// with co-parameter `target`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeadQuery<'a> {
+    /// The source mode's family.
+    pub from: FamilyId,
+    /// The source mode's co-parameter (its cell is the search's source vertex).
+    pub from_theta: &'a [f64],
+    /// The destination family.
+    pub to: FamilyId,
+    /// The destination's co-parameter part.
+    pub target: Target<'a>,
+}
+
+impl<'a> LeadQuery<'a> {
+    /// The query from (`from`, `from_theta`) to (`to`, `target`).
+    #[must_use]
+    pub fn new(from: FamilyId, from_theta: &'a [f64], to: FamilyId, target: Target<'a>) -> Self {
+        Self {
+            from,
+            from_theta,
+            to,
+            target,
+        }
+    }
+
+    /// The query's cells in the graph's grid, after checking it: the source mode's cell and
+    /// the destination cell (`None`: any cell of `to`).
+    pub(crate) fn cells(
+        &self,
+        graph: &TransitionGraph,
+    ) -> Result<(CellIndex, Option<CellIndex>), GraphError> {
+        let from_cell = graph.cell_of(self.from, self.from_theta)?;
+        Ok((from_cell, resolve_target(graph, self.to, self.target)?))
+    }
+}
+
+/// What happened when the planner tried one lead step: from the mode (`from`,
+/// `from_theta`) into family `to`, aimed at `to_cell` (a cell of `to` in the graph's grid)
+/// or at any co-parameter (`None`; for such steps pass the cell of the theta actually
+/// sampled, or `None`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Attempt<'a> {
+    /// The source mode's family.
+    pub from: FamilyId,
+    /// The source mode's co-parameter.
+    pub from_theta: &'a [f64],
+    /// The family the step went into.
+    pub to: FamilyId,
+    /// The cell of `to` aimed at, or `None`.
+    pub to_cell: Option<CellIndex>,
+    /// How it went.
+    pub outcome: Outcome,
+}
+
+impl<'a> Attempt<'a> {
+    /// The attempt from (`from`, `from_theta`) into (`to`, `to_cell`) that ended in `outcome`.
+    #[must_use]
+    pub fn new(
+        from: FamilyId,
+        from_theta: &'a [f64],
+        to: FamilyId,
+        to_cell: Option<CellIndex>,
+        outcome: Outcome,
+    ) -> Self {
+        Self {
+            from,
+            from_theta,
+            to,
+            to_cell,
+            outcome,
+        }
+    }
+
+    /// The graph edge the attempt crossed, after checking the source co-parameter and the
+    /// destination cell against the graph.
+    pub(crate) fn edge(&self, graph: &TransitionGraph) -> Result<EdgeId, GraphError> {
+        let edge = graph.require_edge(self.from, self.to)?;
+        graph.cell_of(self.from, self.from_theta)?;
+        if let Some(cell) = self.to_cell {
+            resolve_target(graph, self.to, Target::Cell(cell))?;
+        }
+        Ok(edge)
+    }
+}
 
 /// One step of a lead: go to a mode of `family`, in co-parameter cell `cell`
 /// (`None`: any co-parameter; sample theta in all of [0, 1]^d).
@@ -67,17 +154,17 @@ pub enum Target<'a> {
 
 /// Checks `target` against the graph's grid of `to`: its cell, or `None` for any cell.
 pub(crate) fn resolve_target(
-    graph: &transition_graph::TransitionGraph,
+    graph: &TransitionGraph,
     to: FamilyId,
     target: Target<'_>,
-) -> Result<Option<CellIndex>, transition_graph::GraphError> {
+) -> Result<Option<CellIndex>, GraphError> {
     match target {
         Target::Theta(theta) => graph.cell_of(to, theta).map(Some),
         Target::Cell(cell) => graph
             .grid(to)?
             .check_cell(cell)
             .map(|()| Some(cell))
-            .map_err(|error| transition_graph::GraphError::Grid { family: to, error }),
+            .map_err(|error| GraphError::Grid { family: to, error }),
         Target::AnyCell => graph.family(to).map(|_| None),
     }
 }

@@ -2,7 +2,7 @@
 //!
 //! # Modules
 //! - [`strategy`]: the [`LeadStrategy`] trait, [`StrategyKind`], [`build_strategy`].
-//! - [`lead`]: [`Lead`], [`LeadStep`], [`Target`].
+//! - [`lead`]: [`LeadQuery`], [`Lead`], [`LeadStep`], [`Target`], [`Attempt`].
 //! - [`uniform`], [`dijkstra`], [`augmented`]: the three strategies; [`weighted`]: the one
 //!   type ([`Weighted`]) Dijkstra and Augmented are, per family or per cell.
 //! - [`graphs`]: the long-monkey family graph, the lead benchmark's problem.
@@ -26,7 +26,7 @@ pub mod weighted;
 pub use augmented::Augmented;
 pub use dijkstra::Dijkstra;
 pub use error::LeadError;
-pub use lead::{Lead, LeadStep, Target};
+pub use lead::{Attempt, Lead, LeadQuery, LeadStep, Target};
 pub use strategy::{
     LeadStrategy, StrategyKind, UnknownStrategy, build_strategy, strategy_with_weights,
 };

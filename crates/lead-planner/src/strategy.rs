@@ -7,11 +7,9 @@ use std::time::Instant;
 
 use rand::RngCore;
 use serde::{Deserialize, Serialize};
-use transition_graph::{
-    CellIndex, FamilyId, Outcome, TransitionGraph, TransitionWeights, WeightConfig,
-};
+use transition_graph::{TransitionGraph, TransitionWeights, WeightConfig};
 
-use crate::{Augmented, Dijkstra, Lead, LeadError, Target, Uniform};
+use crate::{Attempt, Augmented, Dijkstra, Lead, LeadError, LeadQuery, Uniform};
 
 /// How the next transitions are chosen. A strategy owns its learnt weights
 /// (Uniform has none) and is told every outcome through [`record`](Self::record).
@@ -23,7 +21,7 @@ pub trait LeadStrategy: fmt::Debug + Send {
     /// Which strategy this is.
     fn kind(&self) -> StrategyKind;
 
-    /// A lead from the mode (`from`, `from_theta`) to the destination family
+    /// A lead from the query's mode (`from`, `from_theta`) to its destination family
     /// `to` with co-parameter `target`. Uniform ignores the destination and
     /// returns one random out-neighbour step. When the source vertex is the
     /// destination vertex, Dijkstra and Augmented return the cheapest cycle out of the
@@ -36,14 +34,11 @@ pub trait LeadStrategy: fmt::Debug + Send {
     fn lead(
         &self,
         graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-        to: FamilyId,
-        target: Target<'_>,
+        query: LeadQuery<'_>,
         rng: &mut dyn RngCore,
     ) -> Result<Lead, LeadError>;
 
-    /// Records the outcome of an attempt from (`from`, `from_theta`) into
+    /// Records the outcome of an [`Attempt`] from (`from`, `from_theta`) into
     /// family `to`, aimed at `to_cell` (a cell of `to` in the graph's grid) or
     /// at any co-parameter (`None`). For steps whose cell was "any", pass the
     /// cell of the theta actually sampled, or `None`.
@@ -51,15 +46,7 @@ pub trait LeadStrategy: fmt::Debug + Send {
     /// # Errors
     /// [`LeadError::Graph`] for a bad family, missing edge, theta or cell;
     /// [`LeadError::GraphMismatch`].
-    fn record(
-        &mut self,
-        graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-        to: FamilyId,
-        to_cell: Option<CellIndex>,
-        outcome: Outcome,
-    ) -> Result<(), LeadError>;
+    fn record(&mut self, graph: &TransitionGraph, attempt: Attempt<'_>) -> Result<(), LeadError>;
 
     /// The learnt weights, for saving and plotting (`None` for Uniform).
     fn weights(&self) -> Option<&TransitionWeights>;
@@ -159,6 +146,7 @@ pub fn strategy_with_weights(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use transition_graph::{FamilyId, Outcome};
 
     #[test]
     fn names_parse_back() {
@@ -203,7 +191,7 @@ mod tests {
         let mut learnt =
             build_strategy(StrategyKind::Augmented, &g, WeightConfig::default()).unwrap();
         learnt
-            .record(&g, a, &[0.5], b, None, Outcome::NoTransition)
+            .record(&g, Attempt::new(a, &[0.5], b, None, Outcome::NoTransition))
             .unwrap();
         let weights = learnt.weights().unwrap().clone();
         let prior = strategy_with_weights(StrategyKind::Augmented, &g, weights.clone()).unwrap();

@@ -2,10 +2,9 @@
 //! co-parameter unconstrained (an emulation of the paper's baseline).
 
 use rand::{Rng, RngCore};
-use transition_graph::{CellIndex, FamilyId, Outcome, TransitionGraph, TransitionWeights};
+use transition_graph::{TransitionGraph, TransitionWeights};
 
-use crate::lead::resolve_target;
-use crate::{Lead, LeadError, LeadStep, LeadStrategy, StrategyKind, Target};
+use crate::{Attempt, Lead, LeadError, LeadQuery, LeadStep, LeadStrategy, StrategyKind};
 
 /// Chooses the next family uniformly among the source's out-neighbours; learns nothing.
 #[derive(Debug, Clone)]
@@ -45,18 +44,17 @@ impl LeadStrategy for Uniform {
     fn lead(
         &self,
         graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-        to: FamilyId,
-        target: Target<'_>,
+        query: LeadQuery<'_>,
         rng: &mut dyn RngCore,
     ) -> Result<Lead, LeadError> {
         self.check(graph)?;
-        graph.cell_of(from, from_theta)?;
-        resolve_target(graph, to, target)?;
-        let neighbours = graph.out_neighbours(from)?;
+        query.cells(graph)?;
+        let neighbours = graph.out_neighbours(query.from)?;
         if neighbours.is_empty() {
-            return Err(LeadError::NoLead { from, to });
+            return Err(LeadError::NoLead {
+                from: query.from,
+                to: query.to,
+            });
         }
         let family = neighbours[rng.random_range(0..neighbours.len())];
         Ok(Lead {
@@ -66,21 +64,9 @@ impl LeadStrategy for Uniform {
     }
 
     /// Checks the arguments and learns nothing.
-    fn record(
-        &mut self,
-        graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-        to: FamilyId,
-        to_cell: Option<CellIndex>,
-        _outcome: Outcome,
-    ) -> Result<(), LeadError> {
+    fn record(&mut self, graph: &TransitionGraph, attempt: Attempt<'_>) -> Result<(), LeadError> {
         self.check(graph)?;
-        graph.require_edge(from, to)?;
-        graph.cell_of(from, from_theta)?;
-        if let Some(cell) = to_cell {
-            graph.cell_bounds(to, cell)?;
-        }
+        attempt.edge(graph)?;
         Ok(())
     }
 
@@ -92,8 +78,10 @@ impl LeadStrategy for Uniform {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Target;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
+    use transition_graph::{CellIndex, FamilyId, Outcome};
 
     fn star(k: usize) -> (TransitionGraph, FamilyId, Vec<FamilyId>) {
         let mut g = TransitionGraph::new();
@@ -118,7 +106,11 @@ mod tests {
         let mut counts = [0u32; 5];
         for _ in 0..draws {
             let lead = s
-                .lead(&g, hub, &[0.3], spokes[0], Target::AnyCell, &mut rng)
+                .lead(
+                    &g,
+                    LeadQuery::new(hub, &[0.3], spokes[0], Target::AnyCell),
+                    &mut rng,
+                )
                 .unwrap();
             assert_eq!(lead.len(), 1);
             assert_eq!(lead.steps[0].cell, None);
@@ -140,31 +132,57 @@ mod tests {
         let mut s = Uniform::new(&g);
         let mut rng = ChaCha8Rng::seed_from_u64(0);
         let err = s
-            .lead(&g, spokes[0], &[], hub, Target::AnyCell, &mut rng)
+            .lead(
+                &g,
+                LeadQuery::new(spokes[0], &[], hub, Target::AnyCell),
+                &mut rng,
+            )
             .unwrap_err();
         assert!(err.is_no_lead());
         assert!(
-            s.lead(&g, hub, &[f64::NAN], spokes[0], Target::AnyCell, &mut rng)
-                .is_err()
+            s.lead(
+                &g,
+                LeadQuery::new(hub, &[f64::NAN], spokes[0], Target::AnyCell),
+                &mut rng
+            )
+            .is_err()
         );
         assert!(
-            s.lead(&g, hub, &[0.5], FamilyId(9), Target::AnyCell, &mut rng)
-                .is_err()
+            s.lead(
+                &g,
+                LeadQuery::new(hub, &[0.5], FamilyId(9), Target::AnyCell),
+                &mut rng
+            )
+            .is_err()
         );
         assert!(
-            s.lead(&g, hub, &[0.5], hub, Target::Cell(CellIndex(10)), &mut rng)
-                .is_err()
+            s.lead(
+                &g,
+                LeadQuery::new(hub, &[0.5], hub, Target::Cell(CellIndex(10))),
+                &mut rng
+            )
+            .is_err()
         );
-        s.record(&g, hub, &[0.5], spokes[1], None, Outcome::Success)
-            .unwrap();
+        s.record(
+            &g,
+            Attempt::new(hub, &[0.5], spokes[1], None, Outcome::Success),
+        )
+        .unwrap();
         assert!(
-            s.record(&g, spokes[1], &[], hub, None, Outcome::Success)
-                .is_err()
+            s.record(
+                &g,
+                Attempt::new(spokes[1], &[], hub, None, Outcome::Success)
+            )
+            .is_err()
         );
         assert!(s.weights().is_none());
         let other = TransitionGraph::new();
         assert!(matches!(
-            s.lead(&other, hub, &[0.5], hub, Target::AnyCell, &mut rng),
+            s.lead(
+                &other,
+                LeadQuery::new(hub, &[0.5], hub, Target::AnyCell),
+                &mut rng
+            ),
             Err(LeadError::GraphMismatch { .. })
         ));
     }

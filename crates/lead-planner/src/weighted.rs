@@ -3,16 +3,15 @@
 //! built once for them, the lead query and the record.
 
 use transition_graph::{
-    CellIndex, CellLayout, FamilyId, Outcome, TransitionGraph, TransitionWeights, WeightConfig,
+    CellIndex, CellLayout, FamilyId, TransitionGraph, TransitionWeights, WeightConfig,
 };
 
 use rand::RngCore;
 use std::time::Instant;
 
-use crate::lead::resolve_target;
 use crate::lead_graph::LeadGraph;
 use crate::search::cheapest_path;
-use crate::{Lead, LeadError, LeadStep, LeadStrategy, StrategyKind, Target};
+use crate::{Attempt, Lead, LeadError, LeadQuery, LeadStep, LeadStrategy, StrategyKind};
 
 /// A strategy with learnt weights: the cheapest sequence over a lead graph whose vertices
 /// are families (`PER_CELL = false`, [`crate::Dijkstra`]: one cell per family, the
@@ -62,33 +61,16 @@ impl<const PER_CELL: bool> Weighted<PER_CELL> {
         })
     }
 
-    /// The source vertex's cell in the weights' grid, after checking `from_theta`.
-    fn source_cell(
-        graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-    ) -> Result<CellIndex, LeadError> {
-        let cell = graph.cell_of(from, from_theta)?;
-        Ok(if PER_CELL { cell } else { CellIndex(0) })
+    /// The source vertex's cell in the weights' grid of a cell of the graph's grid; per
+    /// family, every source is the family's one cell.
+    fn level_source(cell: CellIndex) -> CellIndex {
+        if PER_CELL { cell } else { CellIndex(0) }
     }
 
     /// The destination cell in the weights' grid (`None`: any cell of `to`) of a cell of the
     /// graph's grid; per family, every destination is the family's one cell.
     fn level_goal(cell: Option<CellIndex>) -> Option<CellIndex> {
         if PER_CELL { cell } else { Some(CellIndex(0)) }
-    }
-
-    /// The destination cell an outcome aimed at `to_cell` (of the graph's grid) is recorded
-    /// at, in the weights' grid, after checking it.
-    fn recorded_cell(
-        graph: &TransitionGraph,
-        to: FamilyId,
-        to_cell: Option<CellIndex>,
-    ) -> Result<Option<CellIndex>, LeadError> {
-        if let Some(cell) = to_cell {
-            resolve_target(graph, to, Target::Cell(cell))?;
-        }
-        Ok(Self::level_goal(to_cell))
     }
 }
 
@@ -103,36 +85,29 @@ impl<const PER_CELL: bool> LeadStrategy for Weighted<PER_CELL> {
     fn lead(
         &self,
         graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-        to: FamilyId,
-        target: Target<'_>,
+        query: LeadQuery<'_>,
         rng: &mut dyn RngCore,
     ) -> Result<Lead, LeadError> {
         self.inner.check(graph)?;
-        let from_cell = Self::source_cell(graph, from, from_theta)?;
-        let goal = match Self::level_goal(resolve_target(graph, to, target)?) {
+        let (from_cell, to_cell) = query.cells(graph)?;
+        let goal = match Self::level_goal(to_cell) {
             Some(cell) => Goal::Cell(cell),
             None => Goal::Any,
         };
-        self.inner.lead(from, from_cell, to, goal, PER_CELL, rng)
+        let from_cell = Self::level_source(from_cell);
+        self.inner
+            .lead(query.from, from_cell, query.to, goal, PER_CELL, rng)
     }
 
     /// Adds the outcome's penalty at (cell of `from_theta`, the level's recorded cell) with
     /// drop-off (see `TransitionWeights::record`).
-    fn record(
-        &mut self,
-        graph: &TransitionGraph,
-        from: FamilyId,
-        from_theta: &[f64],
-        to: FamilyId,
-        to_cell: Option<CellIndex>,
-        outcome: Outcome,
-    ) -> Result<(), LeadError> {
+    fn record(&mut self, graph: &TransitionGraph, attempt: Attempt<'_>) -> Result<(), LeadError> {
         self.inner.check(graph)?;
-        let cell = Self::recorded_cell(graph, to, to_cell)?;
-        let edge = graph.require_edge(from, to)?;
-        self.inner.weights.record(edge, from_theta, cell, outcome)?;
+        let edge = attempt.edge(graph)?;
+        let cell = Self::level_goal(attempt.to_cell);
+        self.inner
+            .weights
+            .record(edge, attempt.from_theta, cell, attempt.outcome)?;
         Ok(())
     }
 

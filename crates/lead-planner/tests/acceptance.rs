@@ -4,7 +4,8 @@
 //! monkey-sized graph.
 
 use lead_planner::{
-    Augmented, Dijkstra, LeadError, LeadStrategy, Outcome, StrategyKind, Target, build_strategy,
+    Attempt, Augmented, Dijkstra, LeadError, LeadQuery, LeadStrategy, Outcome, StrategyKind,
+    Target, build_strategy,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -27,7 +28,11 @@ fn one_choice() -> (TransitionGraph, [FamilyId; 3]) {
 
 fn middle_cell(s: &Augmented, g: &TransitionGraph, f: [FamilyId; 3]) -> CellIndex {
     let lead = s
-        .lead(g, f[0], &[], f[2], Target::AnyCell, &mut rng())
+        .lead(
+            g,
+            LeadQuery::new(f[0], &[], f[2], Target::AnyCell),
+            &mut rng(),
+        )
         .unwrap();
     assert_eq!(lead.families().collect::<Vec<_>>(), vec![f[1], f[2]]);
     lead.steps[0].cell.unwrap()
@@ -44,7 +49,7 @@ fn equally_cheap_cells_are_chosen_uniformly() {
     let mut counts = [0u32; 3];
     for _ in 0..3000 {
         let lead = s
-            .lead(&g, f[0], &[], f[2], Target::AnyCell, &mut r)
+            .lead(&g, LeadQuery::new(f[0], &[], f[2], Target::AnyCell), &mut r)
             .unwrap();
         counts[lead.steps[0].cell.unwrap().index()] += 1;
     }
@@ -61,8 +66,11 @@ fn augmented_avoids_a_penalised_pair_then_returns_to_it() {
     // All ties: some cell, chosen by the random tie-break of this RNG state.
     let first = middle_cell(&s, &g, f);
     for _ in 0..5 {
-        s.record(&g, s_fam, &[], m, Some(first), Outcome::NoTransition)
-            .unwrap();
+        s.record(
+            &g,
+            Attempt::new(s_fam, &[], m, Some(first), Outcome::NoTransition),
+        )
+        .unwrap();
         assert_ne!(middle_cell(&s, &g, f), first);
     }
     // The alternatives fail too, until they cost more than the first: it comes back.
@@ -72,8 +80,11 @@ fn augmented_avoids_a_penalised_pair_then_returns_to_it() {
         if cell == first {
             break;
         }
-        s.record(&g, s_fam, &[], m, Some(cell), Outcome::NoTransition)
-            .unwrap();
+        s.record(
+            &g,
+            Attempt::new(s_fam, &[], m, Some(cell), Outcome::NoTransition),
+        )
+        .unwrap();
         rounds += 1;
         assert!(rounds < 100, "the first cell was ruled out");
     }
@@ -128,8 +139,10 @@ fn dijkstra_and_augmented_agree_when_every_family_has_one_cell() {
                 let (_, a, b) = edges[r.random_range(0..edges.len())];
                 let o = outcomes[r.random_range(0..3)];
                 let cell = r.random_bool(0.5).then_some(CellIndex(0));
-                dij.record(&g, a, &theta(a), b, cell, o).unwrap();
-                aug.record(&g, a, &theta(a), b, cell, o).unwrap();
+                dij.record(&g, Attempt::new(a, &theta(a), b, cell, o))
+                    .unwrap();
+                aug.record(&g, Attempt::new(a, &theta(a), b, cell, o))
+                    .unwrap();
             }
             if round % 5 != 0 {
                 continue;
@@ -140,8 +153,16 @@ fn dijkstra_and_augmented_agree_when_every_family_has_one_cell() {
                     let t = theta(to);
                     // The same RNG state for both, so ties break the same way.
                     let mut same = r.clone();
-                    let d = dij.lead(&g, from, &theta(from), to, Target::Theta(&t), &mut same);
-                    let a = aug.lead(&g, from, &theta(from), to, Target::Theta(&t), &mut r);
+                    let d = dij.lead(
+                        &g,
+                        LeadQuery::new(from, &theta(from), to, Target::Theta(&t)),
+                        &mut same,
+                    );
+                    let a = aug.lead(
+                        &g,
+                        LeadQuery::new(from, &theta(from), to, Target::Theta(&t)),
+                        &mut r,
+                    );
                     match (d, a) {
                         (Ok(d), Ok(a)) => {
                             assert_eq!(
@@ -170,7 +191,11 @@ fn unreachable_destination_is_a_typed_no_lead() {
     for kind in [StrategyKind::Dijkstra, StrategyKind::Augmented] {
         let strategy = build_strategy(kind, &g, WeightConfig::default()).unwrap();
         let err = strategy
-            .lead(&g, goal, &[], s, Target::AnyCell, &mut rng())
+            .lead(
+                &g,
+                LeadQuery::new(goal, &[], s, Target::AnyCell),
+                &mut rng(),
+            )
             .unwrap_err();
         assert!(
             matches!(err, LeadError::NoLead { from, to } if from == goal && to == s),
@@ -179,26 +204,15 @@ fn unreachable_destination_is_a_typed_no_lead() {
         assert!(!g.is_reachable(goal, s).unwrap());
         assert!(g.is_reachable(s, goal).unwrap());
         // Bad input is an error, not a panic.
-        assert!(
-            strategy
-                .lead(&g, m, &[f64::NAN], goal, Target::AnyCell, &mut rng())
-                .is_err()
-        );
-        assert!(
-            strategy
-                .lead(&g, FamilyId(7), &[], goal, Target::AnyCell, &mut rng())
-                .is_err()
-        );
-        assert!(
-            strategy
-                .lead(&g, s, &[], m, Target::Cell(CellIndex(3)), &mut rng())
-                .is_err()
-        );
-        assert!(
-            strategy
-                .lead(&g, s, &[], m, Target::Theta(&[1.5]), &mut rng())
-                .is_err()
-        );
+        let bad = [
+            LeadQuery::new(m, &[f64::NAN], goal, Target::AnyCell),
+            LeadQuery::new(FamilyId(7), &[], goal, Target::AnyCell),
+            LeadQuery::new(s, &[], m, Target::Cell(CellIndex(3))),
+            LeadQuery::new(s, &[], m, Target::Theta(&[1.5])),
+        ];
+        for query in bad {
+            assert!(strategy.lead(&g, query, &mut rng()).is_err(), "{query:?}");
+        }
     }
 }
 
@@ -209,15 +223,22 @@ fn strategies_refuse_another_graph() {
     other.add_family("extra", 0).unwrap();
     let mut aug = Augmented::new(&g, WeightConfig::default()).unwrap();
     assert!(matches!(
-        aug.lead(&other, s, &[], goal, Target::AnyCell, &mut rng()),
+        aug.lead(
+            &other,
+            LeadQuery::new(s, &[], goal, Target::AnyCell),
+            &mut rng()
+        ),
         Err(LeadError::GraphMismatch { .. })
     ));
     assert!(
-        aug.record(&other, s, &[], FamilyId(1), None, Outcome::Success)
-            .is_err()
+        aug.record(
+            &other,
+            Attempt::new(s, &[], FamilyId(1), None, Outcome::Success)
+        )
+        .is_err()
     );
     assert!(
-        aug.record(&g, s, &[], goal, None, Outcome::Success)
+        aug.record(&g, Attempt::new(s, &[], goal, None, Outcome::Success))
             .is_err()
     ); // no edge S -> G
 }
@@ -228,14 +249,10 @@ fn learnt_weights_save_load_and_drive_a_new_strategy() {
     let mut s = Augmented::new(&g, WeightConfig::default()).unwrap();
     s.record(
         &g,
-        f[0],
-        &[],
-        f[1],
-        Some(CellIndex(0)),
-        Outcome::NoTransition,
+        Attempt::new(f[0], &[], f[1], Some(CellIndex(0)), Outcome::NoTransition),
     )
     .unwrap();
-    s.record(&g, f[1], &[0.9], f[2], None, Outcome::Success)
+    s.record(&g, Attempt::new(f[1], &[0.9], f[2], None, Outcome::Success))
         .unwrap();
     let text = s.weights().unwrap().to_toml(&g).unwrap();
     let loaded = TransitionWeights::from_toml(&g, &text).unwrap();
@@ -249,11 +266,7 @@ fn learnt_weights_save_load_and_drive_a_new_strategy() {
     let mut d = Dijkstra::new(&g, WeightConfig::default()).unwrap();
     d.record(
         &g,
-        f[0],
-        &[],
-        f[1],
-        Some(CellIndex(2)),
-        Outcome::PlanningFailed,
+        Attempt::new(f[0], &[], f[1], Some(CellIndex(2)), Outcome::PlanningFailed),
     )
     .unwrap();
     let json = d.weights().unwrap().to_json(&g).unwrap();
@@ -274,7 +287,11 @@ fn monkey_sized_leads_cross_the_bars() {
     assert!((140..=160).contains(&g.edge_count()));
     let mut aug = Augmented::new(&g, WeightConfig::default()).unwrap();
     let lead = aug
-        .lead(&g, start, &[0.5], goal, Target::Theta(&[0.5]), &mut rng())
+        .lead(
+            &g,
+            LeadQuery::new(start, &[0.5], goal, Target::Theta(&[0.5])),
+            &mut rng(),
+        )
         .unwrap();
     // Bar 1 -> 4 -> 7 -> 10 -> 11 or 12 -> goal: at least 5 steps.
     assert!(lead.len() >= 5, "{lead:?}");
@@ -285,16 +302,22 @@ fn monkey_sized_leads_cross_the_bars() {
     for _ in 0..10 {
         aug.record(
             &g,
-            start,
-            &[0.5],
-            first.family,
-            first.cell,
-            Outcome::NoTransition,
+            Attempt::new(
+                start,
+                &[0.5],
+                first.family,
+                first.cell,
+                Outcome::NoTransition,
+            ),
         )
         .unwrap();
     }
     let next = aug
-        .lead(&g, start, &[0.5], goal, Target::Theta(&[0.5]), &mut rng())
+        .lead(
+            &g,
+            LeadQuery::new(start, &[0.5], goal, Target::Theta(&[0.5])),
+            &mut rng(),
+        )
         .unwrap();
     assert_ne!(next.steps[0], first);
 }

@@ -3,7 +3,7 @@
 //! it crosses, and no cheaper (family, cell) path exists (checked against an
 //! independent Bellman-Ford over all cell pairs).
 
-use lead_planner::{Augmented, LeadStrategy, Outcome, Target};
+use lead_planner::{Attempt, Augmented, LeadQuery, LeadStrategy, Outcome, Target};
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -84,7 +84,7 @@ proptest! {
             let theta = g.sample_theta(a, None, &mut r).unwrap();
             let cells = g.family(b).unwrap().cell_count();
             let cell = r.random_bool(0.8).then(|| CellIndex(r.random_range(0..cells)));
-            s.record(&g, a, &theta, b, cell, outcomes[r.random_range(0..3)]).unwrap();
+            s.record(&g, Attempt::new(a, &theta, b, cell, outcomes[r.random_range(0..3)])).unwrap();
         }
         let w = s.weights().unwrap();
         for _ in 0..8 {
@@ -111,7 +111,7 @@ proptest! {
             } else {
                 dist[to.index()][to_cell.index()]
             };
-            match s.lead(&g, from, &theta, to, Target::Cell(to_cell), &mut r) {
+            match s.lead(&g, LeadQuery::new(from, &theta, to, Target::Cell(to_cell)), &mut r) {
                 Ok(lead) => {
                     let (mut fam, mut cell, mut cost) = (from, from_cell, 0.0);
                     for step in &lead.steps {

@@ -19,8 +19,8 @@ use crate::tree::{NodeEnd, SearchTree};
 use crate::validate::{ValidatorConfig, validate};
 use constraint_manifold::{Constraint, ProjectionConfig, Projector, sample_interval};
 use lead_planner::{
-    Lead, LeadError, LeadStep, LeadStrategy, StrategyKind, Target, build_strategy,
-    strategy_with_weights,
+    Attempt, Lead, LeadError, LeadQuery, LeadStep, LeadStrategy, StrategyKind, Target,
+    build_strategy, strategy_with_weights,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -449,10 +449,12 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         let from = &self.tree.node(node).mode;
         let lead = strategy.lead(
             &self.planner.graph,
-            from.family,
-            &from.theta,
-            dest.family,
-            Target::Theta(&dest.theta),
+            LeadQuery::new(
+                from.family,
+                &from.theta,
+                dest.family,
+                Target::Theta(&dest.theta),
+            ),
             &mut self.rng,
         );
         self.stats.lead_time += started.elapsed();
@@ -636,11 +638,7 @@ fn record(
     strategy
         .record(
             graph,
-            from.mode.family,
-            &from.mode.theta,
-            to,
-            to_cell,
-            outcome,
+            Attempt::new(from.mode.family, &from.mode.theta, to, to_cell, outcome),
         )
         .map_err(internal)
 }

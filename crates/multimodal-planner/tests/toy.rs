@@ -4,7 +4,7 @@
 
 mod common;
 
-use lead_planner::{Augmented, LeadStrategy};
+use lead_planner::{Attempt, Augmented, LeadStrategy};
 use multimodal_planner::{
     LeafPlannerKind, MultiModalProblem, Planner, PlannerConfig, ProblemError, StrategyKind,
     ValidatorConfig, validate,
@@ -101,11 +101,13 @@ fn a_transition_that_failed_many_times_is_still_taken() {
             strategy
                 .record(
                     graph,
-                    p.h,
-                    &[0.1],
-                    p.v,
-                    Some(transition_graph::CellIndex(cell)),
-                    Outcome::NoTransition,
+                    Attempt::new(
+                        p.h,
+                        &[0.1],
+                        p.v,
+                        Some(transition_graph::CellIndex(cell)),
+                        Outcome::NoTransition,
+                    ),
                 )
                 .unwrap();
         }
