@@ -9,10 +9,12 @@
 //! themselves in up to 128 x 128 cells each: 1.2 GB). Everything a check needs is computed on the stack: no allocation, no
 //! interior state, so one [`Collider`] serves many threads.
 
-use crate::geometry::{Aabb, Pose, segment_segment_distance};
+use crate::contact::{Touch, Toucher};
+use crate::geometry::{Aabb, Pose, Vec2, segment_segment_distance};
 use crate::kinematics::{Frames, KinematicTree};
 use crate::shapes::{Collidable, Shape};
-use parry2d::query::intersection_test;
+use parry2d::query::{contact, distance, intersection_test};
+use parry2d::shape::Segment;
 
 /// Most shapes (over all bodies) a robot may have.
 pub const MAX_SHAPES: usize = 64;
@@ -219,6 +221,55 @@ fn narrow(a: &Collidable, pa: &Placed, b: &Collidable, pb: &Placed) -> bool {
     intersection_test(&pa.pose, a.shape(), &pb.pose, b.shape()).map_or(true, |r| r.intersecting)
 }
 
+/// Whether two placed shapes overlap by more than `tolerance` (penetration depth):
+/// capsules and balls by segment distance, anything else by parry2d's contact (an
+/// unsupported pair counts as deeper).
+fn deeper(a: &Collidable, pa: &Placed, b: &Collidable, pb: &Placed, tolerance: f64) -> bool {
+    if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
+        return segment_segment_distance(a0, a1, b0, b1) < ra + rb - tolerance;
+    }
+    match contact(&pa.pose, a.shape(), &pb.pose, b.shape(), 0.0) {
+        Ok(Some(c)) => -f64::from(c.dist) > tolerance,
+        Ok(None) => false,
+        Err(_) => true,
+    }
+}
+
+/// The collision rule of one mode, by shape index (see [`crate::contact`]): the shape
+/// pairs checked against each other strictly (touching is a collision), the pairs and the
+/// (shape, obstacle) pairs that may touch, and by how much those may overlap. Every shape
+/// is checked against every obstacle; only the listed ones may touch it.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ModeContacts {
+    /// Shape pairs that collide when they touch.
+    pub pairs: Vec<(u16, u16)>,
+    /// Shape pairs that may touch, overlapping at most `tolerance`.
+    pub touching: Vec<(u16, u16)>,
+    /// (shape, obstacle) pairs that may touch, overlapping at most `tolerance`; sorted.
+    pub touching_obstacles: Vec<(u16, u32)>,
+    /// The deepest overlap allowed to a touching pair (scene length units).
+    pub tolerance: f64,
+}
+
+impl ModeContacts {
+    /// The strict rule: `pairs` are checked, nothing may touch.
+    pub fn strict(pairs: Vec<(u16, u16)>) -> Self {
+        Self {
+            pairs,
+            ..Self::default()
+        }
+    }
+
+    /// Whether shape `shape` may touch obstacle `obstacle`.
+    fn may_touch(&self, shape: usize, obstacle: usize) -> bool {
+        !self.touching_obstacles.is_empty()
+            && self
+                .touching_obstacles
+                .binary_search(&(shape as u16, obstacle as u32))
+                .is_ok()
+    }
+}
+
 impl Collider {
     /// A checker for `shapes` (at most [`MAX_SHAPES`]; extra shapes are ignored, which the
     /// scene loader prevents) among the world-fixed `obstacles`.
@@ -252,6 +303,29 @@ impl Collider {
         self.obstacles.len()
     }
 
+    /// The bounding box of the obstacles (`None` without obstacles).
+    pub fn obstacle_box(&self) -> Option<Aabb> {
+        let first = self.boxes.first()?;
+        Some(self.boxes.iter().fold(*first, |a, b| a.union(b)))
+    }
+
+    /// The obstacles within `tolerance` of the segment `from`-`to` (the supports of a
+    /// surface), by index.
+    pub fn obstacles_near_segment(&self, from: Vec2, to: Vec2, tolerance: f64) -> Vec<usize> {
+        let v = |p: Vec2| parry2d::math::Vector::new(p[0] as f32, p[1] as f32);
+        let segment = Segment::new(v(from), v(to));
+        let pose = parry2d::math::Pose::IDENTITY;
+        self.obstacles
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| {
+                distance(&pose, &segment, &o.placed.pose, o.shape.shape())
+                    .is_ok_and(|d| f64::from(d.distance) <= tolerance)
+            })
+            .map(|(i, _)| i)
+            .collect()
+    }
+
     /// The shape-index pairs to check against each other: shapes of different bodies that
     /// are not parent and child, minus the body pairs in `exempt` (in either order).
     pub fn self_pairs(&self, tree: &KinematicTree, exempt: &[(usize, usize)]) -> Vec<(u16, u16)> {
@@ -271,36 +345,82 @@ impl Collider {
         out
     }
 
-    /// Whether any robot shape at `frames` hits an obstacle, or any of `pairs` hit each
-    /// other.
-    pub fn collides(&self, frames: &Frames, pairs: &[(u16, u16)]) -> bool {
-        // Stack buffers sized to the robot: filling a 64-entry buffer would cost more than
-        // the checks of a small robot.
-        match self.shapes.len() {
-            0..=8 => self.collides_in::<8>(frames, pairs),
-            9..=16 => self.collides_in::<16>(frames, pairs),
-            17..=32 => self.collides_in::<32>(frames, pairs),
-            _ => self.collides_in::<MAX_SHAPES>(frames, pairs),
+    /// The collision rule of a mode: [`self_pairs`](Self::self_pairs) minus `exempt`, split
+    /// into the strict pairs and those `touches` allows to touch, and the (shape, obstacle)
+    /// pairs `touches` allows, each within `tolerance`.
+    pub fn mode_contacts(
+        &self,
+        tree: &KinematicTree,
+        exempt: &[(usize, usize)],
+        touches: &[Touch],
+        tolerance: f64,
+    ) -> ModeContacts {
+        let (touching, pairs) = self
+            .self_pairs(tree, exempt)
+            .into_iter()
+            .partition(|&(i, j)| {
+                let body = |s: u16| self.shapes.get(s as usize).map_or(usize::MAX, |b| b.body);
+                touches.iter().any(|t| t.is_bodies(body(i), body(j)))
+            });
+        let mut touching_obstacles: Vec<(u16, u32)> = touches
+            .iter()
+            .filter_map(|t| match t.other {
+                Toucher::Obstacle(o) => Some((t.body, o)),
+                Toucher::Body(_) => None,
+            })
+            .flat_map(|(body, o)| {
+                self.shapes
+                    .iter()
+                    .enumerate()
+                    .filter(move |(_, s)| s.body == body)
+                    .map(move |(i, _)| (i as u16, o as u32))
+            })
+            .collect();
+        touching_obstacles.sort_unstable();
+        touching_obstacles.dedup();
+        ModeContacts {
+            pairs,
+            touching,
+            touching_obstacles,
+            tolerance,
         }
     }
 
-    fn collides_in<const N: usize>(&self, frames: &Frames, pairs: &[(u16, u16)]) -> bool {
+    /// Whether any robot shape at `frames` hits an obstacle, or any of `pairs` hit each
+    /// other (touching counts as a hit).
+    pub fn collides(&self, frames: &Frames, pairs: &[(u16, u16)]) -> bool {
+        self.collides_in_mode(frames, &ModeContacts::strict(pairs.to_vec()))
+    }
+
+    /// Whether the shapes at `frames` collide under a mode's rule `contacts`: a shape hits
+    /// an obstacle, a strict pair hits, or a touching pair or shape and obstacle overlap
+    /// by more than the tolerance.
+    pub fn collides_in_mode(&self, frames: &Frames, contacts: &ModeContacts) -> bool {
+        // Stack buffers sized to the robot: filling a 64-entry buffer would cost more than
+        // the checks of a small robot.
+        match self.shapes.len() {
+            0..=8 => self.collides_in::<8>(frames, contacts),
+            9..=16 => self.collides_in::<16>(frames, contacts),
+            17..=32 => self.collides_in::<32>(frames, contacts),
+            _ => self.collides_in::<MAX_SHAPES>(frames, contacts),
+        }
+    }
+
+    fn collides_in<const N: usize>(&self, frames: &Frames, contacts: &ModeContacts) -> bool {
         let n = self.shapes.len().min(N);
         let mut placed = [Placed::EMPTY; N];
         for (p, s) in placed.iter_mut().zip(&self.shapes) {
             *p = Placed::new(&s.shape, &frames.body(s.body));
         }
-        for (s, pi) in self.shapes.iter().zip(&placed) {
+        for (i, (s, pi)) in self.shapes.iter().zip(&placed).enumerate() {
             let hit = self.grid.any(&pi.aabb, &self.boxes, |o| {
-                self.obstacles
-                    .get(o)
-                    .is_some_and(|ob| narrow(&s.shape, pi, &ob.shape, &ob.placed))
+                self.hits_obstacle(i, s, pi, o, contacts)
             });
             if hit {
                 return true;
             }
         }
-        pairs.iter().any(|&(i, j)| {
+        let pair_hits = |&(i, j): &(u16, u16), tolerance: Option<f64>| {
             let (i, j) = (i as usize, j as usize);
             match (
                 self.shapes.get(i),
@@ -309,46 +429,119 @@ impl Collider {
                 placed.get(j),
             ) {
                 (Some(a), Some(b), Some(pa), Some(pb)) if i < n && j < n => {
-                    pa.aabb.overlaps(&pb.aabb) && narrow(&a.shape, pa, &b.shape, pb)
+                    pair_hit(a, pa, b, pb, tolerance)
                 }
                 _ => false,
             }
+        };
+        contacts.pairs.iter().any(|p| pair_hits(p, None))
+            || contacts
+                .touching
+                .iter()
+                .any(|p| pair_hits(p, Some(contacts.tolerance)))
+    }
+
+    /// Whether shape `i` (`s`, placed at `p`) hits obstacle `o` under `contacts`.
+    fn hits_obstacle(
+        &self,
+        i: usize,
+        s: &BodyShape,
+        p: &Placed,
+        o: usize,
+        contacts: &ModeContacts,
+    ) -> bool {
+        self.obstacles.get(o).is_some_and(|ob| {
+            narrow(&s.shape, p, &ob.shape, &ob.placed)
+                && (!contacts.may_touch(i, o)
+                    || deeper(&s.shape, p, &ob.shape, &ob.placed, contacts.tolerance))
         })
     }
 
-    /// The pairs of `pairs` whose shapes intersect at `frames` (for diagnostics).
-    pub fn colliding_pairs(&self, frames: &Frames, pairs: &[(u16, u16)]) -> Vec<(u16, u16)> {
-        pairs
+    /// The pairs of `contacts` (strict and touching) whose shapes collide at `frames` under
+    /// its rule (for diagnostics).
+    pub fn colliding_pairs(&self, frames: &Frames, contacts: &ModeContacts) -> Vec<(u16, u16)> {
+        let strict = contacts.pairs.iter().map(|p| (p, None));
+        let touching = contacts
+            .touching
             .iter()
-            .copied()
-            .filter(
-                |&(i, j)| match (self.shapes.get(i as usize), self.shapes.get(j as usize)) {
+            .map(|p| (p, Some(contacts.tolerance)));
+        strict
+            .chain(touching)
+            .filter(|&(&(i, j), tolerance)| {
+                match (self.shapes.get(i as usize), self.shapes.get(j as usize)) {
                     (Some(a), Some(b)) => {
                         let pa = Placed::new(&a.shape, &frames.body(a.body));
                         let pb = Placed::new(&b.shape, &frames.body(b.body));
-                        pa.aabb.overlaps(&pb.aabb) && narrow(&a.shape, &pa, &b.shape, &pb)
+                        pair_hit(a, &pa, b, &pb, tolerance)
                     }
                     _ => false,
-                },
-            )
+                }
+            })
+            .map(|(&p, _)| p)
             .collect()
     }
 
-    /// Indices of the obstacles that shape `shape` hits at `frames` (for diagnostics).
-    pub fn obstacle_hits(&self, frames: &Frames, shape: usize) -> Vec<usize> {
+    /// Indices of the obstacles that shape `shape` hits at `frames` under `contacts` (for
+    /// diagnostics).
+    pub fn obstacle_hits(
+        &self,
+        frames: &Frames,
+        shape: usize,
+        contacts: &ModeContacts,
+    ) -> Vec<usize> {
         let Some(s) = self.shapes.get(shape) else {
             return vec![];
         };
         let p = Placed::new(&s.shape, &frames.body(s.body));
-        self.obstacles
-            .iter()
-            .enumerate()
-            .filter(|(_, o)| {
-                o.placed.aabb.overlaps(&p.aabb) && narrow(&s.shape, &p, &o.shape, &o.placed)
+        (0..self.obstacles.len())
+            .filter(|&o| {
+                self.boxes.get(o).is_some_and(|b| b.overlaps(&p.aabb))
+                    && self.hits_obstacle(shape, s, &p, o, contacts)
             })
-            .map(|(i, _)| i)
             .collect()
     }
+
+    /// The (shape, obstacle, distance) of every shape closer than `within` to an obstacle
+    /// it may not touch under `contacts`, without hitting it (for the start's warnings:
+    /// a configuration that only just clears an obstacle).
+    pub fn near_misses(
+        &self,
+        frames: &Frames,
+        contacts: &ModeContacts,
+        within: f64,
+    ) -> Vec<(usize, usize, f64)> {
+        let mut out = Vec::new();
+        for (i, s) in self.shapes.iter().enumerate() {
+            let p = Placed::new(&s.shape, &frames.body(s.body));
+            for (o, ob) in self.obstacles.iter().enumerate() {
+                if contacts.may_touch(i, o) || narrow(&s.shape, &p, &ob.shape, &ob.placed) {
+                    continue;
+                }
+                if let Ok(d) = distance(&p.pose, s.shape.shape(), &ob.placed.pose, ob.shape.shape())
+                {
+                    let d = f64::from(d.distance);
+                    if d < within {
+                        out.push((i, o, d));
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Whether a pair of placed shapes collides: any intersection for a strict pair
+/// (`tolerance` `None`), an overlap deeper than the tolerance for a touching one.
+fn pair_hit(
+    a: &BodyShape,
+    pa: &Placed,
+    b: &BodyShape,
+    pb: &Placed,
+    tolerance: Option<f64>,
+) -> bool {
+    pa.aabb.overlaps(&pb.aabb)
+        && narrow(&a.shape, pa, &b.shape, pb)
+        && tolerance.is_none_or(|t| deeper(&a.shape, pa, &b.shape, pb, t))
 }
 
 #[cfg(test)]
@@ -425,7 +618,11 @@ mod tests {
         // Shifted up by 0.1: now within reach.
         assert!(c.collides(&t.forward(&[0.0, 0.1, 0.0, 0.0, 0.0]), &pairs));
         assert_eq!(
-            c.obstacle_hits(&t.forward(&[0.0, 0.1, 0.0, 0.0, 0.0]), 2),
+            c.obstacle_hits(
+                &t.forward(&[0.0, 0.1, 0.0, 0.0, 0.0]),
+                2,
+                &ModeContacts::default()
+            ),
             vec![0]
         );
     }
@@ -475,7 +672,8 @@ mod tests {
             ([18.0, 20.0, 0.0, 0.0, 0.0], true), // inside the stack
         ] {
             let f = t.forward(&q);
-            let brute = (0..3).any(|s| !c.obstacle_hits(&f, s).is_empty());
+            let brute =
+                (0..3).any(|s| !c.obstacle_hits(&f, s, &ModeContacts::default()).is_empty());
             assert_eq!(c.collides(&f, &[]), brute, "q = {q:?}");
             assert_eq!(brute, hits, "q = {q:?}");
         }
@@ -504,7 +702,8 @@ mod tests {
                 (k * 0.3).cos(),
             ];
             let f = t.forward(&q);
-            let brute = (0..3).any(|s| !c.obstacle_hits(&f, s).is_empty());
+            let brute =
+                (0..3).any(|s| !c.obstacle_hits(&f, s, &ModeContacts::default()).is_empty());
             let folded = c.collides(&f, &[]);
             assert_eq!(brute, folded, "q = {q:?}");
             let _ = c.collides(&f, &pairs);

@@ -5,7 +5,8 @@
 //!   forward kinematics and analytic Jacobians.
 //! - [`shapes`]: the one shape type, [`Shape`], from the scene file to the pictures, and
 //!   the parry2d form of its solids; [`collision`]: a grid broad phase and parry2d's
-//!   narrow phase.
+//!   narrow phase; [`contact`]: which pairs may touch in a family's modes (contact that
+//!   is not collision) and the contact tolerance.
 //! - [`families`]: the family primitives (a point on a segment, a point in a box), each a
 //!   family constraint and a co-parameter map with analytic Jacobians.
 //! - [`scene`]: the file format, the loader and its errors; [`Scene`] implements
@@ -26,6 +27,7 @@
 
 mod any_scene;
 pub mod collision;
+pub mod contact;
 pub mod draw;
 pub mod families;
 pub mod geometry;

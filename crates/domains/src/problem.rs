@@ -3,7 +3,7 @@
 //! (constraint and co-parameter map), validity per mode, the transition graph, start and
 //! goal. The planner's generic projection does all sampling; nothing here samples.
 
-use crate::collision::Collider;
+use crate::collision::{Collider, ModeContacts};
 use crate::families::{FrameInBox, SegmentContact};
 use crate::geometry::Vec2;
 use crate::kinematics::{Frames, KinematicTree};
@@ -81,8 +81,9 @@ pub(crate) struct Family {
     pub(crate) map: SharedConstraint,
     /// The same family as one primitive, for [`MultiModalProblem::leaf_constraint`].
     pub(crate) fused: FusedLeaf,
-    /// Shape pairs checked against each other in this family's modes.
-    pub(crate) pairs: Vec<(u16, u16)>,
+    /// The collision rule of this family's modes: the shape pairs checked against each
+    /// other, and what may touch (see [`crate::contact`]).
+    pub(crate) contacts: ModeContacts,
 }
 
 /// A named end-effector point.
@@ -124,6 +125,8 @@ pub struct Scene {
     pub(crate) bars: Vec<NamedSegment>,
     pub(crate) surfaces: Vec<NamedSegment>,
     pub(crate) fallback: Family,
+    /// The deepest overlap allowed where a mode allows contact (scene length units).
+    pub(crate) contact_tolerance: f64,
 }
 
 impl std::fmt::Debug for Scene {
@@ -199,6 +202,19 @@ impl Scene {
         &self.surfaces
     }
 
+    /// The deepest overlap allowed between a pair that may touch (a holder and the object
+    /// at its grasp's transitions, a resting object and its surface's supports), in scene
+    /// length units: the file's `contact_tolerance`, by default 1e-3 of the scene's scale.
+    pub fn contact_tolerance(&self) -> f64 {
+        self.contact_tolerance
+    }
+
+    /// The collision rule of `family`'s modes (the fallback's strict, empty rule for an id
+    /// not in the graph).
+    pub fn mode_contacts(&self, family: FamilyId) -> &ModeContacts {
+        &self.family(family).contacts
+    }
+
     fn family(&self, id: FamilyId) -> &Family {
         self.families.get(id.index()).unwrap_or(&self.fallback)
     }
@@ -212,34 +228,72 @@ impl Scene {
         let mut frames = Frames::new();
         self.tree
             .forward_into(q, self.tree.body_count(), &mut frames);
-        !self.collider.collides(&frames, &self.family(family).pairs)
+        !self
+            .collider
+            .collides_in_mode(&frames, &self.family(family).contacts)
     }
 
     /// Human-readable reasons why `q` collides in `family` (empty when it does not).
     pub fn collision_report(&self, q: &[f64], family: FamilyId) -> Vec<String> {
         let frames = self.tree.forward(q);
-        let body_name = |b: usize| self.tree.body_name(b).unwrap_or("?").to_string();
+        let contacts = &self.family(family).contacts;
         let mut out = Vec::new();
         for (i, s) in self.collider.shapes().iter().enumerate() {
-            for o in self.collider.obstacle_hits(&frames, i) {
-                let ob = self.obstacles.get(o).map_or("?", |x| x.0.as_str());
-                out.push(format!("body '{}' hits obstacle '{ob}'", body_name(s.body)));
+            for o in self.collider.obstacle_hits(&frames, i, contacts) {
+                out.push(format!(
+                    "body '{}' hits obstacle '{}'",
+                    self.body_name(s.body),
+                    self.obstacle_name(o)
+                ));
             }
         }
         let shapes = self.collider.shapes();
-        for (i, j) in self
-            .collider
-            .colliding_pairs(&frames, &self.family(family).pairs)
-        {
+        for (i, j) in self.collider.colliding_pairs(&frames, contacts) {
             if let (Some(a), Some(b)) = (shapes.get(i as usize), shapes.get(j as usize)) {
                 out.push(format!(
                     "body '{}' hits body '{}'",
-                    body_name(a.body),
-                    body_name(b.body)
+                    self.body_name(a.body),
+                    self.body_name(b.body)
                 ));
             }
         }
         out
+    }
+
+    /// The bodies at `q` closer than the contact tolerance to an obstacle they may not
+    /// touch in `family`'s modes, without hitting it: (body, obstacle, distance), by name.
+    /// Such a configuration is valid, but only just (the start's preflight warning).
+    pub fn near_misses(&self, q: &[f64], family: FamilyId) -> Vec<(String, String, f64)> {
+        if q.len() != self.tree.dof() || q.iter().any(|x| !x.is_finite()) {
+            return Vec::new();
+        }
+        let frames = self.tree.forward(q);
+        let shapes = self.collider.shapes();
+        self.collider
+            .near_misses(
+                &frames,
+                &self.family(family).contacts,
+                self.contact_tolerance,
+            )
+            .into_iter()
+            .map(|(s, o, d)| {
+                let body = shapes
+                    .get(s)
+                    .map_or("?".to_string(), |s| self.body_name(s.body));
+                (body, self.obstacle_name(o), d)
+            })
+            .collect()
+    }
+
+    fn body_name(&self, b: usize) -> String {
+        self.tree.body_name(b).unwrap_or("?").to_string()
+    }
+
+    fn obstacle_name(&self, o: usize) -> String {
+        self.obstacles
+            .get(o)
+            .map_or("?", |x| x.0.as_str())
+            .to_string()
     }
 }
 

@@ -26,6 +26,11 @@ pub struct SceneFile {
     /// Co-parameter cells per dimension for families that do not say (default 10).
     #[serde(default)]
     pub cells: Option<u32>,
+    /// The deepest overlap allowed where a mode allows contact (a holder and the object it
+    /// grasps at that grasp's transitions, a resting object and its surface's supports), in
+    /// scene length units; default 1e-3 of the scene's scale.
+    #[serde(default)]
+    pub contact_tolerance: Option<f64>,
     /// The robot (and any movable objects, as bodies flagged `object`).
     pub robot: RobotFile,
     /// Static obstacles.

@@ -6,6 +6,7 @@ use super::Builder;
 use super::graph::Vertex;
 use super::robot::Robot;
 use crate::collision::Collider;
+use crate::contact::Touch;
 use crate::families::{FrameInBox, NoRows, SegmentContact, SegmentContactSpec};
 use crate::geometry::{Aabb, Vec2, length, sub};
 use crate::kinematics::KinematicTree;
@@ -23,9 +24,19 @@ pub(super) struct FamilyBuild {
     pub(super) map: SharedConstraint,
     fused: FusedLeaf,
     pub(super) cells: Option<u32>,
-    /// Body pairs that may touch in this family's modes.
+    /// Body pairs that may overlap freely in this family's modes (a holder and its object).
     exempt: Vec<(usize, usize)>,
+    /// What the family's task touches (see [`crate::contact`]).
+    contact: Option<TaskContact>,
     pub(super) rule: RuleInfo,
+}
+
+/// The contact a family's task needs.
+enum TaskContact {
+    /// A holder's body grasps an object.
+    Grasp { holder: usize, object: usize },
+    /// An object rests on a surface (segment `from`-`to`).
+    Rest { object: usize, from: Vec2, to: Vec2 },
 }
 
 impl FamilyBuild {
@@ -39,10 +50,31 @@ impl FamilyBuild {
         }
     }
 
-    /// The scene's family, with the shape pairs `collider` checks in its modes.
-    pub(super) fn into_family(self, collider: &Collider, tree: &KinematicTree) -> Family {
+    /// What this family's task touches: a grasp its holder and object, a rest its object
+    /// and every obstacle within `tolerance` of the surface (its supports).
+    pub(super) fn own_touches(&self, collider: &Collider, tolerance: f64) -> Vec<Touch> {
+        match self.contact {
+            None => Vec::new(),
+            Some(TaskContact::Grasp { holder, object }) => vec![Touch::bodies(holder, object)],
+            Some(TaskContact::Rest { object, from, to }) => collider
+                .obstacles_near_segment(from, to, tolerance)
+                .into_iter()
+                .map(|o| Touch::obstacle(object, o))
+                .collect(),
+        }
+    }
+
+    /// The scene's family, with the collision rule of its modes: the shape pairs
+    /// `collider` checks, and `touches` (within `tolerance`).
+    pub(super) fn into_family(
+        self,
+        collider: &Collider,
+        tree: &KinematicTree,
+        touches: &[Touch],
+        tolerance: f64,
+    ) -> Family {
         Family {
-            pairs: collider.self_pairs(tree, &self.exempt),
+            contacts: collider.mode_contacts(tree, &self.exempt, touches, tolerance),
             name: self.name,
             kind: self.kind,
             rows: self.rows,
@@ -150,6 +182,11 @@ impl Context<'_> {
                     fused,
                     cells: *cells,
                     exempt: vec![],
+                    contact: Some(TaskContact::Rest {
+                        object: o,
+                        from: s.from,
+                        to: s.to,
+                    }),
                     rule: RuleInfo::Surface { object: o },
                 })
             }
@@ -202,6 +239,10 @@ impl Context<'_> {
                     fused,
                     cells: *cells,
                     exempt: vec![(eff.body, o)],
+                    contact: Some(TaskContact::Grasp {
+                        holder: eff.body,
+                        object: o,
+                    }),
                     rule: RuleInfo::Held { ee: e, object: o },
                 })
             }
@@ -262,6 +303,7 @@ impl Context<'_> {
             fused: FusedLeaf::InBox(in_box),
             cells,
             exempt: vec![],
+            contact: None,
             rule: RuleInfo::Box(Aabb { min, max }),
         })
     }
@@ -308,6 +350,7 @@ impl Context<'_> {
             fused,
             cells,
             exempt: vec![],
+            contact: None,
             rule: RuleInfo::Bar {
                 ee: e,
                 from: bar.from,

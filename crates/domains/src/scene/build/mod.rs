@@ -2,7 +2,7 @@
 //!
 //! 1. [`robot`]: bodies and joints -> the kinematic tree, body shapes and bounds; the
 //!    end-effectors.
-//! 2. [`world`]: obstacles -> their solids; bars and surfaces.
+//! 2. [`world`]: obstacles -> their solids; bars and surfaces; the contact tolerance.
 //! 3. [`families`]: the file's families and the grasp rules' families.
 //! 4. [`graph`]: families and edge rules -> the transition graph.
 //! 5. [`start_goal`]: the goal box; the start, projected onto its leaf (small errors are
@@ -31,7 +31,8 @@ use super::limits::{
 };
 use super::spatial_format::{SpatialSceneFile, is_spatial};
 use crate::any_scene::AnyScene;
-use crate::collision::Collider;
+use crate::collision::{Collider, ModeContacts};
+use crate::contact::touches_per_family;
 use crate::families::NoRows;
 use crate::problem::{Family, FamilyKind, FusedLeaf, Scene};
 use crate::scene::rules;
@@ -181,9 +182,17 @@ impl Builder<'_> {
         );
         let vertices: Vec<_> = families.iter().map(|f| f.vertex()).collect();
         let graph = self.graph(raw.cells, &raw.edges, &vertices, &rules::PLANAR)?;
+        let tolerance =
+            self.contact_tolerance(raw.contact_tolerance, &collider, [&bars, &surfaces])?;
+        let own: Vec<_> = families
+            .iter()
+            .map(|f| f.own_touches(&collider, tolerance))
+            .collect();
+        let touches = touches_per_family(&graph, &own);
         let families: Vec<Family> = families
             .into_iter()
-            .map(|f| f.into_family(&collider, &robot.tree))
+            .zip(touches)
+            .map(|(f, t)| f.into_family(&collider, &robot.tree, &t, tolerance))
             .collect();
         let goal = self.goal(&raw.goal, &graph)?;
         let (start, start_mode) = self.start(&raw.start, &robot, &graph, &families)?;
@@ -213,6 +222,7 @@ impl Builder<'_> {
             bars,
             surfaces,
             fallback: fallback_family(n),
+            contact_tolerance: tolerance,
         };
         let start = &scene.task.start;
         self.check_start_and_goal(
@@ -298,6 +308,6 @@ fn fallback_family(n: usize) -> Family {
         rows: Box::new(NoRows { n }),
         map: Box::new(NoRows { n }),
         fused: FusedLeaf::None,
-        pairs: vec![],
+        contacts: ModeContacts::default(),
     }
 }

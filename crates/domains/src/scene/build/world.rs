@@ -2,7 +2,9 @@
 //! segments that are not obstacles (bars, surfaces).
 
 use super::Builder;
-use crate::geometry::{length, sub};
+use crate::collision::Collider;
+use crate::contact::default_tolerance;
+use crate::geometry::{Aabb, length, sub};
 use crate::problem::NamedSegment;
 use crate::scene::SceneError;
 use crate::scene::format::{SegmentFile, ShapeFile};
@@ -43,5 +45,37 @@ impl Builder<'_> {
                 to: s.to,
             })
             .collect())
+    }
+}
+
+impl Builder<'_> {
+    /// The contact tolerance: the file's `contact_tolerance` (>= 0, within the scene
+    /// scale), or by default [`default_tolerance`] of the larger side of the box holding
+    /// the obstacles, bars and surfaces.
+    pub(super) fn contact_tolerance(
+        &self,
+        given: Option<f64>,
+        collider: &Collider,
+        segments: [&[NamedSegment]; 2],
+    ) -> Result<f64, SceneError> {
+        const ITEM: &str = "contact_tolerance";
+        if let Some(t) = given {
+            if t != 0.0 {
+                self.positive(ITEM, "the contact tolerance", t)?;
+            }
+            return Ok(t);
+        }
+        let segment_boxes = segments.into_iter().flatten().map(|s| Aabb {
+            min: [s.from[0].min(s.to[0]), s.from[1].min(s.to[1])],
+            max: [s.from[0].max(s.to[0]), s.from[1].max(s.to[1])],
+        });
+        let world = collider
+            .obstacle_box()
+            .into_iter()
+            .chain(segment_boxes)
+            .reduce(|a, b| a.union(&b));
+        Ok(default_tolerance(
+            world.map(|w| (w.max[0] - w.min[0]).max(w.max[1] - w.min[1])),
+        ))
     }
 }
