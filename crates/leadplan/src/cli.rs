@@ -38,7 +38,7 @@ pub enum Command {
     /// List the shipped scenes, one line each.
     Scenes,
     /// Describe a scene: robot, families and cells, the expanded edges, the graph distance
-    /// from start to goal against the stated min_transitions.
+    /// from start to goal against the stated min_transitions, and the preflight warnings.
     Info(InfoArgs),
     /// Read a run report written by `solve --report` as a short diagnosis: how far the
     /// search got and which family edges failed most.
@@ -55,10 +55,15 @@ pub struct ExplainArgs {
 
 /// `leadplan info`.
 #[derive(Debug, Args)]
-#[command(after_help = "Exit codes: 0 described, 2 bad input.")]
+#[command(
+    after_help = "Exit codes: 0 described, 2 bad input (or preflight warnings with --strict)."
+)]
 pub struct InfoArgs {
     /// A shipped scene name (see `leadplan scenes`) or the path of a scene TOML file.
     pub scene: String,
+    /// Make preflight warnings errors (exit 2).
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// The `--planner` values: the lead strategies' own names, parsed by [`StrategyKind`]'s
@@ -71,7 +76,10 @@ fn strategy_parser() -> impl clap::builder::TypedValueParser<Value = StrategyKin
 
 /// `leadplan solve`.
 #[derive(Debug, Args)]
-#[command(after_help = "Exit codes: 0 solved, 1 not solved, 2 bad input, 3 internal error.")]
+#[command(
+    after_help = "Exit codes: 0 solved, 1 not solved, 2 bad input (or preflight warnings with \
+--strict), 3 internal error."
+)]
 pub struct SolveArgs {
     /// A shipped scene name (see `leadplan scenes`) or the path of a scene TOML file.
     pub scene: String,
@@ -116,6 +124,10 @@ pub struct SolveArgs {
     /// Show a progress line on standard error (shown anyway on a terminal after a second).
     #[arg(long)]
     pub progress: bool,
+    /// Make preflight warnings (an edge with no transition, an unreachable goal box, a
+    /// start touching an obstacle) errors: exit 2 before solving.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// `leadplan validate`.

@@ -95,6 +95,13 @@ pub enum Error {
         /// The planner's message.
         message: String,
     },
+    /// The scene has preflight warnings and `--strict` makes them errors.
+    Preflight {
+        /// The scene.
+        scene: String,
+        /// The warnings.
+        warnings: Vec<multimodal_planner::PreflightWarning>,
+    },
     /// A bug: something that must not happen did.
     Internal {
         /// What happened.
@@ -183,6 +190,10 @@ impl Error {
             Error::Write { what, .. } => format!("cannot write the {what}"),
             Error::Usage { message, .. } => message.clone(),
             Error::Problem { scene, .. } => format!("scene '{scene}' cannot be planned on"),
+            Error::Preflight { scene, warnings } => format!(
+                "scene '{scene}' has {} preflight warning(s), errors under --strict",
+                warnings.len()
+            ),
             Error::Internal { .. } => "internal error".to_string(),
         }
     }
@@ -194,7 +205,7 @@ impl Error {
             Error::Read { path, .. } | Error::Write { path, .. } => Some(path.clone()),
             Error::Malformed { location, .. } => Some(location.clone()),
             Error::WrongScene { plan, .. } => Some(plan.clone()),
-            Error::Problem { scene, .. } => Some(scene.clone()),
+            Error::Problem { scene, .. } | Error::Preflight { scene, .. } => Some(scene.clone()),
         }
     }
 
@@ -217,6 +228,13 @@ impl Error {
                 "plan: scene '{plan_scene}', digest {plan_digest}; given: scene \
                  '{given_scene}', digest {given_digest}"
             )),
+            Error::Preflight { warnings, .. } => Some(
+                warnings
+                    .iter()
+                    .map(ToString::to_string)
+                    .collect::<Vec<_>>()
+                    .join("\n"),
+            ),
             Error::Usage { .. } => None,
         }
     }
@@ -236,6 +254,10 @@ impl Error {
             Error::Problem { .. } => "fix the scene's start or goal, or the planner settings \
                  named above (see `leadplan solve --help`)"
                 .to_string(),
+            Error::Preflight { warnings, .. } => {
+                let fixes: Vec<String> = warnings.iter().map(|w| w.fix()).collect();
+                format!("{} (or drop --strict)", fixes.join("; "))
+            }
             Error::Internal { .. } => "this is a bug in leadplan: please report it with the \
                  command line that caused it"
                 .to_string(),

@@ -23,6 +23,7 @@ pub mod info;
 mod json_file;
 pub mod panic;
 pub mod plan_file;
+pub mod preflight;
 pub mod progress;
 pub mod report;
 pub mod run_report;

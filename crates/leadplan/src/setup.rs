@@ -525,6 +525,18 @@ impl Setup {
         crate::html::render(&self.scene, plan)
     }
 
+    /// The scene's preflight warnings under the current settings: by-construction
+    /// impossibilities found by a quick seeded probe before any search (a family edge with
+    /// no transition, a goal box with no valid configuration, a start touching an
+    /// obstacle), each with its family names and a fix ([`crate::preflight`]). The same
+    /// on every call; solving does not run it.
+    ///
+    /// # Errors
+    /// [`Error::Problem`] when the settings' projection parameters are unusable.
+    pub fn preflight(&self) -> Result<Vec<multimodal_planner::PreflightWarning>, Error> {
+        crate::preflight::warnings(&self.scene, &self.config).map_err(|e| self.problem_error(e))
+    }
+
     /// The scene's structure for its author: robot, families, expanded edges, the graph
     /// distance from start to goal (`leadplan info`).
     pub fn info(&self) -> crate::info::SceneInfo {

@@ -25,6 +25,7 @@ pub mod toy;
 mod transition;
 mod tree;
 mod validate;
+mod warnings;
 
 pub use config::{ConfigError, LeafPlannerKind, PlannerConfig, UnknownLeafPlanner};
 pub use experience::Experience;
@@ -42,6 +43,7 @@ pub use simplify::{
 };
 pub use stop::StopFlag;
 pub use validate::{PathLocation, ValidatorConfig, Violation, validate};
+pub use warnings::{PreflightWarning, ProbeConfig, preflight_warnings};
 
 /// The types [`forward_domain!`] names, for crates that do not depend on their crates.
 #[doc(hidden)]

@@ -54,6 +54,19 @@ pub fn check_writable(what: &'static str, path: &Path) -> Result<(), Error> {
     }
 }
 
+/// Prints `setup`'s preflight warnings; under `strict` they are an error instead.
+pub fn preflight(setup: &crate::Setup, strict: bool) -> Result<(), Error> {
+    let warnings = setup.preflight()?;
+    if strict && !warnings.is_empty() {
+        return Err(Error::Preflight {
+            scene: setup.name().to_string(),
+            warnings,
+        });
+    }
+    print(&crate::preflight::text(&warnings));
+    Ok(())
+}
+
 /// Writes `contents` to `path`.
 pub fn write_output(what: &'static str, path: &Path, contents: &str) -> Result<(), Error> {
     std::fs::write(path, contents).map_err(|e| Error::write(what, path, &e))

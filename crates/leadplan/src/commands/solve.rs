@@ -1,5 +1,6 @@
-//! `leadplan solve`: solve a scene through [`Setup`] (simplifying the plan unless
-//! `--no-simplify`), print the report, write what was asked, and exit 0 only when solved.
+//! `leadplan solve`: print the scene's preflight warnings (errors under `--strict`), solve
+//! it through [`Setup`] (simplifying the plan unless `--no-simplify`), print the report,
+//! write what was asked, and exit 0 only when solved.
 
 use super::{check_writable, print, write_output};
 use crate::cli::SolveArgs;
@@ -23,6 +24,7 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
     if let Some(p) = &args.prior {
         setup.load_prior(p)?;
     }
+    super::preflight(&setup, args.strict)?;
     let label = format!(
         "solving {} ({}, seed {})",
         setup.name(),

@@ -1,0 +1,56 @@
+//! The preflight warnings of a loaded scene ([`Setup::preflight`](crate::Setup::preflight)):
+//! the planner's seeded probes ([`multimodal_planner::preflight_warnings`]: family edges
+//! with no transition, a goal box with no valid configuration) and the domain's own (a
+//! planar start closer than the contact tolerance to an obstacle it may not touch), as
+//! text for `leadplan solve` and `leadplan info`.
+
+use crate::scene::LoadedScene;
+use domains::AnyScene;
+use multimodal_planner::{
+    MultiModalProblem, PlannerConfig, PreflightWarning, ProbeConfig, ProblemError,
+    preflight_warnings,
+};
+use std::fmt::Write as _;
+
+/// Every preflight warning of `loaded` under `config`: the planner's (edges, goal box),
+/// then the start's contacts.
+///
+/// # Errors
+/// [`ProblemError::Projection`] when `config`'s projection settings are unusable.
+pub fn warnings(
+    loaded: &LoadedScene,
+    config: &PlannerConfig,
+) -> Result<Vec<PreflightWarning>, ProblemError> {
+    let scene = &loaded.scene;
+    let mut out = preflight_warnings(scene, config, &ProbeConfig::default())?;
+    if let AnyScene::Planar(s) = scene {
+        let start = s.task().start.clone();
+        let family = scene
+            .graph()
+            .family(start.mode.family)
+            .map_or_else(|_| "?".to_owned(), |f| f.name().to_owned());
+        out.extend(
+            s.near_misses(&start.configuration, start.mode.family)
+                .into_iter()
+                .map(
+                    |(body, obstacle, distance)| PreflightWarning::StartTouching {
+                        family: family.clone(),
+                        body,
+                        obstacle,
+                        distance,
+                        tolerance: s.contact_tolerance(),
+                    },
+                ),
+        );
+    }
+    Ok(out)
+}
+
+/// The warnings as the commands print them: `warning: ...` and `  fix: ...` per warning.
+pub fn text(warnings: &[PreflightWarning]) -> String {
+    let mut out = String::new();
+    for w in warnings {
+        let _ = writeln!(out, "warning: {w}\n  fix: {}", w.fix());
+    }
+    out
+}

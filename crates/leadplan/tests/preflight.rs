@@ -1,0 +1,164 @@
+//! Preflight warnings (issue 17): impossibilities found by a quick seeded probe before
+//! search, typed from `Setup::preflight`, printed by `leadplan solve` and `leadplan info`,
+//! errors (exit 2) under `--strict`. The impossible scene (`tests/scenes/out-of-reach.toml`,
+//! bar 2 beyond the monkey's span) warns about exactly its impossible edges; the shipped
+//! scenes warn about nothing but tall-handoff's four true impossibilities.
+
+mod common;
+
+use common::{code, leadplan, stdout};
+use leadplan::Setup;
+use multimodal_planner::PreflightWarning;
+use std::path::Path;
+
+fn test_scene(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/scenes")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+fn edges(warnings: &[PreflightWarning]) -> Vec<(String, String)> {
+    let mut out: Vec<_> = warnings
+        .iter()
+        .filter_map(|w| match w {
+            PreflightWarning::ImpossibleEdge { from, to, .. } => Some((from.clone(), to.clone())),
+            _ => None,
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+fn pairs(v: &[(&str, &str)]) -> Vec<(String, String)> {
+    let mut out: Vec<_> = v
+        .iter()
+        .map(|(a, b)| (a.to_string(), b.to_string()))
+        .collect();
+    out.sort();
+    out
+}
+
+#[test]
+fn the_impossible_scene_names_its_impossible_edges() {
+    let setup = Setup::new(&test_scene("out-of-reach.toml")).unwrap();
+    let warnings = setup.preflight().unwrap();
+    assert_eq!(
+        edges(&warnings),
+        pairs(&[
+            ("Left_Bar1", "Right_Bar2"),
+            ("Left_Bar2", "Right_Bar1"),
+            ("Right_Bar1", "Left_Bar2"),
+            ("Right_Bar2", "Left_Bar1"),
+        ])
+    );
+    let w = &warnings[0];
+    assert_eq!(w.families().len(), 2);
+    assert!(w.fix().contains("remove the edge"), "{}", w.fix());
+    // The same on every call: the probe is seeded.
+    assert_eq!(setup.preflight().unwrap(), warnings);
+}
+
+#[test]
+fn shipped_scenes_warn_only_about_true_impossibilities() {
+    for (name, _) in leadplan::scene::shipped() {
+        let setup = Setup::new(name).unwrap();
+        let warnings = setup.preflight().unwrap();
+        if name == "tall-handoff" {
+            // The rule pairs every strip with every gripper, but blue reaches y >= 1.8 only
+            // (the rod on S0 ends below 1.6) and red y <= 2.2 only (the rod on S4 starts
+            // above 2.4): four edges that truly have no transition.
+            assert_eq!(
+                edges(&warnings),
+                pairs(&[
+                    ("On_S0", "Held_Blue"),
+                    ("Held_Blue", "On_S0"),
+                    ("On_S4", "Held_Red"),
+                    ("Held_Red", "On_S4"),
+                ]),
+                "{name}"
+            );
+            assert_eq!(warnings.len(), 4, "{name}: {warnings:?}");
+        } else {
+            assert!(warnings.is_empty(), "{name}: {warnings:?}");
+        }
+    }
+}
+
+#[test]
+fn an_unreachable_goal_box_and_a_touching_start_are_warned_about() {
+    let text = std::fs::read_to_string(test_scene("touching-grasp.toml")).unwrap();
+    // A lid over shelf B: no box can rest there, and nothing can be placed there.
+    let lidded = text.replacen(
+        "[start]",
+        "[[obstacle]]\nname = \"lid\"\ntype = \"cuboid\"\ncenter = [1.0, 0.1]\n\
+         half_extents = [0.4, 0.08]\n\n[start]",
+        1,
+    );
+    let w = Setup::from_toml(&lidded, "lidded.toml")
+        .unwrap()
+        .preflight()
+        .unwrap();
+    assert!(
+        w.contains(&PreflightWarning::GoalBoxUnreachable {
+            family: "On_B".into(),
+            probes: 512,
+        }),
+        "{w:?}"
+    );
+    assert_eq!(
+        edges(&w),
+        pairs(&[("Held", "On_B"), ("On_B", "Held")]),
+        "{w:?}"
+    );
+    // The gripper 0.001 from the wall (closer than the 2.8e-3 tolerance) at the start.
+    let close = text.replacen(
+        "gripper_x = 0.0\ngripper = 1.5",
+        "gripper_x = -0.101\ngripper = 0.3",
+        1,
+    );
+    let w = Setup::from_toml(&close, "close.toml")
+        .unwrap()
+        .preflight()
+        .unwrap();
+    let touching: Vec<_> = w
+        .iter()
+        .filter_map(|w| match w {
+            PreflightWarning::StartTouching {
+                body,
+                obstacle,
+                distance,
+                ..
+            } => Some((body.as_str(), obstacle.as_str(), *distance)),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(touching.len(), 1, "{w:?}");
+    assert_eq!((touching[0].0, touching[0].1), ("gripper", "wall"));
+    assert!((touching[0].2 - 1e-3).abs() < 1e-5, "{touching:?}");
+}
+
+#[test]
+fn the_commands_print_them_and_strict_makes_them_errors() {
+    let scene = test_scene("out-of-reach.toml");
+    let o = leadplan(&["info", &scene]);
+    assert_eq!(code(&o), 0);
+    let out = stdout(&o);
+    assert!(
+        out.contains("warning: family edge Left_Bar1 -> Right_Bar2: no transition"),
+        "{out}"
+    );
+    assert!(out.contains("  fix: "), "{out}");
+    let o = leadplan(&["info", &scene, "--strict"]);
+    assert_eq!(code(&o), 2);
+    let err = common::stderr(&o);
+    assert!(err.contains("preflight warning"), "{err}");
+    assert!(err.contains("Left_Bar1 -> Right_Bar2"), "{err}");
+    let o = leadplan(&["solve", &scene, "--strict", "--time-limit", "1"]);
+    assert_eq!(code(&o), 2, "{}", common::stderr(&o));
+    // A clean scene passes --strict.
+    let o = leadplan(&["solve", "simple-monkey", "--strict", "--seed", "1"]);
+    assert_eq!(code(&o), 0, "{}", common::stderr(&o));
+    assert!(!stdout(&o).contains("warning:"));
+}
