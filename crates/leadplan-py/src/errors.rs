@@ -3,7 +3,7 @@
 //!
 //! | Rust | Python |
 //! |---|---|
-//! | `Error::Scene`, `Error::Problem` | `leadplan.SceneError` (a `ValueError`) |
+//! | `Error::Scene`, `Error::Problem`, `Error::Preflight` | `leadplan.SceneError` (a `ValueError`) |
 //! | `Error::Usage`, `Error::Malformed`, `Error::WrongScene` | `ValueError` |
 //! | `Error::Read`, `Error::Write` | `OSError` |
 //! | `Error::Internal`, a caught panic | `RuntimeError` (a bug) |
@@ -40,7 +40,9 @@ pub fn to_py(e: Error) -> PyErr {
         .unwrap_or(&report)
         .to_string();
     match e {
-        Error::Scene { .. } | Error::Problem { .. } => SceneError::new_err(message),
+        Error::Scene { .. } | Error::Problem { .. } | Error::Preflight { .. } => {
+            SceneError::new_err(message)
+        }
         Error::Usage { .. } | Error::Malformed { .. } | Error::WrongScene { .. } => {
             PyValueError::new_err(message)
         }

@@ -7,6 +7,7 @@ use crate::plan::Plan;
 use leadplan::{Error, StopFlag, StrategyKind, ValidatorConfig};
 use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, MutexGuard, PoisonError};
 
@@ -142,6 +143,26 @@ impl PySetup {
         let mut stats = solution.report.stats;
         stats.mode_changes = solution.plan.stats.mode_changes;
         Ok(Plan::from_solve(solution.plan, stats, setup.dof()))
+    }
+
+    /// The scene's preflight warnings (what `leadplan solve` and `leadplan info` print):
+    /// impossibilities a quick seeded probe finds before any search, as a list of dicts
+    /// with "warning" (its kind: "impossible_edge", "goal_box_unreachable" or
+    /// "start_touching"), "message", "fix" and "families" (the names it is about). The
+    /// same on every call; empty for a scene without any.
+    fn preflight<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        let warnings = guarded(|| self.setup().preflight())?;
+        warnings
+            .iter()
+            .map(|w| {
+                let d = PyDict::new(py);
+                d.set_item("warning", w.kind())?;
+                d.set_item("message", w.to_string())?;
+                d.set_item("fix", w.fix())?;
+                d.set_item("families", w.families())?;
+                Ok(d)
+            })
+            .collect()
     }
 
     /// Runs the independent validator on `plan`; returns None when it is valid.

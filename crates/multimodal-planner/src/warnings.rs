@@ -104,6 +104,16 @@ impl PreflightWarning {
         }
     }
 
+    /// The warning's kind, as its JSON form tags it: `impossible_edge`,
+    /// `goal_box_unreachable` or `start_touching`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            PreflightWarning::ImpossibleEdge { .. } => "impossible_edge",
+            PreflightWarning::GoalBoxUnreachable { .. } => "goal_box_unreachable",
+            PreflightWarning::StartTouching { .. } => "start_touching",
+        }
+    }
+
     /// The family names the warning is about.
     pub fn families(&self) -> Vec<&str> {
         match self {

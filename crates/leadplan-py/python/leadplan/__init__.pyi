@@ -113,6 +113,10 @@ class Setup:
         ``KeyboardInterrupt``. Running out of time or iterations returns an unsolved plan.
         Raises ``ValueError`` for a bad argument and ``SceneError`` when the scene cannot
         be planned on."""
+    def preflight(self) -> List[Dict[str, Union[str, List[str]]]]:
+        """The scene's preflight warnings (what ``leadplan solve`` and ``leadplan info``
+        print): dicts with "warning" ("impossible_edge", "goal_box_unreachable" or
+        "start_touching"), "message", "fix" and "families"; empty when there are none."""
     def validate(self, plan: Plan) -> None:
         """Runs the independent validator; returns None when the plan is valid.
 
