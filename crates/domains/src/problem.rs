@@ -209,12 +209,6 @@ impl Scene {
         self.contact_tolerance
     }
 
-    /// The collision rule of `family`'s modes (the fallback's strict, empty rule for an id
-    /// not in the graph).
-    pub fn mode_contacts(&self, family: FamilyId) -> &ModeContacts {
-        &self.family(family).contacts
-    }
-
     fn family(&self, id: FamilyId) -> &Family {
         self.families.get(id.index()).unwrap_or(&self.fallback)
     }
