@@ -100,7 +100,7 @@ mod tests {
         let mut g = TransitionGraph::new();
         let on = g.add_family("On", 1).unwrap();
         let held = g.add_family("Held", 1).unwrap();
-        let far = g.add_family("Far", 1).unwrap();
+        g.add_family("Far", 1).unwrap();
         g.add_edge(on, held).unwrap();
         let own = vec![
             vec![Touch::obstacle(4, 0)],
