@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the 3-D robot layer: one validity check of the shipped 7-DoF arm
-//! among 20 obstacles (target <= 2 us median) and forward kinematics with the full point
-//! Jacobian of its tool centre point (target <= 300 ns).
+//! among 20 obstacles (target <= 2 us median; at collision-free configurations, which test
+//! every pair, and at random ones within the joint limits, as a sampler asks) and forward
+//! kinematics with the full point Jacobian of its tool centre point (target <= 300 ns).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rand::{Rng, SeedableRng};
@@ -61,8 +62,9 @@ fn obstacles() -> Vec<Obstacle> {
     out
 }
 
-/// Collision-free configurations within the joint limits (a fixed seed).
-fn valid_configurations(checker: &Collider, count: usize) -> Vec<Vec<f64>> {
+/// Configurations within the joint limits (a fixed seed), collision-free ones only when
+/// `free`.
+fn configurations(checker: &Collider, count: usize, free: bool) -> Vec<Vec<f64>> {
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let coords = checker.robot().coordinates().to_vec();
     let mut out = Vec::new();
@@ -71,7 +73,7 @@ fn valid_configurations(checker: &Collider, count: usize) -> Vec<Vec<f64>> {
             .iter()
             .map(|c| rng.random_range(c.lower..=c.upper))
             .collect();
-        if checker.is_valid(&q) {
+        if !free || checker.is_valid(&q) {
             out.push(q);
         }
     }
@@ -80,14 +82,16 @@ fn valid_configurations(checker: &Collider, count: usize) -> Vec<Vec<f64>> {
 
 fn validity(c: &mut Criterion) {
     let checker = Collider::new(arm(), obstacles(), &[]).expect("collider");
-    let qs = valid_configurations(&checker, 256);
-    let mut i = 0;
-    c.bench_function("arm7 validity, 20 obstacles (collision-free q)", |b| {
-        b.iter(|| {
-            i = (i + 1) % qs.len();
-            black_box(checker.is_valid(black_box(&qs[i])))
-        })
-    });
+    for (name, free) in [("collision-free q", true), ("random q", false)] {
+        let qs = configurations(&checker, 256, free);
+        let mut i = 0;
+        c.bench_function(&format!("arm7 validity, 20 obstacles ({name})"), |b| {
+            b.iter(|| {
+                i = (i + 1) % qs.len();
+                black_box(checker.is_valid(black_box(&qs[i])))
+            })
+        });
+    }
 }
 
 fn fk_jacobian(c: &mut Criterion) {

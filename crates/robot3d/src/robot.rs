@@ -172,8 +172,8 @@ pub struct Robot {
     /// Per link, the moving joints from the root down to it.
     pub(crate) chains: Vec<Vec<usize>>,
     pub(crate) base: Transform,
-    /// Per joint, the columns its rotation mixes when its axis is a coordinate axis.
-    pub(crate) axis_columns: Vec<Option<(usize, usize, f64)>>,
+    /// Per joint, what forward kinematics prepares (origin kind, coordinate axis).
+    pub(crate) plans: Vec<crate::kinematics::JointPlan>,
 }
 
 impl Robot {
@@ -196,12 +196,12 @@ impl Robot {
                 chain
             })
             .collect();
-        let axis_columns = joints
+        let plans = joints
             .iter()
-            .map(|j| crate::kinematics::axis_columns(j.axis))
+            .map(|j| crate::kinematics::JointPlan::new(j.origin, j.axis))
             .collect();
         Robot {
-            axis_columns,
+            plans,
             name,
             links,
             joints,

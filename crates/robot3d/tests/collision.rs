@@ -20,10 +20,10 @@ fn obstacle(name: &str, xyz: [f64; 3], rpy: [f64; 3], geometry: Geometry) -> Obs
     }
 }
 
-/// Twenty obstacles of all four kinds scattered in a box from x = `x0` to 0.9.
-fn clutter(seed: u64, x0: f64) -> Vec<Obstacle> {
+/// `count` obstacles of all four kinds scattered in a box from x = `x0` to 0.9.
+fn clutter(seed: u64, x0: f64, count: usize) -> Vec<Obstacle> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    (0..20)
+    (0..count)
         .map(|i| {
             let xyz = [
                 rng.random_range(x0..0.9),
@@ -72,14 +72,22 @@ fn random_q(robot: &Robot, rng: &mut ChaCha8Rng) -> Vec<f64> {
 #[test]
 fn broad_phase_agrees_with_all_pairs() {
     // In front of the dual arm's torso: an obstacle inside the fixed torso would make
-    // every configuration invalid.
-    for (name, seed, x0) in [
-        ("arm7", 1, -0.9),
-        ("dual-arm", 2, 0.35),
-        ("monkey3d", 3, -0.9),
+    // every configuration invalid. 20 obstacles are scanned, 100 go through a BVH (and
+    // smaller ones keep some configurations free).
+    for (name, seed, x0, count) in [
+        ("arm7", 1, -0.9, 20),
+        ("dual-arm", 2, 0.35, 20),
+        ("monkey3d", 3, -0.9, 20),
+        ("arm7", 4, -0.9, 100),
     ] {
         let robot = robot(name);
-        let checker = Collider::new(robot.clone(), clutter(seed, x0), &[]).unwrap();
+        let mut obstacles = clutter(seed, x0, count);
+        if count > 20 {
+            obstacles
+                .iter_mut()
+                .for_each(|o| o.geometry = Geometry::Sphere { radius: 0.03 });
+        }
+        let checker = Collider::new(robot.clone(), obstacles, &[]).unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(seed + 100);
         let (mut free, mut hit) = (0, 0);
         for _ in 0..400 {
@@ -242,7 +250,7 @@ fn every_geometry_pair_touches_where_it_should() {
 fn a_collider_is_shared_across_threads() {
     fn assert_sync<T: Sync + Send>() {}
     assert_sync::<Collider>();
-    let checker = Collider::new(robot("arm7"), clutter(9, -0.9), &[]).unwrap();
+    let checker = Collider::new(robot("arm7"), clutter(9, -0.9, 20), &[]).unwrap();
     let expected = checker.is_valid(&READY);
     std::thread::scope(|s| {
         for _ in 0..2 {

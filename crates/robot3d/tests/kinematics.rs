@@ -1,11 +1,12 @@
 //! Forward kinematics and Jacobians of the shipped robots and of a tree with every joint
-//! kind: known reaches, and analytic position and orientation rows against central finite
+//! kind: known reaches, forward kinematics against the plain product of every joint's
+//! origin and motion, and analytic position and orientation rows against central finite
 //! differences (constraint-manifold's `check_jacobian`) at random configurations.
 
 use constraint_manifold::{Constraint, check_jacobian};
 use proptest::prelude::*;
 use robot3d::math::{Mat3, cross};
-use robot3d::{Frames, Robot, UnitQuaternions, shipped};
+use robot3d::{Frames, JointKind, Robot, Transform, UnitQuaternions, shipped};
 
 fn robot(name: &str) -> Robot {
     shipped::load(name).unwrap().unwrap()
@@ -149,6 +150,68 @@ fn check_all_links(robot: &Robot, u: &[f64], point: [f64; 3]) -> Result<(), Test
         }
     }
     Ok(())
+}
+
+/// The link poses as the plain product parent * origin * motion(q) of every joint (3x3
+/// products throughout, Rodrigues' formula for every rotation), to check the shortcuts of
+/// `forward_kinematics` against.
+fn plain_fk(robot: &Robot, q: &[f64]) -> Vec<Transform> {
+    let mut poses = vec![robot.base(); robot.links().len()];
+    for joint in robot.joints() {
+        let i = joint.first_coordinate;
+        let motion = match joint.kind {
+            JointKind::Fixed => Transform::IDENTITY,
+            JointKind::Revolute | JointKind::Continuous => Transform {
+                rotation: Mat3::from_axis_cos_sin(joint.axis, q[i].cos(), q[i].sin()),
+                translation: [0.0; 3],
+            },
+            JointKind::Prismatic => Transform {
+                rotation: Mat3::IDENTITY,
+                translation: joint.axis.map(|a| a * q[i]),
+            },
+            JointKind::Floating => Transform {
+                rotation: Mat3::from_quaternion([q[i + 3], q[i + 4], q[i + 5], q[i + 6]]),
+                translation: [q[i], q[i + 1], q[i + 2]],
+            },
+        };
+        poses[joint.child] = poses[joint.parent].compose(&joint.origin).compose(&motion);
+    }
+    poses
+}
+
+fn fk_matches_plain_product(robot: &Robot, u: &[f64]) -> Result<(), TestCaseError> {
+    let q = configuration(robot, u);
+    let fast = fk(robot, &q);
+    for (link, (a, b)) in fast.poses().iter().zip(plain_fk(robot, &q)).enumerate() {
+        let entries = |t: &Transform| {
+            t.rotation
+                .0
+                .iter()
+                .flatten()
+                .chain(&t.translation)
+                .copied()
+                .collect::<Vec<f64>>()
+        };
+        for (x, y) in entries(a).into_iter().zip(entries(&b)) {
+            prop_assert!(
+                (x - y).abs() <= 1e-12,
+                "{} link {}: {x} vs {y}",
+                robot.name(),
+                robot.links()[link].name
+            );
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    #[test]
+    fn forward_kinematics_is_the_plain_product(u in proptest::collection::vec(0.0f64..1.0, 30)) {
+        for robot in [robot("arm7"), robot("dual-arm"), robot("monkey3d"), every_kind()] {
+            fk_matches_plain_product(&robot, &u)?;
+        }
+    }
 }
 
 proptest! {

@@ -1,18 +1,20 @@
-//! Collision checking of a [`Robot`] among static obstacles: a parry3d BVH over the
-//! obstacles' boxes as the broad phase, box pre-checks, then the narrow phase (f64 segment
-//! distance for sphere and capsule pairs, parry3d for the rest); self-collision between
+//! Collision checking of a [`Robot`] among static obstacles: the obstacles' boxes as the
+//! broad phase (scanned, or a parry3d BVH for many obstacles: [`broad`]), box and bounding
+//! sphere pre-checks, then the narrow phase (f64 segment distance for sphere and capsule
+//! pairs, parry3d for the rest); self-collision between
 //! bodies (links joined by fixed joints form one body) that are neither joined by one joint
 //! nor listed as disabled, as an SRDF does.
 
+mod broad;
 mod narrow;
 mod solid;
 
-use crate::kinematics::{Frames, KinematicsError};
+use crate::kinematics::{Frames, KinematicsError, Offset};
 use crate::math::Transform;
 use crate::robot::{Geometry, Robot};
+use broad::BroadPhase;
 pub use narrow::segment_distance;
 use narrow::{Solid, intersects};
-use parry3d::partitioning::{Bvh, BvhBuildStrategy};
 use solid::Placed;
 use std::cell::RefCell;
 
@@ -73,8 +75,16 @@ pub enum Contact {
 #[derive(Debug, Clone, Copy)]
 struct RobotShape {
     link: usize,
-    origin: Transform,
+    origin: Offset,
     solid: Solid,
+}
+
+impl RobotShape {
+    /// The shape placed by its link's world pose among `frames`.
+    #[inline]
+    fn place(&self, frames: &[Transform]) -> Placed {
+        Placed::new(&self.solid.geometry, self.origin.after(&frames[self.link]))
+    }
 }
 
 /// Per-check buffers (link frames, placed robot shapes); one per thread is kept by
@@ -99,7 +109,7 @@ pub struct Collider {
     /// Pairs of robot shapes checked against each other.
     self_pairs: Vec<(u32, u32)>,
     obstacles: Vec<(Obstacle, Solid, Placed)>,
-    bvh: Bvh,
+    broad: BroadPhase,
 }
 
 impl Collider {
@@ -118,7 +128,7 @@ impl Collider {
             .flat_map(|(link, l)| {
                 l.collision.iter().map(move |c| RobotShape {
                     link,
-                    origin: c.origin,
+                    origin: Offset::new(c.origin),
                     solid: Solid::new(c.geometry),
                 })
             })
@@ -133,14 +143,14 @@ impl Collider {
                 Ok((o, solid, placed))
             })
             .collect::<Result<Vec<_>, CollisionError>>()?;
-        let boxes: Vec<_> = obstacles.iter().map(|(_, _, p)| p.parry_aabb()).collect();
-        let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
+        let placed: Vec<Placed> = obstacles.iter().map(|(_, _, p)| *p).collect();
+        let broad = BroadPhase::new(&placed);
         Ok(Collider {
             robot,
             shapes,
             self_pairs,
             obstacles,
-            bvh,
+            broad,
         })
     }
 
@@ -187,7 +197,7 @@ impl Collider {
         let placed: Vec<Placed> = self
             .shapes
             .iter()
-            .map(|s| Placed::new(&s.solid.geometry, frames.link(s.link).compose(&s.origin)))
+            .map(|s| s.place(frames.poses()))
             .collect();
         let name = |s: &RobotShape| self.robot.links()[s.link].name.clone();
         let mut out = Vec::new();
@@ -226,19 +236,18 @@ impl Collider {
         w.placed.resize(self.shapes.len(), Placed::EMPTY);
         self.robot.fk_into(q, &mut w.frames);
         for (s, p) in self.shapes.iter().zip(w.placed.iter_mut()) {
-            *p = Placed::new(&s.solid.geometry, w.frames[s.link].compose(&s.origin));
+            *p = s.place(&w.frames);
         }
     }
 
     fn hits_obstacle(&self, placed: &[Placed]) -> bool {
-        if self.obstacles.is_empty() {
+        if self.broad.is_empty() {
             return false;
         }
         self.shapes.iter().zip(placed).any(|(s, p)| {
-            let query = p.parry_aabb();
-            self.bvh.intersect_aabb(&query).any(|o| {
-                let (_, solid, po) = &self.obstacles[o as usize];
-                p.boxes_overlap(po) && intersects(&s.solid, p, solid, po)
+            self.broad.any_overlap(p, |o| {
+                let (_, solid, po) = &self.obstacles[o];
+                intersects(&s.solid, p, solid, po)
             })
         })
     }

@@ -1,6 +1,7 @@
 //! The narrow phase: whether two placed geometries intersect. Sphere and capsule pairs are
 //! decided in f64 by the distance of their core segments; every other pair by parry3d's
-//! `intersection_test` (an unsupported pair counts as a hit, so errors are conservative).
+//! `intersection_test` (an unsupported pair counts as a hit, so errors are conservative),
+//! unless their bounding balls are clearly apart.
 
 use super::solid::{ParryShape, Placed};
 use crate::math::{Vec3, add, dot, norm, scale, sub};
@@ -11,6 +12,8 @@ use crate::robot::Geometry;
 pub(crate) struct Solid {
     pub(crate) geometry: Geometry,
     pub(crate) parry: ParryShape,
+    /// [`Geometry::bounding_radius`].
+    radius: f64,
 }
 
 impl Solid {
@@ -18,8 +21,23 @@ impl Solid {
         Solid {
             geometry,
             parry: ParryShape::new(&geometry),
+            radius: geometry.bounding_radius(),
         }
     }
+}
+
+/// How much farther apart than the sum of their radii two bounding balls must be (as a
+/// share of that sum) to be "clearly apart": far above parry3d's f32 rounding, so that the
+/// pre-check never turns one of its answers around.
+const BALL_SLACK: f64 = 1e-3;
+
+/// Whether the bounding balls of `a` at `pa` and `b` at `pb` are clearly apart (see
+/// [`BALL_SLACK`]): then the shapes do not intersect.
+#[inline]
+fn balls_apart(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> bool {
+    let reach = (a.radius + b.radius) * (1.0 + BALL_SLACK);
+    let d = sub(pa.pose.translation, pb.pose.translation);
+    dot(d, d) > reach * reach
 }
 
 /// Whether `a` placed at `pa` and `b` at `pb` intersect (touching counts). parry3d sees
@@ -29,6 +47,11 @@ pub(crate) fn intersects(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> bool
     if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
         return segment_distance(a0, a1, b0, b1) <= ra + rb;
     }
+    !balls_apart(a, pa, b, pb) && parry_intersects(a, pa, b, pb)
+}
+
+/// Whether `a` at `pa` and `b` at `pb` intersect, by parry3d alone.
+fn parry_intersects(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> bool {
     let origin = pa.pose.translation;
     parry3d::query::intersection_test(
         &pa.parry_pose(&a.geometry, origin),
@@ -82,6 +105,7 @@ pub fn segment_distance(p0: Vec3, p1: Vec3, q0: Vec3, q1: Vec3) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Transform;
     use proptest::prelude::*;
 
     fn sampled(p0: Vec3, p1: Vec3, q0: Vec3, q1: Vec3) -> f64 {
@@ -104,6 +128,47 @@ mod tests {
         assert!((d - 5.0).abs() < 1e-12);
         let d = segment_distance([0.0; 3], [0.0; 3], [-1.0, 1.0, 0.0], [1.0, 1.0, 0.0]);
         assert!((d - 1.0).abs() < 1e-12);
+    }
+
+    fn geometry(kind: usize, size: f64) -> Geometry {
+        match kind {
+            0 => Geometry::Box {
+                half_extents: [0.3 * size, 0.1 * size, 0.2 * size],
+            },
+            1 => Geometry::Cylinder {
+                radius: 0.1 * size,
+                half_length: 0.3 * size,
+            },
+            2 => Geometry::Sphere { radius: 0.2 * size },
+            _ => Geometry::Capsule {
+                radius: 0.1 * size,
+                half_length: 0.25 * size,
+            },
+        }
+    }
+
+    proptest! {
+        /// The bounding-ball pre-check never changes parry's answer: pairs placed around
+        /// the distance where their balls touch, at every scale.
+        #[test]
+        fn ball_precheck_keeps_parrys_answers(
+            kinds in (0usize..4, 0usize..4),
+            size in 0.01f64..10.0,
+            direction in proptest::array::uniform3(-1.0f64..1.0),
+            stretch in 0.9f64..1.1,
+            rpy in proptest::array::uniform6(-3.0f64..3.0),
+        ) {
+            let (a, b) = (Solid::new(geometry(kinds.0, size)), Solid::new(geometry(kinds.1, size)));
+            let n = norm(direction);
+            prop_assume!(n > 1e-3);
+            let d = scale(direction, stretch * (a.radius + b.radius) / n);
+            let pa = Placed::new(&a.geometry, Transform::from_xyz_rpy([1.0, -2.0, 0.5], [rpy[0], rpy[1], rpy[2]]));
+            let pb = Placed::new(&b.geometry, Transform::from_xyz_rpy(add([1.0, -2.0, 0.5], d), [rpy[3], rpy[4], rpy[5]]));
+            prop_assert_eq!(
+                !balls_apart(&a, &pa, &b, &pb) && parry_intersects(&a, &pa, &b, &pb),
+                parry_intersects(&a, &pa, &b, &pb)
+            );
+        }
     }
 
     proptest! {

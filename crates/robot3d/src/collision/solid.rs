@@ -68,6 +68,7 @@ impl Placed {
     };
 
     /// `g` at world pose `pose`.
+    #[inline]
     pub(crate) fn new(g: &Geometry, pose: Transform) -> Placed {
         let r = &pose.rotation;
         let c = pose.translation;

@@ -1,6 +1,7 @@
 //! Forward kinematics: the world pose of every link for a configuration, written into a
 //! [`Frames`] workspace (no allocation after it is made).
 
+use super::offset::{Axis, Offset, Turn};
 use crate::math::{Mat3, Transform, Vec3, add, scale};
 use crate::robot::{JointKind, Robot};
 
@@ -90,73 +91,88 @@ impl Robot {
     /// Forward kinematics into `poses` (length: the link count; `q` of length dof).
     pub(crate) fn fk_into(&self, q: &[f64], poses: &mut [Transform]) {
         poses[0] = self.base;
-        for (joint, &columns) in self.joints.iter().zip(&self.axis_columns) {
+        for (joint, plan) in self.joints.iter().zip(&self.plans) {
             let parent = poses[joint.parent];
             let i = joint.first_coordinate;
-            let local = match joint.kind {
-                JointKind::Fixed => joint.origin,
+            poses[joint.child] = match joint.kind {
+                JointKind::Fixed => plan.origin.after(&parent),
                 JointKind::Revolute | JointKind::Continuous => {
                     let (s, c) = q[i].sin_cos();
                     Transform {
-                        rotation: rotate_about(&joint.origin.rotation, joint.axis, columns, c, s),
-                        translation: joint.origin.translation,
+                        rotation: plan.revolve(&parent.rotation, joint.axis, c, s),
+                        translation: plan.origin.translate(&parent),
                     }
                 }
-                JointKind::Prismatic => Transform {
+                JointKind::Prismatic => parent.compose(&Transform {
                     rotation: joint.origin.rotation,
                     translation: add(
                         joint.origin.translation,
                         joint.origin.transform_vector(scale(joint.axis, q[i])),
                     ),
-                },
-                JointKind::Floating => joint.origin.compose(&Transform {
+                }),
+                JointKind::Floating => parent.compose(&joint.origin.compose(&Transform {
                     rotation: Mat3::from_quaternion([q[i + 3], q[i + 4], q[i + 5], q[i + 6]]),
                     translation: [q[i], q[i + 1], q[i + 2]],
-                }),
+                })),
             };
-            poses[joint.child] = parent.compose(&local);
         }
     }
 }
 
-/// For an axis along +-z, +-x or +-y, the two columns a rotation about it mixes (in
-/// right-handed order) and the axis' sign; `None` for any other axis.
-pub(crate) fn axis_columns(axis: Vec3) -> Option<(usize, usize, f64)> {
-    let unit = |k: usize| {
-        let others = (0..3).filter(|&o| o != k).all(|o| axis[o] == 0.0);
-        (others && axis[k].abs() == 1.0).then_some(axis[k])
-    };
-    if let Some(sign) = unit(2) {
-        Some((0, 1, sign))
-    } else if let Some(sign) = unit(0) {
-        Some((1, 2, sign))
-    } else {
-        unit(1).map(|sign| (2, 0, sign))
+/// What forward kinematics prepares per joint when the robot is built (see
+/// [`JointPlan::new`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct JointPlan {
+    /// The joint's origin.
+    pub(crate) origin: Offset,
+    /// The coordinate axis the motion axis lies along and its sign, if it does.
+    pub(crate) axis: Option<(Axis, f64)>,
+}
+
+impl JointPlan {
+    /// The plan of a joint with this origin and axis.
+    pub(crate) fn new(origin: Transform, axis: Vec3) -> JointPlan {
+        JointPlan {
+            origin: Offset::new(origin),
+            axis: unit_axis(axis),
+        }
+    }
+
+    /// The child's rotation for a revolute joint at the angle of cosine `c` and sine `s`
+    /// below a parent of rotation `parent`: parent * origin * Rot(axis, angle).
+    ///
+    /// When the axis is a coordinate axis (the common case in URDF) and the origin's
+    /// rotation is the identity or about a coordinate axis, both factors only mix two
+    /// columns: (parent * origin) * Rot, 12 products instead of a 3x3 product. Otherwise
+    /// parent * (origin * Rot), with Rodrigues' formula for an oblique axis.
+    #[inline]
+    fn revolve(&self, parent: &Mat3, axis: Vec3, c: f64, s: f64) -> Mat3 {
+        match (self.axis, self.origin.turn) {
+            (Some((a, sign)), Turn::None | Turn::About { .. }) => {
+                a.turn(&self.origin.rotate(parent), c, s * sign)
+            }
+            (Some((a, sign)), Turn::General) => {
+                parent.mul(&a.turn(&self.origin.transform.rotation, c, s * sign))
+            }
+            (None, _) => parent.mul(
+                &self
+                    .origin
+                    .transform
+                    .rotation
+                    .mul(&Mat3::from_axis_cos_sin(axis, c, s)),
+            ),
+        }
     }
 }
 
-/// r * Rot(axis, angle) for the angle of cosine `c` and sine `s`: two columns mixed
-/// (a' = c a + s b, b' = c b - s a) when `columns` (from [`axis_columns`]) says the axis
-/// is a coordinate axis, the common case in URDF; Rodrigues' formula otherwise.
-#[inline]
-fn rotate_about(
-    r: &Mat3,
-    axis: Vec3,
-    columns: Option<(usize, usize, f64)>,
-    c: f64,
-    s: f64,
-) -> Mat3 {
-    let Some((a, b, sign)) = columns else {
-        return r.mul(&Mat3::from_axis_cos_sin(axis, c, s));
-    };
-    let s = s * sign;
-    let mut out = *r;
-    for row in &mut out.0 {
-        let (x, y) = (row[a], row[b]);
-        row[a] = c * x + s * y;
-        row[b] = c * y - s * x;
-    }
-    out
+/// For an axis along +-x, +-y or +-z, that coordinate axis and the sign; `None` for any
+/// other axis.
+fn unit_axis(axis: Vec3) -> Option<(Axis, f64)> {
+    [Axis::Z, Axis::X, Axis::Y].into_iter().find_map(|a| {
+        let k = a.index();
+        let others = (0..3).filter(|&o| o != k).all(|o| axis[o] == 0.0);
+        (others && axis[k].abs() == 1.0).then_some((a, axis[k]))
+    })
 }
 
 #[cfg(test)]
@@ -165,7 +181,6 @@ mod tests {
 
     #[test]
     fn axis_aligned_rotation_matches_rodrigues() {
-        let r = Mat3::from_rpy([0.3, -1.1, 2.0]);
         let (s, c) = 0.7f64.sin_cos();
         for axis in [
             [1.0, 0.0, 0.0],
@@ -176,11 +191,25 @@ mod tests {
             [0.0, 0.0, -1.0],
             [0.6, 0.0, 0.8],
         ] {
-            let fast = rotate_about(&r, axis, axis_columns(axis), c, s);
-            let slow = r.mul(&Mat3::from_axis_cos_sin(axis, c, s));
-            for (x, y) in fast.0.iter().flatten().zip(slow.0.iter().flatten()) {
-                assert!((x - y).abs() < 1e-14, "{axis:?}");
+            let parent = Transform::from_xyz_rpy([0.5, -0.4, 1.0], [-0.8, 0.3, 1.9]);
+            for rpy in [
+                [0.0; 3],
+                [1.5707963268, 0.0, 0.0],
+                [0.0, 0.0, -0.3],
+                [0.2, 0.5, -0.9],
+            ] {
+                let origin = Transform::from_xyz_rpy([0.1, 0.0, 0.2], rpy);
+                let fast = JointPlan::new(origin, axis).revolve(&parent.rotation, axis, c, s);
+                let want = parent
+                    .rotation
+                    .mul(&origin.rotation)
+                    .mul(&Mat3::from_axis_cos_sin(axis, c, s));
+                for (x, y) in fast.0.iter().flatten().zip(want.0.iter().flatten()) {
+                    assert!((x - y).abs() < 1e-14, "{axis:?} {rpy:?}");
+                }
             }
         }
+        assert_eq!(unit_axis([0.0, -1.0, 0.0]), Some((Axis::Y, -1.0)));
+        assert_eq!(unit_axis([0.6, 0.0, 0.8]), None);
     }
 }

@@ -89,7 +89,11 @@ impl Robot {
             let col = joint.first_coordinate;
             match joint.kind {
                 JointKind::Revolute | JointKind::Continuous => {
-                    let axis = child.transform_vector(joint.axis);
+                    // A coordinate axis' image is a column of the child's rotation.
+                    let axis = match self.plans[j].axis {
+                        Some((a, sign)) => scale(child.rotation.column(a.index()), sign),
+                        None => child.transform_vector(joint.axis),
+                    };
                     put(col, cross(axis, sub(p, child.translation)), axis);
                 }
                 JointKind::Prismatic => {

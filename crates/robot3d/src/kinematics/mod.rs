@@ -1,12 +1,15 @@
 //! Kinematics of a [`Robot`](crate::Robot): forward kinematics of every link frame into a
-//! preallocated [`Frames`] workspace, analytic Jacobians of link points (position and
+//! preallocated [`Frames`] workspace (with the joints' fixed origins prepared once as
+//! [`Offset`]s), analytic Jacobians of link points (position and
 //! orientation rows), and the unit-quaternion constraint of floating joints.
 
 mod fk;
 mod jacobian;
+mod offset;
 mod quaternion;
 
-pub(crate) use fk::axis_columns;
+pub(crate) use fk::JointPlan;
 pub use fk::{Frames, KinematicsError};
 pub use jacobian::PointJacobian;
+pub(crate) use offset::Offset;
 pub use quaternion::UnitQuaternions;
