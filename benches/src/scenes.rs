@@ -1,6 +1,8 @@
 //! The harness's scene list: the shipped scenes (loaded through the library door,
-//! [`leadplan::scene::load`]) and the built-in toy, and which figure of the paper each
-//! scene belongs to. Everything else in the harness sees a scene only as a shared
+//! [`leadplan::scene::load`]) and the built-in toy, and which figure each scene belongs
+//! to: the paper's Figs. 3-5, and the 3-D figure beyond the paper, whose scenes are
+//! every shipped 3-D scene ([`spatial_scenes`]: a 3-D scene `domains` ships joins it
+//! without an edit here). Everything else in the harness sees a scene only as a shared
 //! [`MultiModalProblem`].
 
 use multimodal_planner::MultiModalProblem;
@@ -24,7 +26,29 @@ pub const PAPER_SCENES: [&str; 8] = [
     "simple-monkey",
 ];
 
-/// A figure of the paper's experiments section.
+/// The shipped 3-D scenes (URDF robots in parry3d scenes), in `domains`' order: the
+/// scenes of [`Figure::Spatial`]. The list is `domains::shipped_spatial_scenes`, the one
+/// place a shipped 3-D scene is named.
+#[must_use]
+pub fn spatial_scenes() -> Vec<&'static str> {
+    domains::shipped_spatial_scenes()
+        .iter()
+        .map(|(name, _)| *name)
+        .collect()
+}
+
+/// The scenes of the default protocol: the paper's ([`PAPER_SCENES`]), then the 3-D ones
+/// ([`spatial_scenes`]).
+#[must_use]
+pub fn protocol_scenes() -> Vec<&'static str> {
+    PAPER_SCENES
+        .iter()
+        .copied()
+        .chain(spatial_scenes())
+        .collect()
+}
+
+/// A figure: one of the paper's experiments section, or the 3-D one beyond the paper.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Figure {
     /// Fig. 3: long monkey, 6 / 9 / 12 bars.
@@ -33,29 +57,33 @@ pub enum Figure {
     Fig4,
     /// Fig. 5: tall handoff.
     Fig5,
+    /// Beyond the paper: every shipped 3-D scene.
+    Spatial,
 }
 
 impl Figure {
     /// All figures, in order.
-    pub const ALL: [Figure; 3] = [Figure::Fig3, Figure::Fig4, Figure::Fig5];
+    pub const ALL: [Figure; 4] = [Figure::Fig3, Figure::Fig4, Figure::Fig5, Figure::Spatial];
 
-    /// The output file stem (`fig3`, ...).
+    /// The output file stem (`fig3`, ..., `fig3d`).
     #[must_use]
     pub fn stem(self) -> &'static str {
         match self {
             Figure::Fig3 => "fig3",
             Figure::Fig4 => "fig4",
             Figure::Fig5 => "fig5",
+            Figure::Spatial => "fig3d",
         }
     }
 
     /// The scenes of the figure, one panel each, left to right.
     #[must_use]
-    pub fn scenes(self) -> &'static [&'static str] {
+    pub fn scenes(self) -> Vec<&'static str> {
         match self {
-            Figure::Fig3 => &PAPER_SCENES[0..3],
-            Figure::Fig4 => &PAPER_SCENES[3..6],
-            Figure::Fig5 => &PAPER_SCENES[6..7],
+            Figure::Fig3 => PAPER_SCENES[0..3].to_vec(),
+            Figure::Fig4 => PAPER_SCENES[3..6].to_vec(),
+            Figure::Fig5 => PAPER_SCENES[6..7].to_vec(),
+            Figure::Spatial => spatial_scenes(),
         }
     }
 
@@ -66,6 +94,7 @@ impl Figure {
             Figure::Fig3 => "Fig. 3: long monkey (6, 9, 12 bars)",
             Figure::Fig4 => "Fig. 4: lateral monkey (clutter 1, 2, 3)",
             Figure::Fig5 => "Fig. 5: tall handoff",
+            Figure::Spatial => "Beyond the paper: 3-D scenes (URDF robots)",
         }
     }
 }
@@ -174,10 +203,21 @@ mod tests {
     #[test]
     fn toy_loads_and_figures_cover_paper_scenes() {
         assert_eq!(load(TOY_SCENE).expect("built in").name, TOY_SCENE);
-        let in_figures: usize = Figure::ALL.iter().map(|f| f.scenes().len()).sum();
-        assert_eq!(
-            in_figures, 7,
-            "every paper scene but simple-monkey has a panel"
-        );
+        let paper: usize = Figure::ALL[..3].iter().map(|f| f.scenes().len()).sum();
+        assert_eq!(paper, 7, "every paper scene but simple-monkey has a panel");
+    }
+
+    #[test]
+    fn every_shipped_3d_scene_is_in_the_3d_figure_and_the_protocol() {
+        let spatial = Figure::Spatial.scenes();
+        assert!(spatial.contains(&"monkey-3d"), "{spatial:?}");
+        for name in &spatial {
+            let scene = load(name).unwrap_or_else(|e| panic!("{e}"));
+            assert!(scene.min_transitions.is_some(), "{name} states its minimum");
+            assert!(!PAPER_SCENES.contains(name));
+        }
+        let protocol = protocol_scenes();
+        assert_eq!(protocol.len(), PAPER_SCENES.len() + spatial.len());
+        assert!(spatial.iter().all(|s| protocol.contains(s)));
     }
 }

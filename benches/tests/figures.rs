@@ -1,6 +1,7 @@
 //! The figure protocol end to end on the built-in toy scene and one fast paper scene:
 //! every output is written, the SVG is well formed, and a rerun after an interruption
-//! resumes without losing or repeating a trial.
+//! resumes without losing or repeating a trial; and on the shipped 3-D scene, whose figure
+//! and claims are written.
 
 mod common;
 
@@ -120,6 +121,33 @@ fn the_protocol_runs_with_rrt_connect_on_every_leaf() {
     assert_ne!(work(&run.records), work(&prm.records));
     let _ = std::fs::remove_dir_all(&out);
     let _ = std::fs::remove_dir_all(&prm_out);
+}
+
+#[test]
+fn the_3d_scene_gets_its_figure_and_claims() {
+    let out = temp_dir("figures-3d");
+    let mut a = args(&out);
+    a.trials = 1;
+    a.scenes = vec!["monkey-3d".into()];
+    a.no_simplify = true;
+    let run = run_figures(&a).expect("runs");
+    assert_eq!(run.records.len(), 3);
+    assert!(run.records.iter().all(|r| r.success()), "{:?}", run.records);
+    assert!(!out.join("fig3.svg").exists(), "no paper scene was run");
+    let svg = std::fs::read_to_string(out.join("fig3d.svg")).expect("3-D figure");
+    check_well_formed(&svg).expect("well-formed SVG");
+    assert!(svg.contains("monkey-3d") && svg.contains("Beyond the paper"));
+    assert_eq!(svg.matches("<circle").count(), 3);
+    let md = std::fs::read_to_string(out.join("summary.md")).expect("summary");
+    assert!(
+        md.contains("3-D, Dijkstra and Augmented beat Uniform on monkey-3d"),
+        "{md}"
+    );
+    assert!(
+        md.contains("3-D, every 3-D scene solved in every trial"),
+        "{md}"
+    );
+    let _ = std::fs::remove_dir_all(&out);
 }
 
 #[test]

@@ -1,7 +1,7 @@
-//! The reproduction of the paper's Figs. 3-5 (DESIGN §6): every scene x {uniform,
-//! dijkstra, augmented} x 30 trials with fixed seeds and a per-trial time limit, in
-//! parallel, written as `trials.csv` (resumable), `summary.md`, `fig3.svg`-`fig5.svg` and
-//! OMPL benchmark logs. [`run_figures`] is the one entry point of both
+//! The reproduction of the paper's Figs. 3-5 (DESIGN §6) and the 3-D figure beyond the
+//! paper: every scene x {uniform, dijkstra, augmented} x 30 trials with fixed seeds and a
+//! per-trial time limit, in parallel, written as `trials.csv` (resumable), `summary.md`,
+//! `fig3.svg`-`fig5.svg`, `fig3d.svg` and OMPL benchmark logs. [`run_figures`] is the one entry point of both
 //! `leadplan-bench figures` and `cargo bench --bench figures`.
 //!
 //! - Seeds: [`trial::seed_for`], a function of (scene name, trial index) only.
@@ -24,7 +24,7 @@ pub mod trial;
 
 use crate::machine;
 use crate::profile::peak_rss_mib;
-use crate::scenes::{self, PAPER_SCENES, Scene, SceneError};
+use crate::scenes::{self, Scene, SceneError};
 use clap::Args;
 use multimodal_planner::{LeafPlannerKind, StrategyKind};
 use settings::{RunSettings, Sharding};
@@ -39,7 +39,8 @@ pub const DEFAULT_TRIALS: u32 = 30;
 
 /// Wall-clock limit of one trial in seconds. Chosen from measured trial times so that the
 /// slow tail of lateral-monkey-3 (medians near 8 s) is not cut off while the full protocol
-/// (720 trials on two threads) stays under 20 minutes: see the README for the arithmetic
+/// (720 trials of the paper's scenes on two threads; the 3-D scenes add 90 trials each, under
+/// a second apiece on monkey-3d) stays under 20 minutes: see the README for the arithmetic
 /// and `docs/RESULTS.md` for the last run.
 pub const DEFAULT_TIME_LIMIT_S: f64 = 20.0;
 
@@ -95,7 +96,8 @@ pub struct FiguresArgs {
     /// Trials per scene and planner.
     #[arg(long, default_value_t = DEFAULT_TRIALS)]
     pub trials: u32,
-    /// Scenes to run, comma separated (default: the eight scenes of the paper's figures).
+    /// Scenes to run, comma separated (default: the eight scenes of the paper's figures,
+    /// then every shipped 3-D scene).
     #[arg(long, value_delimiter = ',')]
     pub scenes: Vec<String>,
     /// Planners to run, comma separated (default: uniform,dijkstra,augmented).
@@ -217,7 +219,10 @@ pub(crate) fn parse_planners(names: &[String]) -> Result<Vec<StrategyKind>, Figu
 
 pub(crate) fn load_scenes(names: &[String]) -> Result<Vec<Scene>, FiguresError> {
     let names: Vec<String> = if names.is_empty() {
-        PAPER_SCENES.iter().map(|s| (*s).to_owned()).collect()
+        scenes::protocol_scenes()
+            .into_iter()
+            .map(str::to_owned)
+            .collect()
     } else {
         let mut v: Vec<String> = Vec::new();
         for n in names.iter().map(|n| n.trim().to_owned()) {

@@ -1,7 +1,8 @@
 //! `summary.md`: per scene and planner the success count, the median and quartiles of the
 //! time, the speed-ups over Uniform (and of Augmented over Dijkstra) with Mann-Whitney U
 //! p-values, where the time goes by layer, the medians before and after simplification,
-//! and a check of each of the paper's claims.
+//! and a check of each of the paper's claims and of the 3-D figure's questions (do leads
+//! beat Uniform on `monkey-3d`, does Augmented beat Uniform on `dual-arm-handoff`).
 //!
 //! Times of failed trials are the time limit (as the paper plots them), so medians and
 //! tests count a failure as "at least the limit". A speed-up is the ratio of medians.
@@ -164,7 +165,10 @@ pub fn render(
     info: &RunInfo,
 ) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "# leadplan: reproduction of the paper's Figs. 3-5\n");
+    let _ = writeln!(
+        s,
+        "# leadplan: reproduction of the paper's Figs. 3-5, and 3-D scenes beyond the paper\n"
+    );
     let _ = writeln!(s, "- date: {}", info.date);
     let _ = writeln!(s, "- machine: {}", info.machine);
     let _ = writeln!(s, "- command: `{}`", info.command);
@@ -430,8 +434,8 @@ pub fn claims(
     // Fig. 3.
     let f3 = Figure::Fig3.scenes();
     if f3.iter().all(|s| present(s)) {
-        let d = speed_ups(recs, f3, Dijkstra, Uniform);
-        let a = speed_ups(recs, f3, Augmented, Uniform);
+        let d = speed_ups(recs, &f3, Dijkstra, Uniform);
+        let a = speed_ups(recs, &f3, Augmented, Uniform);
         let beat = all_some(&d.iter().chain(&a).map(|s| wins(*s)).collect::<Vec<_>>());
         // Growing means a larger speed-up on 12 bars than on 6, and a real win on 12.
         let grows = match (d[0], d[2], a[0], a[2]) {
@@ -466,7 +470,7 @@ pub fn claims(
     // Fig. 4.
     let f4 = Figure::Fig4.scenes();
     if f4.iter().all(|s| present(s)) {
-        let ad = speed_ups(recs, f4, Augmented, Dijkstra);
+        let ad = speed_ups(recs, &f4, Augmented, Dijkstra);
         let beat = all_some(&ad.iter().map(|s| wins(*s)).collect::<Vec<_>>());
         // Growing means a larger speed-up on clutter 3 than on 1, and a real win on 3.
         let grows = match (ad[0], ad[2]) {
@@ -521,6 +525,8 @@ pub fn claims(
         out.push("Fig. 5: not run (tall-handoff not in this run)".into());
     }
 
+    spatial_claims(recs, scenes, &mut out);
+
     // Success and validity.
     let mut short = Vec::new();
     for scene in scenes {
@@ -568,6 +574,93 @@ pub fn claims(
     out
 }
 
+/// The 3-D scene on which the figure beyond the paper asks whether both lead planners beat
+/// Uniform (as Fig. 3 asks of long monkey).
+pub const SPATIAL_LEADS_SCENE: &str = "monkey-3d";
+
+/// The 3-D scene on which it asks whether Augmented beats Uniform (as Fig. 5 asks of tall
+/// handoff).
+pub const SPATIAL_HANDOFF_SCENE: &str = "dual-arm-handoff";
+
+/// The bound on Augmented's median time on every 3-D scene, seconds.
+pub const SPATIAL_AUGMENTED_MEDIAN_S: f64 = 2.0;
+
+/// The claims of the 3-D figure beyond the paper, for the 3-D scenes among `scenes` (one
+/// line each, "not run" for a scene this run does not have).
+fn spatial_claims(recs: &[TrialRecord], scenes: &[String], out: &mut Vec<String>) {
+    use StrategyKind::{Augmented, Dijkstra, Uniform};
+    let present = |name: &str| scenes.iter().any(|s| s == name);
+    let speed = |scene: &str, fast| {
+        let s = speed_up(recs, scene, fast, Uniform);
+        (wins(s), fmt_speed(s))
+    };
+    let scene = SPATIAL_LEADS_SCENE;
+    if present(scene) {
+        let ((d, dt), (a, at)) = (speed(scene, Dijkstra), speed(scene, Augmented));
+        let both = d.zip(a).map(|(d, a)| d && a);
+        out.push(format!(
+            "3-D, Dijkstra and Augmented beat Uniform on {scene} (faster median, p < 0.05): {} (Dijkstra {dt}, Augmented {at})",
+            verdict(both)
+        ));
+    } else {
+        out.push(format!(
+            "3-D, leads against Uniform: not run ({scene} not in this run)"
+        ));
+    }
+    let scene = SPATIAL_HANDOFF_SCENE;
+    if present(scene) {
+        let (a, at) = speed(scene, Augmented);
+        let fails = group(recs, scene, Uniform)
+            .iter()
+            .filter(|r| !r.success())
+            .count();
+        out.push(format!(
+            "3-D, Augmented beats Uniform on {scene}: {} ({at}; Uniform failed {fails} trials)",
+            verdict(a)
+        ));
+    } else {
+        out.push(format!(
+            "3-D, Augmented against Uniform on a handoff: not run ({scene} not in this run)"
+        ));
+    }
+    let spatial: Vec<&str> = Figure::Spatial
+        .scenes()
+        .into_iter()
+        .filter(|s| present(s))
+        .collect();
+    if spatial.is_empty() {
+        out.push("3-D scenes: not run (no shipped 3-D scene in this run)".into());
+        return;
+    }
+    let mut cells = Vec::new();
+    let mut ok = Vec::new();
+    for scene in &spatial {
+        let solved = |p| {
+            let g = group(recs, scene, p);
+            let n = g.iter().filter(|r| r.success()).count();
+            (n, g.len())
+        };
+        let ((da, dn), (aa, an)) = (solved(Dijkstra), solved(Augmented));
+        let m = median(&times(&group(recs, scene, Augmented)));
+        ok.push(Some(
+            dn > 0
+                && an > 0
+                && da == dn
+                && aa == an
+                && m.is_some_and(|m| m <= SPATIAL_AUGMENTED_MEDIAN_S),
+        ));
+        cells.push(format!(
+            "{scene}: Dijkstra {da}/{dn}, Augmented {aa}/{an}, Augmented median {}",
+            fmt_time(m)
+        ));
+    }
+    out.push(format!(
+        "3-D, every 3-D scene solved in every trial by Dijkstra and Augmented with Augmented's median <= {SPATIAL_AUGMENTED_MEDIAN_S} s: {} ({})",
+        verdict(all_some(&ok)),
+        cells.join("; ")
+    ));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -610,5 +703,48 @@ mod tests {
         );
         assert!(md.contains("13.33x"), "{md}");
         assert!(md.contains("Fig. 3: not run"));
+    }
+
+    #[test]
+    fn spatial_claims_are_checked_and_missing_scenes_not_run() {
+        use StrategyKind::{Augmented, Dijkstra, Uniform};
+        let mut recs = Vec::new();
+        for i in 0..8 {
+            let t = f64::from(i);
+            recs.push(rec(SPATIAL_LEADS_SCENE, Uniform, i, 3.0 + 0.1 * t, true));
+            recs.push(rec(SPATIAL_LEADS_SCENE, Dijkstra, i, 1.0 + 0.1 * t, true));
+            // Augmented is fast but misses one trial: the solve-everything line fails.
+            recs.push(rec(
+                SPATIAL_LEADS_SCENE,
+                Augmented,
+                i,
+                0.2 + 0.1 * t,
+                i != 3,
+            ));
+        }
+        let scenes = vec![SPATIAL_LEADS_SCENE.to_owned()];
+        let lines = claims(&recs, &scenes, &|_| Some(3));
+        let find = |key: &str| {
+            lines
+                .iter()
+                .find(|l| l.contains(key))
+                .unwrap_or_else(|| panic!("{key}: {lines:?}"))
+                .clone()
+        };
+        assert!(find("beat Uniform on monkey-3d").contains("**reproduced**"));
+        assert!(find("on a handoff: not run").contains(SPATIAL_HANDOFF_SCENE));
+        let solved = find("every 3-D scene solved");
+        assert!(solved.contains("**not reproduced**"), "{solved}");
+        assert!(solved.contains("Augmented 7/8"), "{solved}");
+        // Uniform faster than Dijkstra: the leads claim is not reproduced.
+        for r in recs.iter_mut().filter(|r| r.planner == Uniform) {
+            r.time_s = 0.01;
+        }
+        let lines = claims(&recs, &scenes, &|_| Some(3));
+        assert!(
+            lines.iter().any(
+                |l| l.contains("beat Uniform on monkey-3d") && l.contains("**not reproduced**")
+            )
+        );
     }
 }
