@@ -15,7 +15,7 @@
 //!   stream alone replays every count exactly, but one that draws one number more re-rolls
 //!   every run, and a median of 15 heavy-tailed runs then moves by up to about +-35% with
 //!   no change in the planner's quality. The per-case margin is above that noise and
-//!   catches a case that got much more expensive; the aggregate, averaging 36 such ratios,
+//!   catches a case that got much more expensive; the aggregate, averaging 42 such ratios,
 //!   catches a broad slow-down of 20%. Shrinking counts pass, with a note to refresh the
 //!   baseline.
 //! - `--update` reruns the cases and rewrites the baseline from that real run.
@@ -34,14 +34,16 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 use thiserror::Error;
 
-/// The scenes of the gate (the toy keeps the gate meaningful without the `domains` scenes).
-pub const GATE_SCENES: [&str; 6] = [
+/// The scenes of the gate (the toy keeps the gate meaningful without the `domains` scenes;
+/// `monkey-3d`, the 3-D scene, adds about 10 s of trials).
+pub const GATE_SCENES: [&str; 7] = [
     TOY_SCENE,
     "simple-monkey",
     "long-monkey-6",
     "long-monkey-12",
     "lateral-monkey-1",
     "tall-handoff",
+    "monkey-3d",
 ];
 
 /// The planners of the gate (Uniform is left out: its counts are the noisiest and slowest).

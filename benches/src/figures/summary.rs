@@ -309,7 +309,10 @@ pub fn render(
 
     simplification_section(&mut s, recs, scenes, planners, min_transitions);
 
-    let _ = writeln!(s, "\n## The paper's claims on our scenes\n");
+    let _ = writeln!(
+        s,
+        "\n## The paper's claims on our scenes, and the 3-D questions beyond the paper\n"
+    );
     for line in claims(recs, scenes, min_transitions) {
         let _ = writeln!(s, "- {line}");
     }
@@ -404,6 +407,16 @@ fn verdict(ok: Option<bool>) -> &'static str {
     match ok {
         Some(true) => "**reproduced**",
         Some(false) => "**not reproduced**",
+        None => "not run",
+    }
+}
+
+/// An answer to one of the 3-D figure's questions (which the paper does not ask, so
+/// nothing is "reproduced").
+fn answer(ok: Option<bool>) -> &'static str {
+    match ok {
+        Some(true) => "**yes**",
+        Some(false) => "**no**",
         None => "not run",
     }
 }
@@ -600,7 +613,7 @@ fn spatial_claims(recs: &[TrialRecord], scenes: &[String], out: &mut Vec<String>
         let both = d.zip(a).map(|(d, a)| d && a);
         out.push(format!(
             "3-D, Dijkstra and Augmented beat Uniform on {scene} (faster median, p < 0.05): {} (Dijkstra {dt}, Augmented {at})",
-            verdict(both)
+            answer(both)
         ));
     } else {
         out.push(format!(
@@ -615,8 +628,8 @@ fn spatial_claims(recs: &[TrialRecord], scenes: &[String], out: &mut Vec<String>
             .filter(|r| !r.success())
             .count();
         out.push(format!(
-            "3-D, Augmented beats Uniform on {scene}: {} ({at}; Uniform failed {fails} trials)",
-            verdict(a)
+            "3-D, Augmented beats Uniform on {scene} (faster median, p < 0.05): {} ({at}; Uniform failed {fails} trials)",
+            answer(a)
         ));
     } else {
         out.push(format!(
@@ -656,7 +669,7 @@ fn spatial_claims(recs: &[TrialRecord], scenes: &[String], out: &mut Vec<String>
     }
     out.push(format!(
         "3-D, every 3-D scene solved in every trial by Dijkstra and Augmented with Augmented's median <= {SPATIAL_AUGMENTED_MEDIAN_S} s: {} ({})",
-        verdict(all_some(&ok)),
+        answer(all_some(&ok)),
         cells.join("; ")
     ));
 }
@@ -731,10 +744,10 @@ mod tests {
                 .unwrap_or_else(|| panic!("{key}: {lines:?}"))
                 .clone()
         };
-        assert!(find("beat Uniform on monkey-3d").contains("**reproduced**"));
+        assert!(find("beat Uniform on monkey-3d").contains("**yes**"));
         assert!(find("on a handoff: not run").contains(SPATIAL_HANDOFF_SCENE));
         let solved = find("every 3-D scene solved");
-        assert!(solved.contains("**not reproduced**"), "{solved}");
+        assert!(solved.contains("**no**"), "{solved}");
         assert!(solved.contains("Augmented 7/8"), "{solved}");
         // Uniform faster than Dijkstra: the leads claim is not reproduced.
         for r in recs.iter_mut().filter(|r| r.planner == Uniform) {
@@ -742,9 +755,9 @@ mod tests {
         }
         let lines = claims(&recs, &scenes, &|_| Some(3));
         assert!(
-            lines.iter().any(
-                |l| l.contains("beat Uniform on monkey-3d") && l.contains("**not reproduced**")
-            )
+            lines
+                .iter()
+                .any(|l| l.contains("beat Uniform on monkey-3d") && l.contains("**no**"))
         );
     }
 }
