@@ -40,7 +40,7 @@ impl Axis {
 
     /// `r` times the rotation about this axis by the angle of cosine `c` and sine `s`:
     /// columns a' = c a + s b, b' = c b - s a.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn turn(self, r: &Mat3, c: f64, s: f64) -> Mat3 {
         match self {
             Axis::X => mix::<1, 2>(r, c, s),
@@ -99,7 +99,7 @@ impl Turn {
     }
 
     /// `r` times this rotation (`full` is the rotation as a matrix, for `General`).
-    #[inline]
+    #[inline(always)]
     fn apply(self, r: &Mat3, full: &Mat3) -> Mat3 {
         match self {
             Turn::None => *r,
