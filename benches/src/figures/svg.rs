@@ -10,6 +10,8 @@ use multimodal_planner::StrategyKind;
 use std::fmt::Write;
 
 const PANEL_W: f64 = 300.0;
+/// The narrowest figure: wide enough for the title and the key line under the panels.
+const MIN_FIGURE_W: f64 = 600.0;
 const PANEL_H: f64 = 360.0;
 const LEFT: f64 = 62.0;
 const RIGHT: f64 = 12.0;
@@ -176,7 +178,11 @@ pub fn render(
     recs: &[TrialRecord],
     planners: &[StrategyKind],
 ) -> String {
-    let width = PANEL_W * scenes.len().max(1) as f64;
+    let panels_w = PANEL_W * scenes.len().max(1) as f64;
+    // A figure of one panel is as wide as two, so the title and the key fit; the panels
+    // are centred.
+    let width = panels_w.max(MIN_FIGURE_W);
+    let panels_l = (width - panels_w) / 2.0;
     let height = PANEL_H + 20.0;
     let mut s = String::new();
     let _ = writeln!(s, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
@@ -193,7 +199,7 @@ pub fn render(
     );
     for (i, scene) in scenes.iter().enumerate() {
         let _ = writeln!(s, r#"<g id="{}">"#, esc(scene));
-        panel(&mut s, PANEL_W * i as f64, scene, recs, planners);
+        panel(&mut s, panels_l + PANEL_W * i as f64, scene, recs, planners);
         let _ = writeln!(s, "</g>");
     }
     let _ = writeln!(
