@@ -1,8 +1,10 @@
 //! Shared code of the leadplan benchmarks: the reproduction of the paper's figures
-//! ([`figures`]), the CI regression gate ([`gate`]), the single-mode parity problems
+//! ([`figures`]), the CI regression gate ([`gate`]), where a solve's work went
+//! ([`breakdown`]), the single-mode parity problems
 //! ([`single_mode`]), and their helpers. The binary `leadplan-bench` and the bench targets
 //! are thin fronts over these modules.
 
+pub mod breakdown;
 pub mod experience;
 pub mod figures;
 pub mod gate;

@@ -3,6 +3,7 @@
 //! [`Command`].
 
 use clap::{Parser, Subcommand};
+use leadplan_bench::breakdown::{self, BreakdownArgs};
 use leadplan_bench::experience::{self, ExperienceArgs};
 use leadplan_bench::figures::merge::{self, MergeArgs};
 use leadplan_bench::figures::{self, FiguresArgs};
@@ -30,6 +31,9 @@ enum Command {
     Merge(MergeArgs),
     /// CI regression gate: fixed-seed work counts against benches/baseline.toml.
     Gate(GateArgs),
+    /// Where the lead steps and single-mode work went, per scene and strategy (per edge
+    /// direction, destination cell and family), pooled over seeded trials.
+    Breakdown(BreakdownArgs),
     /// Second-query speed-up of kept experience (weights and roadmaps) on seeded pairs.
     Experience(ExperienceArgs),
 }
@@ -42,6 +46,7 @@ fn main() -> ExitCode {
         Command::Merge(args) => merge::run(args).map_err(|e| e.to_string()),
         Command::Gate(args) => gate::run(args).map_err(|e| e.to_string()),
         Command::Experience(args) => experience::run(args),
+        Command::Breakdown(args) => breakdown::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

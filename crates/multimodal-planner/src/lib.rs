@@ -8,6 +8,7 @@
 //!
 #![doc = include_str!("../README.md")]
 
+mod breakdown;
 mod config;
 mod experience;
 mod leaf;
@@ -26,6 +27,7 @@ mod transition;
 mod tree;
 mod validate;
 
+pub use breakdown::{CellProgress, FamilyProgress};
 pub use config::{ConfigError, LeafPlannerKind, PlannerConfig, UnknownLeafPlanner};
 pub use experience::Experience;
 pub use lead_planner::StrategyKind;

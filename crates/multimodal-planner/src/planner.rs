@@ -342,6 +342,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             let dest = self.sample_destination();
             let space = &self.planner.space;
             let node = self.tree.nearest(&dest.q, |a, b| space.distance_sq(a, b));
+            self.progress.expanded(self.tree.node(node).mode.family);
             if let Some(path) = self.expand(node, &dest, strategy)? {
                 return Ok(path);
             }
@@ -504,7 +505,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         };
         // Tells the strategy how this step's attempt ended (3 / 5 / 10), and counts it.
         let mut tell = |progress: &mut ProgressTracker, cell: Option<CellIndex>, outcome| {
-            progress.record(graph, from.mode.family, step.family, outcome);
+            progress.record(graph, (from.mode.family, step.family), cell, outcome);
             record(strategy, graph, &from, step.family, cell, outcome)
         };
         let Some(transition) = self.find_transition(from_leaf.as_ref(), &request) else {
@@ -585,16 +586,18 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
             self.deadline,
         );
         self.stats.single_mode_time += started.elapsed();
+        let (succeeded, checks) = match &planned {
+            Ok(p) => (true, p.validity_checks),
+            Err(checks) => (false, *checks),
+        };
+        self.stats.validity_checks += checks;
+        self.progress.planned(mode.family, succeeded, checks);
         match planned {
             Ok(p) => {
-                self.stats.validity_checks += p.validity_checks;
                 self.stats.single_mode_succeeded += 1;
                 Some(p.states)
             }
-            Err(checks) => {
-                self.stats.validity_checks += checks;
-                None
-            }
+            Err(_) => None,
         }
     }
 

@@ -1,12 +1,14 @@
 //! [`SearchProgress`]: how far a solve got, the raw material of a failure report. Per family
 //! edge of the graph, the lead steps that tried it and how they ended (no transition found,
 //! a transition but no single-mode plan to it, or a new tree node); and the tree node nearest
-//! the goal in the transition graph, with the family sequence that reached it. Everything is
-//! a deterministic count: the same seed gives the same progress.
+//! the goal in the transition graph, with the family sequence that reached it; and, finer,
+//! the same per destination cell and the work per family ([`crate::breakdown`]). Everything
+//! is a deterministic count: the same seed gives the same progress.
 
+use crate::breakdown::{BreakdownTracker, CellProgress, FamilyProgress};
 use crate::tree::SearchTree;
 use serde::{Deserialize, Serialize};
-use transition_graph::{FamilyId, Outcome, TransitionGraph};
+use transition_graph::{CellIndex, FamilyId, Outcome, TransitionGraph};
 
 /// The attempts on one family edge `from -> to`, its families named by `F` (their ids here;
 /// a report may name them by name).
@@ -27,6 +29,28 @@ pub struct EdgeProgress<F = FamilyId> {
 }
 
 impl<F> EdgeProgress<F> {
+    /// No attempts yet along `from -> to`.
+    pub fn new(from: F, to: F) -> Self {
+        Self {
+            from,
+            to,
+            attempts: 0,
+            transitions_found: 0,
+            plans_succeeded: 0,
+        }
+    }
+
+    /// Counts one attempt that ended with `outcome`.
+    pub fn count(&mut self, outcome: Outcome) {
+        self.attempts += 1;
+        if outcome != Outcome::NoTransition {
+            self.transitions_found += 1;
+        }
+        if outcome == Outcome::Success {
+            self.plans_succeeded += 1;
+        }
+    }
+
     /// Attempts that did not add a node (no transition, or no plan to it).
     pub fn failures(&self) -> u64 {
         self.attempts.saturating_sub(self.plans_succeeded)
@@ -65,6 +89,14 @@ pub struct SearchProgress {
     /// the goal family was reached (its co-parameter may still be outside the goal box);
     /// `None` when no node can reach the goal family at all.
     pub edges_left: Option<usize>,
+    /// The lead steps per family edge and destination cell (only pairs that were tried),
+    /// in edge order and, within an edge, cell order (`None` first); see [`CellProgress`].
+    #[serde(default)]
+    pub cells: Vec<CellProgress>,
+    /// One entry per family of the planning graph, in family order: the iterations that
+    /// expanded a node in it and the single-mode queries on its leaves.
+    #[serde(default)]
+    pub families: Vec<FamilyProgress>,
 }
 
 impl SearchProgress {
@@ -87,6 +119,8 @@ pub(crate) struct ProgressTracker {
     to_goal: Vec<Option<usize>>,
     /// The tree node nearest the goal so far, and its distance.
     closest: (usize, Option<usize>),
+    /// Per destination cell and per family.
+    breakdown: BreakdownTracker,
 }
 
 impl ProgressTracker {
@@ -95,13 +129,7 @@ impl ProgressTracker {
     pub fn new(graph: &TransitionGraph, goal: FamilyId, start: FamilyId) -> Self {
         let edges = graph
             .edges()
-            .map(|(_, from, to)| EdgeProgress {
-                from,
-                to,
-                attempts: 0,
-                transitions_found: 0,
-                plans_succeeded: 0,
-            })
+            .map(|(_, from, to)| EdgeProgress::new(from, to))
             .collect();
         let to_goal = graph.edges_to(goal);
         let start_distance = to_goal.get(start.index()).copied().flatten();
@@ -112,15 +140,17 @@ impl ProgressTracker {
             },
             to_goal,
             closest: (0, start_distance),
+            breakdown: BreakdownTracker::new(graph.family_count()),
         }
     }
 
-    /// Counts how one lead step along `from -> to` ended.
+    /// Counts how one lead step along `from -> to`, aimed at (or landed in) destination
+    /// `cell`, ended.
     pub fn record(
         &mut self,
         graph: &TransitionGraph,
-        from: FamilyId,
-        to: FamilyId,
+        (from, to): (FamilyId, FamilyId),
+        cell: Option<CellIndex>,
         outcome: Outcome,
     ) {
         let Some(edge) = graph.edge(from, to) else {
@@ -129,13 +159,18 @@ impl ProgressTracker {
         let Some(entry) = self.progress.edges.get_mut(edge.index()) else {
             return;
         };
-        entry.attempts += 1;
-        if outcome != Outcome::NoTransition {
-            entry.transitions_found += 1;
-        }
-        if outcome == Outcome::Success {
-            entry.plans_succeeded += 1;
-        }
+        entry.count(outcome);
+        self.breakdown.record(edge, (from, to), cell, outcome);
+    }
+
+    /// Counts an iteration that expands a tree node in `family`.
+    pub fn expanded(&mut self, family: FamilyId) {
+        self.breakdown.expanded(family);
+    }
+
+    /// Counts a single-mode query on a leaf of `family` that spent `checks` validity checks.
+    pub fn planned(&mut self, family: FamilyId, succeeded: bool, checks: u64) {
+        self.breakdown.planned(family, succeeded, checks);
     }
 
     /// Notes tree node `node`, in `family`, as a candidate for the nearest to the goal.
@@ -166,6 +201,7 @@ impl ProgressTracker {
         let mut progress = std::mem::take(&mut self.progress);
         progress.closest_families = families;
         progress.edges_left = self.closest.1;
+        (progress.cells, progress.families) = std::mem::take(&mut self.breakdown).finish();
         progress
     }
 }
@@ -201,10 +237,12 @@ mod tests {
     fn outcomes_are_counted_per_edge_and_the_nearest_node_kept() {
         let (g, f) = chain();
         let mut tracker = ProgressTracker::new(&g, f[3], f[0]);
-        tracker.record(&g, f[0], f[1], Outcome::NoTransition);
-        tracker.record(&g, f[0], f[1], Outcome::PlanningFailed);
-        tracker.record(&g, f[0], f[1], Outcome::Success);
-        tracker.record(&g, f[1], f[2], Outcome::NoTransition);
+        tracker.record(&g, (f[0], f[1]), None, Outcome::NoTransition);
+        tracker.record(&g, (f[0], f[1]), Some(CellIndex(0)), Outcome::PlanningFailed);
+        tracker.record(&g, (f[0], f[1]), Some(CellIndex(0)), Outcome::Success);
+        tracker.record(&g, (f[1], f[2]), None, Outcome::NoTransition);
+        tracker.expanded(f[0]);
+        tracker.planned(f[0], true, 7);
         let mut tree = SearchTree::new(vec![0.0], Mode::new(f[0], vec![]));
         let b = tree.add(0, vec![1.0], Mode::new(f[1], vec![]), vec![]);
         tracker.reached(b, f[1]);
@@ -224,5 +262,22 @@ mod tests {
             .collect();
         assert_eq!(worst, vec![(f[0], f[1]), (f[1], f[2])]);
         assert_eq!(progress.untried().count(), 2);
+        // The same steps per cell: A -> B without a cell, A -> B in cell 0, B -> C.
+        let cells: Vec<_> = progress
+            .cells
+            .iter()
+            .map(|c| (c.edge.from, c.edge.to, c.cell, c.edge.attempts))
+            .collect();
+        assert_eq!(
+            cells,
+            vec![
+                (f[0], f[1], None, 1),
+                (f[0], f[1], Some(0), 2),
+                (f[1], f[2], None, 1)
+            ]
+        );
+        assert_eq!(progress.families.len(), 5);
+        assert_eq!(progress.families[0].iterations, 1);
+        assert_eq!(progress.families[0].single_mode_checks, 7);
     }
 }
