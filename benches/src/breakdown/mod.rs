@@ -14,7 +14,7 @@ pub mod tables;
 use crate::figures::protocol::triples;
 use crate::figures::trial::seed_for;
 use leadplan::{PlannerConfig, Setup, StrategyKind};
-use multimodal_planner::{MultiModalProblem, SearchProgress, planning_graph};
+use multimodal_planner::{MultiModalProblem, planning_graph};
 use pooled::{Pooled, TrialWork};
 use rayon::prelude::*;
 use std::path::PathBuf;
@@ -89,7 +89,8 @@ pub fn run(args: &BreakdownArgs) -> Result<(), String> {
                 .filter(|(s, w)| *s == i && w.planner == planner)
                 .map(|(_, w)| w)
                 .collect();
-            pooled.push(Pooled::new((scene, planner), &graph, goal, &trials));
+            let name = |f| setup.scene().family_name(f);
+            pooled.push(Pooled::new((scene, planner), (&graph, goal), name, &trials));
         }
     }
     print!("{}", tables::markdown(&pooled, args.trials, &config));
@@ -140,11 +141,10 @@ fn run_one(
         .solve(seed_for(scene, trial))
         .map_err(|e| format!("{scene} / {planner} / trial {trial}: {e}"))?;
     let report = solution.report;
-    let progress: SearchProgress = report.progress.clone();
     Ok(TrialWork {
         planner,
         solved: report.solved(),
         stats: report.stats,
-        progress,
+        progress: report.progress,
     })
 }

@@ -71,11 +71,78 @@ pub struct Pooled {
     pub trials: Vec<TrialTotals>,
     /// Lead steps per direction of their edge (the families of the entry are unused).
     pub by_direction: BTreeMap<Direction, EdgeProgress<()>>,
-    /// Per (edge, destination cell), summed over trials, in (edge, cell) order, with the
-    /// edge's direction.
+    /// Per (edge, destination cell), summed over trials, in (source family, destination
+    /// family, cell) order, with the edge's direction.
     pub cells: Vec<(CellProgress<String>, Direction)>,
     /// Per family, summed over trials, in family order, with its distance to the goal.
     pub families: Vec<(FamilyProgress<String>, Option<usize>)>,
+    /// Where the lead steps toward the goal that carried a cell went.
+    pub focus: CellFocus,
+    /// The number of cells of each family's grid, by family name.
+    pub cell_counts: BTreeMap<String, u32>,
+}
+
+/// Where the lead steps toward the goal that aimed at (or landed in) a cell went, per
+/// destination family's grid, summed over the families with co-parameters.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct CellFocus {
+    /// Those steps.
+    pub steps: u64,
+    /// The part of them in cells on the boundary of their family's grid (an index 0 or
+    /// last on some axis).
+    pub boundary: u64,
+    /// The share of boundary cells among the cells of those families, weighted by the
+    /// steps into each family: what `boundary / steps` would be if the steps spread evenly.
+    pub boundary_share_if_even: f64,
+}
+
+impl CellFocus {
+    /// The focus of `cells` (pooled per (edge, cell)) on the grids of `graph`.
+    fn of(cells: &[(CellProgress<FamilyId>, Direction)], graph: &TransitionGraph) -> Self {
+        // Per destination family: the steps per cell.
+        let mut per: BTreeMap<FamilyId, Vec<u64>> = BTreeMap::new();
+        for (c, dir) in cells {
+            let (Direction::Toward, Some(cell)) = (dir, c.cell) else {
+                continue;
+            };
+            let Ok(grid) = graph.grid(c.edge.to) else {
+                continue;
+            };
+            if grid.dim() == 0 {
+                continue;
+            }
+            let slots = per
+                .entry(c.edge.to)
+                .or_insert_with(|| vec![0; grid.cell_count() as usize]);
+            if let Some(slot) = slots.get_mut(cell as usize) {
+                *slot += c.edge.attempts;
+            }
+        }
+        let mut focus = CellFocus::default();
+        let mut even = 0.0;
+        for (family, slots) in per {
+            let Ok(grid) = graph.grid(family) else {
+                continue;
+            };
+            let steps: u64 = slots.iter().sum();
+            focus.steps += steps;
+            let mut index = vec![0u32; grid.dim()];
+            let mut boundary_cells = 0;
+            for (cell, slot) in slots.iter().enumerate() {
+                let on_boundary = grid
+                    .multi_index(transition_graph::CellIndex(cell as u32), &mut index)
+                    .is_ok()
+                    && index.iter().any(|&k| k == 0 || k + 1 == grid.cells_per_dim());
+                if on_boundary {
+                    boundary_cells += 1;
+                    focus.boundary += slot;
+                }
+            }
+            even += steps as f64 * f64::from(boundary_cells) / slots.len() as f64;
+        }
+        focus.boundary_share_if_even = even / focus.steps.max(1) as f64;
+        focus
+    }
 }
 
 /// The totals of one trial.
@@ -104,21 +171,17 @@ pub struct TrialTotals {
 }
 
 impl Pooled {
-    /// Pools `trials` of `planner` on `scene`, whose planning graph is `graph` and goal
-    /// family `goal`.
+    /// Pools `trials` of `planner` on `scene`, whose planning graph is `graph`, goal
+    /// family `goal` and family names `name`.
     #[must_use]
     pub fn new(
         (scene, planner): (&str, StrategyKind),
-        graph: &TransitionGraph,
-        goal: FamilyId,
+        (graph, goal): (&TransitionGraph, FamilyId),
+        name: impl Fn(FamilyId) -> String,
         trials: &[&TrialWork],
     ) -> Self {
         let goal_distance = graph.edges_to(goal);
-        let name = |f: &FamilyId| {
-            graph
-                .family(*f)
-                .map_or_else(|_| format!("#{}", f.0), |x| x.name().to_owned())
-        };
+        let name = |f: &FamilyId| name(*f);
         let mut by_direction = BTreeMap::new();
         let mut cells: BTreeMap<(FamilyId, FamilyId, Option<u32>), EdgeProgress> =
             BTreeMap::new();
@@ -152,24 +215,25 @@ impl Pooled {
                 }
             }
         }
+        let cells: Vec<(CellProgress, Direction)> = cells
+            .into_iter()
+            .map(|((from, to, cell), edge)| {
+                let dir = Direction::of(&goal_distance, from, to);
+                (CellProgress { edge, cell }, dir)
+            })
+            .collect();
         Self {
             scene: scene.to_owned(),
             planner,
             trials: trials.iter().map(|t| totals(t)).collect(),
             by_direction,
-            cells: cells
-                .into_iter()
-                .map(|((from, to, cell), edge)| {
-                    let dir = Direction::of(&goal_distance, from, to);
-                    (
-                        CellProgress {
-                            edge: edge.named(name),
-                            cell,
-                        },
-                        dir,
-                    )
-                })
+            focus: CellFocus::of(&cells, graph),
+            cell_counts: graph
+                .families()
+                .iter()
+                .map(|f| (name(&f.id()), f.grid().cell_count()))
                 .collect(),
+            cells: cells.iter().map(|(c, d)| (c.named(name), *d)).collect(),
             families: families
                 .iter()
                 .map(|f| {
@@ -250,10 +314,11 @@ mod tests {
             cell(f[0], f[1], None, (2, 0, 0)),
             cell(f[0], f[1], Some(1), (1, 1, 0)),
         ]);
+        let name = |id: FamilyId| g.family(id).unwrap().name().to_owned();
         Pooled::new(
             ("abg", StrategyKind::Augmented),
-            &g,
-            f[2],
+            (&g, f[2]),
+            name,
             &[&one, &two],
         )
     }
@@ -301,9 +366,16 @@ mod tests {
         );
         let text = super::super::tables::markdown(&[p.clone()], 2, &Default::default());
         // Toward: 6 steps of 7, 3 found (50.0%), 1 planned (33.3%); of the 3 transitions
-        // into (A -> B, 1), that pair was planned to once: none wasted; 2 of 6 unaimed.
+        // into (A -> B, 1), that pair was planned to once.
         assert!(text.contains("| abg | augmented | toward the goal | 85.7% | 50.0% | 33.3% |"), "{text}");
-        assert!(text.contains("| abg | augmented | 1 | 1 | 0.0% | 33.3% |"), "{text}");
+        // Toward cells of B (4 cells, 1-D): only cell 1, 4 steps, planned to once; the
+        // better half (cells 1 and 0) holds all 3 transitions, no step is on the boundary
+        // (cells 0 and 3).
+        assert!(
+            text.contains("| abg | augmented | 1 | 1 | 100.0% | 0.0% (50.0%) |"),
+            "{text}"
+        );
+        assert_eq!(p.focus.steps, 4);
         let csv = super::super::tables::cells_csv(&[p]);
         assert!(csv.contains("abg,augmented,A,B,toward the goal,,2,0,0\n"), "{csv}");
     }

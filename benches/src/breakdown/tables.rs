@@ -3,7 +3,7 @@
 //! the pooled per-cell and per-family counts as CSV.
 
 use super::pooled::{Direction, Pooled, TrialTotals};
-use crate::figures::stats::median;
+use crate::figures::stats::{mann_whitney, median};
 use leadplan::PlannerConfig;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -42,6 +42,7 @@ pub fn markdown(rows: &[Pooled], trials: u32, config: &PlannerConfig) -> String 
         }
     );
     summary(&mut o, rows);
+    compare(&mut o, rows);
     directions(&mut o, rows);
     toward_cells(&mut o, rows);
     levels(&mut o, rows);
@@ -80,6 +81,36 @@ fn summary(o: &mut String, rows: &[Pooled]) {
     o.push('\n');
 }
 
+/// Per scene, each strategy against the scene's first: the ratio of median times and of
+/// median iterations (> 1: the other is faster / needs fewer), with two-sided
+/// Mann-Whitney U p-values (iterations are deterministic, so their test replays).
+fn compare(o: &mut String, rows: &[Pooled]) {
+    o.push_str(
+        "| scene | planner | over | time ratio | p (time) | iteration ratio | p (iterations) \
+         |\n|---|---|---|---|---|---|---|\n",
+    );
+    let mut first: Option<&Pooled> = None;
+    for r in rows {
+        let Some(base) = first.filter(|b| b.scene == r.scene) else {
+            first = Some(r);
+            continue;
+        };
+        let col = |p: &Pooled, f: fn(&TrialTotals) -> f64| p.trials.iter().map(f).collect::<Vec<_>>();
+        let mut cells = String::new();
+        for f in [
+            (|t: &TrialTotals| t.time_s) as fn(&TrialTotals) -> f64,
+            |t| t.iterations as f64,
+        ] {
+            let (b, x) = (col(base, f), col(r, f));
+            let ratio = median(&b).unwrap_or(f64::NAN) / median(&x).unwrap_or(f64::NAN);
+            let p = mann_whitney(&x, &b).map_or(f64::NAN, |m| m.p);
+            let _ = write!(cells, " {ratio:.2}x | {p:.3} |");
+        }
+        let _ = writeln!(o, "| {} | {} | {} |{cells}", r.scene, r.planner, base.planner);
+    }
+    o.push('\n');
+}
+
 /// Lead steps by the direction of their edge, pooled over trials.
 fn directions(o: &mut String, rows: &[Pooled]) {
     o.push_str(
@@ -107,46 +138,77 @@ fn directions(o: &mut String, rows: &[Pooled]) {
     o.push('\n');
 }
 
-/// The destination cells of the edges toward the goal: how many (edge, cell) pairs were
-/// tried and found a transition, how many ever led to a plan, and how much of the work
-/// went into pairs that never did.
+/// Per (destination family, cell) of the edges toward the goal, the plans per transition
+/// found over all strategies of one scene: the common ranking of its cells.
+fn common_rates<'a>(scene: impl Iterator<Item = &'a Pooled>) -> BTreeMap<(&'a str, u32), f64> {
+    let mut sums: BTreeMap<(&str, u32), (u64, u64)> = BTreeMap::new();
+    for r in scene {
+        for (c, d) in &r.cells {
+            if let (Direction::Toward, Some(cell)) = (d, c.cell) {
+                let e = sums.entry((c.edge.to.as_str(), cell)).or_default();
+                e.0 += c.edge.transitions_found;
+                e.1 += c.edge.plans_succeeded;
+            }
+        }
+    }
+    sums.into_iter()
+        .map(|(k, (found, plans))| (k, plans as f64 / found.max(1) as f64))
+        .collect()
+}
+
+/// The share of `r`'s transitions toward the goal that went into the better half of their
+/// family's cells by `rates` (cells never found count as none).
+fn better_half(r: &Pooled, rates: &BTreeMap<(&str, u32), f64>) -> (u64, u64) {
+    let mut good: BTreeMap<&str, Vec<u32>> = BTreeMap::new();
+    for (family, &n) in &r.cell_counts {
+        let rate = |c: u32| rates.get(&(family.as_str(), c)).copied().unwrap_or(0.0);
+        let mut cells: Vec<u32> = (0..n).collect();
+        cells.sort_by(|&a, &b| rate(b).total_cmp(&rate(a)).then(a.cmp(&b)));
+        cells.truncate(n.div_ceil(2) as usize);
+        good.insert(family.as_str(), cells);
+    }
+    let (mut inside, mut all) = (0, 0);
+    for (c, d) in &r.cells {
+        if let (Direction::Toward, Some(cell)) = (d, c.cell) {
+            all += c.edge.transitions_found;
+            if good.get(c.edge.to.as_str()).is_some_and(|g| g.contains(&cell)) {
+                inside += c.edge.transitions_found;
+            }
+        }
+    }
+    (inside, all)
+}
+
+/// The destination cells of the edges toward the goal: how many (edge, cell) pairs found a
+/// transition and how many of those were ever planned to; the share of the transitions
+/// that went into the better half of their family's cells (ranked by plans per transition
+/// over all strategies of the scene, so the strategies compare on one scale); and the share
+/// of the steps that carried a cell in the grid's boundary cells, against the share an
+/// even spread would give.
 fn toward_cells(o: &mut String, rows: &[Pooled]) {
     o.push_str(
         "| scene | planner | (edge, cell) pairs with a transition | of which ever planned to | \
-         transitions into pairs never planned to | lead steps aimed at no cell, no transition |\n\
-         |---|---|---|---|---|---|\n",
+         transitions into the better half of the cells | steps into boundary cells (even \
+         spread) |\n|---|---|---|---|---|---|\n",
     );
     for r in rows {
-        let toward = r
-            .cells
-            .iter()
-            .filter(|(_, d)| *d == Direction::Toward)
-            .map(|(c, _)| c);
-        let (mut pairs, mut planned, mut found, mut wasted, mut unaimed, mut steps) =
-            (0, 0, 0, 0, 0, 0);
-        for c in toward {
-            steps += c.edge.attempts;
-            if c.cell.is_none() {
-                unaimed += c.edge.attempts;
-                continue;
-            }
-            if c.edge.transitions_found > 0 {
-                pairs += 1;
-                found += c.edge.transitions_found;
-                if c.edge.plans_succeeded > 0 {
-                    planned += 1;
-                } else {
-                    wasted += c.edge.transitions_found;
-                }
-            }
-        }
+        let rates = common_rates(rows.iter().filter(|x| x.scene == r.scene));
+        let (inside, all) = better_half(r, &rates);
+        let with_transition = r.cells.iter().filter(|(c, d)| {
+            *d == Direction::Toward && c.cell.is_some() && c.edge.transitions_found > 0
+        });
+        let (pairs, planned) = with_transition.fold((0, 0), |(n, p), (c, _)| {
+            (n + 1, p + u32::from(c.edge.plans_succeeded > 0))
+        });
+        let f = &r.focus;
         let _ = writeln!(
             o,
-            "| {} | {} | {pairs} | {planned} | {} | {} |",
+            "| {} | {} | {pairs} | {planned} | {} | {} ({:.1}%) |",
             r.scene,
             r.planner,
-            pct(wasted, found),
-            pct(unaimed, steps),
+            pct(inside, all),
+            pct(f.boundary, f.steps),
+            100.0 * f.boundary_share_if_even,
         );
     }
     o.push('\n');
