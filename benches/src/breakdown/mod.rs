@@ -111,8 +111,8 @@ pub fn run(args: &BreakdownArgs) -> Result<(), String> {
 fn read_config(args: &BreakdownArgs) -> Result<PlannerConfig, String> {
     let mut config = match &args.config {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| format!("{}: {e}", path.display()))?;
+            let text =
+                std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
             toml::from_str::<PlannerConfig>(&text)
                 .map_err(|e| format!("{}: {}", path.display(), e.message()))?
         }

@@ -132,7 +132,9 @@ impl CellFocus {
                 let on_boundary = grid
                     .multi_index(transition_graph::CellIndex(cell as u32), &mut index)
                     .is_ok()
-                    && index.iter().any(|&k| k == 0 || k + 1 == grid.cells_per_dim());
+                    && index
+                        .iter()
+                        .any(|&k| k == 0 || k + 1 == grid.cells_per_dim());
                 if on_boundary {
                     boundary_cells += 1;
                     focus.boundary += slot;
@@ -183,8 +185,7 @@ impl Pooled {
         let goal_distance = graph.edges_to(goal);
         let name = |f: &FamilyId| name(*f);
         let mut by_direction = BTreeMap::new();
-        let mut cells: BTreeMap<(FamilyId, FamilyId, Option<u32>), EdgeProgress> =
-            BTreeMap::new();
+        let mut cells: BTreeMap<(FamilyId, FamilyId, Option<u32>), EdgeProgress> = BTreeMap::new();
         let mut families: Vec<FamilyProgress> = Vec::new();
         for t in trials {
             for c in &t.progress.cells {
@@ -338,14 +339,26 @@ mod tests {
         let p = pooled();
         let toward = &p.by_direction[&Direction::Toward];
         assert_eq!(
-            (toward.attempts, toward.transitions_found, toward.plans_succeeded),
+            (
+                toward.attempts,
+                toward.transitions_found,
+                toward.plans_succeeded
+            ),
             (6, 3, 1)
         );
         assert_eq!(p.by_direction[&Direction::Away].attempts, 1);
         let keys: Vec<_> = p
             .cells
             .iter()
-            .map(|(c, d)| (c.edge.from.as_str(), c.edge.to.as_str(), c.cell, c.edge.attempts, *d))
+            .map(|(c, d)| {
+                (
+                    c.edge.from.as_str(),
+                    c.edge.to.as_str(),
+                    c.cell,
+                    c.edge.attempts,
+                    *d,
+                )
+            })
             .collect();
         assert_eq!(
             keys,
@@ -367,7 +380,10 @@ mod tests {
         let text = super::super::tables::markdown(&[p.clone()], 2, &Default::default());
         // Toward: 6 steps of 7, 3 found (50.0%), 1 planned (33.3%); of the 3 transitions
         // into (A -> B, 1), that pair was planned to once.
-        assert!(text.contains("| abg | augmented | toward the goal | 85.7% | 50.0% | 33.3% |"), "{text}");
+        assert!(
+            text.contains("| abg | augmented | toward the goal | 85.7% | 50.0% | 33.3% |"),
+            "{text}"
+        );
         // Toward cells of B (4 cells, 1-D): only cell 1, 4 steps, planned to once; the
         // better half (cells 1 and 0) holds all 3 transitions, no step is on the boundary
         // (cells 0 and 3).
@@ -377,6 +393,9 @@ mod tests {
         );
         assert_eq!(p.focus.steps, 4);
         let csv = super::super::tables::cells_csv(&[p]);
-        assert!(csv.contains("abg,augmented,A,B,toward the goal,,2,0,0\n"), "{csv}");
+        assert!(
+            csv.contains("abg,augmented,A,B,toward the goal,,2,0,0\n"),
+            "{csv}"
+        );
     }
 }

@@ -70,7 +70,10 @@ fn summary(o: &mut String, rows: &[Pooled]) {
             med(t, |x| x.iterations as f64),
             med(t, |x| x.lead_steps as f64),
             pct(sum(|x| x.transitions_found), sum(|x| x.lead_steps)),
-            pct(sum(|x| x.single_mode_succeeded), sum(|x| x.single_mode_attempted)),
+            pct(
+                sum(|x| x.single_mode_succeeded),
+                sum(|x| x.single_mode_attempted)
+            ),
             med(t, |x| x.validity_checks as f64),
             pct(
                 sum(|x| x.failed_single_mode_checks),
@@ -95,7 +98,8 @@ fn compare(o: &mut String, rows: &[Pooled]) {
             first = Some(r);
             continue;
         };
-        let col = |p: &Pooled, f: fn(&TrialTotals) -> f64| p.trials.iter().map(f).collect::<Vec<_>>();
+        let col =
+            |p: &Pooled, f: fn(&TrialTotals) -> f64| p.trials.iter().map(f).collect::<Vec<_>>();
         let mut cells = String::new();
         for f in [
             (|t: &TrialTotals| t.time_s) as fn(&TrialTotals) -> f64,
@@ -106,7 +110,11 @@ fn compare(o: &mut String, rows: &[Pooled]) {
             let p = mann_whitney(&x, &b).map_or(f64::NAN, |m| m.p);
             let _ = write!(cells, " {ratio:.2}x | {p:.3} |");
         }
-        let _ = writeln!(o, "| {} | {} | {} |{cells}", r.scene, r.planner, base.planner);
+        let _ = writeln!(
+            o,
+            "| {} | {} | {} |{cells}",
+            r.scene, r.planner, base.planner
+        );
     }
     o.push('\n');
 }
@@ -171,7 +179,10 @@ fn better_half(r: &Pooled, rates: &BTreeMap<(&str, u32), f64>) -> (u64, u64) {
     for (c, d) in &r.cells {
         if let (Direction::Toward, Some(cell)) = (d, c.cell) {
             all += c.edge.transitions_found;
-            if good.get(c.edge.to.as_str()).is_some_and(|g| g.contains(&cell)) {
+            if good
+                .get(c.edge.to.as_str())
+                .is_some_and(|g| g.contains(&cell))
+            {
                 inside += c.edge.transitions_found;
             }
         }

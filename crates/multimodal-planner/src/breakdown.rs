@@ -156,7 +156,12 @@ mod tests {
         let mut t = BreakdownTracker::new(2);
         t.record(EdgeId(1), (b, a), Some(CellIndex(2)), Outcome::Success);
         t.record(EdgeId(0), (a, b), Some(CellIndex(3)), Outcome::NoTransition);
-        t.record(EdgeId(0), (a, b), Some(CellIndex(3)), Outcome::PlanningFailed);
+        t.record(
+            EdgeId(0),
+            (a, b),
+            Some(CellIndex(3)),
+            Outcome::PlanningFailed,
+        );
         t.record(EdgeId(0), (a, b), None, Outcome::NoTransition);
         t.expanded(a);
         t.expanded(a);

@@ -238,7 +238,12 @@ mod tests {
         let (g, f) = chain();
         let mut tracker = ProgressTracker::new(&g, f[3], f[0]);
         tracker.record(&g, (f[0], f[1]), None, Outcome::NoTransition);
-        tracker.record(&g, (f[0], f[1]), Some(CellIndex(0)), Outcome::PlanningFailed);
+        tracker.record(
+            &g,
+            (f[0], f[1]),
+            Some(CellIndex(0)),
+            Outcome::PlanningFailed,
+        );
         tracker.record(&g, (f[0], f[1]), Some(CellIndex(0)), Outcome::Success);
         tracker.record(&g, (f[1], f[2]), None, Outcome::NoTransition);
         tracker.expanded(f[0]);
