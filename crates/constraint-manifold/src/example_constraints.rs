@@ -2,6 +2,7 @@
 //! sphere, the torus, and the planar kinematic chain whose tip stays on a line or a point.
 
 use crate::constraint::Constraint;
+use arrayvec::ArrayVec;
 use thiserror::Error;
 
 /// Invalid parameters for an example constraint.
@@ -261,28 +262,32 @@ impl PlanarChain {
     /// Jacobian alone.
     fn evaluate(&self, q: &[f64], f: Option<&mut [f64]>, jacobian: &mut [f64]) {
         // d tip / d q_j = sum_{i >= j} L (-sin phi_i, cos phi_i): accumulate from the tip.
+        // (sin, cos) of each link's angle, kept for the pass from the tip: on the stack up to
+        // STACK_LINKS links, uninitialised until pushed (zeroing a fixed array on every
+        // evaluation was 13% of a chain-5 PRM solve), on the heap beyond.
+        const STACK_LINKS: usize = 64;
         let m = self.links;
         let mut phi = 0.0;
-        let mut stack = [[0.0f64; 2]; 64];
+        let mut stack: ArrayVec<[f64; 2], STACK_LINKS> = ArrayVec::new();
         let mut heap = Vec::new();
-        let trig: &mut [[f64; 2]] = if m <= 64 {
-            &mut stack[..m]
-        } else {
-            heap.resize(m, [0.0; 2]);
-            &mut heap
-        };
         let (mut x, mut y) = (0.0, 0.0);
-        for (t, qi) in trig.iter_mut().zip(q) {
+        for qi in q.iter().take(m) {
             phi += qi;
-            *t = [phi.sin(), phi.cos()];
+            let t = [phi.sin(), phi.cos()];
             x += self.link_length * t[1];
             y += self.link_length * t[0];
+            if m <= STACK_LINKS {
+                stack.push(t);
+            } else {
+                heap.push(t);
+            }
         }
+        let trig: &[[f64; 2]] = if m <= STACK_LINKS { &stack } else { &heap };
         if let Some(out) = f {
             self.write_function(x, y, out);
         }
         let (mut sx, mut sy) = (0.0, 0.0);
-        for j in (0..m).rev() {
+        for j in (0..trig.len()).rev() {
             sx -= self.link_length * trig[j][0];
             sy += self.link_length * trig[j][1];
             match self.target {
