@@ -8,6 +8,7 @@
 //!
 #![doc = include_str!("../README.md")]
 
+mod breakdown;
 mod config;
 mod experience;
 mod leaf;
@@ -27,6 +28,7 @@ mod tree;
 mod validate;
 mod warnings;
 
+pub use breakdown::{CellProgress, FamilyProgress};
 pub use config::{ConfigError, LeafPlannerKind, PlannerConfig, UnknownLeafPlanner};
 pub use experience::Experience;
 pub use lead_planner::StrategyKind;
