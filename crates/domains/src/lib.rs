@@ -41,7 +41,7 @@ pub use draw::{DrawItem, Role};
 pub use problem::{EndEffector, FamilyKind, NamedSegment, Scene};
 pub use scene::{
     RobotFiles, SceneError, load_any_scene, load_scene, load_scene_file, parse_any_scene,
-    parse_any_scene_with, parse_scene,
+    parse_any_scene_with, parse_scene, parse_scene_with, scene_table,
 };
 pub use shapes::Shape;
 pub use shipped::{shipped_scene_text, shipped_scenes, shipped_spatial_scenes};

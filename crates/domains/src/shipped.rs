@@ -2,6 +2,8 @@
 //! folder, compiled into the binary so that loading by name works from anywhere. A 3-D
 //! scene's `robot.urdf = "robots/NAME.urdf"` is robot `NAME` shipped with `robot3d`
 //! (`domains/robots` links `crates/robot3d/robots`, so the same file loads from disk too).
+//! A planar scene's `include = "planar-robots/NAME.toml"` is the robot file of that name in
+//! `domains/planar-robots/`, compiled in too ([`shipped_robot_text`]).
 
 /// (name, one-line description) of every shipped scene, in a stable order.
 const SCENES: &[(&str, &str)] = &[
@@ -71,6 +73,27 @@ pub fn shipped_scene_text(name: &str) -> Option<&'static str> {
         "monkey-3d" => include_str!("../scenes/monkey-3d.toml"),
         _ => return None,
     })
+}
+
+/// The robot files shipped with the scenes, by their path under `domains/` (what a shipped
+/// scene's `include` names).
+const ROBOT_FILES: &[(&str, &str)] = &[(
+    "planar-robots/monkey.toml",
+    include_str!("../scenes/planar-robots/monkey.toml"),
+)];
+
+/// The text of the shipped robot file at `path` (relative to `domains/`, e.g.
+/// `planar-robots/monkey.toml`).
+pub fn shipped_robot_text(path: &str) -> Option<&'static str> {
+    ROBOT_FILES
+        .iter()
+        .find(|(p, _)| *p == path)
+        .map(|(_, t)| *t)
+}
+
+/// The paths of the shipped robot files.
+pub fn shipped_robot_files() -> Vec<&'static str> {
+    ROBOT_FILES.iter().map(|(p, _)| *p).collect()
 }
 
 #[cfg(test)]

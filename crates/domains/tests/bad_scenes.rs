@@ -1,5 +1,6 @@
 //! Every broken scene in `tests/bad-scenes/` is rejected with its own clear message, and the
-//! valid scene they are copies of loads.
+//! valid scene they are copies of loads. `bad-scenes/robots/` holds the robot files some of
+//! them include.
 
 use domains::{SceneError, load_scene_file, parse_scene};
 use std::path::PathBuf;
@@ -20,7 +21,40 @@ const CASES: &[(&str, &[&str])] = &[
     ),
     (
         "wrong-type",
-        &["wrong-type.toml:22:", "invalid type", "expected f64"],
+        &["wrong-type.toml:22:", "invalid type", "expected a number"],
+    ),
+    (
+        "unknown-constant",
+        &["unknown-constant.toml:22:", "unknown constant 'big'"],
+    ),
+    (
+        "bad-expression",
+        &["bad-expression.toml:52:", "\"pi/2)\"", "unexpected ')'"],
+    ),
+    (
+        "missing-include",
+        &[
+            "missing-include.toml:7:",
+            "include \"robots/no-such-robot.toml\"",
+            "no such file",
+        ],
+    ),
+    (
+        "recursive-include",
+        &[
+            "loop-b.toml:2:",
+            "includes itself: ",
+            "recursive-include.toml -> ",
+            "loop-a.toml -> ",
+        ],
+    ),
+    (
+        "unknown-limits-body",
+        &["robot.limits", "unknown body 'torso'"],
+    ),
+    (
+        "exclude-missing-edge",
+        &["excluded edge Goal -> Tip_A", "no rule made this edge"],
     ),
     (
         "unknown-family",
@@ -95,6 +129,7 @@ fn every_bad_scene_is_rejected_with_its_message() {
     let mut files: Vec<String> = std::fs::read_dir(dir().join("bad-scenes"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|name| name.ends_with(".toml"))
         .collect();
     files.sort();
     let mut listed: Vec<String> = CASES.iter().map(|c| format!("{}.toml", c.0)).collect();

@@ -1,6 +1,7 @@
 //! Broken shapes in a scene file are reported with the same locations and messages as ever:
 //! an unknown key lists the keys of that shape kind (with `name`), a missing key, a wrong
-//! type, an unknown `type` (only solids are allowed in a file), and the loader's own checks.
+//! type, an unknown `type` (only solids are allowed in a file), and the loader's own checks;
+//! a string where a number goes is read as an expression, and its error says so.
 
 use domains::parse_scene;
 use multimodal_planner::MultiModalProblem;
@@ -32,8 +33,14 @@ const CASES: &[(&str, &str, &str)] = &[
     ("type = \"ball\"\n", "", "x.toml:22:1: missing field `type`"),
     (
         "half_extents = [0.1, 0.1] }",
+        "half_extents = [0.1, 0.1], angle = true }",
+        "x.toml:9:10: invalid type: boolean `true`, expected a number or a number expression (a string such as \"pi/2\")",
+    ),
+    // A string where a number goes is an expression (over pi and the constants).
+    (
+        "half_extents = [0.1, 0.1] }",
         "half_extents = [0.1, 0.1], angle = \"x\" }",
-        "x.toml:9:10: invalid type: string \"x\", expected f64",
+        "x.toml:9:10: in \"x\" at character 1: unknown constant 'x' (define it under [constants])",
     ),
     (
         "half_extents = [0.1, 0.1] }",

@@ -33,6 +33,21 @@ pub enum SceneError {
         /// What the parser said.
         message: String,
     },
+    /// A robot file named by an `include` cannot be used: missing, including itself, or
+    /// nested too deep (located at the `include`).
+    #[error("{file}:{line}:{column}: include \"{path}\": {message}")]
+    Include {
+        /// The including file.
+        file: String,
+        /// 1-based line of the include.
+        line: usize,
+        /// 1-based column (in characters) of the include's path.
+        column: usize,
+        /// The path as written.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
     /// The file parses but says something impossible.
     #[error("{file}: {item}: {message}")]
     Invalid {
@@ -56,6 +71,14 @@ impl SceneError {
                 .to_string(),
             SceneError::Io { .. } => "check that the scene file exists and is readable".to_string(),
             SceneError::Parse { message, .. } => parse_fix(message).to_string(),
+            SceneError::Include { message, .. } if message.contains("includes itself") => {
+                "remove the include that closes the loop: a robot file cannot include a \
+                 file that includes it"
+                    .to_string()
+            }
+            SceneError::Include { .. } => "give the path of an existing robot file, relative \
+                to the file that includes it (the shipped one is planar-robots/monkey.toml)"
+                .to_string(),
             SceneError::Invalid { item, message, .. } => invalid_fix(item, message),
         }
     }
@@ -63,7 +86,11 @@ impl SceneError {
 
 /// The fix for a TOML error: an unknown key, a missing key, or the syntax.
 fn parse_fix(message: &str) -> &'static str {
-    if message.contains("unknown field") {
+    if message.contains("unknown constant") {
+        "define the constant under [constants] (or check its spelling); `pi` is built in"
+    } else if message.contains("in \"") && message.contains("at character") {
+        "fix the expression: numbers, constants and pi with + - * / and parentheses"
+    } else if message.contains("unknown field") {
         "remove or rename the key: the keys of every table are listed in domains/README.md"
     } else if message.contains("missing field") {
         "add the missing key (domains/README.md lists the keys every table needs)"

@@ -2,11 +2,15 @@
 //! `deny_unknown_fields`, so that a misspelt key is an error and not a silent default, and
 //! every fixed-length array read by [`Exact`], so that `to = [1, 2, 3.1]` for a point is an
 //! error too (serde's arrays ignore extra elements of a TOML array).
+//! Every number is read as a [`Num`]: a TOML number, or an expression string (`"pi/2"`)
+//! over `pi` and the scene's `[constants]` ([`constants`](super::constants)). A `[robot]`
+//! may `include` a robot file ([`include`](super::include)) and set its joints' `limits`.
 //! Meaning and checks live in the loader (`build/`); see `domains/README.md` for a guide.
 //! A 3-D scene (one whose `[robot]` names a URDF) shares the top-level keys, the edges,
 //! start, goal and grasp rules, and the segment type, and is read by
 //! [`spatial_format`](super::spatial_format).
 
+use super::constants::{Num, num, opt_num, opt_nums};
 use crate::shapes::Shape;
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer};
@@ -26,6 +30,10 @@ pub struct SceneFile {
     /// Co-parameter cells per dimension for families that do not say (default 10).
     #[serde(default)]
     pub cells: Option<u32>,
+    /// `[constants]`: named numbers and expressions, read by
+    /// [`Constants`](super::constants::Constants) before the rest of the file.
+    #[serde(default)]
+    pub constants: BTreeMap<String, toml::Value>,
     /// The robot (and any movable objects, as bodies flagged `object`).
     pub robot: RobotFile,
     /// Static obstacles.
@@ -52,11 +60,21 @@ pub struct SceneFile {
     pub goal: GoalFile,
 }
 
-/// `[robot]`: bodies in parent-before-child order, and named end-effector points.
+/// `[robot]`: bodies in parent-before-child order, and named end-effector points; a robot
+/// file has the same keys at its top level.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RobotFile {
+    /// A robot file whose bodies and end-effectors come first, relative to this file
+    /// (resolved by the loader before the scene is read; see [`include`](super::include)).
+    #[serde(default)]
+    pub include: Option<String>,
+    /// Joint limits replacing an included body's, by body name (same form as the joint's
+    /// `limits`); applied when the include is resolved.
+    #[serde(default)]
+    pub limits: BTreeMap<String, toml::Value>,
     /// `[[robot.body]]` entries.
+    #[serde(default)]
     pub body: Vec<BodyFile>,
     /// `[[robot.end_effector]]` entries.
     #[serde(default)]
@@ -181,8 +199,11 @@ impl<'de> Deserialize<'de> for ShapeFile {
             };
             match key.as_str() {
                 "name" => name = Some(value_as::<String, D::Error>(value)?),
-                "radius" | "angle" => number = Some(value_as(value)?),
-                _ => points[k - 1] = Some(value_as::<Exact<f64, 2>, D::Error>(value)?.0),
+                "radius" | "angle" => number = Some(value_as::<Num, D::Error>(value)?.0),
+                _ => {
+                    let point = value_as::<Exact<Num, 2>, D::Error>(value)?.0;
+                    points[k - 1] = Some(point.map(|n| n.0));
+                }
             }
         }
         let need = |i: usize| de::Error::missing_field(keys[i]);
@@ -265,14 +286,14 @@ impl<'de, T: Deserialize<'de>, const N: usize> Deserialize<'de> for Exact<T, N> 
     }
 }
 
-/// `deserialize_with` for a `[f64; N]` field read as an [`Exact`].
+/// `deserialize_with` for a `[f64; N]` field read as an [`Exact`] of [`Num`]s.
 pub(crate) fn exact<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
-    Exact::<f64, N>::deserialize(d).map(|e| e.0)
+    Exact::<Num, N>::deserialize(d).map(|e| e.0.map(|n| n.0))
 }
 
 /// `deserialize_with` for planar limits, `[[f64; 2]; 3]`, every level exact.
 fn exact_rows<'de, D: Deserializer<'de>>(d: D) -> Result<[[f64; 2]; 3], D::Error> {
-    Exact::<Exact<f64, 2>, 3>::deserialize(d).map(|e| e.0.map(|row| row.0))
+    Exact::<Exact<Num, 2>, 3>::deserialize(d).map(|e| e.0.map(|row| row.0.map(|n| n.0)))
 }
 
 /// `deserialize_with` for a list of `[from, to]` pairs, each exactly two names.
@@ -361,10 +382,10 @@ pub enum FamilyFile {
         #[serde(default, deserialize_with = "exact")]
         point: [f64; 2],
         /// Signed distance of that point from the surface line (left of from -> to).
-        #[serde(default)]
+        #[serde(default, deserialize_with = "num")]
         offset: f64,
         /// The object's world angle while it rests.
-        #[serde(default)]
+        #[serde(default, deserialize_with = "num")]
         angle: f64,
         /// Co-parameter cells (default: the scene's).
         #[serde(default)]
@@ -385,10 +406,10 @@ pub enum FamilyFile {
         #[serde(deserialize_with = "exact")]
         to: [f64; 2],
         /// Signed distance of the end-effector point from the grasp segment's line.
-        #[serde(default)]
+        #[serde(default, deserialize_with = "num")]
         offset: f64,
         /// The end-effector body's angle relative to the object (omit to leave it free).
-        #[serde(default)]
+        #[serde(default, deserialize_with = "opt_num")]
         angle: Option<f64>,
         /// Co-parameter cells (default: the scene's).
         #[serde(default)]
@@ -429,14 +450,23 @@ pub struct EdgesFile {
     #[serde(default)]
     pub rules: Vec<String>,
     /// For "bars_within_reach": largest distance between two bars grasped at once.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "opt_num")]
     pub bar_reach: Option<f64>,
     /// For "bars_within_reach": largest distance between a bar and an `in_box` box.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "opt_num")]
     pub box_reach: Option<f64>,
+    /// For "bars_within_reach", instead of `bar_reach` and `box_reach`: each
+    /// end-effector's reach by name. Two bars are within reach of two end-effectors when
+    /// they are at most the sum of their reaches apart; a box is within reach of a bar
+    /// when it is at most the reach of the end-effector holding that bar from it.
+    #[serde(default)]
+    pub reach: BTreeMap<String, Num>,
     /// Explicit directed edges `[from, to]`.
     #[serde(default, deserialize_with = "exact_pairs")]
     pub list: Vec<[String; 2]>,
+    /// Directed edges `[from, to]` a rule made that the graph must not have.
+    #[serde(default, deserialize_with = "exact_pairs")]
+    pub exclude: Vec<[String; 2]>,
 }
 
 /// `[start]`: the start family and joint values by body name.
@@ -449,14 +479,28 @@ pub struct StartFile {
     pub joints: BTreeMap<String, JointValue>,
 }
 
-/// A joint's value(s).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
+/// A joint's value(s), each a [`Num`].
+#[derive(Debug, Clone, PartialEq)]
 pub enum JointValue {
     /// One coordinate.
     One(f64),
     /// Several coordinates.
     Many(Vec<f64>),
+}
+
+impl<'de> Deserialize<'de> for JointValue {
+    /// A list is [`JointValue::Many`], anything else one [`Num`] (so that a bad number or
+    /// expression is reported as itself, not as "no variant matched").
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        match toml::Value::deserialize(d)? {
+            toml::Value::Array(items) => items
+                .into_iter()
+                .map(|v| value_as::<Num, D::Error>(v).map(|n| n.0))
+                .collect::<Result<_, _>>()
+                .map(JointValue::Many),
+            one => value_as::<Num, D::Error>(one).map(|n| JointValue::One(n.0)),
+        }
+    }
 }
 
 /// `[goal]`: a family and a box of its co-parameters (default the whole [0, 1]^d).
@@ -466,9 +510,9 @@ pub struct GoalFile {
     /// The goal family.
     pub family: String,
     /// Lower corner of the co-parameter box.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "opt_nums")]
     pub lower: Option<Vec<f64>>,
     /// Upper corner of the co-parameter box.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "opt_nums")]
     pub upper: Option<Vec<f64>>,
 }

@@ -52,3 +52,17 @@ pub const MAX_EDGES: usize = 1 << 21;
 /// [`MAX_TOTAL_CELLS`](transition_graph::MAX_TOTAL_CELLS) (2^22 cells): a scene whose
 /// planner would not fit the 1 GiB budget is refused when it is loaded.
 pub const MAX_CELLS_PER_DIM: u32 = 1024;
+
+/// The most named constants (`[constants]`) a scene may define. A constant may be defined
+/// in terms of others, so this also bounds the depth of their evaluation.
+pub const MAX_CONSTANTS: usize = 256;
+
+/// The most bytes of one number expression (`"pi/2"`).
+pub const MAX_EXPRESSION_BYTES: usize = 1024;
+
+/// How deeply an expression may nest (signs and parentheses): bounds the parser's stack.
+pub const MAX_EXPRESSION_DEPTH: usize = 64;
+
+/// How deeply robot files may include each other (`include = "..."`): a scene including a
+/// robot file that includes another is depth 2.
+pub const MAX_INCLUDE_DEPTH: usize = 8;

@@ -5,8 +5,9 @@
 //!   itself is at distance 0, so one hand can join the other on the same bar), and from every
 //!   `grasp_bar` family whose bar is at most `box_reach` from an `in_box` family's box into
 //!   that family. Never from a family to itself, never between two families of the same
-//!   end-effector. The rule is written once for both dimensions: [`Reach`] supplies the
-//!   segment-segment and segment-box distances of the scene's space.
+//!   end-effector. The reach is one pair of numbers for every end-effector, or one number
+//!   per end-effector ([`ReachLimits`]). The rule is written once for both dimensions:
+//!   [`Reach`] supplies the segment-segment and segment-box distances of the scene's space.
 //! - `pick_place_handoff`: for each object, every `on_surface` family to every `held` family
 //!   and back (pick and place), and between `held` families of different end-effectors
 //!   (handoff).
@@ -45,13 +46,44 @@ pub(crate) const PLANAR: Reach<Vec2, Aabb> = Reach {
     segment_box: segment_box_distance,
 };
 
+/// How far `bars_within_reach` reaches.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum ReachLimits {
+    /// `bar_reach` between two bars (any two end-effectors) and `box_reach` from a bar to a
+    /// box (none: no box edges).
+    Shared { bars: f64, boxes: Option<f64> },
+    /// The reach of each end-effector, by index: two bars held by end-effectors `a` and `b`
+    /// are within reach at the sum of their reaches, a box from a bar held by `a` at `a`'s.
+    /// An end-effector without one makes no edges.
+    PerEndEffector(Vec<Option<f64>>),
+}
+
+impl ReachLimits {
+    /// The largest distance between bars held by end-effectors `a` and `b`.
+    fn bars(&self, a: usize, b: usize) -> Option<f64> {
+        match self {
+            ReachLimits::Shared { bars, .. } => Some(*bars),
+            ReachLimits::PerEndEffector(r) => {
+                Some(r.get(a).copied().flatten()? + r.get(b).copied().flatten()?)
+            }
+        }
+    }
+
+    /// The largest distance between a bar held by end-effector `a` and a box.
+    fn boxes(&self, a: usize) -> Option<f64> {
+        match self {
+            ReachLimits::Shared { boxes, .. } => *boxes,
+            ReachLimits::PerEndEffector(r) => r.get(a).copied().flatten(),
+        }
+    }
+}
+
 /// Edges (by family index) of `bars_within_reach`; it stops after `limit + 1` edges (the
 /// caller refuses more than `limit`), so a file cannot make it collect millions.
 pub(crate) fn bars_within_reach<P: Copy, B>(
     info: &[RuleInfo<P, B>],
     reach: &Reach<P, B>,
-    bar_reach: f64,
-    box_reach: Option<f64>,
+    limits: &ReachLimits,
     limit: usize,
 ) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
@@ -70,10 +102,16 @@ pub(crate) fn bars_within_reach<P: Copy, B>(
                     ee: eb,
                     from: fb,
                     to: tb,
-                } => a != b && ea != eb && (reach.segments)(*fa, *ta, *fb, *tb) <= bar_reach,
-                RuleInfo::Box(bx) => {
-                    box_reach.is_some_and(|r| (reach.segment_box)(*fa, *ta, bx) <= r)
+                } => {
+                    a != b
+                        && ea != eb
+                        && limits
+                            .bars(*ea, *eb)
+                            .is_some_and(|r| (reach.segments)(*fa, *ta, *fb, *tb) <= r)
                 }
+                RuleInfo::Box(bx) => limits
+                    .boxes(*ea)
+                    .is_some_and(|r| (reach.segment_box)(*fa, *ta, bx) <= r),
                 _ => false,
             };
             if edge {
@@ -139,18 +177,43 @@ mod tests {
                 max: [1.0, 3.0],
             }),
         ];
-        let e = bars_within_reach(&info, &PLANAR, 2.5, Some(1.0), usize::MAX);
+        let shared = |bars, boxes| ReachLimits::Shared { bars, boxes };
+        let e = bars_within_reach(&info, &PLANAR, &shared(2.5, Some(1.0)), usize::MAX);
         // Same bar, other hand; other bar, other hand; never same hand.
         assert!(e.contains(&(0, 1)) && e.contains(&(0, 3)) && e.contains(&(3, 0)));
         assert!(!e.contains(&(0, 2)) && !e.contains(&(1, 3)));
         // Into the box from the upper bar only.
         assert!(e.contains(&(2, 4)) && e.contains(&(3, 4)) && !e.contains(&(0, 4)));
-        let far = bars_within_reach(&info, &PLANAR, 1.5, None, usize::MAX);
+        let far = bars_within_reach(&info, &PLANAR, &shared(1.5, None), usize::MAX);
         assert_eq!(
-            bars_within_reach(&info, &PLANAR, 2.5, Some(1.0), 2).len(),
+            bars_within_reach(&info, &PLANAR, &shared(2.5, Some(1.0)), 2).len(),
             3
         );
         assert!(!far.contains(&(0, 3)) && !far.iter().any(|&(_, b)| b == 4));
+        // Per end-effector: the same edges as the shared reach when the reaches add up to
+        // it and each is the box reach...
+        let per = |r: Vec<Option<f64>>| ReachLimits::PerEndEffector(r);
+        assert_eq!(
+            bars_within_reach(
+                &info,
+                &PLANAR,
+                &per(vec![Some(1.25), Some(1.25)]),
+                usize::MAX
+            ),
+            bars_within_reach(&info, &PLANAR, &shared(2.5, Some(1.25)), usize::MAX)
+        );
+        // ...and a short end-effector 1 reaches neither the far bar nor the box.
+        let short = bars_within_reach(&info, &PLANAR, &per(vec![Some(1.5), Some(0.4)]), usize::MAX);
+        assert!(short.contains(&(0, 1)) && !short.contains(&(0, 3)));
+        assert!(short.contains(&(2, 4)) && !short.contains(&(3, 4)));
+        // Without a reach, an end-effector makes no edges.
+        let none = bars_within_reach(&info, &PLANAR, &per(vec![Some(9.0), None]), usize::MAX);
+        assert!(none.contains(&(0, 4)));
+        assert!(
+            !none
+                .iter()
+                .any(|&(a, b)| [1, 3].contains(&a) || [1, 3].contains(&b))
+        );
     }
 
     #[test]

@@ -27,6 +27,9 @@ pub struct SpatialSceneFile {
     /// Co-parameter cells per dimension for families that do not say (default 10).
     #[serde(default)]
     pub cells: Option<u32>,
+    /// `[constants]`, as in a planar scene.
+    #[serde(default)]
+    pub constants: BTreeMap<String, toml::Value>,
     /// The robot: a URDF file and the scene's additions to it.
     pub robot: UrdfRobotFile,
     /// Static obstacles.

@@ -1,11 +1,12 @@
 //! Step 4: the transition graph — one vertex per family (with its cells), then the edges
-//! of the named rules and the listed edges, each edge once.
+//! of the named rules less the excluded ones, and the listed edges, each edge once.
 
 use super::Builder;
 use crate::scene::SceneError;
 use crate::scene::format::EdgesFile;
 use crate::scene::limits::MAX_EDGES;
-use crate::scene::rules::{self, EDGE_RULES, Reach, RuleInfo};
+use crate::scene::rules::{self, EDGE_RULES, Reach, ReachLimits, RuleInfo};
+use std::collections::HashSet;
 use transition_graph::{
     CellLayout, DEFAULT_CELLS_PER_DIM, FamilyId, TransitionGraph, TransitionWeights,
 };
@@ -21,13 +22,15 @@ pub(super) struct Vertex<'a, P, B> {
 
 impl Builder<'_> {
     /// The graph of `families` (cells: a family's own, else `cells`, else the default);
-    /// `reach` measures the distances of the reach rule in the scene's space.
+    /// `reach` measures the distances of the reach rule in the scene's space, and
+    /// `end_effectors` names the end-effectors by index (for `[edges] reach`).
     pub(super) fn graph<P: Copy, B: Clone>(
         &self,
         cells: Option<u32>,
         edges: &EdgesFile,
         families: &[Vertex<'_, P, B>],
         reach: &Reach<P, B>,
+        end_effectors: &[&str],
     ) -> Result<TransitionGraph, SceneError> {
         let default_cells = cells.unwrap_or(DEFAULT_CELLS_PER_DIM);
         let mut graph = TransitionGraph::with_default_cells(default_cells)
@@ -40,8 +43,10 @@ impl Builder<'_> {
                 .map_err(|e| self.err(&item, e.to_string()))?;
         }
         let info: Vec<RuleInfo<P, B>> = families.iter().map(|f| f.rule.clone()).collect();
-        let mut all = self.rule_edges(edges, &info, reach)?;
-        all.extend(self.listed_edges(edges, &graph)?);
+        let made = self.rule_edges(edges, &info, reach, end_effectors)?;
+        let listed = self.listed_edges(edges, &graph)?;
+        let mut all = self.without_excluded(edges, &graph, made, &listed)?;
+        all.extend(listed);
         for (a, b) in all {
             let (a, b) = (FamilyId(a as u32), FamilyId(b as u32));
             // Each edge once: a rule's edge may also be listed (the lookup is O(1)).
@@ -80,25 +85,14 @@ impl Builder<'_> {
         edges: &EdgesFile,
         info: &[RuleInfo<P, B>],
         reach: &Reach<P, B>,
+        end_effectors: &[&str],
     ) -> Result<Vec<(usize, usize)>, SceneError> {
         let mut out = Vec::new();
         for rule in &edges.rules {
             match rule.as_str() {
                 "bars_within_reach" => {
-                    let bar_reach = edges.bar_reach.ok_or_else(|| {
-                        self.err("edges", "rule 'bars_within_reach' needs bar_reach")
-                    })?;
-                    self.finite("edges", "bar_reach", &[bar_reach])?;
-                    if let Some(r) = edges.box_reach {
-                        self.finite("edges", "box_reach", &[r])?;
-                    }
-                    let made = rules::bars_within_reach(
-                        info,
-                        reach,
-                        bar_reach,
-                        edges.box_reach,
-                        MAX_EDGES,
-                    );
+                    let limits = self.reach_limits(edges, info, end_effectors)?;
+                    let made = rules::bars_within_reach(info, reach, &limits, MAX_EDGES);
                     self.count(
                         "edges",
                         "edges from rule 'bars_within_reach'",
@@ -126,6 +120,102 @@ impl Builder<'_> {
             }
         }
         Ok(out)
+    }
+
+    /// The reach of `bars_within_reach`: `bar_reach` (and `box_reach`), or `reach` per
+    /// end-effector, naming every end-effector that has a `grasp_bar` family.
+    fn reach_limits<P, B>(
+        &self,
+        edges: &EdgesFile,
+        info: &[RuleInfo<P, B>],
+        end_effectors: &[&str],
+    ) -> Result<ReachLimits, SceneError> {
+        if edges.reach.is_empty() {
+            let bars = edges
+                .bar_reach
+                .ok_or_else(|| self.err("edges", "rule 'bars_within_reach' needs bar_reach"))?;
+            self.finite("edges", "bar_reach", &[bars])?;
+            if let Some(r) = edges.box_reach {
+                self.finite("edges", "box_reach", &[r])?;
+            }
+            return Ok(ReachLimits::Shared {
+                bars,
+                boxes: edges.box_reach,
+            });
+        }
+        if edges.bar_reach.is_some() || edges.box_reach.is_some() {
+            return Err(self.err(
+                "edges.reach",
+                "give either bar_reach and box_reach or a reach per end-effector, not both",
+            ));
+        }
+        let mut per = vec![None; end_effectors.len()];
+        for (name, r) in &edges.reach {
+            let item = format!("edges.reach.{name}");
+            let i = end_effectors
+                .iter()
+                .position(|e| e == name)
+                .ok_or_else(|| self.err(&item, format!("unknown end-effector '{name}'")))?;
+            self.finite(&item, "reach", &[r.0])?;
+            if r.0 < 0.0 {
+                return Err(self.err(&item, format!("reach must be within [0, inf), got {}", r.0)));
+            }
+            per[i] = Some(r.0);
+        }
+        for f in info {
+            if let RuleInfo::Bar { ee, .. } = f
+                && per.get(*ee).is_some_and(Option::is_none)
+            {
+                let name = end_effectors.get(*ee).copied().unwrap_or("?");
+                return Err(self.err(
+                    "edges.reach",
+                    format!(
+                        "end-effector '{name}' grasps bars but has no reach (give every \
+                         grasping end-effector one)"
+                    ),
+                ));
+            }
+        }
+        Ok(ReachLimits::PerEndEffector(per))
+    }
+
+    /// The rules' edges `made` without those of `[edges] exclude`: each excluded edge must
+    /// be one a rule made, and not one of the `listed` ones.
+    fn without_excluded(
+        &self,
+        edges: &EdgesFile,
+        graph: &TransitionGraph,
+        made: Vec<(usize, usize)>,
+        listed: &[(usize, usize)],
+    ) -> Result<Vec<(usize, usize)>, SceneError> {
+        if edges.exclude.is_empty() {
+            return Ok(made);
+        }
+        let made_set: HashSet<(usize, usize)> = made.iter().copied().collect();
+        let listed: HashSet<(usize, usize)> = listed.iter().copied().collect();
+        let mut excluded = HashSet::new();
+        for [a, b] in &edges.exclude {
+            let item = format!("excluded edge {a} -> {b}");
+            let edge = (self.family(graph, &item, a)?, self.family(graph, &item, b)?);
+            if listed.contains(&edge) {
+                return Err(self.err(&item, "also in [edges] list: remove it from one of them"));
+            }
+            if !made_set.contains(&edge) {
+                return Err(self.err(
+                    &item,
+                    format!(
+                        "no rule made this edge, so there is nothing to exclude (rules: {})",
+                        if edges.rules.is_empty() {
+                            "none".to_string()
+                        } else {
+                            edges.rules.join(", ")
+                        }
+                    ),
+                ));
+            }
+            excluded.insert(edge);
+        }
+        Ok(made.into_iter().filter(|e| !excluded.contains(e)).collect())
     }
 
     /// The edges of `[edges] list`, between known, distinct families.

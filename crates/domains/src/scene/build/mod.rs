@@ -9,6 +9,11 @@
 //!    corrected, large ones reported) and checked for bounds.
 //! 6. here: the scene, its start checked for collisions and its goal for reachability.
 //!
+//! Before step 1 the file is read: its `[constants]` first ([`Constants`]), then the
+//! whole file with them in scope (errors located by line and column), then, when its robot
+//! includes a robot file, the scene table with the include resolved
+//! ([`scene_table`]).
+//!
 //! Every semantic check names the item it is about ([`checks`]); the steps run in the
 //! order above, so the first error of a file is always the same one. A 3-D scene (its
 //! `[robot]` names a URDF) goes through the same builder with a URDF robot instead of
@@ -24,8 +29,10 @@ mod world;
 
 pub use spatial::RobotFiles;
 
+use super::constants::{Constants, with_constants};
 use super::error::{SceneError, line_column};
 use super::format::SceneFile;
+use super::include::scene_table;
 use super::limits::{
     MAX_BODIES, MAX_END_EFFECTORS, MAX_FAMILIES, MAX_FILE_BYTES, MAX_OBSTACLES, MAX_SEGMENTS,
 };
@@ -43,7 +50,7 @@ use transition_graph::TransitionGraph;
 /// Loads a shipped scene by name (e.g. `"long-monkey-6"`), or else the file at that path.
 pub fn load_scene(name_or_path: &str) -> Result<Scene, SceneError> {
     if let Some(text) = shipped_scene_text(name_or_path) {
-        return parse_scene(text, &format!("{name_or_path}.toml"));
+        return parse_scene_with(text, &format!("{name_or_path}.toml"), RobotFiles::Shipped);
     }
     let path = Path::new(name_or_path);
     if path.exists() {
@@ -95,25 +102,34 @@ pub fn parse_any_scene(text: &str, file: &str) -> Result<AnyScene, SceneError> {
     parse_any_scene_with(text, file, RobotFiles::Disk)
 }
 
-/// [`parse_any_scene`] with the URDF read from `robots`.
+/// [`parse_any_scene`] with the URDF (or a planar robot's included robot files) read from
+/// `robots`.
 pub fn parse_any_scene_with(
     text: &str,
     file: &str,
     robots: RobotFiles,
 ) -> Result<AnyScene, SceneError> {
     if is_spatial(text) {
-        let raw: SpatialSceneFile = parse_toml(text, file)?;
+        check_size(text, file)?;
+        let constants = Constants::from_text(text, file)?;
+        let raw: SpatialSceneFile = with_constants(&constants, || parse_toml(text, file))?;
         Builder { file }
             .build_spatial(raw, robots)
             .map(AnyScene::from)
     } else {
-        parse_scene(text, file).map(AnyScene::from)
+        parse_scene_with(text, file, robots).map(AnyScene::from)
     }
 }
 
-/// Parses and checks planar scene text; `file` names it in errors. A 3-D scene is an
-/// error here (load it with [`parse_any_scene`]).
+/// Parses and checks planar scene text; `file` names it in errors and locates its robot
+/// includes (relative to its folder). A 3-D scene is an error here (load it with
+/// [`parse_any_scene`]).
 pub fn parse_scene(text: &str, file: &str) -> Result<Scene, SceneError> {
+    parse_scene_with(text, file, RobotFiles::Disk)
+}
+
+/// [`parse_scene`] with included robot files read from `robots`.
+pub fn parse_scene_with(text: &str, file: &str, robots: RobotFiles) -> Result<Scene, SceneError> {
     if text.len() <= MAX_FILE_BYTES && is_spatial(text) {
         return Err(SceneError::Invalid {
             file: file.to_string(),
@@ -122,13 +138,33 @@ pub fn parse_scene(text: &str, file: &str) -> Result<Scene, SceneError> {
                 .to_string(),
         });
     }
-    let raw: SceneFile = parse_toml(text, file)?;
+    let raw = read_scene_file(text, file, robots)?;
     Builder { file }.build(raw)
 }
 
-/// The TOML of a scene file as `T`, after the file-size limit; syntax and shape errors
-/// located by line and column.
-fn parse_toml<T: serde::de::DeserializeOwned>(text: &str, file: &str) -> Result<T, SceneError> {
+/// The planar scene file of `text`: its constants, then the file with them in scope (errors
+/// located), then, if its robot includes a robot file or sets limits, the scene with the
+/// include resolved ([`scene_table`], errors located in the file that has them).
+fn read_scene_file(text: &str, file: &str, robots: RobotFiles) -> Result<SceneFile, SceneError> {
+    check_size(text, file)?;
+    let constants = Constants::from_text(text, file)?;
+    let raw: SceneFile = with_constants(&constants, || parse_toml(text, file))?;
+    if raw.robot.include.is_none() && raw.robot.limits.is_empty() {
+        return Ok(raw);
+    }
+    let table = scene_table(text, file, robots)?;
+    with_constants(&constants, || {
+        <SceneFile as serde::Deserialize>::deserialize(table)
+    })
+    .map_err(|e| SceneError::Invalid {
+        file: file.to_string(),
+        item: "robot".to_string(),
+        message: format!("with its include and limits: {}", e.message().trim()),
+    })
+}
+
+/// Scene text within the file-size limit.
+fn check_size(text: &str, file: &str) -> Result<(), SceneError> {
     if text.len() > MAX_FILE_BYTES {
         return Err(SceneError::Invalid {
             file: file.to_string(),
@@ -139,6 +175,12 @@ fn parse_toml<T: serde::de::DeserializeOwned>(text: &str, file: &str) -> Result<
             ),
         });
     }
+    Ok(())
+}
+
+/// The TOML of a scene file as `T` (its size already checked); syntax and shape errors
+/// located by line and column.
+fn parse_toml<T: serde::de::DeserializeOwned>(text: &str, file: &str) -> Result<T, SceneError> {
     toml::from_str(text).map_err(|e| {
         let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
         SceneError::Parse {
@@ -180,7 +222,13 @@ impl Builder<'_> {
             obstacles.iter().map(|(_, s)| s.clone()).collect(),
         );
         let vertices: Vec<_> = families.iter().map(|f| f.vertex()).collect();
-        let graph = self.graph(raw.cells, &raw.edges, &vertices, &rules::PLANAR)?;
+        let names: Vec<&str> = raw
+            .robot
+            .end_effector
+            .iter()
+            .map(|e| e.name.as_str())
+            .collect();
+        let graph = self.graph(raw.cells, &raw.edges, &vertices, &rules::PLANAR, &names)?;
         let families: Vec<Family> = families
             .into_iter()
             .map(|f| f.into_family(&collider, &robot.tree))
@@ -229,6 +277,12 @@ impl Builder<'_> {
     /// [`limits`](crate::scene::limits), before anything is built from them (the families
     /// and edges the rules generate are counted as they are made).
     fn check_counts(&self, raw: &SceneFile) -> Result<(), SceneError> {
+        if raw.robot.body.is_empty() {
+            return Err(self.err(
+                "robot",
+                "no bodies: give [[robot.body]] entries or include a robot file",
+            ));
+        }
         self.count("robot", "bodies", raw.robot.body.len(), MAX_BODIES)?;
         let lists = [
             raw.robot.end_effector.len(),
