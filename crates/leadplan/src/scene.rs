@@ -25,7 +25,7 @@ pub struct LoadedScene {
     pub bytes_digest: String,
 }
 
-pub use crate::scene_digest::{bytes_digest, meaning_digest};
+pub use crate::scene_digest::{bytes_digest, meaning_digest, table_digest};
 
 /// Loads `arg`: a shipped scene name first, else a path to a scene TOML file.
 pub fn load(arg: &str) -> Result<LoadedScene, Error> {
@@ -76,15 +76,18 @@ fn from_text_with(
     source: String,
     robots: RobotFiles,
 ) -> Result<LoadedScene, Error> {
-    let scene = domains::parse_any_scene_with(text, file, robots).map_err(|e| Error::Scene {
+    let scene_error = |e: domains::SceneError| Error::Scene {
         scene: file.to_string(),
         message: e.to_string(),
         unknown: false,
         fix: e.fix(),
-    })?;
+    };
+    let scene = domains::parse_any_scene_with(text, file, robots).map_err(scene_error)?;
+    // The scene loaded, so its table (with its robot files) does too.
+    let table = domains::scene_table(text, file, robots).map_err(scene_error)?;
     Ok(LoadedScene {
         name: scene.name().to_string(),
-        digest: meaning_digest(text).unwrap_or_else(|| bytes_digest(text.as_bytes())),
+        digest: table_digest(&table),
         bytes_digest: bytes_digest(text.as_bytes()),
         scene,
         source,

@@ -1,8 +1,10 @@
 //! The digest of a scene's meaning: FNV-1a 64 ([`transition_graph::Fnv1a64`]) over a
 //! canonical form of the parsed TOML (tables by sorted key, numbers by value, strings and
 //! arrays as written), so that comments, whitespace, key order and the spelling of a number
-//! (`1e-3`, `0.001`) do not change it and every value does. A plan file records it to tie
-//! the plan to its scene.
+//! (`1e-3`, `0.001`) do not change it and every value does. A scene whose robot includes a
+//! robot file is digested with the include resolved ([`domains::scene_table`]), so the
+//! digest covers the included robot too and does not tell an included robot from one
+//! written out. A plan file records it to tie the plan to its scene.
 //!
 //! It guards against validating a plan against the wrong scene by accident, not against
 //! forgery, so a small stable hash is enough. Plan files written before this digest carry
@@ -18,9 +20,15 @@ pub const PREFIX: &str = "scene-fnv1a64:";
 /// the text is not TOML (the loader reports that error with its location).
 pub fn meaning_digest(text: &str) -> Option<String> {
     let table: toml::Table = text.parse().ok()?;
+    Some(table_digest(&table))
+}
+
+/// The digest of a scene's table (as [`domains::scene_table`] gives it, includes
+/// resolved): [`PREFIX`] and 16 hex digits.
+pub fn table_digest(table: &toml::Table) -> String {
     let mut hash = Fnv1a64::new().write(b"leadplan scene v1");
-    write_table(&mut hash, &table);
-    Some(format!("{PREFIX}{:016x}", hash.finish()))
+    write_table(&mut hash, table);
+    format!("{PREFIX}{:016x}", hash.finish())
 }
 
 /// The digest of a file's bytes, as plan files of earlier releases record it: `fnv1a64:`
