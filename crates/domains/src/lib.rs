@@ -44,5 +44,8 @@ pub use scene::{
     parse_any_scene_with, parse_scene, parse_scene_with, scene_table,
 };
 pub use shapes::Shape;
-pub use shipped::{shipped_scene_text, shipped_scenes, shipped_spatial_scenes};
+pub use shipped::{
+    shipped_robot_files, shipped_robot_text, shipped_scene_text, shipped_scenes,
+    shipped_spatial_scenes,
+};
 pub use spatial::SpatialScene;

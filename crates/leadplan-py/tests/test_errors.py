@@ -31,7 +31,10 @@ def test_a_broken_scene_file_names_its_path_and_line(tmp_path):
 
 
 def test_an_impossible_item_is_named():
-    text = broken_scene_text(27, 'name = "base"').replace('joint = { type = "planar"', 'joint = { type = "screw"', 1)
+    # tall-handoff writes its bodies out (the monkey scenes include theirs).
+    text = (REPO / "domains" / "tall-handoff.toml").read_text()
+    assert 'joint = { type = "planar"' in text
+    text = text.replace('joint = { type = "planar"', 'joint = { type = "screw"', 1)
     with pytest.raises(leadplan.SceneError, match="screw"):
         leadplan.Setup.from_toml(text, file="screw.toml")
 

@@ -151,12 +151,12 @@ fn the_scene_digest_covers_meaning_not_comments() {
     let verdict = commented.validate(&solution.plan, &ValidatorConfig::default());
     assert!(matches!(verdict, Ok(Ok(_))), "{verdict:?}");
 
-    let radius = "radius = 0.03";
-    assert!(
-        text.contains(radius),
-        "the monkey's capsules have radius 0.03"
+    let ledge = "center = [-0.75, 2.15]";
+    assert!(text.contains(ledge), "the ledge stands at (-0.75, 2.15)");
+    let changed = write(
+        "changed.toml",
+        &text.replacen(ledge, "center = [-0.75, 2.1501]", 1),
     );
-    let changed = write("changed.toml", &text.replacen(radius, "radius = 0.0301", 1));
     assert_ne!(changed.digest(), s.digest());
     assert!(matches!(
         changed.validate(&solution.plan, &ValidatorConfig::default()),
