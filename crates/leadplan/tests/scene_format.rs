@@ -131,3 +131,66 @@ fn info_lists_the_edges_left_after_exclude() {
     assert!(!cut.contains("Right_Bar1 -> Left_Bar1"), "{cut}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The worked example of `crates/domains/README.md`.
+fn climb() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../domains/tests/worked-example/climb.toml")
+}
+
+#[test]
+fn the_worked_example_solves_and_its_broken_variant_explains_itself() {
+    let dir = temp("format", "worked");
+    let plan = dir.join("plan.json");
+    let o = leadplan(&["solve", s(&climb()), "--seed", "1", "--plan", s(&plan)]);
+    assert_eq!(code(&o), 0, "{}", stdout(&o));
+    assert_contains(&stdout(&o), &["mode changes 3 (the scene needs at least 3)"]);
+    let o = leadplan(&["validate", s(&climb()), s(&plan)]);
+    assert_eq!(code(&o), 0, "{}", stdout(&o));
+    let info = stdout(&leadplan(&["info", s(&climb())]));
+    assert_contains(
+        &info,
+        &[
+            "edges: 14",
+            "graph distance 3; the scene states min_transitions = 3",
+        ],
+    );
+    assert!(!info.contains("Right_Bar3 -> Left_Bar2"), "{info}");
+
+    // Step 4 of the README: bars 2.8 apart, reach overestimated at 1.5.
+    let text = std::fs::read_to_string(climb()).expect("read");
+    let mut broken = text.clone();
+    for (from, to) in [
+        ("reach = 1.3 ", "reach = 1.5 "),
+        ("rise = 1.5 ", "rise = 2.8 "),
+        ("[-2.5, 5.0]", "[-2.5, 8.0]"),
+    ] {
+        assert!(broken.contains(from), "{from}");
+        broken = broken.replacen(from, to, 1);
+    }
+    let scene = dir.join("too-far.toml");
+    std::fs::write(&scene, broken).expect("write");
+    let config = dir.join("planner.toml");
+    std::fs::write(&config, "max_iterations = 300\n").expect("write");
+    let report = dir.join("run.json");
+    let o = leadplan(&[
+        "solve",
+        s(&scene),
+        "--seed",
+        "1",
+        "--config",
+        s(&config),
+        "--report",
+        s(&report),
+    ]);
+    assert_eq!(code(&o), 1, "{}", stdout(&o));
+    let explained = stdout(&leadplan(&["explain", s(&report)]));
+    assert_contains(
+        &explained,
+        &[
+            "reached      Right_Bar1 (3 family edges short of Base_Goal)",
+            "Right_Bar1 -> Left_Bar2: ",
+            " attempts, 0 transitions found, 0 plans succeeded",
+        ],
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
