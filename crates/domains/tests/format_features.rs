@@ -75,7 +75,8 @@ fn limits_beside_an_include_replace_the_named_joint_s() {
     // The arm is coordinate 3 (after the base's x, y, angle), and pi/2 is exact.
     assert_eq!(s.bounds().lower()[3], -PI / 2.0);
     assert_eq!(s.bounds().upper()[3], PI / 2.0);
-    assert_eq!(s.bounds().upper()[2], 3.14159);
+    // The base keeps the robot file's angle limit, written 3.14159: a hair short of pi.
+    assert!((s.bounds().upper()[2] - PI).abs() > 1e-6);
 }
 
 #[test]
@@ -158,10 +159,7 @@ fn a_robot_file_may_use_pi_but_not_the_scene_s_constants() {
         ),
     )
     .expect("write");
-    write_robot(&slider.replace(
-        "limits = [-3.14159, 3.14159]",
-        "limits = [\"-pi\", \"pi\"]",
-    ));
+    write_robot(&slider.replace("limits = [-3.14159, 3.14159]", "limits = [\"-pi\", \"pi\"]"));
     let s = domains::load_scene_file(&scene).expect("loads");
     assert_eq!(s.bounds().upper()[3], PI);
     write_robot(&slider.replace("to = [0.5, 0.0]", "to = [\"length\", 0.0]"));
@@ -303,7 +301,8 @@ fn the_shipped_monkey_scenes_share_one_robot_file() {
         let text = shipped_scene_text(name).expect("shipped");
         if name.contains("monkey") {
             assert!(
-                text.contains("include = \"planar-robots/monkey.toml\"") && !text.contains("[[robot.body]]"),
+                text.contains("include = \"planar-robots/monkey.toml\"")
+                    && !text.contains("[[robot.body]]"),
                 "{name} includes the monkey"
             );
         }

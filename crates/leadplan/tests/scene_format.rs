@@ -143,7 +143,10 @@ fn the_worked_example_solves_and_its_broken_variant_explains_itself() {
     let plan = dir.join("plan.json");
     let o = leadplan(&["solve", s(&climb()), "--seed", "1", "--plan", s(&plan)]);
     assert_eq!(code(&o), 0, "{}", stdout(&o));
-    assert_contains(&stdout(&o), &["mode changes 3 (the scene needs at least 3)"]);
+    assert_contains(
+        &stdout(&o),
+        &["mode changes 3 (the scene needs at least 3)"],
+    );
     let o = leadplan(&["validate", s(&climb()), s(&plan)]);
     assert_eq!(code(&o), 0, "{}", stdout(&o));
     let info = stdout(&leadplan(&["info", s(&climb())]));
