@@ -117,6 +117,39 @@ fn includes_nest_relative_to_the_including_file() {
 }
 
 #[test]
+fn include_chains_are_bounded_and_odd_files_refused() {
+    let dir = temp("chain");
+    let slider = std::fs::read_to_string(tests_dir().join("robots/slider.toml")).expect("slider");
+    // r0 includes r1, ..., r9 is the slider: ten robot files deep.
+    for i in 0..10 {
+        let text = if i == 9 {
+            slider.clone()
+        } else {
+            format!("include = \"r{}.toml\"\n", i + 1)
+        };
+        std::fs::write(dir.join(format!("r{i}.toml")), text).expect("write");
+    }
+    let deep = with_robot("[robot]\ninclude = \"r0.toml\"\n");
+    let file = dir.join("scene.toml");
+    let file = file.to_str().expect("utf-8");
+    match parse_scene(&deep, file) {
+        Err(SceneError::Include { message, .. }) => {
+            assert!(message.contains("more than 8 deep"), "{message}")
+        }
+        other => panic!("expected a depth error, got {other:?}"),
+    }
+    // Eight deep loads: r2 -> ... -> r9.
+    let eight = with_robot("[robot]\ninclude = \"r2.toml\"\n");
+    assert_eq!(parse_scene(&eight, file).expect("loads").dof(), 4);
+    // A folder is no robot file.
+    std::fs::create_dir_all(dir.join("folder.toml")).expect("dir");
+    let folder = with_robot("[robot]\ninclude = \"folder.toml\"\n");
+    let e = parse_scene(&folder, file).expect_err("a folder");
+    assert!(e.to_string().contains("no such file"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn shipped_scenes_include_shipped_robot_files_only() {
     // A shipped scene's include is never read from disk: an unknown one lists the shipped.
     let text = with_robot("[robot]\ninclude = \"robots/slider.toml\"\n");

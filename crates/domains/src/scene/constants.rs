@@ -8,7 +8,7 @@
 //! reads through [`Num`], so an expression is accepted wherever a number is, and its error
 //! is located at the string by the TOML parser like any other value error.
 
-use super::error::{SceneError, line_column};
+use super::error::{SceneError, line_column, parse_toml};
 use super::expr::{evaluate, is_constant_name};
 use super::limits::MAX_CONSTANTS;
 use serde::de::{self, Visitor};
@@ -50,15 +50,7 @@ impl Constants {
     /// finite number or an expression over `pi` and the other constants, none defined in
     /// terms of itself; errors located at the value.
     pub fn from_text(text: &str, file: &str) -> Result<Self, SceneError> {
-        let part: ConstantsPart = toml::from_str(text).map_err(|e| {
-            let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
-            SceneError::Parse {
-                file: file.to_string(),
-                line,
-                column,
-                message: e.message().trim().to_string(),
-            }
-        })?;
+        let part: ConstantsPart = parse_toml(text, file)?;
         let raw = part.constants;
         let at = |span: std::ops::Range<usize>, offset: usize, message: String| {
             let (line, column) = line_column(text, span.start);

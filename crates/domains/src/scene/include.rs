@@ -19,7 +19,7 @@
 
 use super::RobotFiles;
 use super::constants::{Constants, with_constants};
-use super::error::{SceneError, line_column};
+use super::error::{SceneError, line_column, parse_toml as parse};
 use super::format::RobotFile;
 use super::limits::{MAX_FILE_BYTES, MAX_INCLUDE_DEPTH};
 use crate::shipped::shipped_robot_text;
@@ -78,19 +78,6 @@ pub fn scene_table(text: &str, file: &str, robots: RobotFiles) -> Result<Table, 
     let robot = resolve_robot(robot, include, text, &[source])?;
     table.insert("robot".into(), Value::Table(robot));
     Ok(table)
-}
-
-/// `text` parsed as `T`, syntax and shape errors located.
-fn parse<T: serde::de::DeserializeOwned>(text: &str, file: &str) -> Result<T, SceneError> {
-    toml::from_str(text).map_err(|e| {
-        let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
-        SceneError::Parse {
-            file: file.to_string(),
-            line,
-            column,
-            message: e.message().trim().to_string(),
-        }
-    })
 }
 
 /// Robot table `own` of the last file of `chain` (whose text is `text`) with its

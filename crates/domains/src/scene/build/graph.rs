@@ -2,6 +2,7 @@
 //! of the named rules less the excluded ones, and the listed edges, each edge once.
 
 use super::Builder;
+use super::checks::Named;
 use crate::scene::SceneError;
 use crate::scene::format::EdgesFile;
 use crate::scene::limits::MAX_EDGES;
@@ -30,7 +31,7 @@ impl Builder<'_> {
         edges: &EdgesFile,
         families: &[Vertex<'_, P, B>],
         reach: &Reach<P, B>,
-        end_effectors: &[&str],
+        end_effectors: &[impl Named],
     ) -> Result<TransitionGraph, SceneError> {
         let default_cells = cells.unwrap_or(DEFAULT_CELLS_PER_DIM);
         let mut graph = TransitionGraph::with_default_cells(default_cells)
@@ -85,7 +86,7 @@ impl Builder<'_> {
         edges: &EdgesFile,
         info: &[RuleInfo<P, B>],
         reach: &Reach<P, B>,
-        end_effectors: &[&str],
+        end_effectors: &[impl Named],
     ) -> Result<Vec<(usize, usize)>, SceneError> {
         let mut out = Vec::new();
         for rule in &edges.rules {
@@ -128,7 +129,7 @@ impl Builder<'_> {
         &self,
         edges: &EdgesFile,
         info: &[RuleInfo<P, B>],
-        end_effectors: &[&str],
+        end_effectors: &[impl Named],
     ) -> Result<ReachLimits, SceneError> {
         if edges.reach.is_empty() {
             let bars = edges
@@ -154,7 +155,7 @@ impl Builder<'_> {
             let item = format!("edges.reach.{name}");
             let i = end_effectors
                 .iter()
-                .position(|e| e == name)
+                .position(|e| e.name() == name)
                 .ok_or_else(|| self.err(&item, format!("unknown end-effector '{name}'")))?;
             self.finite(&item, "reach", &[r.0])?;
             if r.0 < 0.0 {
@@ -166,7 +167,7 @@ impl Builder<'_> {
             if let RuleInfo::Bar { ee, .. } = f
                 && per.get(*ee).is_some_and(Option::is_none)
             {
-                let name = end_effectors.get(*ee).copied().unwrap_or("?");
+                let name = end_effectors.get(*ee).map_or("?", Named::name);
                 return Err(self.err(
                     "edges.reach",
                     format!(

@@ -30,7 +30,7 @@ mod world;
 pub use spatial::RobotFiles;
 
 use super::constants::{Constants, with_constants};
-use super::error::{SceneError, line_column};
+use super::error::{SceneError, parse_toml};
 use super::format::SceneFile;
 use super::include::scene_table;
 use super::limits::{
@@ -178,20 +178,6 @@ fn check_size(text: &str, file: &str) -> Result<(), SceneError> {
     Ok(())
 }
 
-/// The TOML of a scene file as `T` (its size already checked); syntax and shape errors
-/// located by line and column.
-fn parse_toml<T: serde::de::DeserializeOwned>(text: &str, file: &str) -> Result<T, SceneError> {
-    toml::from_str(text).map_err(|e| {
-        let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
-        SceneError::Parse {
-            file: file.to_string(),
-            line,
-            column,
-            message: e.message().trim().to_string(),
-        }
-    })
-}
-
 /// Builds a scene from a parsed file; `file` names it in errors.
 struct Builder<'a> {
     file: &'a str,
@@ -222,13 +208,8 @@ impl Builder<'_> {
             obstacles.iter().map(|(_, s)| s.clone()).collect(),
         );
         let vertices: Vec<_> = families.iter().map(|f| f.vertex()).collect();
-        let names: Vec<&str> = raw
-            .robot
-            .end_effector
-            .iter()
-            .map(|e| e.name.as_str())
-            .collect();
-        let graph = self.graph(raw.cells, &raw.edges, &vertices, &rules::PLANAR, &names)?;
+        let ees = &raw.robot.end_effector;
+        let graph = self.graph(raw.cells, &raw.edges, &vertices, &rules::PLANAR, ees)?;
         let families: Vec<Family> = families
             .into_iter()
             .map(|f| f.into_family(&collider, &robot.tree))

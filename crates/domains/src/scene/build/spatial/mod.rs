@@ -51,13 +51,8 @@ impl Builder<'_> {
             &raw.grasp_rule,
         )?;
         let vertices: Vec<_> = families.iter().map(|f| f.vertex()).collect();
-        let names: Vec<&str> = raw
-            .robot
-            .end_effector
-            .iter()
-            .map(|e| e.name.as_str())
-            .collect();
-        let graph = self.graph(raw.cells, &raw.edges, &vertices, &SPATIAL, &names)?;
+        let ees = &raw.robot.end_effector;
+        let graph = self.graph(raw.cells, &raw.edges, &vertices, &SPATIAL, ees)?;
         let families: Vec<SpatialFamily> = families.into_iter().map(|f| f.family).collect();
         let goal = self.goal(&raw.goal, &graph)?;
         let (start, start_mode) =
