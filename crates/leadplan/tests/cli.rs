@@ -334,7 +334,10 @@ fn a_plan_of_another_scene_is_bad_input() {
     std::fs::write(&copy, format!("{text}\n# edited\n")).expect("copy");
     let v = leadplan(&["validate", s(&copy), s(&plan)]);
     assert_eq!(code(&v), 0, "{}", stderr(&v));
-    std::fs::write(&copy, text.replacen("radius = 0.03", "radius = 0.031", 1)).expect("copy");
+    // (The ledge's centre: the monkey's own numbers live in its robot file.)
+    let ledge = "center = [-0.75, 2.15]";
+    assert!(text.contains(ledge));
+    std::fs::write(&copy, text.replacen(ledge, "center = [-0.75, 2.151]", 1)).expect("copy");
     let v = leadplan(&["validate", s(&copy), s(&plan)]);
     assert_eq!(code(&v), 2);
     assert_report(&v, "another version of scene 'simple-monkey'");
