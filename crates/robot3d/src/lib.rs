@@ -8,7 +8,8 @@
 //! ([`Robot::point_jacobian`], [`PointJacobian`]), the unit-quaternion rows of floating
 //! joints ([`UnitQuaternions`], a `constraint_manifold::Constraint`), the [`Collider`]
 //! (obstacles, self-collision with adjacent and listed exemptions, `is_valid(q)`) and the
-//! robots shipped with the project ([`shipped`]), and the 3-D mode families
+//! robots shipped with the project ([`shipped`]), movable objects as links on floating
+//! joints ([`Robot::with_objects`]), and the 3-D mode families
 //! ([`families::PointOnSegment`], [`families::FrameInBox`], [`families::ObjectOnRectangle`],
 //! [`families::ObjectHeld`]). It knows no planner, mode or scene file.
 //!
@@ -18,6 +19,7 @@ mod collision;
 pub mod families;
 mod kinematics;
 pub mod math;
+mod objects;
 mod robot;
 pub mod shipped;
 mod urdf;
@@ -27,6 +29,7 @@ pub use collision::{
 };
 pub use kinematics::{Frames, KinematicsError, PointJacobian, UnitQuaternions};
 pub use math::{Mat3, Transform, Vec3};
+pub use objects::{FreeBody, ObjectError, pose_coordinates};
 pub use robot::{CollisionShape, Coordinate, Geometry, Joint, JointKind, Link, Robot};
 pub use urdf::limits as urdf_limits;
 pub use urdf::{RangeLimit, UrdfError};

@@ -2,14 +2,14 @@
 //! obstacles' boxes as the broad phase, box pre-checks, then the narrow phase (f64 segment
 //! distance for sphere and capsule pairs, parry3d for the rest); self-collision between
 //! bodies (links joined by fixed joints form one body) that are neither joined by one joint
-//! nor listed as disabled, as an SRDF does.
+//! (a floating joint joins nothing) nor listed as disabled, as an SRDF does.
 
 mod narrow;
 mod solid;
 
 use crate::kinematics::{Frames, KinematicsError};
 use crate::math::Transform;
-use crate::robot::{Geometry, Robot};
+use crate::robot::{Geometry, JointKind, Robot};
 pub use narrow::segment_distance;
 use narrow::{Solid, intersects};
 use parry3d::partitioning::{Bvh, BvhBuildStrategy};
@@ -104,7 +104,8 @@ pub struct Collider {
 
 impl Collider {
     /// A checker for `robot` among `obstacles`; `disabled` lists link pairs never checked
-    /// against each other (besides bodies joined by one joint, which never are).
+    /// against each other (besides bodies joined by one joint other than a floating one,
+    /// which never are).
     pub fn new(
         robot: Robot,
         obstacles: Vec<Obstacle>,
@@ -281,7 +282,8 @@ fn disabled_bodies(
         .collect()
 }
 
-/// Pairs of shapes on different bodies that are not joined by one joint nor disabled.
+/// Pairs of shapes on different bodies that are not joined by one moving, non-floating
+/// joint nor disabled.
 /// Each shape's body and its parent body are found once (a walk up the fixed joints), so
 /// the pairs cost O(shapes^2), not O(shapes^2 x depth): a chain of 1000 fixed links made
 /// this take seconds (issue 18).
@@ -290,9 +292,12 @@ fn self_pairs(
     shapes: &[RobotShape],
     disabled: &[(usize, usize)],
 ) -> Vec<(u32, u32)> {
+    // A floating joint joins nothing physically (a free base, a movable object), so its
+    // child is checked against its parent's body too.
     let parent_body = |b: usize| {
         robot.links()[b]
             .parent_joint
+            .filter(|&j| robot.joints()[j].kind != JointKind::Floating)
             .map(|j| robot.rigid_root(robot.joints()[j].parent))
     };
     let bodies: Vec<(usize, Option<usize>)> = shapes
