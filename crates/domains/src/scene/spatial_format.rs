@@ -3,9 +3,11 @@
 //! relative to the scene file); the top-level keys, `[edges]`, `[start]`, `[goal]`,
 //! `[[grasp_rule]]` and the bar type ([`SegmentFile`], with three coordinates) are the
 //! planar format's own. What differs is the robot (a URDF instead of `[[robot.body]]`),
-//! obstacles (URDF's box, sphere and cylinder with a pose `xyz` / `rpy`) and the family
-//! kinds (`grasp_bar` and `in_box` with 3-D points). Every table denies unknown keys and
-//! every fixed-length array is exact, as in the planar format.
+//! obstacles (URDF's box, sphere and cylinder with a pose `xyz` / `rpy`), movable objects
+//! (`[[object]]`: shapes of the same kinds, a start pose and a position box) and the family
+//! kinds (`grasp_bar` and `in_box` with 3-D points, `on_rectangle` and `held` for objects).
+//! Every table denies unknown keys and every fixed-length array is exact, as in the planar
+//! format.
 
 use super::format::{
     EdgesFile, Exact, GoalFile, GraspBarFile, GraspRuleFile, SegmentFile, StartFile, exact,
@@ -35,6 +37,9 @@ pub struct SpatialSceneFile {
     /// Graspable bars (3-D segments in the world; not obstacles).
     #[serde(default)]
     pub bar: Vec<SegmentFile<3>>,
+    /// Movable rigid objects (each a free-floating body of the configuration).
+    #[serde(default)]
+    pub object: Vec<ObjectFile>,
     /// Mode families written out one by one.
     #[serde(default)]
     pub family: Vec<SpatialFamilyFile>,
@@ -85,6 +90,27 @@ pub struct LinkPointFile {
     /// A link-frame axis kept perpendicular to a grasped bar (omit to leave it free).
     #[serde(default)]
     pub perpendicular: Option<Exact<f64, 3>>,
+}
+
+/// A movable rigid object: `[[object]] name = ..., shapes = [{ type = "box", ... }],
+/// xyz = [..], rpy = [..], limits = [[x_lo, x_hi], [y_lo, y_hi], [z_lo, z_hi]]`. Its pose
+/// is seven coordinates of the configuration (position, unit quaternion), as a floating
+/// base's; the shapes are posed in the object's frame.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectFile {
+    /// Unique name (among objects, and not a URDF link or joint).
+    pub name: String,
+    /// Collision shapes in the object's frame (their `name` is not used).
+    pub shapes: Vec<SolidFile>,
+    /// Start position of the object's frame.
+    #[serde(deserialize_with = "exact")]
+    pub xyz: [f64; 3],
+    /// Start orientation (roll, pitch, yaw).
+    #[serde(default, deserialize_with = "exact")]
+    pub rpy: [f64; 3],
+    /// The box of the object's position (the configuration bounds of x, y, z).
+    pub limits: Exact<Exact<f64, 2>, 3>,
 }
 
 /// A 3-D obstacle: `{ type = "box" | "sphere" | "cylinder", name = ..., xyz = [..],
@@ -160,7 +186,7 @@ impl SolidFile {
     }
 }
 
-/// A 3-D mode family: `kind = "grasp_bar" | "in_box"`.
+/// A 3-D mode family: `kind = "grasp_bar" | "in_box" | "on_rectangle" | "held"`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum SpatialFamilyFile {
@@ -186,6 +212,66 @@ pub enum SpatialFamilyFile {
         #[serde(default)]
         cells: Option<u32>,
     },
+    /// An object resting on a planar rectangle: its `point` at `height` above the plane
+    /// and its `up` axis along the plane's normal (edge1 x edge2); co-parameters = the
+    /// point's position in the rectangle and the yaw of its `forward` axis.
+    OnRectangle {
+        /// Family name.
+        name: String,
+        /// The object.
+        object: String,
+        /// A corner of the rectangle.
+        #[serde(deserialize_with = "exact")]
+        corner: [f64; 3],
+        /// The first edge from the corner.
+        #[serde(deserialize_with = "exact")]
+        edge1: [f64; 3],
+        /// The second edge from the corner (perpendicular to the first).
+        #[serde(deserialize_with = "exact")]
+        edge2: [f64; 3],
+        /// The object point at `height` above the plane (object frame; default its origin).
+        #[serde(default, deserialize_with = "exact")]
+        point: [f64; 3],
+        /// The point's height above the plane (a small gap keeps the object off it).
+        #[serde(default)]
+        height: f64,
+        /// The object axis kept along the normal (default z).
+        #[serde(default)]
+        up: Option<Exact<f64, 3>>,
+        /// The object axis whose direction in the plane is the yaw (default x).
+        #[serde(default)]
+        forward: Option<Exact<f64, 3>>,
+        /// Co-parameter cells per dimension (default: the scene's).
+        #[serde(default)]
+        cells: Option<u32>,
+    },
+    /// An object held by an end-effector: the end-effector point on the object's grasp
+    /// segment and the hand's `axis` along it; co-parameters = where along the segment and
+    /// the turn of the hand's `reference` axis about it.
+    Held {
+        /// Family name.
+        name: String,
+        /// The end-effector (its link and point).
+        end_effector: String,
+        /// The object.
+        object: String,
+        /// Start of the grasp segment (object frame).
+        #[serde(deserialize_with = "exact")]
+        from: [f64; 3],
+        /// End of the grasp segment (object frame).
+        #[serde(deserialize_with = "exact")]
+        to: [f64; 3],
+        /// The end-effector link's axis kept along the grasp segment.
+        #[serde(deserialize_with = "exact")]
+        axis: [f64; 3],
+        /// An end-effector link axis perpendicular to `axis`: its turn about the segment is
+        /// the second co-parameter.
+        #[serde(deserialize_with = "exact")]
+        reference: [f64; 3],
+        /// Co-parameter cells per dimension (default: the scene's).
+        #[serde(default)]
+        cells: Option<u32>,
+    },
 }
 
 impl SpatialFamilyFile {
@@ -193,7 +279,9 @@ impl SpatialFamilyFile {
     pub fn name(&self) -> &str {
         match self {
             SpatialFamilyFile::GraspBar(GraspBarFile { name, .. })
-            | SpatialFamilyFile::InBox { name, .. } => name,
+            | SpatialFamilyFile::InBox { name, .. }
+            | SpatialFamilyFile::OnRectangle { name, .. }
+            | SpatialFamilyFile::Held { name, .. } => name,
         }
     }
 }

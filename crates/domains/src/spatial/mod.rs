@@ -13,6 +13,7 @@ pub(crate) use reach::SPATIAL;
 use crate::problem::SharedConstraint;
 use constraint_manifold::{Bounds, Constraint};
 use multimodal_planner::{Mode, MultiModalProblem, Task};
+use robot3d::families::Rectangle;
 use robot3d::{Collider, Contact, Robot, Vec3};
 use std::sync::Arc;
 use transition_graph::{FamilyId, TransitionGraph};
@@ -36,6 +37,20 @@ pub enum SpatialFamilyKind {
         /// Upper corner.
         max: Vec3,
     },
+    /// An object resting on a rectangle.
+    OnRectangle {
+        /// The object.
+        object: String,
+        /// The rectangle (a corner and two edges).
+        rectangle: Rectangle,
+    },
+    /// An object held by an end-effector.
+    Held {
+        /// The end-effector.
+        end_effector: String,
+        /// The object.
+        object: String,
+    },
 }
 
 impl SpatialFamilyKind {
@@ -44,6 +59,17 @@ impl SpatialFamilyKind {
         match self {
             SpatialFamilyKind::GraspBar { .. } => "grasp_bar",
             SpatialFamilyKind::InBox { .. } => "in_box",
+            SpatialFamilyKind::OnRectangle { .. } => "on_rectangle",
+            SpatialFamilyKind::Held { .. } => "held",
+        }
+    }
+
+    /// The object the family rests or holds, if any.
+    pub fn object(&self) -> Option<&str> {
+        match self {
+            SpatialFamilyKind::OnRectangle { object, .. }
+            | SpatialFamilyKind::Held { object, .. } => Some(object),
+            SpatialFamilyKind::GraspBar { .. } | SpatialFamilyKind::InBox { .. } => None,
         }
     }
 }
@@ -70,6 +96,18 @@ pub struct LinkPoint {
     pub perpendicular: Option<Vec3>,
 }
 
+/// A movable object of a 3-D scene: a link of the scene's robot on a floating joint (its
+/// seven coordinates start at `first_coordinate`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialObject {
+    /// Name (its link's and joint's).
+    pub name: String,
+    /// Link index in the robot.
+    pub link: usize,
+    /// Index of its first coordinate (x; then y, z, qw, qx, qy, qz).
+    pub first_coordinate: usize,
+}
+
 /// A named 3-D segment (a bar).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Segment3 {
@@ -92,6 +130,7 @@ pub struct SpatialScene {
     pub(crate) collider: Collider,
     pub(crate) end_effectors: Vec<LinkPoint>,
     pub(crate) bars: Vec<Segment3>,
+    pub(crate) objects: Vec<SpatialObject>,
     pub(crate) families: Vec<SpatialFamily>,
     pub(crate) fallback: SpatialFamily,
     pub(crate) graph: TransitionGraph,
@@ -127,7 +166,7 @@ impl SpatialScene {
         &self.urdf
     }
 
-    /// The robot.
+    /// The robot, with the scene's objects as links on floating joints after the URDF's.
     pub fn robot(&self) -> &Robot {
         &self.robot
     }
@@ -137,7 +176,7 @@ impl SpatialScene {
         self.robot.dof()
     }
 
-    /// The collision checker (robot and obstacles).
+    /// The collision checker (robot, objects and obstacles).
     pub fn collider(&self) -> &Collider {
         &self.collider
     }
@@ -150,6 +189,11 @@ impl SpatialScene {
     /// The bars.
     pub fn bars(&self) -> &[Segment3] {
         &self.bars
+    }
+
+    /// The movable objects.
+    pub fn objects(&self) -> &[SpatialObject] {
+        &self.objects
     }
 
     /// What family `id` constrains (`None` for an id not in the graph).
@@ -199,8 +243,8 @@ impl MultiModalProblem for SpatialScene {
         &*self.family(family).map
     }
 
-    /// Collision-free among the obstacles and with itself (the same in every mode: bars
-    /// are not obstacles). False for a `q` of the wrong length or with a non-finite entry.
+    /// Collision-free among the obstacles and with itself, objects included (the same in
+    /// every mode: bars are not obstacles, and a held object keeps a gap to its hand). False for a `q` of the wrong length or with a non-finite entry.
     fn is_valid(&self, q: &[f64], _mode: &Mode) -> bool {
         self.collider.is_valid(q)
     }

@@ -93,7 +93,9 @@ fn markers(scene: &SpatialScene) -> Vec<Marker> {
                     min: *min,
                     max: *max,
                 }),
-                SpatialFamilyKind::GraspBar { .. } => None,
+                SpatialFamilyKind::GraspBar { .. }
+                | SpatialFamilyKind::OnRectangle { .. }
+                | SpatialFamilyKind::Held { .. } => None,
             });
     bars.chain(boxes).collect()
 }

@@ -7,7 +7,7 @@ use crate::problem::NamedSegment;
 use crate::scene::SceneError;
 use crate::scene::format::{EndEffectorFile, SegmentFile};
 use crate::scene::limits::{MAX_CELLS_PER_DIM, MAX_COORDINATE};
-use crate::scene::spatial_format::LinkPointFile;
+use crate::scene::spatial_format::{LinkPointFile, ObjectFile};
 use crate::spatial::Segment3;
 use std::collections::HashSet;
 use transition_graph::TransitionGraph;
@@ -30,7 +30,13 @@ macro_rules! named_by_field {
     )*};
 }
 
-named_by_field!(NamedSegment, Segment3, EndEffectorFile, LinkPointFile);
+named_by_field!(
+    NamedSegment,
+    Segment3,
+    EndEffectorFile,
+    LinkPointFile,
+    ObjectFile
+);
 
 impl<const N: usize> Named for SegmentFile<N> {
     fn name(&self) -> &str {

@@ -1,6 +1,6 @@
 //! Step 3 of a 3-D scene: mode families — the file's `[[family]]` entries in order (an
-//! end-effector on a bar, a link point in a box), then one `grasp_bar` family per chosen
-//! bar for each `[[grasp_rule]]`. Every family's rows are stacked over the unit-quaternion
+//! end-effector on a bar, a link point in a box, an object on a rectangle, an object
+//! held), then one `grasp_bar` family per chosen bar for each `[[grasp_rule]]`. Every family's rows are stacked over the unit-quaternion
 //! rows of the robot's floating joints, so that every leaf keeps them unit.
 
 use crate::problem::SharedConstraint;
@@ -10,9 +10,12 @@ use crate::scene::build::graph::Vertex;
 use crate::scene::format::{GraspBarFile, GraspRuleFile};
 use crate::scene::rules::RuleInfo;
 use crate::scene::spatial_format::SpatialFamilyFile;
-use crate::spatial::{LinkPoint, Segment3, SpatialFamily, SpatialFamilyKind};
+use crate::spatial::{LinkPoint, Segment3, SpatialFamily, SpatialFamilyKind, SpatialObject};
 use constraint_manifold::{Constraint, Stacked};
-use robot3d::families::{FamilyError, FrameInBox, PointOnSegmentOf};
+use robot3d::families::{
+    FamilyError, FrameInBox, Grip, ObjectHeld, ObjectOnRectangle, PointOnSegmentOf, Rectangle,
+    RestingFrame,
+};
 use robot3d::{Robot, UnitQuaternions, Vec3};
 use std::sync::Arc;
 
@@ -41,6 +44,7 @@ pub(super) struct Context<'a> {
     pub(super) robot: &'a Arc<Robot>,
     pub(super) end_effectors: &'a [LinkPoint],
     pub(super) bars: &'a [Segment3],
+    pub(super) objects: &'a [SpatialObject],
 }
 
 impl Builder<'_> {
@@ -111,7 +115,107 @@ impl Context<'_> {
                     rule: RuleInfo::Box((*min, *max)),
                 })
             }
+            SpatialFamilyFile::OnRectangle {
+                name,
+                object,
+                corner,
+                edge1,
+                edge2,
+                point,
+                height,
+                up,
+                forward,
+                cells,
+            } => {
+                let o = self.object(&item, object)?;
+                let up = up.as_ref().map_or([0.0, 0.0, 1.0], |a| a.0);
+                let forward = forward.as_ref().map_or([1.0, 0.0, 0.0], |a| a.0);
+                self.builder.finite(
+                    &item,
+                    "corner, edges, point, height and axes",
+                    &[*corner, *edge1, *edge2, *point, up, forward, [*height; 3]].concat(),
+                )?;
+                let rectangle = Rectangle {
+                    corner: *corner,
+                    edge1: *edge1,
+                    edge2: *edge2,
+                };
+                let frame = RestingFrame {
+                    point: *point,
+                    up,
+                    forward,
+                };
+                let rows =
+                    ObjectOnRectangle::new(self.robot.clone(), o.link, frame, rectangle, *height)
+                        .map_err(|e| self.family_error(&item, e))?;
+                let map = rows.placement_map();
+                Ok(SpatialFamilyBuild {
+                    family: SpatialFamily {
+                        name: name.clone(),
+                        kind: SpatialFamilyKind::OnRectangle {
+                            object: object.clone(),
+                            rectangle,
+                        },
+                        rows: self.with_unit_quaternions(&item, rows)?,
+                        map: Box::new(map),
+                    },
+                    cells: *cells,
+                    rule: RuleInfo::Surface { object: o.link },
+                })
+            }
+            SpatialFamilyFile::Held {
+                name,
+                end_effector,
+                object,
+                from,
+                to,
+                axis,
+                reference,
+                cells,
+            } => {
+                let e = self.end_effector(&item, end_effector)?;
+                let o = self.object(&item, object)?;
+                self.builder.finite(
+                    &item,
+                    "grasp segment and axes",
+                    &[*from, *to, *axis, *reference].concat(),
+                )?;
+                let eff = &self.end_effectors[e];
+                let grip = Grip {
+                    link: eff.link,
+                    point: eff.point,
+                    axis: *axis,
+                    reference: *reference,
+                };
+                let rows = ObjectHeld::new(self.robot.clone(), grip, o.link, (*from, *to))
+                    .map_err(|e| self.family_error(&item, e))?;
+                let map = rows.grasp_map();
+                Ok(SpatialFamilyBuild {
+                    family: SpatialFamily {
+                        name: name.clone(),
+                        kind: SpatialFamilyKind::Held {
+                            end_effector: end_effector.clone(),
+                            object: object.clone(),
+                        },
+                        rows: self.with_unit_quaternions(&item, rows)?,
+                        map: Box::new(map),
+                    },
+                    cells: *cells,
+                    rule: RuleInfo::Held {
+                        ee: e,
+                        object: o.link,
+                    },
+                })
+            }
         }
+    }
+
+    /// The object called `name`.
+    fn object(&self, item: &str, name: &str) -> Result<&SpatialObject, SceneError> {
+        self.objects
+            .iter()
+            .find(|o| o.name == name)
+            .ok_or_else(|| self.builder.err(item, format!("unknown object '{name}'")))
     }
 
     /// One `grasp_bar` family, named `prefix + bar name`, per chosen bar (default all).

@@ -3,16 +3,19 @@
 //!
 //! 1. [`robot`]: the URDF (resolved against the scene file, or a shipped robot for a
 //!    shipped scene) -> the robot, its configuration box (the floating joints' position
-//!    limits from the file) and the named link points.
+//!    limits from the file) and the named link points; [`objects`]: the movable objects,
+//!    added to the robot as links on floating joints.
 //! 2. [`world`]: obstacles (box, sphere, cylinder with a pose) and bars; the collider with
 //!    the disabled pairs.
 //! 3. [`families`]: the file's families and the grasp rules' ones, each with the
-//!    unit-quaternion rows.
+//!    unit-quaternion rows; with objects, every family must rest or hold each of them, so
+//!    that no object is free in any mode.
 //! 4. the planar graph step, with the 3-D distances of the reach rule.
 //! 5. the planar goal step; [`start`]: joint values by URDF joint name, onto the start leaf.
 //! 6. here: the start checked for collisions and the goal for reachability.
 
 mod families;
+mod objects;
 mod robot;
 mod start;
 mod world;
@@ -23,7 +26,7 @@ use super::Builder;
 use crate::families::NoRows;
 use crate::scene::SceneError;
 use crate::scene::spatial_format::SpatialSceneFile;
-use crate::spatial::{SPATIAL, SpatialFamily, SpatialFamilyKind, SpatialScene};
+use crate::spatial::{SPATIAL, SpatialFamily, SpatialFamilyKind, SpatialObject, SpatialScene};
 use multimodal_planner::{QueryStart, Task};
 
 impl Builder<'_> {
@@ -34,10 +37,12 @@ impl Builder<'_> {
         robots: RobotFiles,
     ) -> Result<SpatialScene, SceneError> {
         self.check_spatial_counts(&raw)?;
-        let robot = self.urdf_robot(&raw.robot, robots)?;
-        let bounds = self.spatial_bounds(&robot, &raw.robot)?;
-        let end_effectors = self.link_points(&robot, &raw.robot.end_effector)?;
+        let urdf = self.urdf_robot(&raw.robot, robots)?;
+        let urdf_bounds = self.spatial_bounds(&urdf, &raw.robot)?;
+        let end_effectors = self.link_points(&urdf, &raw.robot.end_effector)?;
         let bars = self.bars(&raw.bar)?;
+        let with = self.spatial_objects(urdf.clone(), urdf_bounds, &raw.object)?;
+        let robot = with.robot.clone();
         let collider =
             self.spatial_collider(&robot, &raw.obstacle, &raw.robot.disabled_collisions)?;
         let families = self.spatial_families(
@@ -46,16 +51,18 @@ impl Builder<'_> {
                 robot: &robot,
                 end_effectors: &end_effectors,
                 bars: &bars,
+                objects: &with.objects,
             },
             &raw.family,
             &raw.grasp_rule,
         )?;
+        self.every_object_fixed(&families, &with.objects)?;
         let vertices: Vec<_> = families.iter().map(|f| f.vertex()).collect();
         let graph = self.graph(raw.cells, &raw.edges, &vertices, &SPATIAL)?;
         let families: Vec<SpatialFamily> = families.into_iter().map(|f| f.family).collect();
         let goal = self.goal(&raw.goal, &graph)?;
         let (start, start_mode) =
-            self.spatial_start(&raw.start, &robot, &bounds, &graph, &families)?;
+            self.spatial_start(&raw.start, &urdf, &with, &graph, &families)?;
         let n = robot.dof();
         let scene = SpatialScene {
             name: raw.name,
@@ -66,6 +73,7 @@ impl Builder<'_> {
             collider,
             end_effectors,
             bars,
+            objects: with.objects,
             families,
             fallback: SpatialFamily {
                 name: String::new(),
@@ -78,7 +86,7 @@ impl Builder<'_> {
                 map: Box::new(NoRows { n }),
             },
             graph,
-            bounds,
+            bounds: with.bounds,
             task: Task {
                 start: QueryStart {
                     configuration: start,
@@ -96,6 +104,31 @@ impl Builder<'_> {
             (&raw.start.family, &raw.goal.family),
         )?;
         Ok(scene)
+    }
+
+    /// In a scene with objects, every family rests or holds each object (a family of
+    /// another kind, or of one object among several, would leave an object free to drift
+    /// in its modes). Families fixing several objects at once are not in the format yet.
+    fn every_object_fixed(
+        &self,
+        families: &[families::SpatialFamilyBuild],
+        objects: &[SpatialObject],
+    ) -> Result<(), SceneError> {
+        for f in families {
+            let fixed = f.family.kind.object();
+            if let Some(o) = objects.iter().find(|o| fixed != Some(o.name.as_str())) {
+                return Err(self.err(
+                    format!("family '{}'", f.family.name),
+                    format!(
+                        "leaves object '{}' free: in a scene with objects every family must \
+                         rest (on_rectangle) or hold (held) each object, and a family fixes \
+                         one object",
+                        o.name
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// The counts of the file's lists and its default cells, within their limits.

@@ -1,31 +1,43 @@
 //! Step 5 of a 3-D scene: the start — joint values by URDF joint name (one per revolute,
-//! continuous or prismatic joint, seven for a floating one: x y z qw qx qy qz), put onto
-//! the start family's leaf (the planar loader's projection and correction limit), inside
-//! the configuration box.
+//! continuous or prismatic joint, seven for a floating one: x y z qw qx qy qz), then the
+//! objects' start poses, put onto the start family's leaf (the planar loader's projection
+//! and correction limit), inside the configuration box.
 
+use super::objects::WithObjects;
 use crate::scene::SceneError;
 use crate::scene::build::Builder;
 use crate::scene::format::{JointValue, StartFile};
 use crate::spatial::SpatialFamily;
-use constraint_manifold::Bounds;
 use multimodal_planner::Mode;
 use robot3d::Robot;
 use transition_graph::{FamilyId, TransitionGraph};
 
 impl Builder<'_> {
-    /// The start configuration and mode.
+    /// The start configuration and mode: the joint values of `urdf` (the robot without
+    /// its objects), then `with`'s object poses.
     pub(super) fn spatial_start(
         &self,
         s: &StartFile,
-        robot: &Robot,
-        bounds: &Bounds,
+        urdf: &Robot,
+        with: &WithObjects,
         graph: &TransitionGraph,
         families: &[SpatialFamily],
     ) -> Result<(Vec<f64>, Mode), SceneError> {
         let start_family = self.family(graph, "start", &s.family)?;
-        let q0 = self.joint_values(s, robot)?;
+        if let Some(o) = with.objects.iter().find(|o| s.joints.contains_key(&o.name)) {
+            return Err(self.err(
+                "start",
+                format!(
+                    "'{}' is an object: its start pose is the xyz and rpy of its [[object]]",
+                    o.name
+                ),
+            ));
+        }
+        let mut q0 = self.joint_values(s, urdf)?;
+        q0.extend(&with.start);
         let (q, theta) = self.onto_start_leaf(&families[start_family], q0)?;
-        let (lo, hi) = (bounds.lower(), bounds.upper());
+        let robot = &with.robot;
+        let (lo, hi) = (with.bounds.lower(), with.bounds.upper());
         if let Some(i) = (0..q.len()).find(|&i| !(lo[i]..=hi[i]).contains(&q[i])) {
             let name = robot.coordinates().get(i).map_or("?", |c| c.name.as_str());
             return Err(self.err(

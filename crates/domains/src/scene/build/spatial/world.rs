@@ -1,6 +1,6 @@
 //! Step 2 of a 3-D scene: obstacles (URDF's primitives with a pose) and bars (3-D
-//! segments, not obstacles); the collider of the robot among the obstacles, with the
-//! file's disabled link pairs.
+//! segments, not obstacles); the collider of the robot (its objects included) among the
+//! obstacles, with the file's disabled link pairs.
 
 use crate::scene::SceneError;
 use crate::scene::build::Builder;
@@ -22,35 +22,46 @@ impl Builder<'_> {
                     Some(n) => format!("obstacle '{n}'"),
                     None => name.clone(),
                 };
-                let (xyz, rpy) = o.pose();
-                self.finite(&item, "xyz and rpy", &[xyz, rpy].concat())?;
-                let geometry = match *o {
-                    SolidFile::Box { half_extents, .. } => {
-                        for h in half_extents {
-                            self.positive(&item, "half_extents", h)?;
-                        }
-                        Geometry::Box { half_extents }
-                    }
-                    SolidFile::Sphere { radius, .. } => {
-                        self.positive(&item, "radius", radius)?;
-                        Geometry::Sphere { radius }
-                    }
-                    SolidFile::Cylinder { radius, length, .. } => {
-                        self.positive(&item, "radius", radius)?;
-                        self.positive(&item, "length", length)?;
-                        Geometry::Cylinder {
-                            radius,
-                            half_length: length / 2.0,
-                        }
-                    }
-                };
+                let (pose, geometry) = self.spatial_solid(&item, o)?;
                 Ok(Obstacle {
                     name,
-                    pose: Transform::from_xyz_rpy(xyz, rpy),
+                    pose,
                     geometry,
                 })
             })
             .collect()
+    }
+
+    /// A solid of the file (an obstacle, or an object's shape): its pose and geometry,
+    /// with finite poses and positive sizes.
+    pub(super) fn spatial_solid(
+        &self,
+        item: &str,
+        o: &SolidFile,
+    ) -> Result<(Transform, Geometry), SceneError> {
+        let (xyz, rpy) = o.pose();
+        self.finite(item, "xyz and rpy", &[xyz, rpy].concat())?;
+        let geometry = match *o {
+            SolidFile::Box { half_extents, .. } => {
+                for h in half_extents {
+                    self.positive(item, "half_extents", h)?;
+                }
+                Geometry::Box { half_extents }
+            }
+            SolidFile::Sphere { radius, .. } => {
+                self.positive(item, "radius", radius)?;
+                Geometry::Sphere { radius }
+            }
+            SolidFile::Cylinder { radius, length, .. } => {
+                self.positive(item, "radius", radius)?;
+                self.positive(item, "length", length)?;
+                Geometry::Cylinder {
+                    radius,
+                    half_length: length / 2.0,
+                }
+            }
+        };
+        Ok((Transform::from_xyz_rpy(xyz, rpy), geometry))
     }
 
     /// The collider of `robot` among the file's obstacles, `disabled` link pairs skipped.
