@@ -3,8 +3,9 @@
 //! orthographic projections of the swept robot) and as a self-contained 3-D page
 //! ([`page`]: the vendored three.js, an orbit view with play and a slider, the three views
 //! beneath as the picture that needs no WebGL). This module owns the placing of the robot's
-//! collision geometry along the path; the 2-D pictures are [`crate::svg`] and
-//! [`crate::html`].
+//! collision geometry along the path (movable objects are links of the robot, so they move
+//! with the plan; they are drawn in their own colour); the 2-D pictures are [`crate::svg`]
+//! and [`crate::html`].
 
 pub mod page;
 pub mod scene;
@@ -25,6 +26,9 @@ pub struct Plan3d<'a> {
     pub obstacles: &'a [Obstacle],
     /// What the robot grasps and where it must go: bars and goal regions.
     pub markers: &'a [Marker],
+    /// The links of `robot` that are movable objects (drawn in [`OBJECT_COLOUR`] at every
+    /// configuration, so they move with the plan and with the hand that holds them).
+    pub objects: &'a [usize],
     /// The path, one segment per mode (may be empty: the scene alone, robot nowhere).
     pub segments: &'a [SegmentRecord],
 }
@@ -52,6 +56,8 @@ pub enum Marker {
 pub const BAR_COLOUR: &str = "#2e8b57";
 /// The colour of regions.
 pub const REGION_COLOUR: &str = "#f39c12";
+/// The colour of movable objects (purple, as the rod of the 2-D handoff).
+pub const OBJECT_COLOUR: &str = "#8e44ad";
 
 impl Marker {
     /// The marker as geometry at its pose: a bar as a thin capsule of radius `bar_radius`
@@ -164,6 +170,17 @@ pub fn robot_shapes_at(
             })
         })
         .collect())
+}
+
+/// For every collision shape of `plan.robot`, in the order of [`robot_shapes_at`], whether
+/// it belongs to one of `plan.objects`.
+pub fn object_shapes(plan: &Plan3d<'_>) -> Vec<bool> {
+    plan.robot
+        .links()
+        .iter()
+        .enumerate()
+        .flat_map(|(i, link)| std::iter::repeat_n(plan.objects.contains(&i), link.collision.len()))
+        .collect()
 }
 
 /// The obstacles as placed geometry.

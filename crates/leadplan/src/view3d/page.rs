@@ -6,7 +6,8 @@
 //! shape's world pose as a row-major 3 x 4 matrix with five decimals.
 
 use super::{
-    Marker, Placed, Plan3d, bar_radius, key_frames, obstacle_shapes, robot_shapes_at, three_view,
+    Marker, OBJECT_COLOUR, Placed, Plan3d, bar_radius, key_frames, object_shapes, obstacle_shapes,
+    robot_shapes_at, three_view,
 };
 use crate::html::{FRAME_MS, MAX_FRAMES, page_start, script_safe};
 use crate::svg::scene::theta_text;
@@ -27,7 +28,8 @@ struct ShapeData {
     d: Vec<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     m: Option<[f64; 12]>,
-    /// Colour and opacity (markers only).
+    /// Colour and opacity (markers; a robot shape with a colour is an object's, which
+    /// keeps it in every frame).
     #[serde(skip_serializing_if = "Option::is_none")]
     c: Option<&'static str>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -165,7 +167,11 @@ fn page_data(plan: &Plan3d<'_>) -> PageData {
         .links()
         .iter()
         .flat_map(|l| &l.collision)
-        .map(|s| shape_data(&s.geometry, None))
+        .zip(object_shapes(plan))
+        .map(|(s, is_object)| ShapeData {
+            c: is_object.then_some(OBJECT_COLOUR),
+            ..shape_data(&s.geometry, None)
+        })
         .collect();
     PageData {
         robot: robot_shapes,
@@ -228,6 +234,7 @@ mod tests {
             robot: &arm,
             obstacles: &[],
             markers: &[],
+            objects: &[],
             segments: &segments,
         });
         assert!(page.contains("Copyright 2010-2024 Three.js Authors"));

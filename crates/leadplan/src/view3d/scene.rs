@@ -1,4 +1,4 @@
-//! A 3-D scene's pictures: the robot, obstacles, bars and goal boxes of a
+//! A 3-D scene's pictures: the robot, its movable objects, obstacles, bars and goal boxes of a
 //! [`SpatialScene`](domains::SpatialScene) and a plan file's path (or the robot at the start
 //! when there is no plan) as a [`Plan3d`], drawn by [`three_view`] and [`page`]. What
 //! [`Setup::svg`](crate::Setup::svg) and [`Setup::html`](crate::Setup::html) call for a 3-D
@@ -30,6 +30,7 @@ struct Parts {
     title: String,
     obstacles: Vec<Obstacle>,
     markers: Vec<Marker>,
+    objects: Vec<usize>,
     segments: Vec<SegmentRecord>,
 }
 
@@ -52,6 +53,7 @@ impl Parts {
             title,
             obstacles: scene.collider().obstacles().cloned().collect(),
             markers: markers(scene),
+            objects: scene.objects().iter().map(|o| o.link).collect(),
             segments,
         }
     }
@@ -62,6 +64,7 @@ impl Parts {
             robot: scene.robot(),
             obstacles: &self.obstacles,
             markers: &self.markers,
+            objects: &self.objects,
             segments: &self.segments,
         }
     }

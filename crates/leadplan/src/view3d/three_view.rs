@@ -6,7 +6,10 @@
 //! spheres (a disc) and capsules (a stadium) and the convex hull of its corners (boxes) or
 //! of 24 points on each rim (cylinders).
 
-use super::{Marker, Placed, Plan3d, bar_radius, key_frames, obstacle_shapes, robot_shapes_at};
+use super::{
+    Marker, OBJECT_COLOUR, Placed, Plan3d, bar_radius, key_frames, object_shapes, obstacle_shapes,
+    robot_shapes_at,
+};
 use crate::svg::{Style, Svg, escape, num, segment_colour};
 use robot3d::{Frames, Geometry, Vec3};
 
@@ -54,6 +57,7 @@ struct Pose {
 
 /// The three-view SVG of `plan`.
 pub fn render(plan: &Plan3d<'_>) -> String {
+    let objects = object_shapes(plan);
     let obstacles: Vec<Outline> = obstacle_shapes(plan.obstacles)
         .iter()
         .map(Outline::of)
@@ -118,15 +122,19 @@ pub fn render(plan: &Plan3d<'_>) -> String {
             draw(&mut svg, outline, &to_px, scale, &style);
         }
         for pose in poses.iter().filter(|p| !p.transition) {
-            let style = Style::fill(segment_colour(pose.segment), 0.12);
-            for outline in &pose.shapes {
-                draw(&mut svg, outline, &to_px, scale, &style);
+            let robot = Style::fill(segment_colour(pose.segment), 0.12);
+            let object = Style::fill(OBJECT_COLOUR, 0.12);
+            for (outline, &is_object) in pose.shapes.iter().zip(&objects) {
+                let style = if is_object { &object } else { &robot };
+                draw(&mut svg, outline, &to_px, scale, style);
             }
         }
         for pose in poses.iter().filter(|p| p.transition) {
-            let style = Style::outlined(segment_colour(pose.segment), 0.85, "#1a1a1a", 0.5);
-            for outline in &pose.shapes {
-                draw(&mut svg, outline, &to_px, scale, &style);
+            let robot = Style::outlined(segment_colour(pose.segment), 0.85, "#1a1a1a", 0.5);
+            let object = Style::outlined(OBJECT_COLOUR, 0.85, "#1a1a1a", 0.5);
+            for (outline, &is_object) in pose.shapes.iter().zip(&objects) {
+                let style = if is_object { &object } else { &robot };
+                draw(&mut svg, outline, &to_px, scale, style);
             }
         }
         x0 += w + MARGIN;
@@ -347,6 +355,7 @@ mod tests {
             robot: &arm,
             obstacles: &obstacles,
             markers: &markers,
+            objects: &[],
             segments: &segments,
         });
         let doc = roxmltree::Document::parse(&svg).expect("well-formed SVG");
@@ -373,8 +382,59 @@ mod tests {
                 robot: &arm,
                 obstacles: &obstacles,
                 markers: &markers,
+                objects: &[],
                 segments: &segments
             })
         );
+    }
+
+    #[test]
+    fn objects_are_drawn_in_their_colour_where_each_configuration_puts_them() {
+        let ball = robot3d::FreeBody {
+            name: "ball".into(),
+            shapes: vec![robot3d::CollisionShape {
+                origin: Transform::IDENTITY,
+                geometry: Geometry::Sphere { radius: 0.05 },
+            }],
+        };
+        let arm = robot3d::shipped::load("arm7").unwrap().unwrap();
+        let robot = arm.with_objects(&[ball]).unwrap();
+        let q = |x: f64| {
+            let mut q = vec![0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
+            q.extend([x, x - 0.6, 0.5 + x, 1.0, 0.0, 0.0, 0.0]);
+            q
+        };
+        let segments = vec![SegmentRecord {
+            family: "A".into(),
+            theta: vec![],
+            configurations: vec![q(0.2), q(0.6)],
+        }];
+        let link = robot.link_index("ball").unwrap();
+        let plan = |objects: &[usize]| {
+            render(&Plan3d {
+                title: "ball",
+                robot: &robot,
+                obstacles: &[],
+                markers: &[],
+                objects,
+                segments: &segments,
+            })
+        };
+        let svg = plan(&[link]);
+        let doc = roxmltree::Document::parse(&svg).expect("well-formed SVG");
+        // The ball in each of the three views at both configurations, at two places.
+        let balls: Vec<_> = doc
+            .descendants()
+            .filter(|n| n.attribute("fill") == Some(crate::view3d::OBJECT_COLOUR))
+            .collect();
+        assert_eq!(balls.len(), 6);
+        let mut drawn: Vec<String> = balls
+            .iter()
+            .map(|n| format!("{:?}", n.attributes().collect::<Vec<_>>()))
+            .collect();
+        drawn.sort();
+        drawn.dedup();
+        assert_eq!(drawn.len(), 6, "the ball moves with the configuration");
+        assert!(!plan(&[]).contains(crate::view3d::OBJECT_COLOUR));
     }
 }

@@ -68,8 +68,11 @@ if (!renderer) {
     scene.add(mesh);
   }
   const materials = DATA.colours.map((c) => new THREE.MeshLambertMaterial({ color: c }));
+  // A robot shape with its own colour is a movable object's: it keeps that colour.
   const robot = DATA.robot.map((shape) => {
-    const mesh = new THREE.Mesh(geometryOf(shape), materials[0]);
+    const own = shape.c ? new THREE.MeshLambertMaterial({ color: shape.c }) : null;
+    const mesh = new THREE.Mesh(geometryOf(shape), own || materials[0]);
+    mesh.userData.own = own !== null;
     mesh.matrixAutoUpdate = false;
     scene.add(mesh);
     return mesh;
@@ -132,7 +135,7 @@ if (!renderer) {
     const frame = DATA.frames[k];
     if (!frame) return;
     i = k;
-    robot.forEach((mesh, s) => { mesh.material = materials[frame.s]; place(mesh, frame.m[s]); });
+    robot.forEach((mesh, s) => { if (!mesh.userData.own) mesh.material = materials[frame.s]; place(mesh, frame.m[s]); });
     slider.value = k;
     label.textContent = frame.label;
     draw();

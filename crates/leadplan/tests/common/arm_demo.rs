@@ -75,6 +75,7 @@ impl ArmDemo {
             robot: &self.arm,
             obstacles: &self.obstacles,
             markers: &[],
+            objects: &[],
             segments: &self.segments,
         }
     }
