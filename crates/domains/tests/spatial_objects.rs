@@ -155,7 +155,7 @@ fn every_leaf_fixes_the_object_resting_in_the_world_held_to_the_hand() {
     let scene = load(SCENE).unwrap();
     let start = scene.start_configuration().to_vec();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-    let mut seed = |rng: &mut rand_chacha::ChaCha8Rng| {
+    let seed = |rng: &mut rand_chacha::ChaCha8Rng| {
         let mut q = start.clone();
         for v in q.iter_mut() {
             *v += rng.random_range(-0.3..0.3);
