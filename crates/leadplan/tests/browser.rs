@@ -264,20 +264,31 @@ fn arm_page(dir: &Path) -> PathBuf {
 /// Loads `page` (with `flags`) at two points of its clock, asserts that the console stays
 /// clean (but for the GL driver's notes, [`page_messages`]) and that the frame label moves
 /// on with the clock; the first label and the first DOM.
+///
+/// On a loaded machine the page's module (three.js, compiled from the page's own text) can
+/// still be compiling when Chromium's virtual clock runs out, and both dumps then show the
+/// first frame; so a pair of visits whose labels agree is tried again, three times in all.
+/// A page that never steps fails every time.
 fn assert_animates(browser: &Browser, page: &Path, flags: &[String]) -> (String, String) {
     let mut flags = flags.to_vec();
     flags.push("--dump-dom".to_owned());
-    let (start, later) = (
-        browser.visit(page, 100, &flags),
-        browser.visit(page, 3000, &flags),
-    );
-    for visit in [&start, &later] {
-        let messages = page_messages(&visit.console);
-        assert!(messages.is_empty(), "console: {messages:?}");
+    let mut labels = Vec::new();
+    for _ in 0..3 {
+        let (start, later) = (
+            browser.visit(page, 100, &flags),
+            browser.visit(page, 3000, &flags),
+        );
+        for visit in [&start, &later] {
+            let messages = page_messages(&visit.console);
+            assert!(messages.is_empty(), "console: {messages:?}");
+        }
+        let (first, moved) = (frame_label(&start.dom), frame_label(&later.dom));
+        if first != moved {
+            return (first.to_string(), start.dom.clone());
+        }
+        labels.push(first.to_string());
     }
-    let (first, moved) = (frame_label(&start.dom), frame_label(&later.dom));
-    assert_ne!(first, moved, "the animation steps with the page's clock");
-    (first.to_string(), start.dom.clone())
+    panic!("the animation steps with the page's clock: every visit showed {labels:?}");
 }
 
 /// Chromium's software WebGL (SwiftShader), off by default in headless runs.
