@@ -25,8 +25,9 @@ pub type EdgeRecord = EdgeProgress<String>;
 pub fn hint(edge: &EdgeRecord) -> &'static str {
     if edge.transitions_found == 0 {
         "no transition configuration was ever found: the two families' leaves may not \
-             meet within the robot's reach, or every meeting point is in collision (a grasp \
-             that touches what it grasps counts as a collision)"
+             meet within the robot's reach, or every meeting point is in collision (touching \
+             is allowed only within the scene's contact_tolerance, between a grasp and \
+             what it grasps or an object and its surface)"
     } else if edge.plans_succeeded == 0 {
         "transitions were found but no single-mode plan reached one: the source leaf may \
              be cut off from them by obstacles or joint limits"

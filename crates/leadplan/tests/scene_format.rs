@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{assert_contains, code, leadplan, s, stdout, temp};
+use common::{assert_contains, code, leadplan, s, stderr, stdout, temp};
 use leadplan::{PlanFile, Setup, ValidatorConfig};
 use std::path::Path;
 
@@ -186,6 +186,13 @@ fn the_worked_example_solves_and_its_broken_variant_explains_itself() {
         s(&report),
     ]);
     assert_eq!(code(&o), 1, "{}", stdout(&o));
+    // The preflight names the impossible climb before the search (printed on stdout or
+    // stderr).
+    let printed = format!("{}{}", stdout(&o), stderr(&o));
+    assert!(
+        printed.contains("warning: family edge Right_Bar1 -> Left_Bar2: no transition"),
+        "{printed}"
+    );
     let explained = stdout(&leadplan(&["explain", s(&report)]));
     assert_contains(
         &explained,
