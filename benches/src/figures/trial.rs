@@ -240,7 +240,8 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
                 }
             }
             if rec.valid && spec.simplify {
-                simplify_and_check(problem, &planner, path, spec.seed, rec);
+                let budget = SimplifyConfig::default().for_solve(s);
+                simplify_and_check(problem, &planner, path, budget, spec.seed, rec);
             }
         }
         PlanOutcome::Failed(failure) => {
@@ -256,7 +257,8 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
     }
 }
 
-/// Simplifies the valid `path` with the default settings and `seed`, and checks the
+/// Simplifies the valid `path` with `settings` (the defaults with the budget of the
+/// solve's work) and `seed`, and checks the
 /// result with the validator on the unwrapped problem; fills the simplification columns
 /// (a failure of either step is recorded in `failure`, and the trial stays a success of
 /// the planner: its first solution was valid).
@@ -264,11 +266,12 @@ fn simplify_and_check<P: MultiModalProblem + ?Sized, Q: MultiModalProblem + ?Siz
     problem: &P,
     planner: &Planner<'_, Q>,
     path: &MultiModalPath,
+    settings: SimplifyConfig,
     seed: u64,
     rec: &mut TrialRecord,
 ) {
     let config = ValidatorConfig::for_planner(planner.config());
-    let out = match simplify(planner, path, SimplifyConfig::default(), seed) {
+    let out = match simplify(planner, path, settings, seed) {
         Ok(out) => out,
         Err(e) => {
             rec.failure = format!("simplify: {e}");

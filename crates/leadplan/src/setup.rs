@@ -408,7 +408,9 @@ impl Setup {
     }
 
     /// The simplification of `report`'s path with the solve's `seed` (`None` when off or
-    /// unsolved), bounded by the solve's time limit unless its settings have their own.
+    /// unsolved), its budgets in proportion to the solve's work
+    /// ([`SimplifyConfig::for_solve`]), bounded by the solve's time limit unless its
+    /// settings have their own.
     fn simplified<P: MultiModalProblem + ?Sized>(
         &self,
         planner: &Planner<'_, P>,
@@ -418,7 +420,7 @@ impl Setup {
         let Some(path) = report.path().filter(|_| self.simplify) else {
             return Ok(None);
         };
-        let mut config = self.simplify_config.clone();
+        let mut config = self.simplify_config.clone().for_solve(&report.stats);
         config.time_limit_s = config.time_limit_s.or(self.config.time_limit_s);
         simplify(planner, path, config, seed)
             .map(Some)

@@ -21,12 +21,12 @@ pub(super) fn run<P: MultiModalProblem + ?Sized>(
     let mut changed = false;
     for seg in segments.iter_mut() {
         let n = seg.configurations.len();
-        if n >= 3 && !work.out_of_time() {
+        if n >= 3 && !work.spent() {
             changed |= try_shortcut(work, seg, 0, n - 1);
         }
     }
     for k in 0..work.config.leaf_shortcut_attempts {
-        if work.out_of_time() {
+        if work.spent() {
             break;
         }
         let Some((s, a, b)) = pick(work, segments, k % 2 == 1) else {

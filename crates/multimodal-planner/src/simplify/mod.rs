@@ -1,6 +1,6 @@
 //! Multi-modal path simplification: takes a validated path of a problem and returns one
 //! that passes the same independent validator with no more mode changes and, at equal
-//! mode changes, no greater weighted length. It owns the three passes and their order:
+//! mode changes, no greater weighted length. It owns the passes and their order:
 //!
 //! - **mode shortcuts** ([`mode_shortcut`]): for leaves i < j of the path that are the same
 //!   leaf or whose families are joined by an edge of the transition graph, a transition
@@ -9,6 +9,12 @@
 //!   to where the path leaves it; on success everything in between is cut out. More
 //!   generally, the leaves between i and j give way to a shorter family sequence from the
 //!   graph, through new leaves found by the same projection;
+//! - **re-planning within a mode-change limit** ([`replan`], once, after the first mode
+//!   shortcuts, when the path still has more mode changes than the target: the graph's
+//!   fewest from start to goal plus max(1, a quarter of them)): the planner itself solves
+//!   the problem with its graph unrolled by mode changes ([`layered`]), so whatever it
+//!   finds is that short. This is what removes regrasps that no local shortcut can (a
+//!   regrasp whose removal changes every later leaf);
 //! - **leaf shortcuts** ([`leaf_shortcut`]): within each segment, the discrete geodesic
 //!   between two of its configurations replaces the stretch between them when it is
 //!   shorter (the constrained analogue of OMPL's `shortcutPath`; short spans are OMPL's
@@ -18,16 +24,20 @@
 //!   projected onto both leaves) when the two adjacent stretches get shorter.
 //!
 //! Everything reuses the planner's machinery (geodesic, per-leaf planners, transition
-//! sampling, validator). Budgets are counts and the RNG is seeded, so a seed replays a
-//! simplification bit for bit; a wall-clock limit only from outside
+//! sampling, the tree search, validator). Budgets are counts and the RNG is seeded, so a
+//! seed replays a simplification bit for bit; [`SimplifyConfig::for_solve`] sets them in
+//! proportion to the solve's own work (projections for the local passes, of which the mode
+//! shortcuts get half; iterations for the re-plan); a wall-clock limit only from outside
 //! ([`SimplifyConfig::time_limit_s`]). The weighted length is [`path_length`]: the sum, over
 //! consecutive configurations of every segment, of the problem's weighted distance (the
 //! metric of the validator's step check).
 
 mod error;
+mod layered;
 mod leaf_shortcut;
 mod mode_shortcut;
 mod relocate;
+mod replan;
 mod work;
 
 #[cfg(test)]
@@ -38,6 +48,7 @@ pub use error::SimplifyError;
 use crate::mode::{MultiModalPath, PathSegment};
 use crate::planner::Planner;
 use crate::problem::MultiModalProblem;
+use crate::report::SearchStats;
 use crate::validate::{ValidatorConfig, Violation, distance, validate};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -65,6 +76,21 @@ pub struct SimplifyConfig {
     /// Tries per mode-shortcut attempt (default 2); each samples the transitions of the
     /// family sequence afresh and plans on every leaf.
     pub transitions_per_shortcut: u32,
+    /// Whether a path still above the target mode changes after the mode shortcuts is
+    /// planned again within that limit (default true; see [`replan_slack`](Self::replan_slack)).
+    pub replan: bool,
+    /// The target of the re-plan: the fewest mode changes the transition graph allows from
+    /// the start to the goal, d, plus max(1, this share of d) (default 0.25). A re-plan that
+    /// finds nothing within it tries once more halfway to the path's mode changes.
+    pub replan_slack: f64,
+    /// Tree-search iterations all re-plans may spend together (default 2000; set by
+    /// [`SimplifyConfig::for_solve`] in proportion to the solve's).
+    pub replan_iterations: u64,
+    /// Iterations [`SimplifyConfig::for_solve`] gives the re-plans per iteration of the
+    /// solve (default 8; at least `replan_iterations_min`).
+    pub replan_iteration_share: f64,
+    /// Iterations [`SimplifyConfig::for_solve`] gives the re-plans at least (default 1000).
+    pub replan_iterations_min: u64,
     /// Projection attempts of one transition search (default 20, the planner's default
     /// `transition_attempts`).
     pub transition_samples: u32,
@@ -80,6 +106,16 @@ pub struct SimplifyConfig {
     /// Whether a mode shortcut whose geodesic fails may plan on the leaf with the leaf's
     /// single-mode planner (the planner's kind and sample budget; default true).
     pub plan_on_leaves: bool,
+    /// Projections the whole simplification may spend at most (default `None`: no limit
+    /// besides the other budgets); see [`SimplifyConfig::for_solve`] for a limit in
+    /// proportion to the solve's own work. A count, so a seed still replays.
+    pub max_projections: Option<u64>,
+    /// Share of the solve's projections that [`SimplifyConfig::for_solve`] allows the
+    /// simplification (default 0.2).
+    pub work_share: f64,
+    /// Projections [`SimplifyConfig::for_solve`] allows at least, however cheap the solve
+    /// (default 2000).
+    pub min_projections: u64,
     /// An outer wall-clock limit in seconds (default `None`). Reaching it makes the result
     /// depend on the machine.
     pub time_limit_s: Option<f64>,
@@ -93,18 +129,42 @@ impl Default for SimplifyConfig {
             max_lead_steps: 3,
             lead_theta_window: 0.2,
             transitions_per_shortcut: 2,
+            replan: true,
+            replan_slack: 0.25,
+            replan_iterations: 2000,
+            replan_iteration_share: 8.0,
+            replan_iterations_min: 1000,
             transition_samples: 20,
             leaf_shortcut_attempts: 100,
             relocation_samples: 4,
             relocation_radius: 0.25,
             relocation_window: 10,
             plan_on_leaves: true,
+            max_projections: None,
+            work_share: 0.2,
+            min_projections: 2000,
             time_limit_s: None,
         }
     }
 }
 
 impl SimplifyConfig {
+    /// These settings with budgets in proportion to a solve's work:
+    /// [`max_projections`](Self::max_projections) `work_share` of its projections, at
+    /// least `min_projections` (and no more than an explicit limit already set), and
+    /// [`replan_iterations`](Self::replan_iterations) `replan_iteration_share` of its
+    /// iterations, at least `replan_iterations_min`. The budgets are counts, so the
+    /// simplification of a seed's plan still replays.
+    #[must_use]
+    pub fn for_solve(mut self, stats: &SearchStats) -> Self {
+        let share = (self.work_share * stats.projections as f64).ceil() as u64;
+        let limit = share.max(self.min_projections);
+        self.max_projections = Some(self.max_projections.map_or(limit, |m| m.min(limit)));
+        let iterations = (self.replan_iteration_share * stats.iterations as f64).ceil() as u64;
+        self.replan_iterations = iterations.max(self.replan_iterations_min);
+        self
+    }
+
     /// Checks the fields that can be out of range.
     ///
     /// # Errors
@@ -122,6 +182,15 @@ impl SimplifyConfig {
                 "lead_theta_window",
                 format!("must be finite and >= 0, got {}", self.lead_theta_window),
             );
+        }
+        for (field, value) in [
+            ("work_share", self.work_share),
+            ("replan_slack", self.replan_slack),
+            ("replan_iteration_share", self.replan_iteration_share),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return bad(field, format!("must be finite and >= 0, got {value}"));
+            }
         }
         if let Some(t) = self.time_limit_s
             && !(t.is_finite() && t > 0.0)
@@ -172,6 +241,12 @@ pub struct SimplifyCounts {
     pub transition_samples: u64,
     /// Single-mode planner queries (mode shortcuts whose geodesic failed).
     pub leaf_plans: u64,
+    /// Re-plans within a mode-change limit run.
+    pub replans: u64,
+    /// Tree-search iterations of the re-plans.
+    pub replan_iterations: u64,
+    /// Projections of the re-plans (not in the report's `projections`).
+    pub replan_projections: u64,
 }
 
 /// Before and after of one simplification, and the work it did (everything but `time` is
@@ -208,6 +283,9 @@ pub struct Simplified {
     /// Before and after.
     pub report: SimplifyReport,
 }
+
+/// Share of the work budget kept for the length passes after the first mode shortcuts.
+const LENGTH_SHARE: f64 = 0.5;
 
 /// The weighted length of `path`: over every segment, the sum of the problem's weighted
 /// distances between consecutive configurations (the metric of the validator's step
@@ -311,11 +389,15 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
         let mut shortcuts = mode_shortcut::ModeShortcuts::new(self.config.mode_shortcut_attempts);
         let mut rounds = 0;
         for _ in 0..self.config.rounds {
-            if work.out_of_time() {
+            if work.spent() {
                 break;
             }
             rounds += 1;
-            let cut = shortcuts.run(work, segments);
+            let mut cut = shortcuts.run(work, segments);
+            if rounds == 1 {
+                cut |= replan::run(self.planner, work, segments);
+                work.reserve(LENGTH_SHARE);
+            }
             let smoothed = leaf_shortcut::run(work, segments);
             let moved = relocate::run(work, segments);
             if !(cut || smoothed || moved) {

@@ -19,6 +19,9 @@ use crate::transition::ThetaSource;
 use std::collections::HashSet;
 use transition_graph::FamilyId;
 
+/// Share of the simplification's work budget the mode shortcuts may spend.
+const SHARE: f64 = 0.5;
+
 /// A leaf's identity in the failed-pairs set: family and co-parameter bits.
 type LeafId = (u32, Vec<u64>);
 
@@ -54,7 +57,7 @@ impl ModeShortcuts {
         let mut i = 0;
         while i + 2 < segments.len() {
             for j in (i + 2..segments.len()).rev() {
-                if self.budget == 0 || work.out_of_time() {
+                if self.budget == 0 || work.spent_share(SHARE) {
                     return changed;
                 }
                 let Some(families) = lead(work, &segments[i].mode, &segments[j].mode, j - i) else {
@@ -130,7 +133,7 @@ fn shortcut<P: MultiModalProblem + ?Sized>(
         return Some(vec![segment(&from.mode, states)]);
     }
     for _ in 0..work.config.transitions_per_shortcut {
-        if work.out_of_time() {
+        if work.spent_share(SHARE) {
             return None;
         }
         if let Some(replacement) = follow(work, span) {

@@ -18,7 +18,7 @@ pub(super) fn run<P: MultiModalProblem + ?Sized>(
     let mut changed = false;
     for k in 1..segments.len() {
         for sample in 0..work.config.relocation_samples {
-            if work.out_of_time() {
+            if work.spent() {
                 return changed;
             }
             let (before, after) = segments.split_at_mut(k);

@@ -31,6 +31,8 @@ pub(super) struct Work<'a, P: MultiModalProblem + ?Sized> {
     leaves: LeafPlanners,
     pub rng: ChaCha8Rng,
     deadline: Option<Instant>,
+    /// Projections at which the work budget is spent (see [`reserve`](Self::reserve)).
+    limit: Option<u64>,
     pub counts: SimplifyCounts,
 }
 
@@ -57,6 +59,7 @@ impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
             leaves: LeafPlanners::new(planner_config),
             rng,
             deadline,
+            limit: config.max_projections,
             counts: SimplifyCounts::default(),
         }
     }
@@ -64,6 +67,35 @@ impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
     /// Whether the outer wall-clock limit (if any) has passed.
     pub fn out_of_time(&self) -> bool {
         self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// Seconds left before the outer wall-clock limit, if there is one.
+    pub fn remaining_s(&self) -> Option<f64> {
+        self.deadline
+            .map(|d| d.saturating_duration_since(Instant::now()).as_secs_f64())
+    }
+
+    /// Whether the work budget (projections, see [`SimplifyConfig::max_projections`]) or the
+    /// outer wall-clock limit is spent.
+    pub fn spent(&self) -> bool {
+        self.spent_share(1.0)
+    }
+
+    /// Whether `share` of the work budget (or the outer wall-clock limit) is spent: the
+    /// mode shortcuts stop at half of it, so that the length passes always get their turn.
+    pub fn spent_share(&self, share: f64) -> bool {
+        self.limit
+            .is_some_and(|m| self.projector.stats().projections as f64 >= share * m as f64)
+            || self.out_of_time()
+    }
+
+    /// Makes sure `share` of the work budget is left from now on (the mode shortcuts may
+    /// overrun their half by one leaf plan; the length passes still get theirs).
+    pub fn reserve(&mut self, share: f64) {
+        if let Some(m) = self.config.max_projections {
+            let left = self.projector.stats().projections + (share * m as f64).ceil() as u64;
+            self.limit = self.limit.map(|l| l.max(left));
+        }
     }
 
     /// The weighted length of a run of states ([`super::path_length`]'s metric).
@@ -90,7 +122,7 @@ impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
         if let Some(states) = self.geodesic(mode, a, b) {
             return Some(states);
         }
-        if !self.config.plan_on_leaves || self.out_of_time() {
+        if !self.config.plan_on_leaves || self.spent() {
             return None;
         }
         self.counts.leaf_plans += 1;

@@ -1,0 +1,157 @@
+//! The problem with its transition graph unrolled by mode changes ([`Layered`]): family
+//! (F, t) is F reached after t mode changes, with an edge (F, t) -> (G, t + 1) for every
+//! edge F -> G of the problem's graph as long as G can still reach the goal within the
+//! limit (t + 1 + the fewest edges from G to the goal <= `max_changes`), and the goal family
+//! kept once, entered from any layer within the limit. Every path of the unrolled problem is
+//! a path of the problem with at most `max_changes` mode changes, so the planner itself,
+//! solving it, searches only among paths that short. Constraints, co-parameters and
+//! validity are the problem's, looked up through each family's original.
+
+use crate::mode::{Mode, MultiModalPath};
+use crate::problem::MultiModalProblem;
+use crate::query::{QueryStart, Task};
+use constraint_manifold::{Bounds, Constraint};
+use transition_graph::{FamilyId, TransitionGraph};
+
+/// `problem` with its graph unrolled to at most `max_changes` mode changes (see the
+/// [module documentation](self)).
+pub(super) struct Layered<'a, P: ?Sized> {
+    problem: &'a P,
+    graph: TransitionGraph,
+    /// The original family of every unrolled one, by id.
+    original: Vec<FamilyId>,
+    task: Task,
+}
+
+impl<'a, P: MultiModalProblem + ?Sized> Layered<'a, P> {
+    /// The unrolled problem over `graph` (the planner's graph of `problem`); `None` when no
+    /// path of at most `max_changes` mode changes exists in the graph.
+    pub fn new(problem: &'a P, graph: &TransitionGraph, max_changes: usize) -> Option<Self> {
+        let goal = problem.goal();
+        let start = problem.start_mode();
+        let to_goal = graph.edges_to(goal.family);
+        let fits = |f: FamilyId, t: usize| {
+            to_goal
+                .get(f.index())
+                .copied()
+                .flatten()
+                .is_some_and(|d| t + d <= max_changes)
+        };
+        if !fits(start.family, 0) {
+            return None;
+        }
+        let mut out = TransitionGraph::with_default_cells(graph.default_cells_per_dim()).ok()?;
+        let mut original = Vec::new();
+        let mut add = |out: &mut TransitionGraph, f: FamilyId, name: String| {
+            let family = graph.family(f).ok()?;
+            let id = out
+                .add_family_with_cells(name, family.dim(), family.grid().cells_per_dim())
+                .ok()?;
+            original.push(f);
+            Some(id)
+        };
+        let goal_id = add(
+            &mut out,
+            goal.family,
+            graph.family(goal.family).ok()?.name().into(),
+        )?;
+        // ids[t][f]: family f at layer t, when it fits.
+        let mut ids: Vec<Vec<Option<FamilyId>>> = Vec::with_capacity(max_changes);
+        for t in 0..max_changes {
+            let mut layer = vec![None; graph.family_count()];
+            for family in graph.families() {
+                let f = family.id();
+                if f != goal.family && fits(f, t) {
+                    layer[f.index()] = Some(add(&mut out, f, format!("{}@{t}", family.name()))?);
+                }
+            }
+            ids.push(layer);
+        }
+        let start_id = if start.family == goal.family {
+            goal_id
+        } else {
+            ids.first()?.get(start.family.index()).copied().flatten()?
+        };
+        for (t, layer) in ids.iter().enumerate() {
+            for (from, to) in graph.edges().map(|(_, a, b)| (a, b)) {
+                let Some(a) = layer[from.index()] else {
+                    continue;
+                };
+                let b = if to == goal.family {
+                    Some(goal_id)
+                } else {
+                    ids.get(t + 1).and_then(|l| l[to.index()])
+                };
+                if let Some(b) = b {
+                    out.add_edge(a, b).ok()?;
+                }
+            }
+        }
+        let own = problem.task();
+        let task = Task {
+            start: QueryStart {
+                configuration: own.start.configuration.clone(),
+                mode: Mode::new(start_id, own.start.mode.theta.clone()),
+            },
+            goal: crate::mode::Goal {
+                family: goal_id,
+                ..own.goal.clone()
+            },
+        };
+        Some(Self {
+            problem,
+            graph: out,
+            original,
+            task,
+        })
+    }
+
+    /// The original family of unrolled family `f`.
+    fn original(&self, f: FamilyId) -> FamilyId {
+        self.original.get(f.index()).copied().unwrap_or(f)
+    }
+
+    /// `mode` of the unrolled problem as a mode of the problem.
+    fn original_mode(&self, mode: &Mode) -> Mode {
+        Mode::new(self.original(mode.family), mode.theta.clone())
+    }
+
+    /// A path of the unrolled problem as a path of the problem.
+    pub fn original_path(&self, path: MultiModalPath) -> MultiModalPath {
+        let mut path = path;
+        for s in &mut path.segments {
+            s.mode.family = self.original(s.mode.family);
+        }
+        path
+    }
+}
+
+impl<P: MultiModalProblem + ?Sized> MultiModalProblem for Layered<'_, P> {
+    fn name(&self) -> &str {
+        self.problem.name()
+    }
+    fn bounds(&self) -> &Bounds {
+        self.problem.bounds()
+    }
+    fn distance_weights(&self) -> Option<&[f64]> {
+        self.problem.distance_weights()
+    }
+    fn graph(&self) -> &TransitionGraph {
+        &self.graph
+    }
+    fn family_constraint(&self, family: FamilyId) -> &dyn Constraint {
+        self.problem.family_constraint(self.original(family))
+    }
+    fn coparameter_map(&self, family: FamilyId) -> &dyn Constraint {
+        self.problem.coparameter_map(self.original(family))
+    }
+    fn leaf_constraint(&self, mode: &Mode) -> Option<Box<dyn Constraint + '_>> {
+        self.problem.leaf_constraint(&self.original_mode(mode))
+    }
+    fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {
+        self.problem.is_valid(q, &self.original_mode(mode))
+    }
+    fn task(&self) -> &Task {
+        &self.task
+    }
+}

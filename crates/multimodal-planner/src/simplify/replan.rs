@@ -1,0 +1,105 @@
+//! Re-planning within a mode-change limit, for paths that mode shortcuts cannot bring down:
+//! when cutting a regrasp needs every later leaf to change (a monkey that must swap the
+//! hand it climbs with), no local shortcut helps. The planner itself then solves the
+//! problem unrolled by mode changes ([`Layered`]), so any path it finds has at most the
+//! limit. The limit is the target: the fewest mode changes the transition graph allows
+//! from the start to the goal, d, plus max(1, [`replan_slack`](super::SimplifyConfig::replan_slack)
+//! x d); when that finds nothing, halfway from it to the path's mode changes. The search
+//! is the Augmented strategy's (it learns which co-parameters lead on, which a limited
+//! search needs most) with the planner's settings, its iterations counted against
+//! [`replan_iterations`](super::SimplifyConfig::replan_iterations), seeded from the
+//! simplifier's RNG: a seed replays it.
+
+use super::layered::Layered;
+use super::work::Work;
+use crate::mode::PathSegment;
+use crate::planner::Planner;
+use crate::problem::MultiModalProblem;
+use lead_planner::StrategyKind;
+use rand::Rng;
+
+/// Re-plans `segments` (a path of `planner`'s problem) when they have more mode changes
+/// than the target; whether a path with fewer was found (it replaces them).
+pub(super) fn run<P: MultiModalProblem + ?Sized>(
+    planner: &Planner<'_, P>,
+    work: &mut Work<'_, P>,
+    segments: &mut Vec<PathSegment>,
+) -> bool {
+    let config = work.config;
+    if !config.replan {
+        return false;
+    }
+    let problem = work.problem;
+    let graph = planner.graph();
+    let Some(Some(fewest)) = graph
+        .edges_to(problem.goal().family)
+        .get(problem.start_mode().family.index())
+        .copied()
+    else {
+        return false;
+    };
+    let target = fewest + ((config.replan_slack * fewest as f64).floor() as usize).max(1);
+    let mut changed = false;
+    let mut limit = target;
+    let mut left = config
+        .replan_iterations
+        .saturating_sub(work.counts.replan_iterations);
+    while limit < segments.len() - 1 && left > 0 && !work.spent() {
+        work.counts.replans += 1;
+        let seed = work.rng.random::<u64>();
+        let Some(found) = solve_within(planner, limit, left, work.remaining_s(), seed) else {
+            break;
+        };
+        work.counts.replan_iterations += found.iterations;
+        work.counts.replan_projections += found.projections;
+        left = left.saturating_sub(found.iterations);
+        match found.path {
+            Some(path) if path.mode_changes() < segments.len() - 1 => {
+                *segments = path.segments;
+                changed = true;
+                break;
+            }
+            _ if limit == target => limit = limit.midpoint(segments.len() - 1),
+            _ => break,
+        }
+    }
+    changed
+}
+
+/// What one re-plan did.
+struct Replanned {
+    /// The path found (of the problem, not the unrolled one), if any.
+    path: Option<crate::mode::MultiModalPath>,
+    /// Iterations the search ran.
+    iterations: u64,
+    /// Projections it made.
+    projections: u64,
+}
+
+/// Solves `planner`'s problem again with at most `max_changes` mode changes, in at most
+/// `iterations` iterations (and `time_limit_s`, if any), seeded with `seed`; `None` when the
+/// graph has no such path or the unrolled problem cannot be planned on.
+fn solve_within<P: MultiModalProblem + ?Sized>(
+    planner: &Planner<'_, P>,
+    max_changes: usize,
+    iterations: u64,
+    time_limit_s: Option<f64>,
+    seed: u64,
+) -> Option<Replanned> {
+    let layered = Layered::new(planner.problem(), planner.graph(), max_changes)?;
+    let mut config = planner.config().clone();
+    config.max_iterations = iterations.max(1);
+    config.cells_per_dim = None;
+    if let Some(limit) = time_limit_s {
+        config.time_limit_s = Some(config.time_limit_s.map_or(limit, |t| t.min(limit)));
+    }
+    let inner = Planner::new(&layered, config, StrategyKind::Augmented).ok()?;
+    let report = inner.solve(seed);
+    let (iterations, projections) = (report.stats.iterations, report.stats.projections);
+    let path = report.into_path().map(|p| layered.original_path(p));
+    Some(Replanned {
+        path,
+        iterations,
+        projections,
+    })
+}
