@@ -3,8 +3,10 @@
 //! (fewer mode changes, or as many and no longer), replays for its seed, and its mode
 //! changes are within issue 14's bound: the scene's `min_transitions` + max(1, 25% of it).
 //!
-//! The bound is not met yet on tall-handoff and the lateral monkeys (see the ignored test);
-//! there only validity and "never worse" are checked. Run in release.
+//! The bound is checked on every shipped planar scene but tall-handoff, for every planner
+//! on the scenes where the planners differ most (the lateral monkeys); on tall-handoff it
+//! is not met yet (see the ignored test), and only validity and "never worse" are
+//! checked. Run in release.
 
 use leadplan::{PlannerConfig, Setup, StrategyKind, ValidatorConfig};
 use multimodal_planner::{SimplifyOutcome, path_length};
@@ -14,9 +16,15 @@ fn bound(min: usize) -> usize {
     min + (min / 4).max(1)
 }
 
-/// Solves `name` with `seed` and checks the simplified plan; returns (mode changes after,
-/// the scene's minimum).
+/// Solves `name` with `seed` (Augmented) and checks the simplified plan; returns (mode
+/// changes after, the scene's minimum).
 fn solve_and_check(name: &str, seed: u64) -> (usize, usize) {
+    solve_and_check_with(name, StrategyKind::Augmented, seed)
+}
+
+/// Solves `name` with `strategy` and `seed` and checks the simplified plan; returns (mode
+/// changes after, the scene's minimum).
+fn solve_and_check_with(name: &str, strategy: StrategyKind, seed: u64) -> (usize, usize) {
     let mut setup = Setup::new(name).unwrap_or_else(|e| panic!("{name}: {e}"));
     setup
         .set_config(PlannerConfig {
@@ -25,7 +33,7 @@ fn solve_and_check(name: &str, seed: u64) -> (usize, usize) {
             ..PlannerConfig::default()
         })
         .unwrap_or_else(|e| panic!("{name}: {e}"));
-    setup.set_strategy(StrategyKind::Augmented);
+    setup.set_strategy(strategy);
     let solution = setup.solve(seed).unwrap_or_else(|e| panic!("{name}: {e}"));
     let first = solution
         .first_solution()
@@ -59,6 +67,16 @@ fn solve_and_check(name: &str, seed: u64) -> (usize, usize) {
     (after, setup.scene().min_transitions())
 }
 
+/// Checks the bound on `name` for `strategy` and `seed`.
+fn meets_the_bound(name: &str, strategy: StrategyKind, seed: u64) {
+    let (after, min) = solve_and_check_with(name, strategy, seed);
+    assert!(
+        after <= bound(min),
+        "{name} {strategy} seed {seed}: {after} mode changes after simplification, bound {}",
+        bound(min)
+    );
+}
+
 #[test]
 fn monkeys_meet_the_bound() {
     for name in [
@@ -68,13 +86,24 @@ fn monkeys_meet_the_bound() {
         "long-monkey-12",
     ] {
         for seed in 1..=3 {
-            let (after, min) = solve_and_check(name, seed);
-            assert!(
-                after <= bound(min),
-                "{name} seed {seed}: {after} mode changes after simplification, bound {}",
-                bound(min)
-            );
+            meets_the_bound(name, StrategyKind::Augmented, seed);
         }
+    }
+}
+
+#[test]
+fn lateral_monkeys_meet_the_bound() {
+    for name in ["lateral-monkey-1", "lateral-monkey-2", "lateral-monkey-3"] {
+        for seed in 1..=2 {
+            meets_the_bound(name, StrategyKind::Augmented, seed);
+        }
+    }
+}
+
+#[test]
+fn every_planner_meets_the_bound_on_a_lateral_monkey() {
+    for strategy in [StrategyKind::Uniform, StrategyKind::Dijkstra] {
+        meets_the_bound("lateral-monkey-2", strategy, 1);
     }
 }
 
@@ -89,26 +118,22 @@ fn a_seed_replays_the_simplification() {
 }
 
 #[test]
-fn harder_scenes_simplify_to_valid_plans_that_are_never_worse() {
-    for name in ["tall-handoff", "lateral-monkey-1"] {
-        solve_and_check(name, 1);
+fn tall_handoff_simplifies_to_valid_plans_that_are_never_worse() {
+    for seed in 1..=2 {
+        solve_and_check("tall-handoff", seed);
     }
 }
 
 #[test]
-#[ignore = "issue 14 target not met yet: tall-handoff keeps 9-11 mode changes (bound 7), \
-            lateral-monkey-1 seed 1 keeps 11 (bound 10)"]
-fn harder_scenes_meet_the_bound() {
-    for name in [
-        "tall-handoff",
-        "lateral-monkey-1",
-        "lateral-monkey-2",
-        "lateral-monkey-3",
-    ] {
-        let (after, min) = solve_and_check(name, 1);
+#[ignore = "issue 14 target not met on tall-handoff: 12-19 mode changes after simplification \
+            (bound 7, the shortest known plan); the re-plan within 7 finds nothing in 100 000 \
+            iterations"]
+fn tall_handoff_meets_the_bound() {
+    for seed in 1..=2 {
+        let (after, min) = solve_and_check("tall-handoff", seed);
         assert!(
             after <= bound(min),
-            "{name}: {after} mode changes, bound {}",
+            "tall-handoff: {after} mode changes, bound {}",
             bound(min)
         );
     }

@@ -1,8 +1,9 @@
 //! The problem with its transition graph unrolled by mode changes ([`Layered`]): family
 //! (F, t) is F reached after t mode changes, with an edge (F, t) -> (G, t + 1) for every
 //! edge F -> G of the problem's graph as long as G can still reach the goal within the
-//! limit (t + 1 + the fewest edges from G to the goal <= `max_changes`), and the goal family
-//! kept once, entered from any layer within the limit. Every path of the unrolled problem is
+//! limit (t + 1 + the fewest edges from G to the goal <= `max_changes`), and one more copy
+//! of the goal family, the unrolled problem's goal, entered from any layer within the
+//! limit (the goal family's layered copies are visits on the way, which must leave it). Every path of the unrolled problem is
 //! a path of the problem with at most `max_changes` mode changes, so the planner itself,
 //! solving it, searches only among paths that short. Constraints, co-parameters and
 //! validity are the problem's, looked up through each family's original.
@@ -30,12 +31,10 @@ impl<'a, P: MultiModalProblem + ?Sized> Layered<'a, P> {
         let goal = problem.goal();
         let start = problem.start_mode();
         let to_goal = graph.edges_to(goal.family);
+        // A visit of the goal family on the way (out of the goal box) must still leave it.
         let fits = |f: FamilyId, t: usize| {
-            to_goal
-                .get(f.index())
-                .copied()
-                .flatten()
-                .is_some_and(|d| t + d <= max_changes)
+            let d = to_goal.get(f.index()).copied().flatten();
+            d.is_some_and(|d| t + d <= max_changes && (f != goal.family || t < max_changes))
         };
         if !fits(start.family, 0) {
             return None;
@@ -61,28 +60,22 @@ impl<'a, P: MultiModalProblem + ?Sized> Layered<'a, P> {
             let mut layer = vec![None; graph.family_count()];
             for family in graph.families() {
                 let f = family.id();
-                if f != goal.family && fits(f, t) {
+                if fits(f, t) {
                     layer[f.index()] = Some(add(&mut out, f, format!("{}@{t}", family.name()))?);
                 }
             }
             ids.push(layer);
         }
-        let start_id = if start.family == goal.family {
-            goal_id
-        } else {
-            ids.first()?.get(start.family.index()).copied().flatten()?
-        };
+        let start_id = ids.first()?.get(start.family.index()).copied().flatten()?;
         for (t, layer) in ids.iter().enumerate() {
             for (from, to) in graph.edges().map(|(_, a, b)| (a, b)) {
                 let Some(a) = layer[from.index()] else {
                     continue;
                 };
-                let b = if to == goal.family {
-                    Some(goal_id)
-                } else {
-                    ids.get(t + 1).and_then(|l| l[to.index()])
-                };
-                if let Some(b) = b {
+                if to == goal.family {
+                    out.add_edge(a, goal_id).ok()?;
+                }
+                if let Some(b) = ids.get(t + 1).and_then(|l| l[to.index()]) {
                     out.add_edge(a, b).ok()?;
                 }
             }

@@ -4,7 +4,8 @@
 //! problem unrolled by mode changes ([`Layered`]), so any path it finds has at most the
 //! limit. The limit is the target: the fewest mode changes the transition graph allows
 //! from the start to the goal, d, plus max(1, [`replan_slack`](super::SimplifyConfig::replan_slack)
-//! x d); when that finds nothing, halfway from it to the path's mode changes. The search
+//! x d); when that finds nothing within half the iterations, halfway from it to the path's
+//! mode changes with the rest. The search
 //! is the Augmented strategy's (it learns which co-parameters lead on, which a limited
 //! search needs most) with the planner's settings, its iterations counted against
 //! [`replan_iterations`](super::SimplifyConfig::replan_iterations), seeded from the
@@ -47,7 +48,13 @@ pub(super) fn run<P: MultiModalProblem + ?Sized>(
     while limit < segments.len() - 1 && left > 0 && !work.spent() {
         work.counts.replans += 1;
         let seed = work.rng.random::<u64>();
-        let Some(found) = solve_within(planner, limit, left, work.remaining_s(), seed) else {
+        // The target may be out of reach (the graph's fewest ignore geometry): it gets half.
+        let allowed = if limit == target {
+            left.div_ceil(2)
+        } else {
+            left
+        };
+        let Some(found) = solve_within(planner, limit, allowed, work.remaining_s(), seed) else {
             break;
         };
         work.counts.replan_iterations += found.iterations;

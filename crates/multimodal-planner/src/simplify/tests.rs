@@ -240,3 +240,51 @@ proptest! {
         prop_assert!(r.mode_changes_after >= 3);
     }
 }
+
+#[test]
+fn the_unrolled_problem_plans_only_paths_within_its_limit() {
+    let p = Lines::new();
+    let planner = Planner::new(&p, config(), kind()).expect("planner");
+    // The graph allows H -> V (one change); the wall needs three, so with a limit of 3
+    // every plan has exactly 3, and each passes the validator of the original problem.
+    for seed in 0..4 {
+        let layered = layered::Layered::new(&p, planner.graph(), 3).expect("unrolled");
+        let inner = Planner::new(&layered, config(), kind()).expect("planner");
+        let path = inner.solve(seed).into_path().expect("solved within 3");
+        let path = layered.original_path(path);
+        assert_eq!(path.mode_changes(), 3, "{:?}", path.families());
+        valid(&p, &path);
+    }
+    // No path of the graph has 0 changes (the start is not in the goal family).
+    assert!(layered::Layered::new(&p, planner.graph(), 0).is_none());
+}
+
+#[test]
+fn a_path_far_above_the_target_is_re_planned_within_it() {
+    let p = Lines::new();
+    let planner = Planner::new(&p, config(), kind()).expect("planner");
+    // Five extra back-and-forth visits: the re-plan (target 1 + 1 = 2, then halfway) or the
+    // mode shortcuts must bring it down to the three changes the wall needs.
+    let input = path(
+        &p,
+        &[
+            (true, 0.1, &[[0.1, 0.1], [0.2, 0.1]]),
+            (false, 0.2, &[[0.2, 0.1], [0.2, 0.4]]),
+            (true, 0.4, &[[0.2, 0.4], [0.25, 0.4]]),
+            (false, 0.25, &[[0.25, 0.4], [0.25, 0.1]]),
+            (true, 0.1, &[[0.25, 0.1], [0.3, 0.1]]),
+            (false, 0.3, &[[0.3, 0.1], [0.3, 0.8]]),
+            (true, 0.8, &[[0.3, 0.8], [0.9, 0.8]]),
+            (false, 0.9, &[[0.9, 0.8], [0.9, 0.5]]),
+        ],
+    );
+    valid(&p, &input);
+    let settings = SimplifyConfig {
+        mode_shortcut_attempts: 0,
+        ..SimplifyConfig::default()
+    };
+    let out = simplify(&planner, &input, settings, 4).expect("simplifies");
+    valid(&p, &out.path);
+    assert_eq!(out.path.mode_changes(), 3, "{:?}", out.path.families());
+    assert!(out.report.counts.replans >= 1, "{:?}", out.report.counts);
+}
