@@ -87,7 +87,7 @@ pub struct SimplifyConfig {
     /// [`SimplifyConfig::for_solve`] in proportion to the solve's).
     pub replan_iterations: u64,
     /// Iterations [`SimplifyConfig::for_solve`] gives the re-plans per iteration of the
-    /// solve (default 8; at least `replan_iterations_min`).
+    /// solve (default 16; at least `replan_iterations_min`).
     pub replan_iteration_share: f64,
     /// Iterations [`SimplifyConfig::for_solve`] gives the re-plans at least (default 1000).
     pub replan_iterations_min: u64,
@@ -132,7 +132,7 @@ impl Default for SimplifyConfig {
             replan: true,
             replan_slack: 0.25,
             replan_iterations: 2000,
-            replan_iteration_share: 8.0,
+            replan_iteration_share: 16.0,
             replan_iterations_min: 1000,
             transition_samples: 20,
             leaf_shortcut_attempts: 100,

@@ -45,7 +45,8 @@ pub(super) fn run<P: MultiModalProblem + ?Sized>(
     let mut left = config
         .replan_iterations
         .saturating_sub(work.counts.replan_iterations);
-    while limit < segments.len() - 1 && left > 0 && !work.spent() {
+    // Its budget is its own (iterations), not the local passes' projections.
+    while limit < segments.len() - 1 && left > 0 && !work.out_of_time() {
         work.counts.replans += 1;
         let seed = work.rng.random::<u64>();
         // The target may be out of reach (the graph's fewest ignore geometry): it gets half.
