@@ -132,9 +132,9 @@ fn tall_handoff_simplifies_to_valid_plans_that_are_never_worse() {
 }
 
 #[test]
-#[ignore = "issue 14 target not met on tall-handoff: 12-19 mode changes after simplification \
-            (bound 7, the shortest known plan); the re-plan within 7 finds nothing in 100 000 \
-            iterations"]
+#[ignore = "issue 14 target not met on tall-handoff: 13-16 mode changes after simplification \
+            in the 4-trial figure run (bound 7, the shortest known plan): the re-plan's target \
+            (the graph's fewest, 2, plus 1) is out of reach and the local passes' budget is small"]
 fn tall_handoff_meets_the_bound() {
     for seed in 1..=2 {
         let (after, min) = solve_and_check("tall-handoff", seed);
