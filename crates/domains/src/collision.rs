@@ -386,16 +386,10 @@ impl Collider {
         }
     }
 
-    /// Whether any robot shape at `frames` hits an obstacle, or any of `pairs` hit each
-    /// other (touching counts as a hit).
-    pub fn collides(&self, frames: &Frames, pairs: &[(u16, u16)]) -> bool {
-        self.collides_in_mode(frames, &ModeContacts::strict(pairs.to_vec()))
-    }
-
     /// Whether the shapes at `frames` collide under a mode's rule `contacts`: a shape hits
     /// an obstacle, a strict pair hits, or a touching pair or shape and obstacle overlap
     /// by more than the tolerance.
-    pub fn collides_in_mode(&self, frames: &Frames, contacts: &ModeContacts) -> bool {
+    pub fn collides(&self, frames: &Frames, contacts: &ModeContacts) -> bool {
         // Stack buffers sized to the robot: filling a 64-entry buffer would cost more than
         // the checks of a small robot.
         match self.shapes.len() {
@@ -614,9 +608,15 @@ mod tests {
         let pairs = c.self_pairs(&t, &[]);
         assert_eq!(pairs, vec![(0, 2)]);
         // Straight along x at y = 0: passes 0.3 below the ball's centre (radius 0.2 + 0.05).
-        assert!(!c.collides(&t.forward(&[0.0, 0.0, 0.0, 0.0, 0.0]), &pairs));
+        assert!(!c.collides(
+            &t.forward(&[0.0, 0.0, 0.0, 0.0, 0.0]),
+            &ModeContacts::strict(pairs.clone())
+        ));
         // Shifted up by 0.1: now within reach.
-        assert!(c.collides(&t.forward(&[0.0, 0.1, 0.0, 0.0, 0.0]), &pairs));
+        assert!(c.collides(
+            &t.forward(&[0.0, 0.1, 0.0, 0.0, 0.0]),
+            &ModeContacts::strict(pairs.clone())
+        ));
         assert_eq!(
             c.obstacle_hits(
                 &t.forward(&[0.0, 0.1, 0.0, 0.0, 0.0]),
@@ -634,10 +634,10 @@ mod tests {
         let pairs = c.self_pairs(&t, &[]);
         // Fold the chain back on itself: body d overlaps body b.
         let folded = t.forward(&[0.0, 0.0, 0.0, 3.0, 3.0]);
-        assert!(c.collides(&folded, &pairs));
+        assert!(c.collides(&folded, &ModeContacts::strict(pairs.clone())));
         // Exempting the pair makes it pass.
         let none = c.self_pairs(&t, &[(0, 2)]);
-        assert!(!c.collides(&folded, &none));
+        assert!(!c.collides(&folded, &ModeContacts::strict(none.clone())));
     }
 
     #[test]
@@ -674,7 +674,7 @@ mod tests {
             let f = t.forward(&q);
             let brute =
                 (0..3).any(|s| !c.obstacle_hits(&f, s, &ModeContacts::default()).is_empty());
-            assert_eq!(c.collides(&f, &[]), brute, "q = {q:?}");
+            assert_eq!(c.collides(&f, &ModeContacts::default()), brute, "q = {q:?}");
             assert_eq!(brute, hits, "q = {q:?}");
         }
     }
@@ -704,9 +704,9 @@ mod tests {
             let f = t.forward(&q);
             let brute =
                 (0..3).any(|s| !c.obstacle_hits(&f, s, &ModeContacts::default()).is_empty());
-            let folded = c.collides(&f, &[]);
+            let folded = c.collides(&f, &ModeContacts::default());
             assert_eq!(brute, folded, "q = {q:?}");
-            let _ = c.collides(&f, &pairs);
+            let _ = c.collides(&f, &ModeContacts::strict(pairs.clone()));
         }
     }
 }

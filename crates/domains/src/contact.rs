@@ -1,7 +1,7 @@
 //! Contact that is not collision: which pairs of collision items may *touch* in a family's
 //! modes, and by how much they may overlap (the scene's contact tolerance). This module
 //! owns the rule, independent of the dimension; the planar collider
-//! ([`Collider::collides_in_mode`](crate::collision::Collider::collides_in_mode)) applies
+//! ([`Collider::collides`](crate::collision::Collider::collides)) applies
 //! it, and a 3-D scene can apply the same lists to its links and objects.
 //!
 //! The rule: a family names the contacts its task needs ([`Touch`]): a `held` family its

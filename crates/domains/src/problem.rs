@@ -224,7 +224,7 @@ impl Scene {
             .forward_into(q, self.tree.body_count(), &mut frames);
         !self
             .collider
-            .collides_in_mode(&frames, &self.family(family).contacts)
+            .collides(&frames, &self.family(family).contacts)
     }
 
     /// Human-readable reasons why `q` collides in `family` (empty when it does not).
