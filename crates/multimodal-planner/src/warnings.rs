@@ -175,6 +175,7 @@ pub fn preflight_warnings<P: MultiModalProblem + ?Sized>(
         })
         .map_err(|e| ProblemError::Projection(e.to_string()))?,
         q: vec![0.0; problem.bounds().dim()],
+        sample: vec![0.0; problem.bounds().dim()],
     };
     let mut out = Vec::new();
     for (k, (_, a, b)) in problem.graph().edges().enumerate() {
@@ -200,11 +201,13 @@ pub fn preflight_warnings<P: MultiModalProblem + ?Sized>(
 /// Spreads the edges' seeds (the golden ratio in 64 bits).
 const PHI: u64 = 0x9E37_79B9_7F4A_7C15;
 
-/// The probe's state: the problem, a projector and a configuration buffer.
+/// The probe's state: the problem, a projector and configuration buffers (the one being
+/// projected, and the try's uniform sample, kept for the second projection).
 struct Prober<'p, P: ?Sized> {
     problem: &'p P,
     projector: Projector,
     q: Vec<f64>,
+    sample: Vec<f64>,
 }
 
 impl<P: MultiModalProblem + ?Sized> Prober<'_, P> {
@@ -220,7 +223,7 @@ impl<P: MultiModalProblem + ?Sized> Prober<'_, P> {
             return false;
         };
         problem.bounds().sample_uniform(rng, &mut self.q);
-        let start = self.q.clone();
+        self.sample.copy_from_slice(&self.q);
         if self.lands(leaf_a.as_ref(), leaf_b.as_ref(), &mode_a, Some(&mode_b)) {
             return true;
         }
@@ -229,7 +232,7 @@ impl<P: MultiModalProblem + ?Sized> Prober<'_, P> {
         if family_b.codim() == 0 {
             return false;
         }
-        self.q.copy_from_slice(&start);
+        self.q.copy_from_slice(&self.sample);
         self.lands(leaf_a.as_ref(), family_b, &mode_a, None) && {
             let theta = coparameter_of(problem, b, &self.q);
             theta.iter().all(|t| (0.0..=1.0).contains(t))

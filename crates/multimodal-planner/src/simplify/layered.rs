@@ -110,8 +110,7 @@ impl<'a, P: MultiModalProblem + ?Sized> Layered<'a, P> {
     }
 
     /// A path of the unrolled problem as a path of the problem.
-    pub fn original_path(&self, path: MultiModalPath) -> MultiModalPath {
-        let mut path = path;
+    pub fn original_path(&self, mut path: MultiModalPath) -> MultiModalPath {
         for s in &mut path.segments {
             s.mode.family = self.original(s.mode.family);
         }
