@@ -348,12 +348,8 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
             .map_err(|violation| SimplifyError::InvalidPath { violation })?;
         let before = (path.mode_changes(), path_length(problem, path));
         let mut work = Work::new(
-            problem,
-            self.planner.space(),
-            self.planner.graph(),
+            self.planner,
             &self.config,
-            self.planner.config(),
-            self.planner.fresh_projector(),
             ChaCha8Rng::seed_from_u64(seed),
             crate::config::deadline(started, self.config.time_limit_s),
         );

@@ -9,6 +9,7 @@ use crate::config::PlannerConfig;
 use crate::leaf::leaf_of;
 use crate::leaves::{LeafPlanners, LeafQuery};
 use crate::mode::Mode;
+use crate::planner::Planner;
 use crate::problem::MultiModalProblem;
 use crate::transition::{
     ThetaSource, Transition, TransitionRequest, TransitionSettings, TransitionWork,
@@ -37,26 +38,22 @@ pub(super) struct Work<'a, P: MultiModalProblem + ?Sized> {
 }
 
 impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
-    /// A workbench for `problem` with fresh leaf planners of `planner_config`'s kind.
-    #[allow(clippy::too_many_arguments)]
+    /// A workbench for `planner`'s problem (its space, graph, settings and a fresh
+    /// projector) with fresh leaf planners of the planner's kind.
     pub fn new(
-        problem: &'a P,
-        space: &'a Space,
-        graph: &'a TransitionGraph,
+        planner: &'a Planner<'_, P>,
         config: &'a SimplifyConfig,
-        planner_config: &'a PlannerConfig,
-        projector: Projector,
         rng: ChaCha8Rng,
         deadline: Option<Instant>,
     ) -> Self {
         Self {
-            problem,
-            space,
-            graph,
+            problem: planner.problem(),
+            space: planner.space(),
+            graph: planner.graph(),
             config,
-            planner_config,
-            projector,
-            leaves: LeafPlanners::new(planner_config),
+            planner_config: planner.config(),
+            projector: planner.fresh_projector(),
+            leaves: LeafPlanners::new(planner.config()),
             rng,
             deadline,
             limit: config.max_projections,
