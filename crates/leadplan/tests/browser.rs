@@ -261,6 +261,11 @@ fn arm_page(dir: &Path) -> PathBuf {
     path
 }
 
+/// The second look at an animated page, in virtual milliseconds. It is well under one
+/// loop of the shortest page tested (the arm demo's 72 frames of 40 ms, 2.88 s): at 3 s
+/// the loop had come round again and both looks showed the same frame on CI's Chromium.
+const LATER_MS: u32 = 1200;
+
 /// Loads `page` (with `flags`) at two points of its clock, asserts that the console stays
 /// clean (but for the GL driver's notes, [`page_messages`]) and that the frame label moves
 /// on with the clock; the first label and the first DOM.
@@ -276,7 +281,7 @@ fn assert_animates(browser: &Browser, page: &Path, flags: &[String]) -> (String,
     for _ in 0..3 {
         let (start, later) = (
             browser.visit(page, 100, &flags),
-            browser.visit(page, 3000, &flags),
+            browser.visit(page, LATER_MS, &flags),
         );
         for visit in [&start, &later] {
             let messages = page_messages(&visit.console);
@@ -344,8 +349,13 @@ fn without_webgl_the_3d_page_says_so_and_keeps_the_three_views() {
         return;
     };
     let page = arm_page(&browser.dir);
-    // Headless Chromium without SwiftShader has no WebGL.
-    let visit = browser.dump_dom(&page, 500);
+    // Chromium up to 148 had no WebGL headless without SwiftShader; 156 falls back to
+    // software WebGL on its own (with a deprecation notice), so WebGL is switched off.
+    let visit = browser.visit(
+        &page,
+        500,
+        &["--disable-3d-apis".to_owned(), "--dump-dom".to_owned()],
+    );
     assert!(visit.console.is_empty(), "console: {:?}", visit.console);
     assert!(
         visit
