@@ -12,6 +12,7 @@ pub type Augmented = Weighted<true>;
 mod tests {
     use super::*;
     use crate::LeadStrategy;
+    use crate::test_support::lead_of;
     use crate::{Attempt, LeadQuery, Target};
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
@@ -24,41 +25,25 @@ mod tests {
         let (a, b) = (f[0], f[1]);
         let s = Augmented::new(&g, WeightConfig::default()).unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(0);
-        let lead = s
-            .lead(
-                &g,
-                LeadQuery::new(a, &[0.1], b, Target::Theta(&[0.8])),
-                &mut rng,
-            )
-            .unwrap();
+        let query = LeadQuery::new(a, &[0.1], b, Target::Theta(&[0.8]));
+        let lead = lead_of(&s, &g, query, &mut rng);
         assert_eq!(lead.steps.len(), 1);
         assert_eq!(lead.steps[0].family, b);
         assert_eq!(lead.steps[0].cell, Some(CellIndex(3)));
         // Same family, other cell: out and back (no self edge).
-        let back = s
-            .lead(
-                &g,
-                LeadQuery::new(a, &[0.1], a, Target::Cell(CellIndex(2))),
-                &mut rng,
-            )
-            .unwrap();
+        let query = LeadQuery::new(a, &[0.1], a, Target::Cell(CellIndex(2)));
+        let back = lead_of(&s, &g, query, &mut rng);
         assert_eq!(back.steps.len(), 2);
         assert_eq!(back.steps[1].cell, Some(CellIndex(2)));
         assert_eq!(back.steps[0].family, b);
         assert!(back.steps[0].cell.is_some());
         // Same vertex: out to B and back to that very cell (never an empty lead).
-        let cycle = s
-            .lead(
-                &g,
-                LeadQuery::new(a, &[0.1], a, Target::Cell(CellIndex(0))),
-                &mut rng,
-            )
-            .unwrap();
+        let query = LeadQuery::new(a, &[0.1], a, Target::Cell(CellIndex(0)));
+        let cycle = lead_of(&s, &g, query, &mut rng);
         assert_eq!(cycle.families().collect::<Vec<_>>(), vec![b, a]);
         assert_eq!(cycle.steps[1].cell, Some(CellIndex(0)));
-        let any = s
-            .lead(&g, LeadQuery::new(a, &[0.1], a, Target::AnyCell), &mut rng)
-            .unwrap();
+        let query = LeadQuery::new(a, &[0.1], a, Target::AnyCell);
+        let any = lead_of(&s, &g, query, &mut rng);
         assert_eq!(any.families().collect::<Vec<_>>(), vec![b, a]);
     }
 
@@ -79,9 +64,7 @@ mod tests {
         // Cells 1 and 2 are equally cheap; the penalised cell 0 is never chosen.
         let mut rng = ChaCha8Rng::seed_from_u64(0);
         for _ in 0..50 {
-            let lead = s
-                .lead(&g, LeadQuery::new(a, &[], b, Target::AnyCell), &mut rng)
-                .unwrap();
+            let lead = lead_of(&s, &g, LeadQuery::new(a, &[], b, Target::AnyCell), &mut rng);
             assert!(matches!(lead.steps[0].cell, Some(CellIndex(1 | 2))));
             assert_eq!(lead.cost, 1.0);
         }

@@ -13,6 +13,7 @@ pub type Dijkstra = Weighted<false>;
 mod tests {
     use super::*;
     use crate::LeadStrategy;
+    use crate::test_support::lead_of;
     use crate::{Attempt, LeadQuery, Target};
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
@@ -33,13 +34,8 @@ mod tests {
         let mut s = Dijkstra::new(&g, WeightConfig::default()).unwrap();
         assert_eq!(s.weights().unwrap().values().len(), 4);
         let mut rng = ChaCha8Rng::seed_from_u64(0);
-        let lead = s
-            .lead(
-                &g,
-                LeadQuery::new(a, &[0.2], d, Target::Theta(&[0.9])),
-                &mut rng,
-            )
-            .unwrap();
+        let query = LeadQuery::new(a, &[0.2], d, Target::Theta(&[0.9]));
+        let lead = lead_of(&s, &g, query, &mut rng);
         assert_eq!(lead.families().collect::<Vec<_>>(), vec![b, d]);
         assert!(lead.steps.iter().all(|st| st.cell.is_none()));
         assert_eq!(lead.cost, 2.0);
@@ -52,9 +48,8 @@ mod tests {
         s.record(&g, Attempt::new(a, &[0.1], b, None, Outcome::Success))
             .unwrap();
         assert_eq!(s.weights().unwrap().values()[0], 9.0);
-        let lead = s
-            .lead(&g, LeadQuery::new(a, &[0.2], d, Target::AnyCell), &mut rng)
-            .unwrap();
+        let query = LeadQuery::new(a, &[0.2], d, Target::AnyCell);
+        let lead = lead_of(&s, &g, query, &mut rng);
         assert_eq!(lead.families().collect::<Vec<_>>(), vec![c, d]);
         // Same family and D has no way out: no lead (never an empty one).
         let same = s.lead(

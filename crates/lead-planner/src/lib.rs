@@ -20,6 +20,8 @@ pub mod lead;
 mod lead_graph;
 mod search;
 pub mod strategy;
+#[cfg(test)]
+mod test_support;
 pub mod uniform;
 pub mod weighted;
 

@@ -79,6 +79,7 @@ impl LeadStrategy for Uniform {
 mod tests {
     use super::*;
     use crate::Target;
+    use crate::test_support::lead_of;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
     use transition_graph::{CellIndex, FamilyId, Outcome};
@@ -105,13 +106,8 @@ mod tests {
         let draws = 50_000;
         let mut counts = [0u32; 5];
         for _ in 0..draws {
-            let lead = s
-                .lead(
-                    &g,
-                    LeadQuery::new(hub, &[0.3], spokes[0], Target::AnyCell),
-                    &mut rng,
-                )
-                .unwrap();
+            let query = LeadQuery::new(hub, &[0.3], spokes[0], Target::AnyCell);
+            let lead = lead_of(&s, &g, query, &mut rng);
             assert_eq!(lead.len(), 1);
             assert_eq!(lead.steps[0].cell, None);
             counts[lead.steps[0].family.index() - 1] += 1;

@@ -286,13 +286,9 @@ fn monkey_sized_leads_cross_the_bars() {
     assert_eq!(g.family_count(), 25);
     assert!((140..=160).contains(&g.edge_count()));
     let mut aug = Augmented::new(&g, WeightConfig::default()).unwrap();
-    let lead = aug
-        .lead(
-            &g,
-            LeadQuery::new(start, &[0.5], goal, Target::Theta(&[0.5])),
-            &mut rng(),
-        )
-        .unwrap();
+    // The same query before and after learning.
+    let query = LeadQuery::new(start, &[0.5], goal, Target::Theta(&[0.5]));
+    let lead = aug.lead(&g, query, &mut rng()).unwrap();
     // Bar 1 -> 4 -> 7 -> 10 -> 11 or 12 -> goal: at least 5 steps.
     assert!(lead.len() >= 5, "{lead:?}");
     assert_eq!(lead.steps.last().unwrap().family, goal);
@@ -312,12 +308,6 @@ fn monkey_sized_leads_cross_the_bars() {
         )
         .unwrap();
     }
-    let next = aug
-        .lead(
-            &g,
-            LeadQuery::new(start, &[0.5], goal, Target::Theta(&[0.5])),
-            &mut rng(),
-        )
-        .unwrap();
+    let next = aug.lead(&g, query, &mut rng()).unwrap();
     assert_ne!(next.steps[0], first);
 }
