@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{assert_contains, assert_report, code, leadplan, s, stderr, stdout};
+use common::{assert_contains, assert_report, code, leadplan, s, stderr, stdout, stdout_after};
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
@@ -48,8 +48,7 @@ fn has_element_with_id(text: &str, id: &str) -> bool {
 #[test]
 fn scenes_lists_every_shipped_scene() {
     let o = leadplan(&["scenes"]);
-    assert_eq!(code(&o), 0);
-    let out = stdout(&o);
+    let out = stdout_after(&o, 0);
     let shipped = leadplan::scene::shipped();
     assert!(shipped.iter().any(|(name, _)| *name == "long-monkey-6"));
     for &(name, _) in &shipped {
@@ -64,8 +63,7 @@ fn scenes_lists_every_shipped_scene() {
 #[test]
 fn help_documents_exit_codes_and_usage_errors_exit_2() {
     let o = leadplan(&["--help"]);
-    assert_eq!(code(&o), 0);
-    let out = stdout(&o);
+    let out = stdout_after(&o, 0);
     assert!(
         out.contains("Exit codes:") && out.contains("3  internal error"),
         "{out}"
@@ -79,8 +77,7 @@ fn help_documents_exit_codes_and_usage_errors_exit_2() {
 fn solve_writes_everything_and_the_plan_validates() {
     let dir = temp("solve");
     let o = solve_all(&dir);
-    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
-    let out = stdout(&o);
+    let out = stdout_after(&o, 0);
     assert_contains(
         &out,
         &[
@@ -162,14 +159,9 @@ fn solve_writes_everything_and_the_plan_validates() {
         stdout(&list)
     );
     let heat = dir.join("w.svg");
-    let h = leadplan(&[
-        "weights",
-        s(&dir.join("weights.json")),
-        "--edge",
-        "Right_Bar1->Left_Bar2",
-        "-o",
-        s(&heat),
-    ]);
+    let weights = dir.join("weights.json");
+    let heat_map = |edge: &str| leadplan(&["weights", s(&weights), "--edge", edge, "-o", s(&heat)]);
+    let h = heat_map("Right_Bar1->Left_Bar2");
     assert_eq!(code(&h), 0, "{}", stderr(&h));
     let heat_svg = parse_svg(&heat);
     assert!(has_element_with_id(&heat_svg, "cells"));
@@ -183,14 +175,7 @@ fn solve_writes_everything_and_the_plan_validates() {
         .filter(|n| n.attribute("data-weight").is_some())
         .count();
     assert_eq!(cells, 100, "a 10 x 10 table");
-    let bad_edge = leadplan(&[
-        "weights",
-        s(&dir.join("weights.json")),
-        "--edge",
-        "Right_Bar1->Nowhere",
-        "-o",
-        s(&heat),
-    ]);
+    let bad_edge = heat_map("Right_Bar1->Nowhere");
     assert_eq!(code(&bad_edge), 2);
     assert_report(&bad_edge, "has no edge");
 }
@@ -264,8 +249,7 @@ fn unsolved_exits_1_and_its_plan_holds_no_path() {
         "--svg",
         s(&svg),
     ]);
-    assert_eq!(code(&o), 1, "{}{}", stdout(&o), stderr(&o));
-    let out = stdout(&o);
+    let out = stdout_after(&o, 1);
     assert!(
         out.contains("solved       NO") && out.contains("iteration budget"),
         "{out}"
@@ -295,8 +279,7 @@ fn a_broken_plan_is_invalid_with_the_first_violation() {
     let broken = dir.join("broken.json");
     std::fs::write(&broken, serde_json::to_string(&plan).expect("json")).expect("write");
     let v = leadplan(&["validate", QUICK, s(&broken)]);
-    assert_eq!(code(&v), 1, "{}{}", stdout(&v), stderr(&v));
-    let out = stdout(&v);
+    let out = stdout_after(&v, 1);
     assert!(
         out.starts_with("invalid: ") && out.contains("segment 0"),
         "{out}"
@@ -418,8 +401,7 @@ fn unwritable_output_fails_before_solving() {
 #[test]
 fn info_describes_the_graph_and_warns_about_a_low_bound() {
     let o = leadplan(&["info", "simple-monkey"]);
-    assert_eq!(code(&o), 0, "{}", stderr(&o));
-    let out = stdout(&o);
+    let out = stdout_after(&o, 0);
     assert_contains(
         &out,
         &[
@@ -463,8 +445,7 @@ fn solve_simplifies_by_default_and_no_simplify_keeps_the_first_solution() {
     let plan = |name: &str| s(&dir.join(name)).to_string();
     let (on, off) = (plan("on.json"), plan("off.json"));
     let o = leadplan(&["solve", QUICK, "--seed", "1", "--plan", &on]);
-    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
-    let out = stdout(&o);
+    let out = stdout_after(&o, 0);
     assert_contains(
         &out,
         &[

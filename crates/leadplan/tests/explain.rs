@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{assert_contains, assert_report, code, leadplan, s, stdout, temp};
+use common::{assert_contains, assert_report, code, leadplan, s, stdout, stdout_after, temp};
 use std::path::{Path, PathBuf};
 
 /// The impossible scene.
@@ -48,8 +48,7 @@ fn solve_with_report(name: &str, scene: &str, budgeted: bool) -> (std::process::
 fn the_failure_report_of_an_impossible_scene_names_the_impossible_edge() {
     let scene = out_of_reach();
     let (out, report) = solve_with_report("impossible", s(&scene), true);
-    assert_eq!(code(&out), 1, "{}", stdout(&out));
-    let text = stdout(&out);
+    let text = stdout_after(&out, 1);
     assert_contains(
         &text,
         &[
@@ -75,8 +74,7 @@ fn the_failure_report_of_an_impossible_scene_names_the_impossible_edge() {
 
     // explain reads the file back as the same diagnosis.
     let explained = leadplan(&["explain", s(&report)]);
-    assert_eq!(code(&explained), 0);
-    let again = stdout(&explained);
+    let again = stdout_after(&explained, 0);
     assert_contains(
         &again,
         &[

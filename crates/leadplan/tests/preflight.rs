@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{code, leadplan, stdout};
+use common::{code, leadplan, stdout, stdout_after};
 use leadplan::Setup;
 use multimodal_planner::PreflightWarning;
 use std::path::Path;
@@ -143,8 +143,7 @@ fn an_unreachable_goal_box_and_a_touching_start_are_warned_about() {
 fn the_commands_print_them_and_strict_makes_them_errors() {
     let scene = test_scene("out-of-reach.toml");
     let o = leadplan(&["info", &scene]);
-    assert_eq!(code(&o), 0);
-    let out = stdout(&o);
+    let out = stdout_after(&o, 0);
     assert!(
         out.contains("warning: family edge Left_Bar1 -> Right_Bar2: no transition"),
         "{out}"

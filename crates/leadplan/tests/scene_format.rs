@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{assert_contains, code, leadplan, s, stderr, stdout, temp};
+use common::{assert_contains, code, leadplan, s, stderr, stdout, stdout_after, temp};
 use leadplan::{PlanFile, Setup, ValidatorConfig};
 use std::path::Path;
 
@@ -125,8 +125,7 @@ fn info_lists_the_edges_left_after_exclude() {
     let shipped = stdout(&leadplan(&["info", "simple-monkey"]));
     assert_contains(&shipped, &["edges: 10", "  Right_Bar1 -> Left_Bar1\n"]);
     let o = leadplan(&["info", s(&scene)]);
-    assert_eq!(code(&o), 0);
-    let cut = stdout(&o);
+    let cut = stdout_after(&o, 0);
     assert_contains(&cut, &["edges: 9", "  Right_Bar1 -> Left_Bar2\n"]);
     assert!(!cut.contains("Right_Bar1 -> Left_Bar1"), "{cut}");
     let _ = std::fs::remove_dir_all(&dir);

@@ -24,6 +24,14 @@ pub fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
+/// Standard output as text, after asserting that the run exited with `expected` (both
+/// streams are printed when it did not).
+pub fn stdout_after(o: &Output, expected: i32) -> String {
+    let out = stdout(o);
+    assert_eq!(code(o), expected, "{out}{}", stderr(o));
+    out
+}
+
 /// Standard error as text.
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
