@@ -1,6 +1,7 @@
 //! The [`Constraint`] trait: a smooth function F: R^n -> R^k whose zero set is a manifold,
-//! its Jacobian (with a central finite-difference default) and blanket implementations for
-//! references and smart pointers.
+//! its Jacobian (with a central finite-difference default), blanket implementations for
+//! references and smart pointers, and the check that a configuration passed in has the
+//! constraint's ambient dimension.
 
 use std::sync::Arc;
 
@@ -46,6 +47,29 @@ pub trait Constraint {
     fn function_and_jacobian(&self, q: &[f64], f: &mut [f64], _jacobian: &mut [f64]) -> bool {
         self.function(q, f);
         false
+    }
+}
+
+/// A configuration whose length is not the constraint's ambient dimension (each public
+/// function taking one turns it into its own error's `DimensionMismatch`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Mismatch {
+    /// The constraint's ambient dimension.
+    pub(crate) expected: usize,
+    /// Length of the slice passed in.
+    pub(crate) found: usize,
+}
+
+/// The ambient dimension n of `c`, checked against the configuration `q` passed in.
+pub(crate) fn checked_ambient<C: Constraint + ?Sized>(c: &C, q: &[f64]) -> Result<usize, Mismatch> {
+    let n = c.ambient_dim();
+    if q.len() == n {
+        Ok(n)
+    } else {
+        Err(Mismatch {
+            expected: n,
+            found: q.len(),
+        })
     }
 }
 

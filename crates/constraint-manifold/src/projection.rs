@@ -1,7 +1,7 @@
 //! Newton projection onto a constraint manifold: the [`Projector`] with its configuration,
 //! reusable scratch buffers, work counters and typed failures.
 
-use crate::constraint::{Constraint, norm};
+use crate::constraint::{Constraint, Mismatch, checked_ambient, norm};
 use crate::min_norm::minimum_norm_step;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -218,14 +218,10 @@ impl Projector {
         c: &C,
         q: &mut [f64],
     ) -> Result<Projected, ProjectionError> {
-        let n = c.ambient_dim();
+        let n = checked_ambient(c, q).map_err(|Mismatch { expected, found }| {
+            ProjectionError::DimensionMismatch { expected, found }
+        })?;
         let k = c.codim();
-        if q.len() != n {
-            return Err(ProjectionError::DimensionMismatch {
-                expected: n,
-                found: q.len(),
-            });
-        }
         if q.iter().any(|x| !x.is_finite()) {
             return Err(ProjectionError::NonFiniteInput);
         }

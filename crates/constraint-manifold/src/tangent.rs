@@ -1,7 +1,7 @@
 //! Tangent spaces: an orthonormal basis of the null space of J(q), the directions in which
 //! a configuration can move while staying on the manifold to first order.
 
-use crate::constraint::Constraint;
+use crate::constraint::{Constraint, Mismatch, checked_ambient};
 use faer::Mat;
 use thiserror::Error;
 
@@ -59,14 +59,10 @@ pub fn tangent_basis<C: Constraint + ?Sized>(
     c: &C,
     q: &[f64],
 ) -> Result<TangentBasis, TangentError> {
-    let n = c.ambient_dim();
+    let n = checked_ambient(c, q).map_err(|Mismatch { expected, found }| {
+        TangentError::DimensionMismatch { expected, found }
+    })?;
     let k = c.codim();
-    if q.len() != n {
-        return Err(TangentError::DimensionMismatch {
-            expected: n,
-            found: q.len(),
-        });
-    }
     let mut jac = vec![0.0; k * n];
     c.jacobian(q, &mut jac);
     if jac.iter().any(|x| !x.is_finite()) {
