@@ -4,12 +4,13 @@
 //! [`Constraint`] trait (F: R^n -> R^k and its Jacobian), stacking constraints into
 //! intersections ([`Stacked`], [`Intersection`]), Newton projection with the minimum-norm
 //! step J^+ F ([`Projector`]), tangent-space bases ([`tangent_basis`]), sampling on a
-//! manifold ([`sample_on_manifold`]), the configuration box ([`Bounds`]) and a Jacobian
-//! checker ([`check_jacobian`]). It knows no geometry, collision or planning policy.
+//! manifold ([`sample_on_manifold`]), the configuration box ([`Bounds`]), a Jacobian
+//! checker ([`check_jacobian`]) and the check of a numeric setting ([`finite_above`]). It knows no geometry, collision or planning policy.
 //!
 #![doc = include_str!("../README.md")]
 
 mod bounds;
+mod check;
 mod constraint;
 pub mod example_constraints;
 mod intersection;
@@ -20,6 +21,7 @@ mod sampling;
 mod tangent;
 
 pub use bounds::{Bounds, BoundsError, sample_interval};
+pub use check::finite_above;
 pub use constraint::{Constraint, finite_difference_jacobian, norm};
 pub use intersection::{Intersection, StackError, Stacked};
 pub use jacobian_check::{JacobianReport, check_jacobian};

@@ -1,6 +1,7 @@
 //! Newton projection onto a constraint manifold: the [`Projector`] with its configuration,
 //! reusable scratch buffers, work counters and typed failures.
 
+use crate::check::finite_above;
 use crate::constraint::{Constraint, Mismatch, checked_ambient, norm};
 use crate::min_norm::minimum_norm_step;
 use serde::{Deserialize, Serialize};
@@ -46,18 +47,15 @@ pub enum ProjectionConfigError {
 impl ProjectionConfig {
     /// Checks every field; see [`ProjectionConfigError`].
     pub fn validate(&self) -> Result<(), ProjectionConfigError> {
-        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
-            return Err(ProjectionConfigError::Tolerance(self.tolerance));
-        }
+        finite_above(self.tolerance, 0.0, ProjectionConfigError::Tolerance)?;
         if self.max_iterations == 0 {
             return Err(ProjectionConfigError::MaxIterations);
         }
-        if !(self.divergence_factor.is_finite() && self.divergence_factor > 1.0) {
-            return Err(ProjectionConfigError::DivergenceFactor(
-                self.divergence_factor,
-            ));
-        }
-        Ok(())
+        finite_above(
+            self.divergence_factor,
+            1.0,
+            ProjectionConfigError::DivergenceFactor,
+        )
     }
 }
 

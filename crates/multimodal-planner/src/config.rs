@@ -1,6 +1,7 @@
 //! [`PlannerConfig`]: every constant of the multi-modal planner in one serde struct, with
 //! documented defaults and validation.
 
+use constraint_manifold::finite_above;
 use serde::{Deserialize, Serialize};
 use single_mode_planner::GeodesicConfig;
 use thiserror::Error;
@@ -177,11 +178,10 @@ fn probability(field: &'static str, value: f64) -> Result<(), ConfigError> {
 }
 
 fn positive(field: &'static str, value: f64) -> Result<(), ConfigError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(ConfigError::NotPositive { field, value })
-    }
+    finite_above(value, 0.0, |value| ConfigError::NotPositive {
+        field,
+        value,
+    })
 }
 
 fn count(field: &'static str, value: u64) -> Result<(), ConfigError> {
@@ -222,9 +222,7 @@ impl PlannerConfig {
             positive("roadmap_max_edge", e)?;
         }
         positive("delta", self.delta)?;
-        if !(self.lambda.is_finite() && self.lambda > 1.0) {
-            return Err(ConfigError::Lambda(self.lambda));
-        }
+        finite_above(self.lambda, 1.0, ConfigError::Lambda)?;
         self.geodesic()
             .validate()
             .map_err(|e| ConfigError::Geodesic(e.to_string()))?;

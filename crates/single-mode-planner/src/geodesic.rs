@@ -10,7 +10,7 @@ use crate::context::LeafContext;
 use crate::motion::MotionValidator;
 use crate::stats::WorkCounters;
 use crate::validity::StateValidity;
-use constraint_manifold::Constraint;
+use constraint_manifold::{Constraint, finite_above};
 use thiserror::Error;
 
 /// Settings of the discrete geodesic.
@@ -53,16 +53,9 @@ pub enum GeodesicConfigError {
 impl GeodesicConfig {
     /// Checks every field.
     pub fn validate(&self) -> Result<(), GeodesicConfigError> {
-        if !(self.delta.is_finite() && self.delta > 0.0) {
-            return Err(GeodesicConfigError::Delta(self.delta));
-        }
-        if !(self.lambda.is_finite() && self.lambda > 1.0) {
-            return Err(GeodesicConfigError::Lambda(self.lambda));
-        }
-        if !(self.resolution.is_finite() && self.resolution > 0.0) {
-            return Err(GeodesicConfigError::Resolution(self.resolution));
-        }
-        Ok(())
+        finite_above(self.delta, 0.0, GeodesicConfigError::Delta)?;
+        finite_above(self.lambda, 1.0, GeodesicConfigError::Lambda)?;
+        finite_above(self.resolution, 0.0, GeodesicConfigError::Resolution)
     }
 
     /// Longest distance allowed between consecutive states: `lambda * delta`.
