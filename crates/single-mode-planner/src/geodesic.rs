@@ -317,6 +317,18 @@ mod tests {
         Space::new(Bounds::cube(3, -2.0, 2.0).unwrap())
     }
 
+    /// Why the walk from `a` to `b` on `c` (states checked by `valid`, in the cube's
+    /// bounds, a fresh projector) stops short; it must.
+    fn stop(
+        c: &dyn Constraint,
+        valid: &dyn StateValidity,
+        cfg: GeodesicConfig,
+        (a, b): (&[f64], &[f64]),
+    ) -> GeodesicFailure {
+        let mut p = Projector::default();
+        discrete_geodesic(&mut LeafContext::new(c, valid, &cube3(), &mut p), cfg, a, b).unwrap_err()
+    }
+
     /// Parallel planes z = j * spacing (F = sin(pi z / spacing)).
     struct Planes(f64);
     impl Constraint for Planes {
@@ -369,17 +381,9 @@ mod tests {
     #[test]
     fn stops_on_an_obstacle_with_only_good_states() {
         let s = Sphere::unit(3);
-        let mut p = Projector::default();
         let wall = |q: &[f64]| !(q[1] > 0.4 && q[1] < 0.5);
-        let a = [1.0, 0.0, 0.0];
-        let b = [0.0, 1.0, 0.0];
-        let e = discrete_geodesic(
-            &mut LeafContext::new(&s, &wall, &cube3(), &mut p),
-            GeodesicConfig::default(),
-            &a,
-            &b,
-        )
-        .unwrap_err();
+        let ends: (&[f64], &[f64]) = (&[1.0, 0.0, 0.0], &[0.0, 1.0, 0.0]);
+        let e = stop(&s, &wall, GeodesicConfig::default(), ends);
         assert_eq!(e.reason, GeodesicStop::Invalid);
         assert!(e.walked.len() > 3);
         assert!(e.walked.iter().all(|q| q[1] <= 0.4));
@@ -391,19 +395,16 @@ mod tests {
     fn refuses_to_jump_between_sheets() {
         // Planes 0.09 apart: one ambient step of 0.05 lands nearer the next plane, and the
         // projection jumps 0.09 > lambda * delta = 0.075.
-        let planes = Planes(0.09);
-        let mut p = Projector::default();
         let cfg = GeodesicConfig {
             lambda: 1.5,
             ..GeodesicConfig::default()
         };
-        let e = discrete_geodesic(
-            &mut LeafContext::new(&planes, &AlwaysValid, &cube3(), &mut p),
+        let e = stop(
+            &Planes(0.09),
+            &AlwaysValid,
             cfg,
-            &[0.0, 0.0, 0.0],
-            &[0.0, 0.0, 0.27],
-        )
-        .unwrap_err();
+            (&[0.0; 3], &[0.0, 0.0, 0.27]),
+        );
         assert_eq!(e.reason, GeodesicStop::StepTooLong);
         assert_eq!(e.walked.len(), 1);
     }
@@ -411,24 +412,11 @@ mod tests {
     #[test]
     fn fails_without_progress_and_on_off_manifold_targets() {
         let s = Sphere::unit(3);
-        let mut p = Projector::default();
         let cfg = GeodesicConfig::default();
         // Antipodes: the straight line passes through the centre; steps project back.
-        let e = discrete_geodesic(
-            &mut LeafContext::new(&s, &AlwaysValid, &cube3(), &mut p),
-            cfg,
-            &[0.0, 0.0, -1.0],
-            &[0.0, 0.0, 1.0],
-        )
-        .unwrap_err();
+        let e = stop(&s, &AlwaysValid, cfg, (&[0.0, 0.0, -1.0], &[0.0, 0.0, 1.0]));
         assert_eq!(e.reason, GeodesicStop::NoProgress);
-        let e = discrete_geodesic(
-            &mut LeafContext::new(&s, &AlwaysValid, &cube3(), &mut p),
-            cfg,
-            &[1.0, 0.0, 0.0],
-            &[1.0, 0.04, 0.0],
-        )
-        .unwrap_err();
+        let e = stop(&s, &AlwaysValid, cfg, (&[1.0, 0.0, 0.0], &[1.0, 0.04, 0.0]));
         assert_eq!(e.reason, GeodesicStop::TargetOffManifold);
     }
 
@@ -453,22 +441,16 @@ mod tests {
         assert_eq!(out.len(), 3 * w.states);
         assert_eq!(work.geodesic_calls, 1);
         assert!(work.validity_checks >= w.states as u64);
-        assert!(
-            GeodesicConfig {
-                lambda: 1.0,
-                ..Default::default()
-            }
-            .validate()
-            .is_err()
-        );
-        assert!(
-            GeodesicConfig {
-                delta: 0.0,
-                ..Default::default()
-            }
-            .validate()
-            .is_err()
-        );
+        let no_slack = GeodesicConfig {
+            lambda: 1.0,
+            ..Default::default()
+        };
+        assert_eq!(no_slack.validate(), Err(GeodesicConfigError::Lambda(1.0)));
+        let no_step = GeodesicConfig {
+            delta: 0.0,
+            ..Default::default()
+        };
+        assert_eq!(no_step.validate(), Err(GeodesicConfigError::Delta(0.0)));
     }
 
     /// The default motion check of the segment `from`-`to` at resolution 0.025.
