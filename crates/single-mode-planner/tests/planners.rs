@@ -113,14 +113,8 @@ fn prm_second_query_grows_the_same_roadmap() {
     let mut planner = Prm::new(PrmConfig::default()).unwrap();
     let mut projector = Projector::default();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
-    let first = query(
-        &mut planner,
-        &p,
-        &mut projector,
-        (&p.start, &p.goal),
-        &mut rng,
-    )
-    .unwrap();
+    let (start, goal) = (p.start.as_slice(), p.goal.as_slice());
+    let first = query(&mut planner, &p, &mut projector, (start, goal), &mut rng).unwrap();
     assert_good(&p, &first);
     let roadmap = planner.roadmap().unwrap();
     let nodes = roadmap.node_count();
@@ -129,14 +123,7 @@ fn prm_second_query_grows_the_same_roadmap() {
     assert_eq!(first.stats.roadmap_nodes, nodes);
 
     // Same endpoints: answered from the roadmap, no sampling.
-    let again = query(
-        &mut planner,
-        &p,
-        &mut projector,
-        (&p.goal, &p.start),
-        &mut rng,
-    )
-    .unwrap();
+    let again = query(&mut planner, &p, &mut projector, (goal, start), &mut rng).unwrap();
     assert_eq!(again.stats.samples, 0);
     assert_eq!(planner.roadmap().unwrap().node_count(), nodes);
 
@@ -179,31 +166,24 @@ fn prm_second_query_grows_the_same_roadmap() {
 #[test]
 fn bad_queries_are_typed_failures() {
     let p = parity::sphere();
-    let mut planner = RrtConnect::new(RrtConnectConfig::default()).unwrap();
+    let mut rrt_connect = RrtConnect::new(RrtConnectConfig::default()).unwrap();
     let mut prm = Prm::new(PrmConfig::default()).unwrap();
     let mut projector = Projector::default();
     let mut rng = ChaCha8Rng::seed_from_u64(0);
     let budget = Budget::default();
     let validity: &dyn StateValidity = &p.validity;
+    // The failures of both planners, RRT-Connect first, for one query.
     let mut run = |start: &[f64], goal: &[f64], budget: &Budget| {
-        let a = planner.plan(
-            &mut LeafContext::new(&p.constraint, validity, &p.space, &mut projector),
-            start,
-            goal,
-            budget,
-            &mut rng,
-        );
-        let b = prm.plan(
-            &mut LeafContext::new(&p.constraint, validity, &p.space, &mut projector),
-            start,
-            goal,
-            budget,
-            &mut rng,
-        );
-        (a.unwrap_err(), b.unwrap_err())
+        let planners: [&mut dyn SingleModePlanner<_, dyn StateValidity>; 2] =
+            [&mut rrt_connect, &mut prm];
+        planners.map(|planner| {
+            let mut context = LeafContext::new(&p.constraint, validity, &p.space, &mut projector);
+            planner
+                .plan(&mut context, start, goal, budget, &mut rng)
+                .unwrap_err()
+        })
     };
-    let (a, b) = run(&[0.0, 0.0, 1.1], &p.goal, &budget);
-    for e in [a, b] {
+    for e in run(&[0.0, 0.0, 1.1], &p.goal, &budget) {
         assert!(matches!(
             e,
             PlanFailure::BadEndpoint {
@@ -213,8 +193,7 @@ fn bad_queries_are_typed_failures() {
         ));
     }
     // (0, 1, 0): y > 0 in the middle wall, invalid.
-    let (a, b) = run(&p.start, &[0.0, 1.0, 0.0], &budget);
-    for e in [a, b] {
+    for e in run(&p.start, &[0.0, 1.0, 0.0], &budget) {
         assert_eq!(
             e,
             PlanFailure::BadEndpoint {
@@ -223,12 +202,10 @@ fn bad_queries_are_typed_failures() {
             }
         );
     }
-    let (a, b) = run(&[0.0, 0.0], &p.goal, &budget);
-    for e in [a, b] {
+    for e in run(&[0.0, 0.0], &p.goal, &budget) {
         assert!(matches!(e, PlanFailure::DimensionMismatch { .. }));
     }
-    let (a, b) = run(&[f64::NAN, 0.0, 1.0], &p.goal, &budget);
-    for e in [a, b] {
+    for e in run(&[f64::NAN, 0.0, 1.0], &p.goal, &budget) {
         assert!(matches!(
             e,
             PlanFailure::BadEndpoint {
@@ -238,16 +215,14 @@ fn bad_queries_are_typed_failures() {
         ));
     }
     let tiny = Budget::samples(3);
-    let (a, b) = run(&p.start, &p.goal, &tiny);
-    for e in [a, b] {
+    for e in run(&p.start, &p.goal, &tiny) {
         assert!(matches!(e, PlanFailure::BudgetExhausted { samples: 3, .. }));
     }
     let walks = Budget {
         max_extensions: Some(2),
         ..Budget::default()
     };
-    let (a, b) = run(&p.start, &p.goal, &walks);
-    for e in [a, b] {
+    for e in run(&p.start, &p.goal, &walks) {
         assert!(
             matches!(e, PlanFailure::BudgetExhausted { extensions, .. } if extensions >= 2),
             "{e:?}"
