@@ -3,15 +3,11 @@
 
 use crate::mode::Mode;
 use crate::problem::MultiModalProblem;
-use constraint_manifold::Constraint;
+use constraint_manifold::{Constraint, Stacked};
 
 /// The generic leaf constraint of a mode: the family constraint stacked over the
 /// co-parameter map minus theta. Works for any family; borrows both parts.
-pub struct GenericLeaf<'a> {
-    family: &'a dyn Constraint,
-    map: &'a dyn Constraint,
-    theta: &'a [f64],
-}
+pub struct GenericLeaf<'a>(Stacked<&'a dyn Constraint, Offset<'a>>);
 
 impl<'a> GenericLeaf<'a> {
     /// The leaf of `family`/`map` at `theta` (`theta.len()` must equal `map.codim()`, and
@@ -21,33 +17,50 @@ impl<'a> GenericLeaf<'a> {
         map: &'a dyn Constraint,
         theta: &'a [f64],
     ) -> Option<Self> {
-        (family.ambient_dim() == map.ambient_dim() && theta.len() == map.codim()).then_some(Self {
-            family,
-            map,
-            theta,
-        })
+        if theta.len() != map.codim() {
+            return None;
+        }
+        Stacked::new(family, Offset { map, theta }).ok().map(Self)
     }
 }
 
 impl Constraint for GenericLeaf<'_> {
     fn ambient_dim(&self) -> usize {
-        self.family.ambient_dim()
+        self.0.ambient_dim()
     }
     fn codim(&self) -> usize {
-        self.family.codim() + self.map.codim()
+        self.0.codim()
     }
     fn function(&self, q: &[f64], out: &mut [f64]) {
-        let (f, p) = out.split_at_mut(self.family.codim());
-        self.family.function(q, f);
-        self.map.function(q, p);
-        for (pi, t) in p.iter_mut().zip(self.theta) {
+        self.0.function(q, out);
+    }
+    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+        self.0.jacobian(q, out);
+    }
+}
+
+/// The co-parameter map minus theta, pi(q) - theta: zero on the leaf at theta. Its
+/// Jacobian is the map's.
+struct Offset<'a> {
+    map: &'a dyn Constraint,
+    theta: &'a [f64],
+}
+
+impl Constraint for Offset<'_> {
+    fn ambient_dim(&self) -> usize {
+        self.map.ambient_dim()
+    }
+    fn codim(&self) -> usize {
+        self.map.codim()
+    }
+    fn function(&self, q: &[f64], out: &mut [f64]) {
+        self.map.function(q, out);
+        for (pi, t) in out.iter_mut().zip(self.theta) {
             *pi -= t;
         }
     }
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        let (f, p) = out.split_at_mut(self.family.codim() * self.ambient_dim());
-        self.family.jacobian(q, f);
-        self.map.jacobian(q, p);
+        self.map.jacobian(q, out);
     }
 }
 
