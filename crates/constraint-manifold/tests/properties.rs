@@ -14,6 +14,15 @@ fn residual<C: Constraint>(c: &C, q: &[f64]) -> f64 {
     norm(&f)
 }
 
+/// `on + noise` projected onto `c` by a fresh projector; the projection must succeed.
+fn project_near<C: Constraint, const N: usize>(c: &C, on: [f64; N], noise: [f64; N]) -> [f64; N] {
+    let mut q: [f64; N] = std::array::from_fn(|i| on[i] + noise[i]);
+    Projector::default()
+        .project(c, &mut q)
+        .expect("projects from near the manifold");
+    q
+}
+
 fn unit(v: [f64; 3]) -> Option<[f64; 3]> {
     let n = norm(&v);
     (n > 1e-3).then(|| [v[0] / n, v[1] / n, v[2] / n])
@@ -43,10 +52,7 @@ proptest! {
         let t = Torus::new(2.0, 1.0).unwrap();
         let on = [(2.0 + b.cos()) * a.cos(), (2.0 + b.cos()) * a.sin(), b.sin()];
         prop_assert!(residual(&t, &on) < 1e-12);
-        let mut q = [on[0] + noise[0], on[1] + noise[1], on[2] + noise[2]];
-        let mut p = Projector::default();
-        p.project(&t, &mut q).expect("projects");
-        prop_assert!(residual(&t, &q) <= 1e-4);
+        prop_assert!(residual(&t, &project_near(&t, on, noise)) <= 1e-4);
     }
 
     #[test]
@@ -58,12 +64,7 @@ proptest! {
         let mut p = Projector::default();
         let mut on = angles;
         prop_assume!(p.project(&chain, &mut on).is_ok());
-        let mut q = [0.0; 5];
-        for i in 0..5 {
-            q[i] = on[i] + noise[i];
-        }
-        p.project(&chain, &mut q).expect("projects from near the manifold");
-        prop_assert!(residual(&chain, &q) <= 1e-4);
+        prop_assert!(residual(&chain, &project_near(&chain, on, noise)) <= 1e-4);
     }
 
     #[test]
@@ -99,12 +100,9 @@ proptest! {
         let b = std::f64::consts::FRAC_PI_2;
         let on = [(2.0 + b.cos()) * a.cos(), (2.0 + b.cos()) * a.sin(), b.sin()];
         prop_assert!(residual(&s, &on) < 1e-9 && residual(&t, &on) < 1e-9);
-        let mut q = [on[0] + noise[0], on[1] + noise[1], on[2] + noise[2]];
-        let mut q2 = q;
-        let mut p = Projector::default();
-        p.project(&Stacked::new(&s, &t).unwrap(), &mut q).expect("projects");
+        let q = project_near(&Stacked::new(&s, &t).unwrap(), on, noise);
         prop_assert!(residual(&s, &q) <= 1e-4 && residual(&t, &q) <= 1e-4);
-        p.project(&Intersection::new(vec![&s, &t]).unwrap(), &mut q2).expect("projects");
+        let q2 = project_near(&Intersection::new(vec![&s, &t]).unwrap(), on, noise);
         prop_assert!(residual(&s, &q2) <= 1e-4 && residual(&t, &q2) <= 1e-4);
     }
 
