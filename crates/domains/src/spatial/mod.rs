@@ -10,6 +10,7 @@ mod reach;
 
 pub(crate) use reach::SPATIAL;
 
+use crate::families::NoRows;
 use crate::problem::SharedConstraint;
 use constraint_manifold::{Bounds, Constraint};
 use multimodal_planner::{Mode, MultiModalProblem, Task};
@@ -132,7 +133,8 @@ pub struct SpatialScene {
     pub(crate) bars: Vec<Segment3>,
     pub(crate) objects: Vec<SpatialObject>,
     pub(crate) families: Vec<SpatialFamily>,
-    pub(crate) fallback: SpatialFamily,
+    /// The rows and the map of a family id outside the graph: none.
+    pub(crate) no_rows: NoRows,
     pub(crate) graph: TransitionGraph,
     pub(crate) bounds: Bounds,
     pub(crate) task: Task,
@@ -201,10 +203,6 @@ impl SpatialScene {
         self.families.get(id.index()).map(|f| &f.kind)
     }
 
-    fn family(&self, id: FamilyId) -> &SpatialFamily {
-        self.families.get(id.index()).unwrap_or(&self.fallback)
-    }
-
     /// Human-readable contacts at `q` (empty when it is collision-free).
     pub fn collision_report(&self, q: &[f64]) -> Vec<String> {
         match self.collider.collisions(q) {
@@ -235,12 +233,16 @@ impl MultiModalProblem for SpatialScene {
         &self.graph
     }
 
+    /// The family's rows; none for an id not in the graph.
     fn family_constraint(&self, family: FamilyId) -> &dyn Constraint {
-        &*self.family(family).rows
+        let none: &dyn Constraint = &self.no_rows;
+        self.families.get(family.index()).map_or(none, |f| &*f.rows)
     }
 
+    /// The family's co-parameter map; no rows for an id not in the graph.
     fn coparameter_map(&self, family: FamilyId) -> &dyn Constraint {
-        &*self.family(family).map
+        let none: &dyn Constraint = &self.no_rows;
+        self.families.get(family.index()).map_or(none, |f| &*f.map)
     }
 
     /// Collision-free among the obstacles and with itself, objects included (the same in

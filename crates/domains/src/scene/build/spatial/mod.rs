@@ -26,7 +26,7 @@ use super::Builder;
 use crate::families::NoRows;
 use crate::scene::SceneError;
 use crate::scene::spatial_format::SpatialSceneFile;
-use crate::spatial::{SPATIAL, SpatialFamily, SpatialFamilyKind, SpatialObject, SpatialScene};
+use crate::spatial::{SPATIAL, SpatialFamily, SpatialObject, SpatialScene};
 use multimodal_planner::{QueryStart, Task};
 
 impl Builder<'_> {
@@ -76,16 +76,7 @@ impl Builder<'_> {
             bars,
             objects: with.objects,
             families,
-            fallback: SpatialFamily {
-                name: String::new(),
-                kind: SpatialFamilyKind::InBox {
-                    link: String::new(),
-                    min: [0.0; 3],
-                    max: [1.0; 3],
-                },
-                rows: Box::new(NoRows { n }),
-                map: Box::new(NoRows { n }),
-            },
+            no_rows: NoRows { n },
             graph,
             bounds: with.bounds,
             task: Task {
