@@ -6,7 +6,8 @@
 use constraint_manifold::{Constraint, check_jacobian};
 use proptest::prelude::*;
 use robot3d::families::{
-    FrameInBox, Grip, ObjectHeld, ObjectOnRectangle, PointOnSegmentOf, Rectangle, RestingFrame,
+    Coparameters, FrameInBox, Grip, ObjectHeld, ObjectOnRectangle, PointOnSegmentOf, Rectangle,
+    RestingFrame,
 };
 use robot3d::{Frames, Robot, shipped};
 use std::sync::Arc;
@@ -76,7 +77,7 @@ proptest! {
         let b = [ends[3] + 2.0, ends[4], ends[5]];
         let family = PointOnSegmentOf::new(monkey.clone(), grip, [0.0; 3], (a, b), Some([1.0, 0.0, 0.0])).unwrap();
         jacobian_holds(&family, &q, "rows")?;
-        let map = family.position_map();
+        let map = family.coparameter_map();
         prop_assert_eq!(map.codim(), 1);
         jacobian_holds(&map, &q, "map")?;
         let mut theta = [0.0];
@@ -103,7 +104,7 @@ proptest! {
             let link = monkey.link_index(link).unwrap();
             let family = ObjectOnRectangle::new(&monkey, link, frame, rectangle, 0.1).unwrap();
             jacobian_holds(&family, &q, "rows")?;
-            jacobian_holds(&family.placement_map(), &q, "map")?;
+            jacobian_holds(&family.coparameter_map(), &q, "map")?;
         }
     }
 
@@ -125,7 +126,7 @@ proptest! {
         let family = ObjectHeld::new(&monkey, grip, object, (a, b)).unwrap();
         prop_assert_eq!(family.codim(), 4);
         jacobian_holds(&family, &q, "rows")?;
-        jacobian_holds(&family.grasp_map(), &q, "map")?;
+        jacobian_holds(&family.coparameter_map(), &q, "map")?;
     }
 }
 
@@ -152,7 +153,7 @@ fn on_rectangle_rows_vanish_for_an_upright_object_at_its_height() {
     family.function(&q, &mut rows);
     assert!(rows.iter().all(|v| v.abs() < 1e-12), "{rows:?}");
     let mut theta = [0.0; 3];
-    family.placement_map().function(&q, &mut theta);
+    family.coparameter_map().function(&q, &mut theta);
     assert!(
         (theta[0] - 0.25).abs() < 1e-12 && (theta[1] - 0.25).abs() < 1e-12,
         "{theta:?}"
@@ -202,7 +203,7 @@ fn held_rows_vanish_with_the_hand_on_the_grasp_axis() {
     family.function(&q, &mut rows);
     assert!(rows.iter().all(|v| v.abs() < 1e-12), "{rows:?}");
     let mut theta = [0.0; 2];
-    family.grasp_map().function(&q, &mut theta);
+    family.coparameter_map().function(&q, &mut theta);
     assert!((theta[0] - 0.46).abs() < 1e-12, "{theta:?}");
     assert!(
         ObjectHeld::new(

@@ -4,7 +4,7 @@
 //! and the turn about it, each normalised to [0, 1].
 
 use super::point_on_segment::{FamilyError, normals_of};
-use super::{check_links, col, unit, with_points};
+use super::{CoparameterMap, Coparameters, check_links, col, unit, with_points};
 use crate::math::{Vec3, cross, dot, norm, scale, sub};
 use crate::robot::Robot;
 use constraint_manifold::Constraint;
@@ -96,14 +96,6 @@ impl<R: Deref<Target = Robot>> ObjectHeld<R> {
         })
     }
 
-    /// The co-parameter map (along, turn) as a two-row [`Constraint`].
-    pub fn grasp_map(&self) -> GraspPosition<R>
-    where
-        R: Clone,
-    {
-        GraspPosition(self.clone())
-    }
-
     /// Runs `f` with the world quantities and (when `jacobian`) the Jacobians of the hand
     /// point and of the object's origin, each (position, orientation).
     fn eval<T>(
@@ -163,36 +155,27 @@ impl<R: Deref<Target = Robot>> Constraint for ObjectHeld<R> {
 }
 
 /// The co-parameter map of an [`ObjectHeld`]: where along the grasp segment, and the turn.
-#[derive(Debug, Clone)]
-pub struct GraspPosition<R>(ObjectHeld<R>);
+pub type GraspPosition<R> = CoparameterMap<ObjectHeld<R>>;
 
-impl<R: Deref<Target = Robot>> Constraint for GraspPosition<R> {
-    fn ambient_dim(&self) -> usize {
-        self.0.robot.dof()
-    }
+impl<R: Deref<Target = Robot>> Coparameters for ObjectHeld<R> {
+    const DIM: usize = 2;
 
-    fn codim(&self) -> usize {
-        2
-    }
-
-    fn function(&self, q: &[f64], out: &mut [f64]) {
-        let s = &self.0;
-        s.eval(q, false, |h, _| {
-            out[0] = (dot(h.d, h.g) - dot(s.a, s.g)) / s.length;
+    fn map_function(&self, q: &[f64], out: &mut [f64]) {
+        self.eval(q, false, |h, _| {
+            out[0] = (dot(h.d, h.g) - dot(self.a, self.g)) / self.length;
             out[1] = (dot(h.m, h.n[1]).atan2(dot(h.m, h.n[0])) + PI) / (2.0 * PI);
         })
     }
 
-    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        let s = &self.0;
-        let n = s.robot.dof();
-        s.eval(q, true, |h, [(hp, hr), (op, or)]| {
+    fn map_jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let n = self.robot.dof();
+        self.eval(q, true, |h, [(hp, hr), (op, or)]| {
             let (c1, c2) = (dot(h.m, h.n[0]), dot(h.m, h.n[1]));
             let k = 1.0 / ((c1 * c1 + c2 * c2) * 2.0 * PI);
             for j in 0..n {
                 let v = sub(col(hp, n, j), col(op, n, j));
                 let (wh, wo) = (col(hr, n, j), col(or, n, j));
-                out[j] = (dot(v, h.g) + dot(wo, cross(h.g, h.d))) / s.length;
+                out[j] = (dot(v, h.g) + dot(wo, cross(h.g, h.d))) / self.length;
                 let dw = sub(wh, wo);
                 let (dc1, dc2) = (dot(dw, cross(h.m, h.n[0])), dot(dw, cross(h.m, h.n[1])));
                 out[n + j] = (c1 * dc2 - c2 * dc1) * k;

@@ -8,11 +8,13 @@
 //! turn about the object's grasp axis, the map [`GraspPosition`]). Each is generic over how
 //! it holds the robot (`&Robot` or `Arc<Robot>`), so a problem can own its families.
 
+mod coparameter_map;
 mod frame_in_box;
 mod held;
 mod on_rectangle;
 mod point_on_segment;
 
+pub use coparameter_map::{CoparameterMap, Coparameters};
 pub use frame_in_box::FrameInBox;
 pub use held::{GraspPosition, Grip, ObjectHeld};
 pub use on_rectangle::{ObjectOnRectangle, Rectangle, RectanglePlacement, RestingFrame};

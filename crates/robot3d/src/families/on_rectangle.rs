@@ -4,7 +4,7 @@
 //! about the normal, each normalised to [0, 1].
 
 use super::point_on_segment::FamilyError;
-use super::{check_links, col, unit, with_points};
+use super::{CoparameterMap, Coparameters, check_links, col, unit, with_points};
 use crate::math::{Vec3, cross, dot, norm, sub};
 use crate::robot::Robot;
 use constraint_manifold::Constraint;
@@ -104,14 +104,6 @@ impl<R: Deref<Target = Robot>> ObjectOnRectangle<R> {
         })
     }
 
-    /// The co-parameter map (position in the rectangle, yaw) as a three-row [`Constraint`].
-    pub fn placement_map(&self) -> RectanglePlacement<R>
-    where
-        R: Clone,
-    {
-        RectanglePlacement(self.clone())
-    }
-
     /// Runs `f` with the object point, its up and forward axes in the world, and (when
     /// `jacobian`) the point's position and the link's orientation Jacobians.
     fn eval<T>(
@@ -171,40 +163,31 @@ impl<R: Deref<Target = Robot>> Constraint for ObjectOnRectangle<R> {
 }
 
 /// The co-parameter map of an [`ObjectOnRectangle`]: position in the rectangle and yaw.
-#[derive(Debug, Clone)]
-pub struct RectanglePlacement<R>(ObjectOnRectangle<R>);
+pub type RectanglePlacement<R> = CoparameterMap<ObjectOnRectangle<R>>;
 
-impl<R: Deref<Target = Robot>> Constraint for RectanglePlacement<R> {
-    fn ambient_dim(&self) -> usize {
-        self.0.robot.dof()
-    }
+impl<R: Deref<Target = Robot>> Coparameters for ObjectOnRectangle<R> {
+    const DIM: usize = 3;
 
-    fn codim(&self) -> usize {
-        3
-    }
-
-    fn function(&self, q: &[f64], out: &mut [f64]) {
-        let s = &self.0;
-        s.eval(q, false, |[p, _, f], _, _| {
-            let r = sub(p, s.corner);
-            out[0] = dot(r, s.e[0]) / s.lengths[0];
-            out[1] = dot(r, s.e[1]) / s.lengths[1];
-            out[2] = (dot(f, s.e[1]).atan2(dot(f, s.e[0])) + PI) / (2.0 * PI);
+    fn map_function(&self, q: &[f64], out: &mut [f64]) {
+        self.eval(q, false, |[p, _, f], _, _| {
+            let r = sub(p, self.corner);
+            out[0] = dot(r, self.e[0]) / self.lengths[0];
+            out[1] = dot(r, self.e[1]) / self.lengths[1];
+            out[2] = (dot(f, self.e[1]).atan2(dot(f, self.e[0])) + PI) / (2.0 * PI);
         })
     }
 
-    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        let s = &self.0;
-        let n = s.robot.dof();
-        s.eval(q, true, |[_, _, f], jp, jr| {
-            let (a, b) = (dot(f, s.e[0]), dot(f, s.e[1]));
+    fn map_jacobian(&self, q: &[f64], out: &mut [f64]) {
+        let n = self.robot.dof();
+        self.eval(q, true, |[_, _, f], jp, jr| {
+            let (a, b) = (dot(f, self.e[0]), dot(f, self.e[1]));
             // d atan2(b, a) = (a db - b da) / (a^2 + b^2); da = w . (R f x e1), db likewise.
             let k = 1.0 / ((a * a + b * b) * 2.0 * PI);
-            let (la, lb) = (cross(f, s.e[0]), cross(f, s.e[1]));
+            let (la, lb) = (cross(f, self.e[0]), cross(f, self.e[1]));
             for j in 0..n {
                 let (v, w) = (col(jp, n, j), col(jr, n, j));
-                out[j] = dot(v, s.e[0]) / s.lengths[0];
-                out[n + j] = dot(v, s.e[1]) / s.lengths[1];
+                out[j] = dot(v, self.e[0]) / self.lengths[0];
+                out[n + j] = dot(v, self.e[1]) / self.lengths[1];
                 out[2 * n + j] = (a * dot(w, lb) - b * dot(w, la)) * k;
             }
         })

@@ -2,7 +2,7 @@
 //! segment's line, an optional third keeps a link axis perpendicular to the segment, and the
 //! co-parameter is the point's position along the segment in [0, 1].
 
-use super::{check_links, col, unit, with_kinematics};
+use super::{CoparameterMap, Coparameters, check_links, col, unit, with_kinematics};
 use crate::math::{Vec3, cross, dot, norm, scale, sub};
 use crate::robot::Robot;
 use constraint_manifold::Constraint;
@@ -117,35 +117,20 @@ impl<R: Deref<Target = Robot>> PointOnSegmentOf<R> {
             }
         })
     }
-
-    /// The co-parameter map theta(q) as a one-row [`Constraint`] (a copy of this family).
-    pub fn position_map(&self) -> SegmentPosition<R>
-    where
-        R: Clone,
-    {
-        SegmentPosition(self.clone())
-    }
 }
 
 /// The co-parameter map of a [`PointOnSegmentOf`] as a one-row constraint: theta(q).
-#[derive(Debug, Clone)]
-pub struct SegmentPosition<R>(PointOnSegmentOf<R>);
+pub type SegmentPosition<R> = CoparameterMap<PointOnSegmentOf<R>>;
 
-impl<R: Deref<Target = Robot>> Constraint for SegmentPosition<R> {
-    fn ambient_dim(&self) -> usize {
-        self.0.robot.dof()
+impl<R: Deref<Target = Robot>> Coparameters for PointOnSegmentOf<R> {
+    const DIM: usize = 1;
+
+    fn map_function(&self, q: &[f64], out: &mut [f64]) {
+        out[0] = self.coparameter(q);
     }
 
-    fn codim(&self) -> usize {
-        1
-    }
-
-    fn function(&self, q: &[f64], out: &mut [f64]) {
-        out[0] = self.0.coparameter(q);
-    }
-
-    fn jacobian(&self, q: &[f64], out: &mut [f64]) {
-        self.0.coparameter_jacobian(q, out);
+    fn map_jacobian(&self, q: &[f64], out: &mut [f64]) {
+        self.coparameter_jacobian(q, out);
     }
 }
 

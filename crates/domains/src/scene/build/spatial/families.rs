@@ -13,8 +13,8 @@ use crate::scene::spatial_format::SpatialFamilyFile;
 use crate::spatial::{LinkPoint, Segment3, SpatialFamily, SpatialFamilyKind, SpatialObject};
 use constraint_manifold::{Constraint, Stacked};
 use robot3d::families::{
-    FamilyError, FrameInBox, Grip, ObjectHeld, ObjectOnRectangle, PointOnSegmentOf, Rectangle,
-    RestingFrame,
+    Coparameters, FamilyError, FrameInBox, Grip, ObjectHeld, ObjectOnRectangle, PointOnSegmentOf,
+    Rectangle, RestingFrame,
 };
 use robot3d::{Robot, UnitQuaternions, Vec3};
 use std::sync::Arc;
@@ -148,7 +148,7 @@ impl Context<'_> {
                 let rows =
                     ObjectOnRectangle::new(self.robot.clone(), o.link, frame, rectangle, *height)
                         .map_err(|e| self.family_error(&item, e))?;
-                let map = rows.placement_map();
+                let map = rows.coparameter_map();
                 Ok(SpatialFamilyBuild {
                     family: SpatialFamily {
                         name: name.clone(),
@@ -189,7 +189,7 @@ impl Context<'_> {
                 };
                 let rows = ObjectHeld::new(self.robot.clone(), grip, o.link, (*from, *to))
                     .map_err(|e| self.family_error(&item, e))?;
-                let map = rows.grasp_map();
+                let map = rows.coparameter_map();
                 Ok(SpatialFamilyBuild {
                     family: SpatialFamily {
                         name: name.clone(),
@@ -250,7 +250,7 @@ impl Context<'_> {
             eff.perpendicular,
         )
         .map_err(|err| self.family_error(item, err))?;
-        let map = contact.position_map();
+        let map = contact.coparameter_map();
         Ok(SpatialFamilyBuild {
             family: SpatialFamily {
                 name: name.to_string(),
