@@ -148,20 +148,12 @@ impl Context<'_> {
                 let rows =
                     ObjectOnRectangle::new(self.robot.clone(), o.link, frame, rectangle, *height)
                         .map_err(|e| self.family_error(&item, e))?;
-                let map = rows.coparameter_map();
-                Ok(SpatialFamilyBuild {
-                    family: SpatialFamily {
-                        name: name.clone(),
-                        kind: SpatialFamilyKind::OnRectangle {
-                            object: object.clone(),
-                            rectangle,
-                        },
-                        rows: self.with_unit_quaternions(&item, rows)?,
-                        map: Box::new(map),
-                    },
-                    cells: *cells,
-                    rule: RuleInfo::Surface { object: o.link },
-                })
+                let kind = SpatialFamilyKind::OnRectangle {
+                    object: object.clone(),
+                    rectangle,
+                };
+                let rule = RuleInfo::Surface { object: o.link };
+                self.coparameter_family(&item, name, kind, rows, *cells, rule)
             }
             SpatialFamilyFile::Held {
                 name,
@@ -189,23 +181,15 @@ impl Context<'_> {
                 };
                 let rows = ObjectHeld::new(self.robot.clone(), grip, o.link, (*from, *to))
                     .map_err(|e| self.family_error(&item, e))?;
-                let map = rows.coparameter_map();
-                Ok(SpatialFamilyBuild {
-                    family: SpatialFamily {
-                        name: name.clone(),
-                        kind: SpatialFamilyKind::Held {
-                            end_effector: end_effector.clone(),
-                            object: object.clone(),
-                        },
-                        rows: self.with_unit_quaternions(&item, rows)?,
-                        map: Box::new(map),
-                    },
-                    cells: *cells,
-                    rule: RuleInfo::Held {
-                        ee: e,
-                        object: o.link,
-                    },
-                })
+                let kind = SpatialFamilyKind::Held {
+                    end_effector: end_effector.clone(),
+                    object: object.clone(),
+                };
+                let rule = RuleInfo::Held {
+                    ee: e,
+                    object: o.link,
+                };
+                self.coparameter_family(&item, name, kind, rows, *cells, rule)
             }
         }
     }
@@ -250,23 +234,42 @@ impl Context<'_> {
             eff.perpendicular,
         )
         .map_err(|err| self.family_error(item, err))?;
-        let map = contact.coparameter_map();
+        let kind = SpatialFamilyKind::GraspBar {
+            end_effector: eff.name.clone(),
+            bar: bar.name.clone(),
+        };
+        let rule = RuleInfo::Bar {
+            ee: e,
+            from: bar.from,
+            to: bar.to,
+        };
+        self.coparameter_family(item, name, kind, contact, cells, rule)
+    }
+
+    /// Family `name` (of file entry `item`) of `kind`: the rows of `family` stacked over
+    /// the robot's unit-quaternion rows, and the family's co-parameter map.
+    fn coparameter_family<F>(
+        &self,
+        item: &str,
+        name: &str,
+        kind: SpatialFamilyKind,
+        family: F,
+        cells: Option<u32>,
+        rule: RuleInfo<Vec3, (Vec3, Vec3)>,
+    ) -> Result<SpatialFamilyBuild, SceneError>
+    where
+        F: Coparameters + Clone + Send + Sync + 'static,
+    {
+        let map = family.coparameter_map();
         Ok(SpatialFamilyBuild {
             family: SpatialFamily {
                 name: name.to_string(),
-                kind: SpatialFamilyKind::GraspBar {
-                    end_effector: eff.name.clone(),
-                    bar: bar.name.clone(),
-                },
-                rows: self.with_unit_quaternions(item, contact)?,
+                kind,
+                rows: self.with_unit_quaternions(item, family)?,
                 map: Box::new(map),
             },
             cells,
-            rule: RuleInfo::Bar {
-                ee: e,
-                from: bar.from,
-                to: bar.to,
-            },
+            rule,
         })
     }
 
