@@ -12,7 +12,15 @@ use crate::mode::{Mode, MultiModalPath};
 use crate::problem::MultiModalProblem;
 use crate::query::{QueryStart, Task};
 use constraint_manifold::{Bounds, Constraint};
+use std::cell::RefCell;
 use transition_graph::{FamilyId, TransitionGraph};
+
+thread_local! {
+    /// The mode of the original problem that [`Layered::is_valid`] hands on: one per
+    /// thread, its co-parameter overwritten in place, so that a validity check (the
+    /// innermost loop of planning) allocates nothing.
+    static ORIGINAL_MODE: RefCell<Mode> = RefCell::new(Mode::new(FamilyId(0), Vec::new()));
+}
 
 /// `problem` with its graph unrolled to at most `max_changes` mode changes (see the
 /// [module documentation](self)).
@@ -141,7 +149,19 @@ impl<P: MultiModalProblem + ?Sized> MultiModalProblem for Layered<'_, P> {
         self.problem.leaf_constraint(&self.original_mode(mode))
     }
     fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {
-        self.problem.is_valid(q, &self.original_mode(mode))
+        let family = self.original(mode.family);
+        ORIGINAL_MODE.with(|scratch| match scratch.try_borrow_mut() {
+            Ok(mut original) => {
+                original.family = family;
+                original.theta.clone_from(&mode.theta);
+                self.problem.is_valid(q, &original)
+            }
+            // Only a validity check nested in another (an unrolled problem of an unrolled
+            // problem) gets here; it pays for its own mode.
+            Err(_) => self
+                .problem
+                .is_valid(q, &Mode::new(family, mode.theta.clone())),
+        })
     }
     fn task(&self) -> &Task {
         &self.task
