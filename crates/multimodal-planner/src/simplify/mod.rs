@@ -3,12 +3,13 @@
 //! mode changes, no greater weighted length. It owns the passes and their order:
 //!
 //! - **mode shortcuts** ([`mode_shortcut`]): for leaves i < j of the path that are the same
-//!   leaf or whose families are joined by an edge of the transition graph, a transition
-//!   between leaf i and leaf j is sampled by the planner's generic projection, leaf i is
-//!   planned on from where the path entered it to that transition and leaf j from there
-//!   to where the path leaves it; on success everything in between is cut out. More
-//!   generally, the leaves between i and j give way to a shorter family sequence from the
-//!   graph, through new leaves found by the same projection;
+//!   leaf or can be joined with fewer mode changes ([`lead`]: through a shorter
+//!   subsequence of the leaves the path visits between them, or along a shorter family
+//!   sequence of the transition graph), transitions are sampled by the planner's generic
+//!   projection, seeded at the path's own, and each leaf is planned on from where the new
+//!   path enters it to where it leaves it; leaf i keeps its entry and leaf j its exit, and
+//!   everything in between is cut out. Same-leaf pairs are tried first, then the others
+//!   narrowest first;
 //! - **re-planning within a mode-change limit** ([`replan`], once, after the first mode
 //!   shortcuts, when the path still has more mode changes than the target: the graph's
 //!   fewest from start to goal plus max(1, a quarter of them)): the planner itself solves
@@ -34,6 +35,7 @@
 
 mod error;
 mod layered;
+mod lead;
 mod leaf_shortcut;
 mod mode_shortcut;
 mod relocate;
@@ -229,6 +231,18 @@ pub struct SimplifyCounts {
     pub mode_shortcut_attempts: u64,
     /// Mode shortcuts taken.
     pub mode_shortcuts: u64,
+    /// Pairs of leaves passed over because no family sequence of the transition graph
+    /// joins them in fewer mode changes (within `max_lead_steps`).
+    pub mode_shortcut_no_lead: u64,
+    /// Mode shortcuts that failed for want of a transition (their last try).
+    pub mode_shortcut_no_transition: u64,
+    /// Mode shortcuts that failed because a leaf could not be planned on (geodesic and,
+    /// when allowed, the leaf planner; their last try).
+    pub mode_shortcut_no_connection: u64,
+    /// Mode shortcuts cut short by the work budget.
+    pub mode_shortcut_out_of_budget: u64,
+    /// Projections the mode shortcuts made.
+    pub mode_shortcut_projections: u64,
     /// Leaf shortcuts tried.
     pub leaf_shortcut_attempts: u64,
     /// Leaf shortcuts taken.
@@ -241,6 +255,8 @@ pub struct SimplifyCounts {
     pub transition_samples: u64,
     /// Single-mode planner queries (mode shortcuts whose geodesic failed).
     pub leaf_plans: u64,
+    /// Of those, the ones that found no path.
+    pub leaf_plans_failed: u64,
     /// Re-plans within a mode-change limit run.
     pub replans: u64,
     /// Tree-search iterations of the re-plans.
@@ -389,7 +405,10 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
                 break;
             }
             rounds += 1;
+            let projections = work.projector.stats().projections;
             let mut cut = shortcuts.run(work, segments);
+            work.counts.mode_shortcut_projections +=
+                work.projector.stats().projections - projections;
             if rounds == 1 {
                 cut |= replan::run(self.planner, work, segments);
                 work.reserve(LENGTH_SHARE);

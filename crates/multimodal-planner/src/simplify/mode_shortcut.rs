@@ -1,16 +1,16 @@
 //! Mode-sequence shortcuts: replace the leaves strictly between leaf i and leaf j of a
-//! path by fewer ones. The replacement follows a shortest family sequence from leaf i's
-//! family to leaf j's in the transition graph (a breadth-first lead): none when i and j
-//! are the same leaf (one segment on it from i's entry to j's exit), the direct change when
-//! their families are joined by an edge (a transition sampled between leaf i and leaf j),
-//! and otherwise intermediate leaves of new co-parameters (each transition sampled by the
-//! planner's generic projection, seeded near the path's own transition at the same share
-//! of the way, the co-parameter drawn near the family's co-parameter there). Each leaf is planned on from where the new path enters it to where it
-//! leaves it; leaf i keeps its entry and leaf j its exit, so the rest of the path stays.
-//! Pairs are tried from the first leaf on, each with the farthest leaf first, so one
-//! success removes as many mode changes as it can; a pair of leaves that failed is not
-//! tried again.
+//! path by fewer ones, along a [`Lead`]: none when i and j are the same leaf (one segment
+//! on it from i's entry to j's exit), else through a shorter subsequence of the leaves the
+//! path visits between them or along a shortest family sequence of the transition graph
+//! (each transition sampled by the planner's generic projection, seeded at the path's own
+//! transition, into the path's leaf or a new leaf of the family with a co-parameter near
+//! it). Each leaf is planned on from where the new path enters it to where it leaves it;
+//! leaf i keeps its entry and leaf j its exit, so the rest of the path stays. Pairs are
+//! tried from the first leaf on, each with the farthest leaf first, so one success removes
+//! as many mode changes as it can; a pair of leaves that failed is not tried again. Why a
+//! shortcut failed (no lead, no transition, no connection on a leaf, budget) is counted.
 
+use super::lead::{Lead, Stop};
 use super::work::{Seeds, Work, same_leaf};
 use crate::leaf::coparameter_of;
 use crate::mode::{Mode, PathSegment};
@@ -47,145 +47,182 @@ impl ModeShortcuts {
         }
     }
 
-    /// One sweep over the path; whether it cut anything.
+    /// Tries pairs of leaves in [`pair_order`], drawing the order again after every cut,
+    /// until every pair has failed or the budget is spent; whether it cut anything.
     pub fn run<P: MultiModalProblem + ?Sized>(
         &mut self,
         work: &mut Work<'_, P>,
         segments: &mut Vec<PathSegment>,
     ) -> bool {
         let mut changed = false;
-        let mut i = 0;
-        while i + 2 < segments.len() {
-            for j in (i + 2..segments.len()).rev() {
+        'order: loop {
+            for (i, j) in pair_order(segments) {
                 if self.budget == 0 || work.spent_share(SHARE) {
                     return changed;
                 }
-                let Some(families) = lead(work, &segments[i].mode, &segments[j].mode, j - i) else {
-                    continue;
-                };
                 let pair = (leaf_id(&segments[i].mode), leaf_id(&segments[j].mode));
                 if self.failed.contains(&pair) {
                     continue;
                 }
+                let Some(lead) = Lead::between(work, segments, i, j) else {
+                    work.counts.mode_shortcut_no_lead += 1;
+                    continue;
+                };
                 self.budget -= 1;
                 work.counts.mode_shortcut_attempts += 1;
                 let span = Span {
                     segments: &segments[..],
                     i,
                     j,
-                    families: &families,
+                    lead: &lead,
                 };
                 match shortcut(work, span) {
-                    Some(replacement) => {
+                    Ok(replacement) => {
                         segments.splice(i..=j, replacement);
                         work.counts.mode_shortcuts += 1;
                         changed = true;
-                        break;
+                        continue 'order;
                     }
-                    None => {
+                    Err(why) => {
+                        why.count(&mut work.counts);
                         self.failed.insert(pair);
                     }
                 }
             }
-            i += 1;
+            return changed;
         }
-        changed
     }
 }
 
-/// The families of a replacement of leaves `a ..= b`, `span` mode changes apart on the
-/// path: `[a]` for the same leaf, else a shortest family path from `a`'s family to `b`'s
-/// (both included) with fewer than `span` changes and at most `max_lead_steps` of them;
-/// `None` when there is none.
-fn lead<P: MultiModalProblem + ?Sized>(
-    work: &Work<'_, P>,
-    a: &Mode,
-    b: &Mode,
-    span: usize,
-) -> Option<Vec<FamilyId>> {
-    if same_leaf(a, b) {
-        return Some(vec![a.family]);
-    }
-    let limit = (span - 1).min(work.config.max_lead_steps);
-    work.graph.shortest_family_path(a.family, b.family, limit)
+/// The pairs of segments `(i, j)`, `j >= i + 2`, in the order they are tried: pairs on the
+/// same leaf first, widest first (a back-and-forth visit, removed by planning on one
+/// leaf), then the others narrowest first, from the start of the path on. A narrow cut is
+/// the likeliest to be possible (a long one asks one grasp or placement to do the work of
+/// many), and a failed one costs the least; every cut shortens the path and the order is
+/// drawn again, so narrow cuts add up to wide ones.
+pub(super) fn pair_order(segments: &[PathSegment]) -> Vec<(usize, usize)> {
+    let n = segments.len();
+    let mut pairs: Vec<(usize, usize)> = (0..n)
+        .flat_map(|i| (i + 2..n).map(move |j| (i, j)))
+        .collect();
+    pairs.sort_by_key(|&(i, j)| {
+        let same = same_leaf(&segments[i].mode, &segments[j].mode);
+        let span = j - i;
+        (!same, if same { n - span } else { span }, i)
+    });
+    pairs
 }
 
-/// Segments `i..=j` of a path and the family sequence to replace them along.
+/// Why a mode shortcut failed (its last try's reason).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Failure {
+    /// No transition into the next leaf was found.
+    NoTransition,
+    /// A leaf could not be planned on between two of the new path's configurations.
+    NoConnection,
+    /// The work budget ran out before a try.
+    Budget,
+}
+
+impl Failure {
+    /// Counts it in `counts`.
+    fn count(self, counts: &mut super::SimplifyCounts) {
+        match self {
+            Self::NoTransition => counts.mode_shortcut_no_transition += 1,
+            Self::NoConnection => counts.mode_shortcut_no_connection += 1,
+            Self::Budget => counts.mode_shortcut_out_of_budget += 1,
+        }
+    }
+}
+
+/// Segments `i..=j` of a path and how to replace them.
 #[derive(Clone, Copy)]
 struct Span<'a> {
     segments: &'a [PathSegment],
     i: usize,
     j: usize,
-    families: &'a [FamilyId],
+    lead: &'a Lead,
 }
 
-/// The segments that replace segments `i..=j` along `families` (leaf i's family first,
-/// leaf j's last); `None` when no try connected them.
+/// The segments that replace segments `i..=j` along the span's lead; why not when no try
+/// connected them.
 fn shortcut<P: MultiModalProblem + ?Sized>(
     work: &mut Work<'_, P>,
     span: Span<'_>,
-) -> Option<Vec<PathSegment>> {
+) -> Result<Vec<PathSegment>, Failure> {
     let (from, to) = (&span.segments[span.i], &span.segments[span.j]);
-    let entry = from.configurations.first()?;
-    let exit = to.configurations.last()?;
-    if span.families.len() == 1 {
-        let states = work.connect(&from.mode, entry, exit)?;
-        return Some(vec![segment(&from.mode, states)]);
+    let (Some(entry), Some(exit)) = (from.configurations.first(), to.configurations.last()) else {
+        return Err(Failure::NoConnection);
+    };
+    if *span.lead == Lead::SameLeaf {
+        let states = work
+            .connect(&from.mode, entry, exit)
+            .ok_or(Failure::NoConnection)?;
+        return Ok(vec![segment(&from.mode, states)]);
     }
-    for _ in 0..work.config.transitions_per_shortcut {
+    let mut why = Failure::Budget;
+    for attempt in 0..work.config.transitions_per_shortcut {
         if work.spent_share(SHARE) {
-            return None;
+            return Err(why);
         }
-        if let Some(replacement) = follow(work, span) {
-            return Some(replacement);
-        }
+        let stops = span
+            .lead
+            .stops(work, span.segments, (span.i, span.j), attempt);
+        why = match follow(work, span, &stops) {
+            Ok(replacement) => return Ok(replacement),
+            Err(why) => why,
+        };
     }
-    None
+    Err(why)
 }
 
-/// One try along `families`: a transition into each next family (into leaf j for the
-/// last), planning on each leaf from where the new path entered it.
+/// One try through `stops` (leaf j last): a transition into each, planning on each leaf
+/// from where the new path entered it.
 fn follow<P: MultiModalProblem + ?Sized>(
     work: &mut Work<'_, P>,
     span: Span<'_>,
-) -> Option<Vec<PathSegment>> {
-    let Span {
-        segments,
-        i,
-        j,
-        families,
-    } = span;
-    let steps = families.len() - 1;
+    stops: &[Stop],
+) -> Result<Vec<PathSegment>, Failure> {
+    let Span { segments, i, j, .. } = span;
     let seeds = Seeds {
         attempts: work.config.transition_samples,
         near_probability: work.planner_config.transition_near_probability,
         radius: work.planner_config.transition_near_radius,
     };
+    let (Some(entry), Some(exit)) = (
+        segments[i].configurations.first(),
+        segments[j].configurations.last(),
+    ) else {
+        return Err(Failure::NoConnection);
+    };
     let mut mode = segments[i].mode.clone();
-    let mut q = segments[i].configurations.first()?.clone();
-    let mut out = Vec::with_capacity(families.len());
-    for s in 0..steps {
-        // Near the path's own transition at the same share of the way from i to j.
-        let along = i + ((s + 1) * (j - i)).div_ceil(steps);
-        let near = segments[along.min(j)].configurations.first()?.clone();
-        let (next_q, next_mode) = if s + 1 == steps {
-            let target = &segments[j].mode;
-            let t = work.transition_to_leaf(&mode, target, &near, seeds)?;
-            (t, target.clone())
+    let mut q = entry.clone();
+    let mut out = Vec::with_capacity(stops.len() + 1);
+    for stop in stops {
+        let seg = &segments[stop.at];
+        let near = seg.configurations.first().ok_or(Failure::NoConnection)?;
+        let (next_q, next_mode) = if stop.own_leaf {
+            let t = work
+                .transition_to_leaf(&mode, &seg.mode, near, seeds)
+                .ok_or(Failure::NoTransition)?;
+            (t, seg.mode.clone())
         } else {
-            let family = families[s + 1];
-            let theta = theta_near(work, family, &near);
-            let t = work.transition(&mode, family, theta, &near, seeds)?;
+            let theta = theta_near(work, stop.family, near);
+            let t = work
+                .transition(&mode, stop.family, theta, near, seeds)
+                .ok_or(Failure::NoTransition)?;
             (t.q, t.mode)
         };
-        let states = work.connect(&mode, &q, &next_q)?;
+        let states = work
+            .connect(&mode, &q, &next_q)
+            .ok_or(Failure::NoConnection)?;
         out.push(segment(&mode, states));
         mode = next_mode;
         q = next_q;
     }
-    let last = work.connect(&mode, &q, segments[j].configurations.last()?)?;
+    let last = work.connect(&mode, &q, exit).ok_or(Failure::NoConnection)?;
     out.push(segment(&mode, last));
-    Some(out)
+    Ok(out)
 }
 
 /// Co-parameters of `family` within `lead_theta_window` of its co-parameter at `near`

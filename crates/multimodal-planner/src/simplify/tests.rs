@@ -288,3 +288,76 @@ fn a_path_far_above_the_target_is_re_planned_within_it() {
     assert_eq!(out.path.mode_changes(), 3, "{:?}", out.path.families());
     assert!(out.report.counts.replans >= 1, "{:?}", out.report.counts);
 }
+
+/// The toy problem with a validity that depends on the mode: valid where the toy is, and
+/// only in H below theta 0.5 or in V from theta 0.5 on, so a wrong family or co-parameter
+/// handed on changes the answer.
+struct ModeDependent(Lines);
+
+impl crate::problem::MultiModalProblem for ModeDependent {
+    fn bounds(&self) -> &constraint_manifold::Bounds {
+        self.0.bounds()
+    }
+    fn graph(&self) -> &transition_graph::TransitionGraph {
+        self.0.graph()
+    }
+    fn family_constraint(&self, family: FamilyId) -> &dyn constraint_manifold::Constraint {
+        self.0.family_constraint(family)
+    }
+    fn coparameter_map(&self, family: FamilyId) -> &dyn constraint_manifold::Constraint {
+        self.0.coparameter_map(family)
+    }
+    fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {
+        self.0.is_valid(q, mode) && ((mode.family == self.0.h) == (mode.theta[0] < 0.5))
+    }
+    fn task(&self) -> &crate::query::Task {
+        self.0.task()
+    }
+}
+
+#[test]
+fn the_unrolled_problem_checks_validity_in_the_original_mode() {
+    let p = ModeDependent(Lines::new());
+    let planner = Planner::new(&p, config(), kind()).expect("planner");
+    let layered = layered::Layered::new(&p, planner.graph(), 4).expect("unrolled");
+    let families = layered.graph().family_count() as u32;
+    let q = [0.2, 0.3];
+    // Interleaved families and co-parameters (and one of two co-parameters), so a mode left
+    // over from the previous check would show.
+    for k in 0..4 * families {
+        let family = FamilyId(k % families);
+        let theta = vec![f64::from(k % 7) / 6.0];
+        let unrolled = Mode::new(family, theta.clone());
+        let original = layered.original_path(MultiModalPath {
+            segments: vec![PathSegment {
+                mode: unrolled.clone(),
+                configurations: vec![q.to_vec()],
+            }],
+        });
+        let original = &original.segments[0].mode;
+        assert_eq!(
+            layered.is_valid(&q, &unrolled),
+            p.is_valid(&q, original),
+            "{unrolled:?} is {original:?}"
+        );
+    }
+}
+
+#[test]
+fn pairs_on_one_leaf_come_first_then_the_narrowest() {
+    let p = Lines::new();
+    let seg = |h: bool, theta: f64| PathSegment {
+        mode: Mode::new(if h { p.h } else { p.v }, vec![theta]),
+        configurations: vec![vec![0.0, 0.0]],
+    };
+    // H(0.1) V(0.2) H(0.3) V(0.2) H(0.1): segments 0 and 4, 1 and 3 share a leaf.
+    let path = [
+        seg(true, 0.1),
+        seg(false, 0.2),
+        seg(true, 0.3),
+        seg(false, 0.2),
+        seg(true, 0.1),
+    ];
+    let order = mode_shortcut::pair_order(&path);
+    assert_eq!(order, vec![(0, 4), (1, 3), (0, 2), (2, 4), (0, 3), (1, 4)]);
+}

@@ -133,10 +133,13 @@ impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
             start: a,
             goal: b,
         };
-        let planned = self
-            .leaves
-            .plan(query, &mut self.projector, &mut self.rng, self.deadline)
-            .ok()?;
+        let Ok(planned) =
+            self.leaves
+                .plan(query, &mut self.projector, &mut self.rng, self.deadline)
+        else {
+            self.counts.leaf_plans_failed += 1;
+            return None;
+        };
         let states = planned.states;
         let ends_kept = states.first().is_some_and(|s| s.as_slice() == a)
             && states.last().is_some_and(|s| s.as_slice() == b);
