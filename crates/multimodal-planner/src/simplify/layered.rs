@@ -6,13 +6,16 @@
 //! limit (the goal family's layered copies are visits on the way, which must leave it). Every path of the unrolled problem is
 //! a path of the problem with at most `max_changes` mode changes, so the planner itself,
 //! solving it, searches only among paths that short. Constraints, co-parameters and
-//! validity are the problem's, looked up through each family's original.
+//! validity are the problem's, looked up through each family's original. It counts the
+//! validity checks made through it and can stop its planner after a number of them.
 
 use crate::mode::{Mode, MultiModalPath};
 use crate::problem::MultiModalProblem;
 use crate::query::{QueryStart, Task};
+use crate::stop::StopFlag;
 use constraint_manifold::{Bounds, Constraint};
 use std::cell::RefCell;
+use std::sync::atomic::{AtomicU64, Ordering};
 use transition_graph::{FamilyId, TransitionGraph};
 
 thread_local! {
@@ -26,6 +29,12 @@ thread_local! {
 /// [module documentation](self)).
 pub(super) struct Layered<'a, P: ?Sized> {
     problem: &'a P,
+    /// Validity checks made through it so far.
+    checks: AtomicU64,
+    /// Validity checks after which `stop` is raised, if any.
+    check_budget: Option<u64>,
+    /// Raised when the check budget is spent; a planner of this problem holds a clone.
+    stop: StopFlag,
     graph: TransitionGraph,
     /// The original family of every unrolled one, by id.
     original: Vec<FamilyId>,
@@ -101,10 +110,30 @@ impl<'a, P: MultiModalProblem + ?Sized> Layered<'a, P> {
         };
         Some(Self {
             problem,
+            checks: AtomicU64::new(0),
+            check_budget: None,
+            stop: StopFlag::new(),
             graph: out,
             original,
             task,
         })
+    }
+
+    /// With the stop flag raised after `budget` validity checks (a count, so a solve
+    /// stopped by it replays: the planner reads the flag between iterations and lead steps).
+    pub fn with_check_budget(mut self, budget: u64) -> Self {
+        self.check_budget = Some(budget);
+        self
+    }
+
+    /// The flag raised when the check budget is spent (for the planner of this problem).
+    pub fn stop_flag(&self) -> StopFlag {
+        self.stop.clone()
+    }
+
+    /// Validity checks made through this problem so far.
+    pub fn checks(&self) -> u64 {
+        self.checks.load(Ordering::Relaxed)
     }
 
     /// The original family of unrolled family `f`.
@@ -149,6 +178,10 @@ impl<P: MultiModalProblem + ?Sized> MultiModalProblem for Layered<'_, P> {
         self.problem.leaf_constraint(&self.original_mode(mode))
     }
     fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {
+        let made = self.checks.fetch_add(1, Ordering::Relaxed) + 1;
+        if self.check_budget == Some(made) {
+            self.stop.stop();
+        }
         let family = self.original(mode.family);
         ORIGINAL_MODE.with(|scratch| match scratch.try_borrow_mut() {
             Ok(mut original) => {

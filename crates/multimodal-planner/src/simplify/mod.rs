@@ -28,7 +28,8 @@
 //! sampling, the tree search, validator). Budgets are counts and the RNG is seeded, so a
 //! seed replays a simplification bit for bit; [`SimplifyConfig::for_solve`] sets them in
 //! proportion to the solve's own work (projections for the local passes, of which the mode
-//! shortcuts get half; iterations for the re-plan); a wall-clock limit only from outside
+//! shortcuts get half; iterations and validity checks for the re-plan); a wall-clock limit
+//! only from outside
 //! ([`SimplifyConfig::time_limit_s`]). The weighted length is [`path_length`]: the sum, over
 //! consecutive configurations of every segment, of the problem's weighted distance (the
 //! metric of the validator's step check).
@@ -93,6 +94,14 @@ pub struct SimplifyConfig {
     pub replan_iteration_share: f64,
     /// Iterations [`SimplifyConfig::for_solve`] gives the re-plans at least (default 1000).
     pub replan_iterations_min: u64,
+    /// Validity checks all re-plans may make together (default `None`: no limit besides
+    /// the iterations; set by [`SimplifyConfig::for_solve`] in proportion to the solve's).
+    /// A re-plan iteration costs very different work from scene to scene, and a re-plan
+    /// whose limit is out of reach spends its whole budget: this bounds what it wastes.
+    pub replan_validity_checks: Option<u64>,
+    /// Share of the solve's validity checks that [`SimplifyConfig::for_solve`] allows the
+    /// re-plans (default 1.0).
+    pub replan_check_share: f64,
     /// Projection attempts of one transition search (default 20, the planner's default
     /// `transition_attempts`).
     pub transition_samples: u32,
@@ -136,6 +145,8 @@ impl Default for SimplifyConfig {
             replan_iterations: 2000,
             replan_iteration_share: 16.0,
             replan_iterations_min: 1000,
+            replan_validity_checks: None,
+            replan_check_share: 1.0,
             transition_samples: 20,
             leaf_shortcut_attempts: 100,
             relocation_samples: 4,
@@ -155,7 +166,9 @@ impl SimplifyConfig {
     /// [`max_projections`](Self::max_projections) `work_share` of its projections, at
     /// least `min_projections` (and no more than an explicit limit already set), and
     /// [`replan_iterations`](Self::replan_iterations) `replan_iteration_share` of its
-    /// iterations, at least `replan_iterations_min`. The budgets are counts, so the
+    /// iterations, at least `replan_iterations_min`, and
+    /// [`replan_validity_checks`](Self::replan_validity_checks) `replan_check_share` of
+    /// its validity checks (no more than a limit already set). The budgets are counts, so the
     /// simplification of a seed's plan still replays.
     #[must_use]
     pub fn for_solve(mut self, stats: &SearchStats) -> Self {
@@ -164,6 +177,12 @@ impl SimplifyConfig {
         self.max_projections = Some(self.max_projections.map_or(limit, |m| m.min(limit)));
         let iterations = (self.replan_iteration_share * stats.iterations as f64).ceil() as u64;
         self.replan_iterations = iterations.max(self.replan_iterations_min);
+        let checks = (self.replan_check_share * stats.validity_checks as f64).ceil() as u64;
+        self.replan_validity_checks = Some(
+            self.replan_validity_checks
+                .map_or(checks, |c| c.min(checks))
+                .max(1),
+        );
         self
     }
 
@@ -189,6 +208,7 @@ impl SimplifyConfig {
             ("work_share", self.work_share),
             ("replan_slack", self.replan_slack),
             ("replan_iteration_share", self.replan_iteration_share),
+            ("replan_check_share", self.replan_check_share),
         ] {
             if !(value.is_finite() && value >= 0.0) {
                 return bad(field, format!("must be finite and >= 0, got {value}"));
@@ -263,6 +283,8 @@ pub struct SimplifyCounts {
     pub replan_iterations: u64,
     /// Projections of the re-plans (not in the report's `projections`).
     pub replan_projections: u64,
+    /// Validity checks of the re-plans.
+    pub replan_validity_checks: u64,
 }
 
 /// Before and after of one simplification, and the work it did (everything but `time` is

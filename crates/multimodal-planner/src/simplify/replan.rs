@@ -8,8 +8,10 @@
 //! mode changes with the rest. The search
 //! is the Augmented strategy's (it learns which co-parameters lead on, which a limited
 //! search needs most) with the planner's settings, its iterations counted against
-//! [`replan_iterations`](super::SimplifyConfig::replan_iterations), seeded from the
-//! simplifier's RNG: a seed replays it.
+//! [`replan_iterations`](super::SimplifyConfig::replan_iterations) and its validity checks
+//! against [`replan_validity_checks`](super::SimplifyConfig::replan_validity_checks) (the
+//! unrolled problem counts them and stops its planner when they are spent; the target
+//! attempt may spend all of them), seeded from the simplifier's RNG: a seed replays it.
 
 use super::layered::Layered;
 use super::work::Work;
@@ -45,8 +47,9 @@ pub(super) fn run<P: MultiModalProblem + ?Sized>(
     let mut left = config
         .replan_iterations
         .saturating_sub(work.counts.replan_iterations);
+    let mut checks_left = config.replan_validity_checks;
     // Its budget is its own (iterations), not the local passes' projections.
-    while limit < segments.len() - 1 && left > 0 && !work.out_of_time() {
+    while limit < segments.len() - 1 && left > 0 && checks_left != Some(0) && !work.out_of_time() {
         work.counts.replans += 1;
         let seed = work.rng.random::<u64>();
         // The target may be out of reach (the graph's fewest ignore geometry): it gets half.
@@ -55,12 +58,19 @@ pub(super) fn run<P: MultiModalProblem + ?Sized>(
         } else {
             left
         };
-        let Some(found) = solve_within(planner, limit, allowed, work.remaining_s(), seed) else {
+        let budget = Budget {
+            iterations: allowed,
+            validity_checks: checks_left,
+            time_limit_s: work.remaining_s(),
+        };
+        let Some(found) = solve_within(planner, limit, budget, seed) else {
             break;
         };
         work.counts.replan_iterations += found.iterations;
         work.counts.replan_projections += found.projections;
+        work.counts.replan_validity_checks += found.validity_checks;
         left = left.saturating_sub(found.iterations);
+        checks_left = checks_left.map(|c| c.saturating_sub(found.validity_checks));
         match found.path {
             Some(path) if path.mode_changes() < segments.len() - 1 => {
                 *segments = path.segments;
@@ -74,6 +84,16 @@ pub(super) fn run<P: MultiModalProblem + ?Sized>(
     changed
 }
 
+/// What one re-plan may spend.
+struct Budget {
+    /// Tree-search iterations.
+    iterations: u64,
+    /// Validity checks, if limited.
+    validity_checks: Option<u64>,
+    /// The outer wall-clock limit, if any.
+    time_limit_s: Option<f64>,
+}
+
 /// What one re-plan did.
 struct Replanned {
     /// The path found (of the problem, not the unrolled one), if any.
@@ -82,26 +102,32 @@ struct Replanned {
     iterations: u64,
     /// Projections it made.
     projections: u64,
+    /// Validity checks it made.
+    validity_checks: u64,
 }
 
-/// Solves `planner`'s problem again with at most `max_changes` mode changes, in at most
-/// `iterations` iterations (and `time_limit_s`, if any), seeded with `seed`; `None` when the
-/// graph has no such path or the unrolled problem cannot be planned on.
+/// Solves `planner`'s problem again with at most `max_changes` mode changes within
+/// `budget`, seeded with `seed`; `None` when the graph has no such path or the unrolled
+/// problem cannot be planned on.
 fn solve_within<P: MultiModalProblem + ?Sized>(
     planner: &Planner<'_, P>,
     max_changes: usize,
-    iterations: u64,
-    time_limit_s: Option<f64>,
+    budget: Budget,
     seed: u64,
 ) -> Option<Replanned> {
-    let layered = Layered::new(planner.problem(), planner.graph(), max_changes)?;
+    let mut layered = Layered::new(planner.problem(), planner.graph(), max_changes)?;
+    if let Some(checks) = budget.validity_checks {
+        layered = layered.with_check_budget(checks);
+    }
     let mut config = planner.config().clone();
-    config.max_iterations = iterations.max(1);
+    config.max_iterations = budget.iterations.max(1);
     config.cells_per_dim = None;
-    if let Some(limit) = time_limit_s {
+    if let Some(limit) = budget.time_limit_s {
         config.time_limit_s = Some(config.time_limit_s.map_or(limit, |t| t.min(limit)));
     }
-    let inner = Planner::new(&layered, config, StrategyKind::Augmented).ok()?;
+    let inner = Planner::new(&layered, config, StrategyKind::Augmented)
+        .ok()?
+        .with_stop_flag(layered.stop_flag());
     let report = inner.solve(seed);
     let (iterations, projections) = (report.stats.iterations, report.stats.projections);
     let path = report.into_path().map(|p| layered.original_path(p));
@@ -109,5 +135,6 @@ fn solve_within<P: MultiModalProblem + ?Sized>(
         path,
         iterations,
         projections,
+        validity_checks: layered.checks(),
     })
 }
