@@ -125,16 +125,12 @@ fn a_seed_replays_the_simplification() {
 }
 
 #[test]
-fn tall_handoff_simplifies_to_valid_plans_that_are_never_worse() {
-    for seed in 1..=2 {
-        solve_and_check("tall-handoff", seed);
-    }
-}
-
-#[test]
-#[ignore = "issue 14 target not met on tall-handoff: 13-16 mode changes after simplification \
-            in the 4-trial figure run (bound 7, the shortest known plan): the re-plan's target \
-            (the graph's fewest, 2, plus 1) is out of reach and the local passes' budget is small"]
+#[ignore = "issue 14 target not met on tall-handoff: 9-11 mode changes after simplification \
+            on seeds 1-3 of every planner (bound 7, the shortest known plan). Every local \
+            shortcut left fails (no transition, or no leaf path within the leaf planner's \
+            budget: the rod's next grasp needs a co-parameter no leaf of the path has), and \
+            the re-plan finds nothing (even with its target set to 7, it found nothing within \
+            16 x the solve's iterations)"]
 fn tall_handoff_meets_the_bound() {
     for seed in 1..=2 {
         let (after, min) = solve_and_check("tall-handoff", seed);
@@ -143,5 +139,16 @@ fn tall_handoff_meets_the_bound() {
             "tall-handoff: {after} mode changes, bound {}",
             bound(min)
         );
+    }
+}
+
+#[test]
+fn tall_handoff_simplifies_to_valid_plans_without_redundant_regrasps() {
+    // Valid and never worse (`solve_and_check`). The first solutions of seeds 1 and 2 have
+    // 13 and 10 mode changes; the same-leaf and path-lead shortcuts take both to 9 (before
+    // them, both stayed unchanged).
+    for seed in 1..=2 {
+        let (after, _) = solve_and_check("tall-handoff", seed);
+        assert!(after <= 9, "tall-handoff seed {seed}: {after} mode changes");
     }
 }
