@@ -99,8 +99,6 @@ fn lateral_monkeys_meet_the_bound() {
 }
 
 #[test]
-#[ignore = "issue 14 target not met on every seed: lateral-monkey-2 seed 2 keeps 17 mode \
-            changes (bound 10) when the re-plan's iteration budget (16 x the solve's) runs out"]
 fn lateral_monkeys_meet_the_bound_on_more_seeds() {
     for name in ["lateral-monkey-1", "lateral-monkey-2", "lateral-monkey-3"] {
         meets_the_bound(name, StrategyKind::Augmented, 2);
