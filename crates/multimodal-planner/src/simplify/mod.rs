@@ -3,12 +3,13 @@
 //! mode changes, no greater weighted length. It owns the passes and their order:
 //!
 //! - **mode shortcuts** ([`mode_shortcut`]): for leaves i < j of the path that are the same
-//!   leaf or whose families are joined by an edge of the transition graph, a transition
-//!   between leaf i and leaf j is sampled by the planner's generic projection, leaf i is
-//!   planned on from where the path entered it to that transition and leaf j from there
-//!   to where the path leaves it; on success everything in between is cut out. More
-//!   generally, the leaves between i and j give way to a shorter family sequence from the
-//!   graph, through new leaves found by the same projection;
+//!   leaf or can be joined with fewer mode changes ([`lead`]: through a shorter
+//!   subsequence of the leaves the path visits between them, or along a shorter family
+//!   sequence of the transition graph), transitions are sampled by the planner's generic
+//!   projection, seeded at the path's own, and each leaf is planned on from where the new
+//!   path enters it to where it leaves it; leaf i keeps its entry and leaf j its exit, and
+//!   everything in between is cut out. Same-leaf pairs are tried first, then the others
+//!   narrowest first;
 //! - **re-planning within a mode-change limit** ([`replan`], once, after the first mode
 //!   shortcuts, when the path still has more mode changes than the target: the graph's
 //!   fewest from start to goal plus max(1, a quarter of them)): the planner itself solves
@@ -27,13 +28,15 @@
 //! sampling, the tree search, validator). Budgets are counts and the RNG is seeded, so a
 //! seed replays a simplification bit for bit; [`SimplifyConfig::for_solve`] sets them in
 //! proportion to the solve's own work (projections for the local passes, of which the mode
-//! shortcuts get half; iterations for the re-plan); a wall-clock limit only from outside
+//! shortcuts get half; iterations and validity checks for the re-plan); a wall-clock limit
+//! only from outside
 //! ([`SimplifyConfig::time_limit_s`]). The weighted length is [`path_length`]: the sum, over
 //! consecutive configurations of every segment, of the problem's weighted distance (the
 //! metric of the validator's step check).
 
 mod error;
 mod layered;
+mod lead;
 mod leaf_shortcut;
 mod mode_shortcut;
 mod relocate;
@@ -91,6 +94,14 @@ pub struct SimplifyConfig {
     pub replan_iteration_share: f64,
     /// Iterations [`SimplifyConfig::for_solve`] gives the re-plans at least (default 1000).
     pub replan_iterations_min: u64,
+    /// Validity checks all re-plans may make together (default `None`: no limit besides
+    /// the iterations; set by [`SimplifyConfig::for_solve`] in proportion to the solve's).
+    /// A re-plan iteration costs very different work from scene to scene, and a re-plan
+    /// whose limit is out of reach spends its whole budget: this bounds what it wastes.
+    pub replan_validity_checks: Option<u64>,
+    /// Share of the solve's validity checks that [`SimplifyConfig::for_solve`] allows the
+    /// re-plans (default 1.0).
+    pub replan_check_share: f64,
     /// Projection attempts of one transition search (default 20, the planner's default
     /// `transition_attempts`).
     pub transition_samples: u32,
@@ -134,6 +145,8 @@ impl Default for SimplifyConfig {
             replan_iterations: 2000,
             replan_iteration_share: 16.0,
             replan_iterations_min: 1000,
+            replan_validity_checks: None,
+            replan_check_share: 1.0,
             transition_samples: 20,
             leaf_shortcut_attempts: 100,
             relocation_samples: 4,
@@ -153,7 +166,9 @@ impl SimplifyConfig {
     /// [`max_projections`](Self::max_projections) `work_share` of its projections, at
     /// least `min_projections` (and no more than an explicit limit already set), and
     /// [`replan_iterations`](Self::replan_iterations) `replan_iteration_share` of its
-    /// iterations, at least `replan_iterations_min`. The budgets are counts, so the
+    /// iterations, at least `replan_iterations_min`, and
+    /// [`replan_validity_checks`](Self::replan_validity_checks) `replan_check_share` of
+    /// its validity checks (no more than a limit already set). The budgets are counts, so the
     /// simplification of a seed's plan still replays.
     #[must_use]
     pub fn for_solve(mut self, stats: &SearchStats) -> Self {
@@ -162,6 +177,12 @@ impl SimplifyConfig {
         self.max_projections = Some(self.max_projections.map_or(limit, |m| m.min(limit)));
         let iterations = (self.replan_iteration_share * stats.iterations as f64).ceil() as u64;
         self.replan_iterations = iterations.max(self.replan_iterations_min);
+        let checks = (self.replan_check_share * stats.validity_checks as f64).ceil() as u64;
+        self.replan_validity_checks = Some(
+            self.replan_validity_checks
+                .map_or(checks, |c| c.min(checks))
+                .max(1),
+        );
         self
     }
 
@@ -187,6 +208,7 @@ impl SimplifyConfig {
             ("work_share", self.work_share),
             ("replan_slack", self.replan_slack),
             ("replan_iteration_share", self.replan_iteration_share),
+            ("replan_check_share", self.replan_check_share),
         ] {
             if !(value.is_finite() && value >= 0.0) {
                 return bad(field, format!("must be finite and >= 0, got {value}"));
@@ -229,6 +251,18 @@ pub struct SimplifyCounts {
     pub mode_shortcut_attempts: u64,
     /// Mode shortcuts taken.
     pub mode_shortcuts: u64,
+    /// Pairs of leaves passed over because no family sequence of the transition graph
+    /// joins them in fewer mode changes (within `max_lead_steps`).
+    pub mode_shortcut_no_lead: u64,
+    /// Mode shortcuts that failed for want of a transition (their last try).
+    pub mode_shortcut_no_transition: u64,
+    /// Mode shortcuts that failed because a leaf could not be planned on (geodesic and,
+    /// when allowed, the leaf planner; their last try).
+    pub mode_shortcut_no_connection: u64,
+    /// Mode shortcuts cut short by the work budget.
+    pub mode_shortcut_out_of_budget: u64,
+    /// Projections the mode shortcuts made.
+    pub mode_shortcut_projections: u64,
     /// Leaf shortcuts tried.
     pub leaf_shortcut_attempts: u64,
     /// Leaf shortcuts taken.
@@ -241,12 +275,16 @@ pub struct SimplifyCounts {
     pub transition_samples: u64,
     /// Single-mode planner queries (mode shortcuts whose geodesic failed).
     pub leaf_plans: u64,
+    /// Of those, the ones that found no path.
+    pub leaf_plans_failed: u64,
     /// Re-plans within a mode-change limit run.
     pub replans: u64,
     /// Tree-search iterations of the re-plans.
     pub replan_iterations: u64,
     /// Projections of the re-plans (not in the report's `projections`).
     pub replan_projections: u64,
+    /// Validity checks of the re-plans.
+    pub replan_validity_checks: u64,
 }
 
 /// Before and after of one simplification, and the work it did (everything but `time` is
@@ -389,7 +427,10 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
                 break;
             }
             rounds += 1;
+            let projections = work.projector.stats().projections;
             let mut cut = shortcuts.run(work, segments);
+            work.counts.mode_shortcut_projections +=
+                work.projector.stats().projections - projections;
             if rounds == 1 {
                 cut |= replan::run(self.planner, work, segments);
                 work.reserve(LENGTH_SHARE);
