@@ -131,12 +131,7 @@ fn a_seed_replays_the_simplification() {
             16 x the solve's iterations)"]
 fn tall_handoff_meets_the_bound() {
     for seed in 1..=2 {
-        let (after, min) = solve_and_check("tall-handoff", seed);
-        assert!(
-            after <= bound(min),
-            "tall-handoff: {after} mode changes, bound {}",
-            bound(min)
-        );
+        meets_the_bound("tall-handoff", StrategyKind::Augmented, seed);
     }
 }
 
