@@ -287,7 +287,7 @@ mod multimodal {
                         return false;
                     };
                     bounds.sample_near(&mut rng, &start, 1.0, &mut q);
-                    if projector.project(&both, &mut q).is_err() || !bounds.contains(&q) {
+                    if projector.project(&both, &mut q).is_err() || !bounds.wrap_into(&mut q) {
                         return false;
                     }
                     let mode = Mode::new(next, coparameter_of(&scene, next, &q));

@@ -4,7 +4,8 @@
 //! [`Constraint`] trait (F: R^n -> R^k and its Jacobian), stacking constraints into
 //! intersections ([`Stacked`], [`Intersection`]), Newton projection with the minimum-norm
 //! step J^+ F ([`Projector`]), tangent-space bases ([`tangent_basis`]), sampling on a
-//! manifold ([`sample_on_manifold`]), the configuration box ([`Bounds`]) and a Jacobian
+//! manifold ([`sample_on_manifold`]), the configuration box ([`Bounds`], whose
+//! [`CoordinateKind`]s say which coordinates are angles and how they wrap) and a Jacobian
 //! checker ([`check_jacobian`]). It knows no geometry, collision or planning policy.
 //!
 #![doc = include_str!("../README.md")]
@@ -19,7 +20,9 @@ mod projection;
 mod sampling;
 mod tangent;
 
-pub use bounds::{Bounds, BoundsError, sample_interval};
+pub use bounds::{
+    Bounds, BoundsError, CoordinateKind, circle_distance, sample_interval, short_way,
+};
 pub use constraint::{Constraint, finite_difference_jacobian, norm};
 pub use intersection::{Intersection, StackError, Stacked};
 pub use jacobian_check::{JacobianReport, check_jacobian};

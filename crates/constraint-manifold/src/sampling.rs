@@ -1,5 +1,6 @@
 //! Sampling on a manifold: draw an ambient configuration (uniform in the bounds, or near a
-//! point), project it, and reject failures and out-of-bounds results.
+//! point), project it, bring angles into the box by whole turns ([`Bounds::wrap_into`]), and
+//! reject failures and out-of-bounds results.
 
 use crate::bounds::Bounds;
 use crate::constraint::Constraint;
@@ -44,8 +45,8 @@ fn check_dims<C: Constraint + ?Sized>(
 }
 
 /// Samples uniformly in `bounds` and projects onto `c`, up to `attempts` times; on success
-/// `out` holds a configuration on the manifold inside the bounds and the number of attempts
-/// used is returned.
+/// `out` holds a configuration on the manifold inside the bounds (angles wrapped by whole
+/// turns, see [`Bounds::wrap_into`]) and the number of attempts used is returned.
 pub fn sample_on_manifold<C: Constraint + ?Sized, R: Rng + ?Sized>(
     c: &C,
     projector: &mut Projector,
@@ -57,7 +58,7 @@ pub fn sample_on_manifold<C: Constraint + ?Sized, R: Rng + ?Sized>(
     check_dims(c, bounds, out)?;
     for attempt in 1..=attempts {
         bounds.sample_uniform(rng, out);
-        if projector.project(c, out).is_ok() && bounds.contains(out) {
+        if projector.project(c, out).is_ok() && bounds.wrap_into(out) {
             return Ok(attempt);
         }
     }
@@ -96,7 +97,7 @@ pub fn sample_near_on_manifold<C: Constraint + ?Sized, R: Rng + ?Sized>(
     }
     for attempt in 1..=attempts {
         bounds.sample_near(rng, near.center, near.radius, out);
-        if projector.project(c, out).is_ok() && bounds.contains(out) {
+        if projector.project(c, out).is_ok() && bounds.wrap_into(out) {
             return Ok(attempt);
         }
     }

@@ -129,7 +129,7 @@ pub(crate) fn sample_transition<P: MultiModalProblem + ?Sized, R: Rng + ?Sized>(
         } else {
             bounds.sample_uniform(rng, &mut q);
         }
-        if projector.project(&both, &mut q).is_err() || !bounds.contains(&q) {
+        if projector.project(&both, &mut q).is_err() || !bounds.wrap_into(&mut q) {
             continue;
         }
         // The node's leaf: pi(q) exactly, or the fixed goal leaf it was projected onto (so

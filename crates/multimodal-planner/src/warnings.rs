@@ -256,7 +256,7 @@ impl<P: MultiModalProblem + ?Sized> Prober<'_, P> {
         };
         problem.bounds().sample_uniform(rng, &mut self.q);
         self.projector.project(leaf.as_ref(), &mut self.q).is_ok()
-            && problem.bounds().contains(&self.q)
+            && problem.bounds().wrap_into(&mut self.q)
             && problem.is_valid(&self.q, &mode)
     }
 
@@ -270,7 +270,7 @@ impl<P: MultiModalProblem + ?Sized> Prober<'_, P> {
     }
 
     /// Projects the buffer onto `first` and `second` together: true when it lands in the
-    /// bounds and is valid in `mode_a` (and `mode_b`, when given).
+    /// bounds (angles wrapped by whole turns, as the planner does) and is valid in `mode_a` (and `mode_b`, when given).
     fn lands(
         &mut self,
         first: &dyn Constraint,
@@ -282,7 +282,7 @@ impl<P: MultiModalProblem + ?Sized> Prober<'_, P> {
             return false;
         };
         self.projector.project(&both, &mut self.q).is_ok()
-            && self.problem.bounds().contains(&self.q)
+            && self.problem.bounds().wrap_into(&mut self.q)
             && self.problem.is_valid(&self.q, mode_a)
             && mode_b.is_none_or(|m| self.problem.is_valid(&self.q, m))
     }

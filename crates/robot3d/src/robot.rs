@@ -3,6 +3,7 @@
 //! the configuration vector.
 
 use crate::math::{Transform, Vec3};
+use constraint_manifold::CoordinateKind;
 
 /// Collision geometry of a link (URDF's primitives; cylinders and capsules lie along the
 /// local z axis, capsule `half_length` is half the distance between the cap centres).
@@ -246,6 +247,22 @@ impl Robot {
     /// (position, unit quaternion w x y z) per floating joint.
     pub fn coordinates(&self) -> &[Coordinate] {
         &self.coordinates
+    }
+
+    /// What each coordinate is, for the configuration box
+    /// ([`Bounds::with_kinds`](constraint_manifold::Bounds::with_kinds)): a revolute joint's
+    /// angle is [`Revolute`](CoordinateKind::Revolute) (brought into its limits by whole
+    /// turns), a continuous joint's [`Continuous`](CoordinateKind::Continuous) (an angle on
+    /// the circle, its box [-pi, pi]), every other coordinate linear.
+    pub fn coordinate_kinds(&self) -> Vec<CoordinateKind> {
+        self.coordinates
+            .iter()
+            .map(|c| match self.joints[c.joint].kind {
+                JointKind::Revolute => CoordinateKind::Revolute,
+                JointKind::Continuous => CoordinateKind::Continuous,
+                _ => CoordinateKind::Linear,
+            })
+            .collect()
     }
 
     /// First coordinates of the floating joints (position at +0..3, quaternion at +3..7).

@@ -128,7 +128,7 @@ where
 }
 
 /// Fills `out` with a sample on the manifold inside the bounds (one attempt: uniform in the
-/// box, then projection). Counts the attempt.
+/// box, then projection, angles brought into the box by whole turns). Counts the attempt.
 pub(crate) fn sample_once<C, V, M, R>(
     context: &mut LeafContext<'_, C, V, M>,
     rng: &mut R,
@@ -142,5 +142,6 @@ where
 {
     work.samples += 1;
     context.space.bounds().sample_uniform(rng, out);
-    context.projector.project(context.constraint, out).is_ok() && context.space.contains(out)
+    context.projector.project(context.constraint, out).is_ok()
+        && context.space.bounds().wrap_into(out)
 }

@@ -243,6 +243,7 @@ impl Geodesic {
             {
                 return stop(GeodesicStop::ProjectionFailed, states, total);
             }
+            space.bounds().wrap_continuous(&mut self.next);
             if !space.contains(&self.next) {
                 return stop(GeodesicStop::OutOfBounds, states, total);
             }

@@ -94,8 +94,9 @@ impl Builder<'_> {
                 }
             })
             .collect();
-        let bounds =
-            Bounds::new(lower, upper).map_err(|e| self.err("objects", format!("limits: {e}")))?;
+        let bounds = Bounds::new(lower, upper)
+            .and_then(|b| b.with_kinds(robot.coordinate_kinds()))
+            .map_err(|e| self.err("objects", format!("limits: {e}")))?;
         Ok(WithObjects {
             robot: Arc::new(robot),
             bounds,

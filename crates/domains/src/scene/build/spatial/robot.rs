@@ -88,7 +88,8 @@ impl Builder<'_> {
     }
 
     /// The configuration box: the URDF's joint limits, and for each floating joint the
-    /// position box of `robot.floating_limits` (required) and [-1, 1] per quaternion entry.
+    /// position box of `robot.floating_limits` (required) and [-1, 1] per quaternion entry;
+    /// revolute and continuous joints' angles are marked as such (they wrap).
     pub(super) fn spatial_bounds(
         &self,
         robot: &Robot,
@@ -130,7 +131,9 @@ impl Builder<'_> {
                 upper[j.first_coordinate + axis] = hi;
             }
         }
-        Bounds::new(lower, upper).map_err(|e| self.err(ITEM, format!("joint limits: {e}")))
+        Bounds::new(lower, upper)
+            .and_then(|b| b.with_kinds(robot.coordinate_kinds()))
+            .map_err(|e| self.err(ITEM, format!("joint limits: {e}")))
     }
 
     /// `[[robot.end_effector]]`: unique names, known links, finite points, nonzero axes.
