@@ -5,6 +5,7 @@
 use crate::config::PlannerConfig;
 use crate::mode::{Mode, MultiModalPath};
 use crate::problem::MultiModalProblem;
+use constraint_manifold::{Bounds, CoordinateKind, short_way};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -181,15 +182,28 @@ pub(crate) fn family_name<P: MultiModalProblem + ?Sized>(
         .unwrap_or_else(|_| f.to_string())
 }
 
-/// The problem's weighted Euclidean distance, sqrt(sum w_i (a_i - b_i)^2) (weights 1 when the
-/// problem gives none): the metric of the validator's step check and of path lengths.
-pub(crate) fn distance(weights: Option<&[f64]>, a: &[f64], b: &[f64]) -> f64 {
+/// The problem's weighted Euclidean distance, sqrt(sum w_i d_i^2) (weights 1 when the
+/// problem gives none), with `d_i = a_i - b_i`, or for a continuous coordinate of the
+/// bounds the angle between them on the circle: the metric of the validator's step check
+/// and of path lengths.
+pub(crate) fn distance<P: MultiModalProblem + ?Sized>(problem: &P, a: &[f64], b: &[f64]) -> f64 {
+    let (bounds, weights) = (problem.bounds(), problem.distance_weights());
     let mut s = 0.0;
     for (i, (x, y)) in a.iter().zip(b).enumerate() {
         let w = weights.and_then(|w| w.get(i)).copied().unwrap_or(1.0);
-        s += w * (x - y) * (x - y);
+        let d = step(bounds, i, *x, *y);
+        s += w * d * d;
     }
     s.sqrt()
+}
+
+/// The signed change `b - a` of coordinate `i`: the short way round for a continuous one.
+fn step(bounds: &Bounds, i: usize, a: f64, b: f64) -> f64 {
+    if bounds.kind(i) == CoordinateKind::Continuous {
+        short_way(a, b)
+    } else {
+        b - a
+    }
 }
 
 /// The leaf residual ||[F(q); pi(q) - theta]||, computed from the problem's definitions
@@ -245,7 +259,8 @@ fn lexicographically_less(a: &[f64], b: &[f64]) -> bool {
 /// Checks a multi-modal path against `problem` and returns the first violation (DESIGN §4):
 /// the path begins at the start in the start mode; every configuration of a segment is
 /// finite, on its leaf within tolerance, in bounds and valid in its mode; consecutive
-/// configurations are at most `max_step` apart and the straight motion between them is
+/// configurations are at most `max_step` apart (continuous angles measured on the circle)
+/// and the straight motion between them (the short way round for those) is
 /// valid at `resolution`; each segment begins at the configuration that ended the previous
 /// one, which lies on both leaves; every family change is a graph edge; the last mode is
 /// in the goal (and the last configuration is the goal configuration, when given).
@@ -256,8 +271,8 @@ pub fn validate<P: MultiModalProblem + ?Sized>(
 ) -> Result<(), Violation> {
     let segments = &path.segments;
     let first = segments.first().ok_or(Violation::Empty { segment: 0 })?;
-    let n = problem.bounds().dim();
-    let weights = problem.distance_weights();
+    let bounds = problem.bounds();
+    let n = bounds.dim();
     let start = problem.start_configuration();
     let start_mode = problem.start_mode();
     if first.mode.family != start_mode.family || first.mode.theta != start_mode.theta {
@@ -275,7 +290,7 @@ pub fn validate<P: MultiModalProblem + ?Sized>(
         };
         if s == 0 {
             if head.len() != start.len()
-                || distance(weights, head, start) > config.endpoint_tolerance
+                || distance(problem, head, start) > config.endpoint_tolerance
             {
                 return Err(Violation::WrongStart {
                     detail: "first configuration differs from the start configuration".into(),
@@ -337,7 +352,7 @@ pub fn validate<P: MultiModalProblem + ?Sized>(
                     tolerance: config.tolerance,
                 });
             }
-            if !problem.bounds().contains(q) {
+            if !bounds.contains(q) {
                 return Err(Violation::OutOfBounds { at });
             }
             if !problem.is_valid(q, &seg.mode) {
@@ -347,7 +362,7 @@ pub fn validate<P: MultiModalProblem + ?Sized>(
                 continue;
             }
             let p = &seg.configurations[i - 1];
-            let length = distance(weights, p, q);
+            let length = distance(problem, p, q);
             if length > config.max_step {
                 return Err(Violation::Gap {
                     at,
@@ -360,9 +375,10 @@ pub fn validate<P: MultiModalProblem + ?Sized>(
             let (from, to) = if reversed { (q, p) } else { (p, q) };
             for k in 1..pieces {
                 let t = k as f64 / pieces as f64;
-                for ((o, a), b) in point.iter_mut().zip(from).zip(to) {
-                    *o = a + t * (b - a);
+                for (i, ((o, a), b)) in point.iter_mut().zip(from).zip(to).enumerate() {
+                    *o = a + t * step(bounds, i, *a, *b);
                 }
+                bounds.wrap_continuous(&mut point);
                 if !problem.is_valid(&point, &seg.mode) {
                     let fraction = if reversed { 1.0 - t } else { t };
                     return Err(Violation::MotionInvalid { at, fraction });
@@ -390,7 +406,7 @@ pub fn validate<P: MultiModalProblem + ?Sized>(
         let end = last.configurations.last().ok_or(Violation::Empty {
             segment: segments.len() - 1,
         })?;
-        if end.len() != gq.len() || distance(weights, end, gq) > config.endpoint_tolerance {
+        if end.len() != gq.len() || distance(problem, end, gq) > config.endpoint_tolerance {
             return Err(Violation::NotInGoal {
                 detail: "last configuration is not the goal configuration".into(),
             });

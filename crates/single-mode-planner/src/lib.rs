@@ -49,6 +49,6 @@ pub use prm::{Prm, PrmConfig};
 pub use roadmap::Roadmap;
 pub use rrt_connect::{RrtConnect, RrtConnectConfig};
 pub use single_mode::SingleModePlanner;
-pub use space::{SegmentPoints, Space, SpaceError};
+pub use space::{Metric, SegmentPoints, Space, SpaceError};
 pub use stats::{PlanStats, SingleModePath, WorkCounters};
 pub use validity::{AlwaysValid, StateValidity};

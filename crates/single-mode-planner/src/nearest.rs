@@ -1,6 +1,6 @@
 //! [`KdTree`]: an incremental bucket k-d tree over points of a runtime dimension, with the
-//! weighted Euclidean distance of a [`Space`](crate::Space), for nearest and k-nearest
-//! queries. It also stores the points: planners use its indices as node ids.
+//! [`Metric`] of a [`Space`](crate::Space) (weighted Euclidean, continuous coordinates on
+//! the circle), for nearest and k-nearest queries. It also stores the points: planners use its indices as node ids.
 //!
 //! Why hand-written: leaf dimensions are runtime values, and `kiddo` (the well-kept crate)
 //! fixes the dimension as a const generic. Points are inserted one by one (roadmaps grow
@@ -9,9 +9,12 @@
 //! trees growing outward from a root) without rebalancing. Every node keeps the tight
 //! bounding box of its points, and queries prune by the distance to that box (much tighter
 //! than the distance to a splitting plane when the query is far from the data, as RRT
-//! samples usually are). Small sets are one bucket: a linear scan.
+//! samples usually are). Small sets are one bucket: a linear scan. Along a continuous
+//! coordinate the distance to a box is the distance on the circle to the nearer end of
+//! the box's arc (0 on the arc), so pruning stays exact when the short way round crosses
+//! the seam of the turn.
 
-use crate::space::weighted_distance_sq;
+use crate::space::Metric;
 
 fn empty_box(dim: usize) -> impl Iterator<Item = f64> {
     std::iter::repeat_n(f64::INFINITY, dim).chain(std::iter::repeat_n(f64::NEG_INFINITY, dim))
@@ -35,7 +38,7 @@ enum KdNode {
 #[derive(Debug, Clone)]
 pub struct KdTree {
     dim: usize,
-    weights: Option<Vec<f64>>,
+    metric: Metric,
     points: Vec<f64>,
     len: usize,
     nodes: Vec<KdNode>,
@@ -48,9 +51,15 @@ impl KdTree {
     /// An empty tree for points of `dim` coordinates, with optional per-coordinate distance
     /// weights (squared distance `sum_i w_i (a_i - b_i)^2`).
     pub fn new(dim: usize, weights: Option<&[f64]>) -> Self {
+        Self::with_metric(dim, Metric::weighted(weights))
+    }
+
+    /// An empty tree for points of `dim` coordinates under `metric` (a
+    /// [`Space::metric`](crate::Space::metric)).
+    pub fn with_metric(dim: usize, metric: Metric) -> Self {
         Self {
             dim,
-            weights: weights.map(<[f64]>::to_vec),
+            metric,
             points: Vec::new(),
             len: 0,
             nodes: vec![KdNode::Leaf(Vec::new())],
@@ -66,7 +75,12 @@ impl KdTree {
 
     /// The distance weights, `None` for the plain Euclidean distance.
     pub fn weights(&self) -> Option<&[f64]> {
-        self.weights.as_deref()
+        self.metric.weights()
+    }
+
+    /// The distance.
+    pub fn metric(&self) -> &Metric {
+        &self.metric
     }
 
     /// Number of points.
@@ -97,15 +111,7 @@ impl KdTree {
         let (lo, hi) = b.split_at(d);
         let mut sum = 0.0;
         for a in 0..d {
-            let x = q[a];
-            let off = if x < lo[a] {
-                lo[a] - x
-            } else if x > hi[a] {
-                x - hi[a]
-            } else {
-                0.0
-            };
-            sum += self.axis_weight(a) * off * off;
+            sum += self.metric.interval_sq(a, q[a], lo[a], hi[a]);
         }
         sum
     }
@@ -130,12 +136,7 @@ impl KdTree {
 
     #[inline]
     fn dist_sq(&self, a: &[f64], i: u32) -> f64 {
-        weighted_distance_sq(a, self.point(i as usize), self.weights.as_deref())
-    }
-
-    #[inline]
-    fn axis_weight(&self, axis: usize) -> f64 {
-        self.weights.as_ref().map_or(1.0, |w| w[axis])
+        self.metric.distance_sq(a, self.point(i as usize))
     }
 
     /// Adds a point (its first `dim` coordinates) and returns its index.
@@ -187,7 +188,7 @@ impl KdTree {
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &i| {
                     (lo.min(coord(i, a)), hi.max(coord(i, a)))
                 });
-            let w = (hi - lo) * self.weights.as_ref().map_or(1.0, |w| w[a].sqrt());
+            let w = (hi - lo) * self.metric.axis_weight(a).sqrt();
             if w > widest {
                 widest = w;
                 axis = a;

@@ -100,11 +100,11 @@ impl QueryLoop for Prm {
         let [start, goal] = ends;
         let n = run.dim();
         self.core.sample.resize(n, 0.0);
-        let weights = run.space().weights();
+        let metric = run.space().metric();
         let mut grower = Grower {
             config: &self.config,
             geodesic: &mut self.core.geodesic,
-            roadmap: self.roadmap.get_or_insert_with(|| Roadmap::new(n, weights)),
+            roadmap: self.roadmap.get_or_insert_with(|| Roadmap::new(n, metric)),
             walk: &mut self.core.walk,
             neighbours: &mut self.neighbours,
         };

@@ -3,7 +3,7 @@
 //! with the straight-line distance as heuristic).
 
 use crate::nearest::KdTree;
-use crate::space::Space;
+use crate::space::{Metric, Space};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -53,10 +53,10 @@ impl PartialOrd for Open {
 }
 
 impl Roadmap {
-    /// An empty roadmap for states of `dim` coordinates and the given distance weights.
-    pub fn new(dim: usize, weights: Option<&[f64]>) -> Self {
+    /// An empty roadmap for states of `dim` coordinates and the given distance.
+    pub fn new(dim: usize, metric: &Metric) -> Self {
         Self {
-            nn: KdTree::new(dim, weights),
+            nn: KdTree::with_metric(dim, metric.clone()),
             adjacency: Vec::new(),
             edges: Vec::new(),
             edge_states: Vec::new(),

@@ -74,10 +74,10 @@ impl QueryLoop for RrtConnect {
         let n = run.dim();
         let space = run.space();
         let range = self.config.range.unwrap_or(0.2 * space.extent());
-        let weights = space.weights();
+        let metric = space.metric();
         let trees = match &mut self.trees {
-            Some(t) if t[0].nn.dim() == n && t[0].nn.weights() == weights => t,
-            slot => slot.insert([Tree::new(n, weights), Tree::new(n, weights)]),
+            Some(t) if t[0].nn.dim() == n && t[0].nn.metric() == metric => t,
+            slot => slot.insert([Tree::new(n, metric), Tree::new(n, metric)]),
         };
         trees[0].reset(start);
         trees[1].reset(goal);

@@ -1,7 +1,12 @@
 //! [`Space`]: the ambient configuration space of a leaf — its box, its (weighted
-//! Euclidean) distance and straight-line interpolation.
+//! Euclidean) distance and straight-line interpolation — and its [`Metric`], the one
+//! definition of the distance that the space and the [`KdTree`](crate::KdTree) share.
+//! Continuous coordinates ([`CoordinateKind::Continuous`], angles on the circle) are
+//! measured and interpolated the short way round; every other coordinate (revolute angles
+//! included: their joints cannot pass their limits) is a plain difference.
 
-use constraint_manifold::Bounds;
+use constraint_manifold::{Bounds, CoordinateKind, circle_distance, short_way};
+use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Why a [`Space`] cannot be built.
@@ -25,20 +30,115 @@ pub enum SpaceError {
     },
 }
 
-/// The ambient space of a leaf: a box and the distance
-/// `d(a, b) = sqrt(sum_i w_i (a_i - b_i)^2)` (all weights 1 by default).
+/// The distance `d(a, b) = sqrt(sum_i w_i d_i(a_i, b_i)^2)`, with `d_i = a_i - b_i` for a
+/// linear coordinate and the angle between them on the circle (at most pi) for a
+/// continuous one; all weights 1 by default.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Metric {
+    weights: Option<Vec<f64>>,
+    /// Per coordinate, whether it is continuous; `None` when none is.
+    circles: Option<Vec<bool>>,
+}
+
+impl Metric {
+    /// The metric of `bounds` (its continuous coordinates wrap) with optional weights.
+    pub fn of(bounds: &Bounds, weights: Option<Vec<f64>>) -> Self {
+        let circles = bounds.has_continuous().then(|| {
+            (0..bounds.dim())
+                .map(|i| bounds.kind(i) == CoordinateKind::Continuous)
+                .collect()
+        });
+        Self { weights, circles }
+    }
+
+    /// The plain weighted Euclidean metric (no coordinate wraps).
+    pub fn weighted(weights: Option<&[f64]>) -> Self {
+        Self {
+            weights: weights.map(<[f64]>::to_vec),
+            circles: None,
+        }
+    }
+
+    /// The distance weights, `None` when all are 1.
+    pub fn weights(&self) -> Option<&[f64]> {
+        self.weights.as_deref()
+    }
+
+    /// Whether coordinate `axis` is continuous (measured on the circle).
+    #[inline]
+    pub fn is_circle(&self, axis: usize) -> bool {
+        self.circles
+            .as_ref()
+            .is_some_and(|c| c.get(axis).copied().unwrap_or(false))
+    }
+
+    /// The weight of coordinate `axis` (1 without weights).
+    #[inline]
+    pub(crate) fn axis_weight(&self, axis: usize) -> f64 {
+        self.weights.as_ref().map_or(1.0, |w| w[axis])
+    }
+
+    /// Squared distance between `a` and `b` (same length assumed). Without continuous
+    /// coordinates exactly `sum_i w_i (a_i - b_i)^2`, term by term in order.
+    #[inline]
+    pub fn distance_sq(&self, a: &[f64], b: &[f64]) -> f64 {
+        let Some(circles) = &self.circles else {
+            return weighted_distance_sq(a, b, self.weights.as_deref());
+        };
+        let mut sum = 0.0;
+        for (i, ((x, y), c)) in a.iter().zip(b).zip(circles).enumerate() {
+            let d = if *c { circle_distance(*x, *y) } else { x - y };
+            sum += self.axis_weight(i) * d * d;
+        }
+        sum
+    }
+
+    /// Squared weighted distance from `x` to the nearest value in `[lo, hi]` along
+    /// coordinate `axis` (0 inside): on the circle for a continuous coordinate, where the
+    /// nearest point of an arc outside it is one of its ends. Never more than the term
+    /// [`distance_sq`](Self::distance_sq) gives for any value in `[lo, hi]`, so a k-d tree
+    /// pruning by it stays exact.
+    #[inline]
+    pub(crate) fn interval_sq(&self, axis: usize, x: f64, lo: f64, hi: f64) -> f64 {
+        let off = if x < lo {
+            lo - x
+        } else if x > hi {
+            x - hi
+        } else {
+            0.0
+        };
+        if off == 0.0 || !self.is_circle(axis) {
+            return self.axis_weight(axis) * off * off;
+        }
+        if hi - lo >= 2.0 * PI {
+            return 0.0;
+        }
+        // x a whole number of turns from a point of the arc: on it.
+        let turns = ((0.5 * (lo + hi) - x) / (2.0 * PI)).round();
+        let y = x + turns * 2.0 * PI;
+        if lo <= y && y <= hi {
+            return 0.0;
+        }
+        let d = circle_distance(x, lo).min(circle_distance(x, hi));
+        self.axis_weight(axis) * d * d
+    }
+}
+
+/// The ambient space of a leaf: a box and its [`Metric`] (weighted Euclidean, continuous
+/// coordinates on the circle).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Space {
     bounds: Bounds,
-    weights: Option<Vec<f64>>,
+    metric: Metric,
 }
 
 impl Space {
-    /// The space of `bounds` with the plain Euclidean distance.
+    /// The space of `bounds` with the plain Euclidean distance (continuous coordinates
+    /// on the circle).
     pub fn new(bounds: Bounds) -> Self {
         Self {
+            metric: Metric::of(&bounds, None),
             bounds,
-            weights: None,
         }
     }
 
@@ -59,8 +159,8 @@ impl Space {
         }
         let unit = weights.iter().all(|&w| w == 1.0);
         Ok(Self {
+            metric: Metric::of(&bounds, (!unit).then_some(weights)),
             bounds,
-            weights: (!unit).then_some(weights),
         })
     }
 
@@ -76,7 +176,12 @@ impl Space {
 
     /// The distance weights, `None` when all are 1.
     pub fn weights(&self) -> Option<&[f64]> {
-        self.weights.as_deref()
+        self.metric.weights()
+    }
+
+    /// The distance.
+    pub fn metric(&self) -> &Metric {
+        &self.metric
     }
 
     /// Whether `q` lies in the box.
@@ -87,7 +192,7 @@ impl Space {
     /// Squared distance between `a` and `b` (same length assumed).
     #[inline]
     pub fn distance_sq(&self, a: &[f64], b: &[f64]) -> f64 {
-        weighted_distance_sq(a, b, self.weights.as_deref())
+        self.metric.distance_sq(a, b)
     }
 
     /// Distance between `a` and `b`.
@@ -96,12 +201,24 @@ impl Space {
         self.distance_sq(a, b).sqrt()
     }
 
-    /// Writes `a + t (b - a)` into `out` (straight line in the ambient space).
+    /// Writes `a + t (b - a)` into `out` (straight line in the ambient space); a
+    /// continuous coordinate moves the short way round and is wrapped into its turn.
     #[inline]
     pub fn interpolate(&self, a: &[f64], b: &[f64], t: f64, out: &mut [f64]) {
-        for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
-            *o = x + t * (y - x);
+        let Some(circles) = &self.metric.circles else {
+            for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+                *o = x + t * (y - x);
+            }
+            return;
+        };
+        for (((o, x), y), c) in out.iter_mut().zip(a).zip(b).zip(circles) {
+            *o = if *c {
+                x + t * short_way(*x, *y)
+            } else {
+                x + t * (y - x)
+            };
         }
+        self.bounds.wrap_continuous(out);
     }
 
     /// Writes interior point `i` of `pieces` of the straight segment from `a` to `b` (the
@@ -112,17 +229,31 @@ impl Space {
         self.interpolate(lo, hi, s, out);
     }
 
-    /// Length of the box's diagonal under this distance (OMPL's "maximum extent").
+    /// Length of the box's diagonal under this distance (OMPL's "maximum extent"); a
+    /// continuous coordinate contributes half a turn, the farthest two angles can be.
     pub fn extent(&self) -> f64 {
-        self.distance(self.bounds.lower(), self.bounds.upper())
+        let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
+        if self.metric.circles.is_none() {
+            return self.distance(lo, hi);
+        }
+        (0..self.dim())
+            .map(|i| {
+                let d = if self.metric.is_circle(i) {
+                    PI
+                } else {
+                    hi[i] - lo[i]
+                };
+                self.metric.axis_weight(i) * d * d
+            })
+            .sum::<f64>()
+            .sqrt()
     }
 }
 
 /// `sum_i w_i (a_i - b_i)^2` (all `w_i = 1` for `None`): the squared distance of a
-/// [`Space`] and of the [`KdTree`](crate::KdTree), one definition so that both agree bit for
-/// bit.
+/// [`Metric`] without continuous coordinates.
 #[inline]
-pub(crate) fn weighted_distance_sq(a: &[f64], b: &[f64], weights: Option<&[f64]>) -> f64 {
+fn weighted_distance_sq(a: &[f64], b: &[f64], weights: Option<&[f64]>) -> f64 {
     match weights {
         None => a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum(),
         Some(w) => a

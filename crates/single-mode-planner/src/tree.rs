@@ -3,6 +3,7 @@
 //! in either direction consists of checked hops only.
 
 use crate::nearest::KdTree;
+use crate::space::Metric;
 
 #[derive(Debug, Clone)]
 pub(crate) struct Tree {
@@ -15,9 +16,9 @@ pub(crate) struct Tree {
 }
 
 impl Tree {
-    pub(crate) fn new(dim: usize, weights: Option<&[f64]>) -> Self {
+    pub(crate) fn new(dim: usize, metric: &Metric) -> Self {
         Self {
-            nn: KdTree::new(dim, weights),
+            nn: KdTree::with_metric(dim, metric.clone()),
             parent: Vec::new(),
             edge: Vec::new(),
             edge_states: Vec::new(),

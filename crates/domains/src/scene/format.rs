@@ -118,11 +118,16 @@ fn world() -> String {
 pub enum JointFile {
     /// No motion.
     Fixed,
-    /// Rotation; `limits = [lower, upper]`.
+    /// Rotation; `limits = [lower, upper]`, or `continuous = true` for a joint without
+    /// limits (its angle on the circle, `limits` one turn, [-pi, pi] when left out).
     Revolute {
-        /// Angle limits.
-        #[serde(deserialize_with = "exact")]
-        limits: [f64; 2],
+        /// Angle limits (required unless `continuous`).
+        #[serde(default, deserialize_with = "exact_some")]
+        limits: Option<[f64; 2]>,
+        /// Whether the joint turns without limits: its angle wraps (see
+        /// [`CoordinateKind::Continuous`](constraint_manifold::CoordinateKind::Continuous)).
+        #[serde(default)]
+        continuous: bool,
     },
     /// Translation along `axis` (joint frame); `limits = [lower, upper]`.
     Prismatic {
@@ -294,6 +299,13 @@ impl<'de, T: Deserialize<'de>, const N: usize> Deserialize<'de> for Exact<T, N> 
 /// `deserialize_with` for a `[f64; N]` field read as an [`Exact`] of [`Num`]s.
 pub(crate) fn exact<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
     Exact::<Num, N>::deserialize(d).map(|e| e.0.map(|n| n.0))
+}
+
+/// `deserialize_with` for an optional `[f64; N]` field (absent: `None`, by `default`).
+fn exact_some<'de, D: Deserializer<'de>, const N: usize>(
+    d: D,
+) -> Result<Option<[f64; N]>, D::Error> {
+    exact(d).map(Some)
 }
 
 /// `deserialize_with` for planar limits, `[[f64; 2]; 3]`, every level exact.

@@ -299,10 +299,9 @@ pub fn path_length<P: MultiModalProblem + ?Sized>(problem: &P, path: &MultiModal
 
 /// The weighted length of a run of configurations (see [`path_length`]).
 fn states_length<P: MultiModalProblem + ?Sized>(problem: &P, states: &[Vec<f64>]) -> f64 {
-    let weights = problem.distance_weights();
     states
         .windows(2)
-        .map(|w| distance(weights, &w[0], &w[1]))
+        .map(|w| distance(problem, &w[0], &w[1]))
         .sum()
 }
 

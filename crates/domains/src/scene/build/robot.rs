@@ -9,8 +9,9 @@ use crate::problem::EndEffector;
 use crate::scene::SceneError;
 use crate::scene::format::{BodyFile, EndEffectorFile, JointFile};
 use crate::shapes::{Collidable, Shape};
-use constraint_manifold::Bounds;
+use constraint_manifold::{Bounds, CoordinateKind};
 use std::collections::HashMap;
+use std::f64::consts::{PI, TAU};
 use std::sync::Arc;
 
 /// The robot (and objects) as built from `[[robot.body]]`.
@@ -27,6 +28,24 @@ pub(super) struct Robot<'f> {
     pub(super) bounds: Bounds,
 }
 
+/// What the coordinates of `joint` are, in order: a continuous joint's angle is on the
+/// circle; every other coordinate of a planar robot is a plain number, a revolute angle
+/// included (its limits are an interval, as they always were: planar scenes written
+/// before continuous joints gave a full turn of limits instead, and keep their results
+/// bit for bit).
+fn coordinate_kinds(joint: &JointFile) -> Vec<CoordinateKind> {
+    match joint {
+        JointFile::Fixed => vec![],
+        JointFile::Revolute { continuous, .. } => vec![if *continuous {
+            CoordinateKind::Continuous
+        } else {
+            CoordinateKind::Linear
+        }],
+        JointFile::Prismatic { .. } => vec![CoordinateKind::Linear],
+        JointFile::Planar { .. } => vec![CoordinateKind::Linear; 3],
+    }
+}
+
 impl Builder<'_> {
     /// Bodies in parent-before-child order -> the tree, its shapes and bounds.
     pub(super) fn robot<'f>(&self, bodies: &'f [BodyFile]) -> Result<Robot<'f>, SceneError> {
@@ -34,6 +53,7 @@ impl Builder<'_> {
         let mut specs = Vec::new();
         let mut shapes = Vec::new();
         let mut objects = Vec::new();
+        let mut kinds = Vec::new();
         for (i, b) in bodies.iter().enumerate() {
             let item = format!("body '{}'", b.name);
             if b.name == "world" {
@@ -54,6 +74,7 @@ impl Builder<'_> {
                 })?),
             };
             let joint = self.joint(&item, b)?;
+            kinds.extend(coordinate_kinds(&b.joint));
             for s in &b.shapes {
                 shapes.push(BodyShape {
                     body: i,
@@ -84,7 +105,9 @@ impl Builder<'_> {
             return Err(self.err("robot", "has no joint coordinates"));
         }
         let (lower, upper) = tree.limits();
-        let bounds = Bounds::new(lower, upper).map_err(|e| self.err("robot", e.to_string()))?;
+        let bounds = Bounds::new(lower, upper)
+            .and_then(|b| b.with_kinds(kinds))
+            .map_err(|e| self.err("robot", e.to_string()))?;
         Ok(Robot {
             body_index,
             tree,
@@ -130,9 +153,9 @@ impl Builder<'_> {
         let origin = Pose::new(b.origin[0], b.origin[1], b.origin[2]);
         let (kind, limits) = match &b.joint {
             JointFile::Fixed => (JointKind::Fixed, vec![]),
-            JointFile::Revolute { limits } => (
+            JointFile::Revolute { limits, continuous } => (
                 JointKind::Revolute,
-                vec![self.interval(item, "joint limits", *limits)?],
+                vec![self.revolute_limits(item, *limits, *continuous)?],
             ),
             JointFile::Prismatic { axis, limits } => {
                 self.finite(item, "prismatic axis", axis)?;
@@ -160,6 +183,37 @@ impl Builder<'_> {
             origin,
             limits,
         })
+    }
+
+    /// A revolute joint's checked limits: given, or one turn [-pi, pi] for a continuous
+    /// joint without them; a continuous joint's limits must span one turn.
+    fn revolute_limits(
+        &self,
+        item: &str,
+        limits: Option<[f64; 2]>,
+        continuous: bool,
+    ) -> Result<(f64, f64), SceneError> {
+        let Some(limits) = limits else {
+            if continuous {
+                return Ok((-PI, PI));
+            }
+            return Err(self.err(
+                item,
+                "a revolute joint needs `limits = [lower, upper]` (or `continuous = true` \
+                 for one that turns without limits)",
+            ));
+        };
+        let (lo, hi) = self.interval(item, "joint limits", limits)?;
+        if continuous && (hi - lo - TAU).abs() > 1e-9 {
+            return Err(self.err(
+                item,
+                format!(
+                    "a continuous joint's limits must span one turn, e.g. [\"-pi\", \"pi\"] \
+                     (got [{lo}, {hi}]); leave `limits` out for [-pi, pi]"
+                ),
+            ));
+        }
+        Ok((lo, hi))
     }
 
     /// The named end-effector points, each on a known body.
