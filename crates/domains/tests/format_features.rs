@@ -341,3 +341,47 @@ fn the_shipped_monkey_scenes_share_one_robot_file() {
         }
     }
 }
+
+#[test]
+fn a_continuous_joint_is_an_angle_on_the_circle() {
+    use constraint_manifold::CoordinateKind;
+    let robot = |arm_joint: &str| {
+        with_robot(&format!(
+            "[[robot.body]]\nname = \"base\"\njoint = {{ type = \"planar\", limits = \
+             [[-3.0, 3.0], [-3.0, 3.0], [-3.14159, 3.14159]] }}\nshapes = [{{ type = \
+             \"cuboid\", center = [0.0, 0.0], half_extents = [0.1, 0.1] }}]\n\n\
+             [[robot.body]]\nname = \"arm\"\nparent = \"base\"\njoint = {arm_joint}\n\
+             shapes = [{{ type = \"capsule\", from = [0.0, 0.0], to = [0.5, 0.0], radius = \
+             0.03 }}]\n\n[[robot.end_effector]]\nname = \"tip\"\nbody = \"arm\"\npoint = \
+             [0.5, 0.0]\n"
+        ))
+    };
+    // Without limits: one turn [-pi, pi]; the arm's angle (coordinate 3) is continuous.
+    let s = parse_scene(
+        &robot("{ type = \"revolute\", continuous = true }"),
+        "c.toml",
+    )
+    .expect("loads");
+    assert_eq!(s.bounds().kind(3), CoordinateKind::Continuous);
+    assert_eq!((s.bounds().lower()[3], s.bounds().upper()[3]), (-PI, PI));
+    assert!((0..3).all(|i| s.bounds().kind(i) == CoordinateKind::Linear));
+    // Another turn is allowed; a part of one is not.
+    let shifted = parse_scene(
+        &robot("{ type = \"revolute\", continuous = true, limits = [0, \"2 * pi\"] }"),
+        "c.toml",
+    )
+    .expect("loads");
+    assert_eq!(shifted.bounds().upper()[3], 2.0 * PI);
+    let short = parse_scene(
+        &robot("{ type = \"revolute\", continuous = true, limits = [-1.0, 1.0] }"),
+        "c.toml",
+    )
+    .unwrap_err();
+    assert!(short.to_string().contains("must span one turn"), "{short}");
+    // A revolute joint that is not continuous still needs its limits, and stays linear
+    // (planar scenes keep their results).
+    let bare = parse_scene(&robot("{ type = \"revolute\" }"), "c.toml").unwrap_err();
+    assert!(bare.to_string().contains("needs `limits"), "{bare}");
+    let plain = parse_scene(VALID, "valid.toml").expect("loads");
+    assert!(plain.bounds().kinds().is_empty());
+}

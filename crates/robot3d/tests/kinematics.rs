@@ -387,3 +387,22 @@ fn point_on_segment_is_zero_on_the_segment() {
     assert!(PointOnSegment::new(&arm, tcp, [0.0; 3], (a, a), None).is_err());
     assert!(PointOnSegment::new(&arm, 99, [0.0; 3], (a, b), None).is_err());
 }
+
+#[test]
+fn revolute_and_continuous_joints_are_angles_of_their_kind() {
+    use constraint_manifold::{Bounds, CoordinateKind as K};
+    let r = every_kind();
+    // float (x y z qw qx qy qz), rev, pris, cont.
+    let mut want = vec![K::Linear; 7];
+    want.extend([K::Revolute, K::Linear, K::Continuous]);
+    assert_eq!(r.coordinate_kinds(), want);
+    let arm = robot("arm7");
+    assert!(arm.coordinate_kinds().iter().all(|k| *k == K::Revolute));
+    // The continuous joint's coordinate spans one turn, as a continuous box needs.
+    let lower: Vec<f64> = r.coordinates().iter().map(|c| c.lower.max(-9.0)).collect();
+    let upper: Vec<f64> = r.coordinates().iter().map(|c| c.upper.min(9.0)).collect();
+    let b = Bounds::new(lower, upper)
+        .unwrap()
+        .with_kinds(r.coordinate_kinds());
+    assert!(b.is_ok(), "{b:?}");
+}

@@ -163,10 +163,7 @@ where
             // checks bit-identical points.
             let segment = SegmentPoints::new(p, q, pieces);
             for i in 1..pieces {
-                let (lo, hi, s) = segment.from_lower(i);
-                for ((o, a), b) in point.iter_mut().zip(lo).zip(hi) {
-                    *o = a + s * (b - a);
-                }
+                space.segment_point(&segment, i, &mut point);
                 if !validity.is_valid(&point) {
                     return Err(PathViolation::SegmentInvalid {
                         index,
