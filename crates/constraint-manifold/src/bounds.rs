@@ -37,6 +37,16 @@ pub enum BoundsError {
         /// Coordinates of the box.
         dim: usize,
     },
+    /// A unit-quaternion block does not fit the box or overlaps another.
+    #[error(
+        "quaternion block at coordinate {start} does not fit {dim} coordinates or overlaps another"
+    )]
+    BadQuaternion {
+        /// The block's first coordinate.
+        start: usize,
+        /// Coordinates of the box.
+        dim: usize,
+    },
     /// A continuous coordinate's interval is not one turn `[l, l + 2 pi]`.
     #[error(
         "coordinate {index} is continuous, its bounds [{lower}, {upper}] must span one turn (2 pi)"
@@ -101,6 +111,9 @@ pub struct Bounds {
     upper: Vec<f64>,
     /// One kind per coordinate, or empty when every coordinate is linear.
     kinds: Vec<CoordinateKind>,
+    /// First coordinates of unit-quaternion blocks (four coordinates each), where `q` and
+    /// `-q` are the same rotation.
+    quaternions: Vec<usize>,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -110,17 +123,18 @@ struct RawBounds {
     upper: Vec<f64>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     kinds: Vec<CoordinateKind>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    quaternions: Vec<usize>,
 }
 
 impl TryFrom<RawBounds> for Bounds {
     type Error = BoundsError;
     fn try_from(r: RawBounds) -> Result<Self, BoundsError> {
-        let b = Bounds::new(r.lower, r.upper)?;
-        if r.kinds.is_empty() {
-            Ok(b)
-        } else {
-            b.with_kinds(r.kinds)
+        let mut b = Bounds::new(r.lower, r.upper)?;
+        if !r.kinds.is_empty() {
+            b = b.with_kinds(r.kinds)?;
         }
+        b.with_quaternions(r.quaternions)
     }
 }
 
@@ -130,6 +144,7 @@ impl From<Bounds> for RawBounds {
             lower: b.lower,
             upper: b.upper,
             kinds: b.kinds,
+            quaternions: b.quaternions,
         }
     }
 }
@@ -156,6 +171,7 @@ impl Bounds {
             lower,
             upper,
             kinds: Vec::new(),
+            quaternions: Vec::new(),
         })
     }
 
@@ -185,6 +201,48 @@ impl Bounds {
             kinds
         };
         Ok(self)
+    }
+
+    /// The same box with unit-quaternion blocks starting at `starts` (four coordinates
+    /// each, in increasing order, not overlapping): `q` and `-q` there are one rotation,
+    /// which [`align_to`](Self::align_to) uses.
+    pub fn with_quaternions(mut self, starts: Vec<usize>) -> Result<Self, BoundsError> {
+        let mut next = 0;
+        for &start in &starts {
+            if start < next || start + 4 > self.dim() {
+                return Err(BoundsError::BadQuaternion {
+                    start,
+                    dim: self.dim(),
+                });
+            }
+            next = start + 4;
+        }
+        self.quaternions = starts;
+        Ok(self)
+    }
+
+    /// First coordinates of the unit-quaternion blocks.
+    pub fn quaternions(&self) -> &[usize] {
+        &self.quaternions
+    }
+
+    /// Turns each unit quaternion of `q` to the sign of the one in `reference` (negated
+    /// when their dot product is negative): the same pose, on the side of the quaternion
+    /// sphere that `reference` is on. A configuration found by projection from a seed far
+    /// from `reference` may land on the other side, and with the rotation tied to the
+    /// rest of the configuration (an object held by an arm) the two sides are not
+    /// connected: a motion from `reference` could never reach it. The box is symmetric
+    /// in each quaternion entry ([-1, 1]), so `q` stays inside it.
+    pub fn align_to(&self, q: &mut [f64], reference: &[f64]) {
+        for &s in &self.quaternions {
+            let (Some(block), Some(r)) = (q.get_mut(s..s + 4), reference.get(s..s + 4)) else {
+                continue;
+            };
+            let dot: f64 = block.iter().zip(r).map(|(a, b)| a * b).sum();
+            if dot < 0.0 {
+                block.iter_mut().for_each(|x| *x = -*x);
+            }
+        }
     }
 
     /// The kind of coordinate `i` ([`CoordinateKind::Linear`] past the end).
@@ -482,6 +540,25 @@ mod tests {
         assert_eq!(round, arm());
         let plain = serde_json::to_string(&b).unwrap();
         assert!(!plain.contains("kinds"), "{plain}");
+    }
+
+    #[test]
+    fn quaternions_turn_to_the_reference_s_side() {
+        let b = Bounds::cube(9, -1.0, 1.0)
+            .unwrap()
+            .with_quaternions(vec![1, 5])
+            .unwrap();
+        let reference = [0.0, 1.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 0.5];
+        let mut q = [0.3, -0.9, 0.1, 0.0, 0.2, 0.5, 0.5, -0.5, 0.5];
+        b.align_to(&mut q, &reference);
+        // The first block is flipped (dot -0.9), the second kept (dot 0.5), the rest alone.
+        assert_eq!(q, [0.3, 0.9, -0.1, -0.0, 0.2, 0.5, 0.5, -0.5, 0.5]);
+        assert!(b.contains(&q));
+        let bad = Bounds::cube(6, -1.0, 1.0).unwrap();
+        assert!(bad.clone().with_quaternions(vec![3]).is_err());
+        assert!(bad.clone().with_quaternions(vec![0, 2]).is_err());
+        let round: Bounds = serde_json::from_str(&serde_json::to_string(&b).unwrap()).unwrap();
+        assert_eq!(round, b);
     }
 
     #[test]

@@ -132,6 +132,9 @@ pub(crate) fn sample_transition<P: MultiModalProblem + ?Sized, R: Rng + ?Sized>(
         if projector.project(&both, &mut q).is_err() || !bounds.wrap_into(&mut q) {
             continue;
         }
+        // The same pose with each quaternion on the node's side of the sphere: the other
+        // side is another component of the leaf, out of reach of a motion from the node.
+        bounds.align_to(&mut q, request.from_q);
         // The node's leaf: pi(q) exactly, or the fixed goal leaf it was projected onto (so
         // that every approach to the goal configuration shares that leaf's roadmap).
         let theta = match &request.theta {

@@ -25,6 +25,11 @@ pub(super) struct WithObjects {
     pub(super) start: Vec<f64>,
 }
 
+/// First coordinates of `robot`'s unit quaternions (each floating joint's, at +3).
+pub(super) fn quaternion_starts(robot: &Robot) -> Vec<usize> {
+    robot.floating_starts().iter().map(|s| s + 3).collect()
+}
+
 impl Builder<'_> {
     /// `urdf` (with its configuration box `bounds`) and the file's objects.
     pub(super) fn spatial_objects(
@@ -96,6 +101,7 @@ impl Builder<'_> {
             .collect();
         let bounds = Bounds::new(lower, upper)
             .and_then(|b| b.with_kinds(robot.coordinate_kinds()))
+            .and_then(|b| b.with_quaternions(quaternion_starts(&robot)))
             .map_err(|e| self.err("objects", format!("limits: {e}")))?;
         Ok(WithObjects {
             robot: Arc::new(robot),

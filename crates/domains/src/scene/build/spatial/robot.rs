@@ -133,6 +133,7 @@ impl Builder<'_> {
         }
         Bounds::new(lower, upper)
             .and_then(|b| b.with_kinds(robot.coordinate_kinds()))
+            .and_then(|b| b.with_quaternions(super::objects::quaternion_starts(robot)))
             .map_err(|e| self.err(ITEM, format!("joint limits: {e}")))
     }
 
