@@ -551,8 +551,9 @@ mod tests {
         let reference = [0.0, 1.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 0.5];
         let mut q = [0.3, -0.9, 0.1, 0.0, 0.2, 0.5, 0.5, -0.5, 0.5];
         b.align_to(&mut q, &reference);
-        // The first block is flipped (dot -0.9), the second kept (dot 0.5), the rest alone.
-        assert_eq!(q, [0.3, 0.9, -0.1, -0.0, 0.2, 0.5, 0.5, -0.5, 0.5]);
+        // The first block (1..5) is flipped (dot -0.9), the second (5..9) kept (dot 0.5),
+        // coordinate 0 left alone.
+        assert_eq!(q, [0.3, 0.9, -0.1, -0.0, -0.2, 0.5, 0.5, -0.5, 0.5]);
         assert!(b.contains(&q));
         let bad = Bounds::cube(6, -1.0, 1.0).unwrap();
         assert!(bad.clone().with_quaternions(vec![3]).is_err());

@@ -137,6 +137,9 @@ impl Constraint for PlaneX {
     }
 }
 
+/// A state validity given as a plain function.
+type Validity = fn(&[f64]) -> bool;
+
 /// Only angles within 0.6 of the seam are valid: the long way round is a wall.
 fn near_the_seam(q: &[f64]) -> bool {
     q[1].abs() > PI - 0.6
@@ -147,14 +150,14 @@ fn planners_cross_the_seam_when_the_long_way_is_blocked() {
     let space = Space::new(bounds());
     let (start, goal) = ([0.0, PI - 0.3, -0.8], [0.0, -PI + 0.3, 0.8]);
     let validity = near_the_seam;
-    let mut planners: Vec<Box<dyn SingleModePlanner<PlaneX, fn(&[f64]) -> bool>>> = vec![
+    let mut planners: Vec<Box<dyn SingleModePlanner<PlaneX, Validity>>> = vec![
         Box::new(RrtConnect::new(RrtConnectConfig::default()).unwrap()),
         Box::new(Prm::new(PrmConfig::default()).unwrap()),
     ];
     for planner in &mut planners {
         for seed in 0..3 {
             let mut projector = Projector::default();
-            let validity: fn(&[f64]) -> bool = validity;
+            let validity: Validity = validity;
             let mut context = LeafContext::new(&PlaneX, &validity, &space, &mut projector);
             let mut rng = ChaCha8Rng::seed_from_u64(seed);
             let path = planner
@@ -174,7 +177,7 @@ fn planners_cross_the_seam_when_the_long_way_is_blocked() {
     let linear =
         Space::new(Bounds::new(bounds().lower().to_vec(), bounds().upper().to_vec()).unwrap());
     let mut projector = Projector::default();
-    let validity: fn(&[f64]) -> bool = near_the_seam;
+    let validity: Validity = near_the_seam;
     let mut context = LeafContext::new(&PlaneX, &validity, &linear, &mut projector);
     let budget = Budget {
         max_samples: 2000,
