@@ -4,8 +4,10 @@
 //! [`Constraint`] trait (F: R^n -> R^k and its Jacobian), stacking constraints into
 //! intersections ([`Stacked`], [`Intersection`]), Newton projection with the minimum-norm
 //! step J^+ F ([`Projector`]), tangent-space bases ([`tangent_basis`]), sampling on a
-//! manifold ([`sample_on_manifold`]), the configuration box ([`Bounds`]), a Jacobian
-//! checker ([`check_jacobian`]) and the check of a numeric setting ([`finite_above`]). It knows no geometry, collision or planning policy.
+//! manifold ([`sample_on_manifold`]), the configuration box ([`Bounds`], whose
+//! [`CoordinateKind`]s say which coordinates are angles and how they wrap), a Jacobian
+//! checker ([`check_jacobian`]) and the check of a numeric setting ([`finite_above`]). It
+//! knows no geometry, collision or planning policy.
 //!
 #![doc = include_str!("../README.md")]
 
@@ -20,7 +22,9 @@ mod projection;
 mod sampling;
 mod tangent;
 
-pub use bounds::{Bounds, BoundsError, sample_interval};
+pub use bounds::{
+    Bounds, BoundsError, CoordinateKind, circle_distance, sample_interval, short_way,
+};
 pub use check::finite_above;
 pub use constraint::{Constraint, finite_difference_jacobian, norm};
 pub use intersection::{Intersection, StackError, Stacked};
