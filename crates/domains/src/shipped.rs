@@ -42,10 +42,16 @@ const SCENES: &[(&str, &str)] = &[
 ];
 
 /// The shipped 3-D scenes (loaded by [`load_any_scene`](crate::load_any_scene)).
-const SPATIAL_SCENES: &[(&str, &str)] = &[(
-    "monkey-3d",
-    "A floating 3-D monkey (URDF) swings along bars at different heights and depths, past dead ends",
-)];
+const SPATIAL_SCENES: &[(&str, &str)] = &[
+    (
+        "monkey-3d",
+        "A floating 3-D monkey (URDF) swings along bars at different heights and depths, past dead ends",
+    ),
+    (
+        "dual-arm-handoff",
+        "Two 7-DoF arms on a torso pass a rod over a wall, from a table only the left reaches to one only the right reaches",
+    ),
+];
 
 /// The shipped planar scenes as (name, one-line description): the ones
 /// [`load_scene`](crate::load_scene) loads.
@@ -71,6 +77,7 @@ pub fn shipped_scene_text(name: &str) -> Option<&'static str> {
         "lateral-monkey-3" => include_str!("../scenes/lateral-monkey-3.toml"),
         "tall-handoff" => include_str!("../scenes/tall-handoff.toml"),
         "monkey-3d" => include_str!("../scenes/monkey-3d.toml"),
+        "dual-arm-handoff" => include_str!("../scenes/dual-arm-handoff.toml"),
         _ => return None,
     })
 }
