@@ -19,6 +19,7 @@ const RUNS: &[(&str, u64, f64)] = &[
     ("lateral-monkey-3", 1, 240.0),
     ("tall-handoff", 1, 60.0),
     ("monkey-3d", 1, 60.0),
+    ("dual-arm-handoff", 1, 300.0),
 ];
 
 fn solve(name: &str, seed: u64, seconds: f64) {
@@ -110,4 +111,9 @@ fn tall_handoff() {
 #[test]
 fn monkey_3d() {
     solve_named("monkey-3d");
+}
+
+#[test]
+fn dual_arm_handoff() {
+    solve_named("dual-arm-handoff");
 }

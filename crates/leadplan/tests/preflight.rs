@@ -80,6 +80,21 @@ fn shipped_scenes_warn_only_about_true_impossibilities() {
                 "{name}"
             );
             assert_eq!(warnings.len(), 4, "{name}: {warnings:?}");
+        } else if name == "dual-arm-handoff" {
+            // The rule pairs both tables with both hands, but a grasp point of the rod
+            // resting on one arm's table is 1.13 from the other arm's shoulder, beyond the
+            // 1.09 its tcp reaches (the scene's header): four edges with no transition.
+            assert_eq!(
+                edges(&warnings),
+                pairs(&[
+                    ("On_A", "Held_R"),
+                    ("On_B", "Held_L"),
+                    ("Held_L", "On_B"),
+                    ("Held_R", "On_A"),
+                ]),
+                "{name}"
+            );
+            assert_eq!(warnings.len(), 4, "{name}: {warnings:?}");
         } else {
             assert!(warnings.is_empty(), "{name}: {warnings:?}");
         }
