@@ -5,7 +5,7 @@
 //! edges have no transition at all).
 
 use leadplan::{PlannerConfig, Setup, StrategyKind, ValidatorConfig};
-use multimodal_planner::{MultiModalPath, MultiModalProblem};
+use multimodal_planner::MultiModalPath;
 
 const SCENE: &str = "dual-arm-handoff";
 
@@ -21,7 +21,11 @@ fn families(setup: &Setup, path: &MultiModalPath) -> Vec<String> {
 fn solves_and_validates(strategy: StrategyKind, seed: u64) {
     let mut setup = Setup::new(SCENE).expect("shipped");
     assert!(setup.scene().is_spatial());
-    assert_eq!(setup.dof(), 21, "14 joints and the rod's 7 pose coordinates");
+    assert_eq!(
+        setup.dof(),
+        21,
+        "14 joints and the rod's 7 pose coordinates"
+    );
     setup
         .set_config(PlannerConfig {
             // An outer bound only: the run is deterministic for its seed well inside it.
@@ -59,8 +63,7 @@ fn solves_and_validates(strategy: StrategyKind, seed: u64) {
         );
     }
     assert!(
-        seq.windows(2)
-            .any(|p| p[0] == "Held_L" && p[1] == "Held_R"),
+        seq.windows(2).any(|p| p[0] == "Held_L" && p[1] == "Held_R"),
         "{strategy:?} seed {seed}: no handoff: {seq:?}"
     );
 }
