@@ -41,7 +41,8 @@ pub const DEFAULT_TRIALS: u32 = 30;
 /// slow tail of lateral-monkey-3 (medians near 8 s) is not cut off while the full protocol
 /// (720 trials of the paper's scenes on two threads; the 3-D scenes add 90 trials each, under
 /// a second apiece on monkey-3d) stays under 20 minutes: see the README for the arithmetic
-/// and `docs/RESULTS.md` for the last run.
+/// and `docs/RESULTS.md` for the last run. dual-arm-handoff's trials mostly run to this
+/// limit (its short run: 7 of 9 past 90 s), adding about 15 minutes on two threads.
 pub const DEFAULT_TIME_LIMIT_S: f64 = 20.0;
 
 /// The default output directory: `target/figures` of the workspace.
