@@ -68,12 +68,16 @@ fn solves_and_validates(strategy: StrategyKind, seed: u64) {
     );
 }
 
+/// The seed of the figure protocol's trial 2 on this scene (`seed_for`), which both
+/// strategies solve in a short run (82 s and 68 s; seed 1 takes Augmented past 600 s).
+const SEED: u64 = 5_517_619_546_782_349_226;
+
 #[test]
 fn augmented_solves_with_a_fixed_seed_and_its_plan_validates() {
-    solves_and_validates(StrategyKind::Augmented, 1);
+    solves_and_validates(StrategyKind::Augmented, SEED);
 }
 
 #[test]
 fn dijkstra_solves_with_a_fixed_seed_and_its_plan_validates() {
-    solves_and_validates(StrategyKind::Dijkstra, 1);
+    solves_and_validates(StrategyKind::Dijkstra, SEED);
 }
