@@ -149,9 +149,25 @@ impl PySetup {
     /// impossibilities a quick seeded probe finds before any search, as a list of dicts
     /// with "warning" (its kind: "impossible_edge", "goal_box_unreachable" or
     /// "start_touching"), "message", "fix" and "families" (the names it is about). The
-    /// same on every call; empty for a scene without any.
-    fn preflight<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
-        let warnings = guarded(|| self.setup().preflight())?;
+    /// same on every call; empty for a scene without any. `tries` (default 512, as
+    /// `--probe-tries`) sets the probe's seeded tries per family edge and for the goal box
+    /// for this call; 0 raises `ValueError`.
+    #[pyo3(signature = (tries = None))]
+    fn preflight<'py>(
+        &mut self,
+        py: Python<'py>,
+        tries: Option<u32>,
+    ) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        let setup = self.setup_mut();
+        let kept = setup.probe();
+        let warnings = guarded(|| {
+            if let Some(count) = tries {
+                setup.set_probe(leadplan::ProbeConfig { count, ..kept })?;
+            }
+            let warnings = setup.preflight();
+            setup.set_probe(kept)?;
+            warnings
+        })?;
         warnings
             .iter()
             .map(|w| {

@@ -1,5 +1,7 @@
 """Preflight warnings from Python: the same typed warnings as `leadplan info` prints."""
 
+import pytest
+
 import leadplan
 
 from conftest import REPO
@@ -21,3 +23,14 @@ def test_an_impossible_edge_is_named_with_a_fix():
 
 def test_a_clean_scene_has_none():
     assert leadplan.Setup("simple-monkey").preflight() == []
+
+
+def test_the_probe_takes_as_many_tries_as_asked():
+    setup = leadplan.Setup("tall-handoff")
+    default = setup.preflight()
+    assert len(default) == 4
+    # One try per edge misses transitions that 512 find: false alarms, for this call only.
+    assert len(setup.preflight(tries=1)) > len(default)
+    assert setup.preflight() == default
+    with pytest.raises(ValueError, match="at least one try"):
+        setup.preflight(tries=0)

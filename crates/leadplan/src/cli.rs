@@ -61,9 +61,23 @@ pub struct ExplainArgs {
 pub struct InfoArgs {
     /// A shipped scene name (see `leadplan scenes`) or the path of a scene TOML file.
     pub scene: String,
-    /// Make preflight warnings errors (exit 2).
+    /// How the preflight warnings are found and treated.
+    #[command(flatten)]
+    pub preflight: PreflightArgs,
+}
+
+/// The preflight options of `leadplan info` and `leadplan solve`.
+#[derive(Debug, Args)]
+pub struct PreflightArgs {
+    /// Make preflight warnings (an edge with no transition, an unreachable goal box, a
+    /// start touching an obstacle) errors: exit 2 (before any search).
     #[arg(long)]
     pub strict: bool,
+    /// Seeded tries of the preflight probe per family edge and for the goal box: more
+    /// make a warning about an edge whose transitions are rare less likely a false alarm.
+    #[arg(long, value_name = "N", default_value_t = multimodal_planner::ProbeConfig::default().count,
+          value_parser = clap::value_parser!(u32).range(1..))]
+    pub probe_tries: u32,
 }
 
 /// The `--planner` values: the lead strategies' own names, parsed by [`StrategyKind`]'s
@@ -124,10 +138,9 @@ pub struct SolveArgs {
     /// Show a progress line on standard error (shown anyway on a terminal after a second).
     #[arg(long)]
     pub progress: bool,
-    /// Make preflight warnings (an edge with no transition, an unreachable goal box, a
-    /// start touching an obstacle) errors: exit 2 before solving.
-    #[arg(long)]
-    pub strict: bool,
+    /// How the preflight warnings are found and treated.
+    #[command(flatten)]
+    pub preflight: PreflightArgs,
 }
 
 /// `leadplan validate`.

@@ -36,7 +36,8 @@ pub mod view3d;
 pub use cli::Cli;
 pub use error::{Error, ExitCode};
 pub use multimodal_planner::{
-    PlannerConfig, Query, QueryStart, StopFlag, StrategyKind, ValidatorConfig,
+    PlannerConfig, PreflightWarning, ProbeConfig, Query, QueryStart, StopFlag, StrategyKind,
+    ValidatorConfig,
 };
 pub use plan_file::PlanFile;
 pub use setup::{Invalid, Setup, Solution, ValidPlan};

@@ -12,17 +12,18 @@ use multimodal_planner::{
 };
 use std::fmt::Write as _;
 
-/// Every preflight warning of `loaded` under `config`: the planner's (edges, goal box),
-/// then the start's contacts.
+/// Every preflight warning of `loaded` under `config`: the planner's (edges, goal box,
+/// probed as `probe` says), then the start's contacts.
 ///
 /// # Errors
 /// [`ProblemError::Projection`] when `config`'s projection settings are unusable.
 pub fn warnings(
     loaded: &LoadedScene,
     config: &PlannerConfig,
+    probe: &ProbeConfig,
 ) -> Result<Vec<PreflightWarning>, ProblemError> {
     let scene = &loaded.scene;
-    let mut out = preflight_warnings(scene, config, &ProbeConfig::default())?;
+    let mut out = preflight_warnings(scene, config, probe)?;
     if let AnyScene::Planar(s) = scene {
         let start = s.task().start.clone();
         let family = scene

@@ -11,9 +11,9 @@ use crate::plan_file::PlanFile;
 use crate::scene::{self, LoadedScene};
 use domains::DrawItem;
 use multimodal_planner::{
-    Experience, MultiModalPath, MultiModalProblem, PlanReport, Planner, PlannerConfig, Query,
-    Simplified, SimplifyConfig, StopFlag, StrategyKind, ValidatorConfig, WithQuery, planning_graph,
-    simplify, validate,
+    Experience, MultiModalPath, MultiModalProblem, PlanReport, Planner, PlannerConfig, ProbeConfig,
+    Query, Simplified, SimplifyConfig, StopFlag, StrategyKind, ValidatorConfig, WithQuery,
+    planning_graph, simplify, validate,
 };
 use std::path::Path;
 use transition_graph::{TransitionGraph, TransitionWeights};
@@ -38,6 +38,7 @@ pub struct Setup {
     prior: Option<TransitionWeights>,
     experience: Option<Experience>,
     stop: StopFlag,
+    probe: ProbeConfig,
 }
 
 /// What one solve returned: the planner's report (outcome, work counts and times), the
@@ -127,6 +128,7 @@ impl Setup {
             prior: None,
             experience: None,
             stop: StopFlag::default(),
+            probe: ProbeConfig::default(),
         }
     }
 
@@ -536,7 +538,32 @@ impl Setup {
     /// # Errors
     /// [`Error::Problem`] when the settings' projection parameters are unusable.
     pub fn preflight(&self) -> Result<Vec<multimodal_planner::PreflightWarning>, Error> {
-        crate::preflight::warnings(&self.scene, &self.config).map_err(|e| self.problem_error(e))
+        crate::preflight::warnings(&self.scene, &self.config, &self.probe)
+            .map_err(|e| self.problem_error(e))
+    }
+
+    /// How hard [`preflight`](Self::preflight) looks (512 seeded tries per family edge and
+    /// for the goal box by default).
+    pub fn probe(&self) -> ProbeConfig {
+        self.probe
+    }
+
+    /// Sets how hard [`preflight`](Self::preflight) looks. More tries make a warning about
+    /// an edge whose transitions are rare (a 7-DoF grasp) less likely to be a false alarm;
+    /// they cost time in proportion.
+    ///
+    /// # Errors
+    /// [`Error::Usage`] when `probe.count` is 0 (a probe of no tries would warn about every
+    /// edge).
+    pub fn set_probe(&mut self, probe: ProbeConfig) -> Result<(), Error> {
+        if probe.count == 0 {
+            return Err(Error::Usage {
+                message: "the preflight probe needs at least one try".to_owned(),
+                fix: "give --probe-tries (ProbeConfig::count) a value of 1 or more".to_owned(),
+            });
+        }
+        self.probe = probe;
+        Ok(())
     }
 
     /// The scene's structure for its author: robot, families, expanded edges, the graph

@@ -40,6 +40,18 @@ fn pairs(v: &[(&str, &str)]) -> Vec<(String, String)> {
     out
 }
 
+/// The touching-grasp scene with a lid over shelf B: no box can rest there, and nothing
+/// can be placed there.
+fn lidded_scene() -> String {
+    let text = std::fs::read_to_string(test_scene("touching-grasp.toml")).unwrap();
+    text.replacen(
+        "[start]",
+        "[[obstacle]]\nname = \"lid\"\ntype = \"cuboid\"\ncenter = [1.0, 0.1]\n\
+         half_extents = [0.4, 0.08]\n\n[start]",
+        1,
+    )
+}
+
 #[test]
 fn the_impossible_scene_names_its_impossible_edges() {
     let setup = Setup::new(&test_scene("out-of-reach.toml")).unwrap();
@@ -104,13 +116,7 @@ fn shipped_scenes_warn_only_about_true_impossibilities() {
 #[test]
 fn an_unreachable_goal_box_and_a_touching_start_are_warned_about() {
     let text = std::fs::read_to_string(test_scene("touching-grasp.toml")).unwrap();
-    // A lid over shelf B: no box can rest there, and nothing can be placed there.
-    let lidded = text.replacen(
-        "[start]",
-        "[[obstacle]]\nname = \"lid\"\ntype = \"cuboid\"\ncenter = [1.0, 0.1]\n\
-         half_extents = [0.4, 0.08]\n\n[start]",
-        1,
-    );
+    let lidded = lidded_scene();
     let w = Setup::from_toml(&lidded, "lidded.toml")
         .unwrap()
         .preflight()
@@ -175,4 +181,43 @@ fn the_commands_print_them_and_strict_makes_them_errors() {
     let o = leadplan(&["solve", "simple-monkey", "--strict", "--seed", "1"]);
     assert_eq!(code(&o), 0, "{}", common::stderr(&o));
     assert!(!stdout(&o).contains("warning:"));
+}
+
+#[test]
+fn the_probe_looks_as_hard_as_it_is_told() {
+    let mut setup = Setup::from_toml(&lidded_scene(), "lidded.toml").unwrap();
+    let probe = leadplan::ProbeConfig {
+        count: 64,
+        ..setup.probe()
+    };
+    setup.set_probe(probe).unwrap();
+    assert!(
+        setup
+            .preflight()
+            .unwrap()
+            .contains(&PreflightWarning::GoalBoxUnreachable {
+                family: "On_B".into(),
+                probes: 64,
+            })
+    );
+    let none = leadplan::ProbeConfig { count: 0, ..probe };
+    assert!(setup.set_probe(none).is_err(), "a probe of no tries");
+    assert_eq!(setup.probe(), probe, "a refused probe leaves the old one");
+
+    // On the command line: one try per edge misses edges that 512 find (false alarms),
+    // and no tries at all is a usage error.
+    let warnings = |extra: &[&str]| {
+        let mut args = vec!["info", "tall-handoff"];
+        args.extend_from_slice(extra);
+        stdout_after(&leadplan(&args), 0)
+            .matches("warning:")
+            .count()
+    };
+    let (one, default) = (warnings(&["--probe-tries", "1"]), warnings(&[]));
+    assert_eq!(default, 4);
+    assert!(one > default, "1 try: {one} warnings, 512 tries: {default}");
+    assert_eq!(
+        code(&leadplan(&["info", "tall-handoff", "--probe-tries", "0"])),
+        2
+    );
 }

@@ -113,10 +113,12 @@ class Setup:
         ``KeyboardInterrupt``. Running out of time or iterations returns an unsolved plan.
         Raises ``ValueError`` for a bad argument and ``SceneError`` when the scene cannot
         be planned on."""
-    def preflight(self) -> List[Dict[str, Union[str, List[str]]]]:
+    def preflight(self, tries: Optional[int] = None) -> List[Dict[str, Union[str, List[str]]]]:
         """The scene's preflight warnings (what ``leadplan solve`` and ``leadplan info``
         print): dicts with "warning" ("impossible_edge", "goal_box_unreachable" or
-        "start_touching"), "message", "fix" and "families"; empty when there are none."""
+        "start_touching"), "message", "fix" and "families"; empty when there are none.
+        ``tries`` (default 512, as ``--probe-tries``) sets the probe's seeded tries per
+        family edge and for the goal box for this call; 0 raises ``ValueError``."""
     def validate(self, plan: Plan) -> None:
         """Runs the independent validator; returns None when the plan is valid.
 

@@ -7,8 +7,8 @@ use crate::setup::Setup;
 
 /// Loads the scene and prints its [`crate::info::SceneInfo`] and preflight warnings.
 pub fn run(args: &InfoArgs) -> Result<ExitCode, Error> {
-    let setup = Setup::new(&args.scene)?;
+    let mut setup = Setup::new(&args.scene)?;
     super::print(&setup.info().to_string());
-    super::preflight(&setup, args.strict)?;
+    super::preflight(&mut setup, &args.preflight)?;
     Ok(ExitCode::Success)
 }

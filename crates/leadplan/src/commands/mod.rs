@@ -54,10 +54,15 @@ pub fn check_writable(what: &'static str, path: &Path) -> Result<(), Error> {
     }
 }
 
-/// Prints `setup`'s preflight warnings; under `strict` they are an error instead.
-pub fn preflight(setup: &crate::Setup, strict: bool) -> Result<(), Error> {
+/// Prints `setup`'s preflight warnings, probed with `args.probe_tries` tries; under
+/// `args.strict` they are an error instead.
+pub fn preflight(setup: &mut crate::Setup, args: &crate::cli::PreflightArgs) -> Result<(), Error> {
+    setup.set_probe(multimodal_planner::ProbeConfig {
+        count: args.probe_tries,
+        ..setup.probe()
+    })?;
     let warnings = setup.preflight()?;
-    if strict && !warnings.is_empty() {
+    if args.strict && !warnings.is_empty() {
         return Err(Error::Preflight {
             scene: setup.name().to_string(),
             warnings,

@@ -24,7 +24,7 @@ pub fn run(args: &SolveArgs) -> Result<ExitCode, Error> {
     if let Some(p) = &args.prior {
         setup.load_prior(p)?;
     }
-    super::preflight(&setup, args.strict)?;
+    super::preflight(&mut setup, &args.preflight)?;
     let label = format!(
         "solving {} ({}, seed {})",
         setup.name(),
