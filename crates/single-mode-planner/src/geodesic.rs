@@ -170,6 +170,82 @@ impl Geodesic {
         V: StateValidity + ?Sized,
         M: MotionValidator,
     {
+        self.walk_with(context, [from, to], max_length, out, work, Motions::EachHop)
+    }
+
+    /// The walk from `from` all the way to `to` that a roadmap edge needs: the same states,
+    /// checks and verdict as [`walk`](Self::walk) without a length limit, except that the
+    /// motions between consecutive states are checked only once the target is reached
+    /// (PRM connections, DESIGN §3.2). An edge is kept only when the whole walk is good, and
+    /// most connection attempts in clutter end at an invalid state: checking their hops
+    /// first was about half the validity checks of a cluttered solve, spent on walks thrown
+    /// away. A walk whose only fault is a hop goes on past it (more projections) and is
+    /// refused at the end. The verdict, and the states appended when it is
+    /// [`WalkEnd::Reached`], are exactly those of [`walk`](Self::walk); any other end
+    /// appends nothing (`out` is left as it was) and reports no states.
+    pub fn connect<C, V, M>(
+        &mut self,
+        context: &mut LeafContext<'_, C, V, M>,
+        [from, to]: [&[f64]; 2],
+        out: &mut Vec<f64>,
+        work: &mut WorkCounters,
+    ) -> Walk
+    where
+        C: Constraint + ?Sized,
+        V: StateValidity + ?Sized,
+        M: MotionValidator,
+    {
+        let start = out.len();
+        let w = self.walk_with(
+            context,
+            [from, to],
+            f64::INFINITY,
+            out,
+            work,
+            Motions::AtEnd,
+        );
+        let hops_good = w.end == WalkEnd::Reached && {
+            let (resolution, space) = (self.config.resolution, context.space);
+            let n = from.len().max(1);
+            let walked = &out[start..];
+            let mut prev = from;
+            walked.chunks(n).all(|next| {
+                let good =
+                    context.motion_valid(prev, next, space.distance(prev, next), resolution, work);
+                prev = next;
+                good
+            })
+        };
+        if hops_good {
+            return w;
+        }
+        out.truncate(start);
+        let end = match w.end {
+            WalkEnd::Reached => WalkEnd::Stopped(GeodesicStop::Invalid),
+            other => other,
+        };
+        Walk {
+            end,
+            states: 0,
+            length: 0.0,
+        }
+    }
+
+    fn walk_with<C, V, M>(
+        &mut self,
+        context: &mut LeafContext<'_, C, V, M>,
+        [from, to]: [&[f64]; 2],
+        max_length: f64,
+        out: &mut Vec<f64>,
+        work: &mut WorkCounters,
+        motions: Motions,
+    ) -> Walk
+    where
+        C: Constraint + ?Sized,
+        V: StateValidity + ?Sized,
+        M: MotionValidator,
+    {
+        let each_hop = motions == Motions::EachHop;
         work.geodesic_calls += 1;
         let GeodesicConfig {
             delta,
@@ -210,7 +286,7 @@ impl Geodesic {
                 }
                 work.validity_checks += 1;
                 if !context.validity.is_valid(to)
-                    || !context.motion_valid(&self.prev, to, dist, resolution, work)
+                    || (each_hop && !context.motion_valid(&self.prev, to, dist, resolution, work))
                 {
                     return stop(GeodesicStop::Invalid, states, total);
                 }
@@ -253,7 +329,8 @@ impl Geodesic {
             }
             work.validity_checks += 1;
             if !context.validity.is_valid(&self.next)
-                || !context.motion_valid(&self.prev, &self.next, step, resolution, work)
+                || (each_hop
+                    && !context.motion_valid(&self.prev, &self.next, step, resolution, work))
             {
                 return stop(GeodesicStop::Invalid, states, total);
             }
@@ -264,6 +341,15 @@ impl Geodesic {
             states += 1;
         }
     }
+}
+
+/// When a walk checks the motion between consecutive states.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Motions {
+    /// Before taking each state (the walk stops at the first bad hop).
+    EachHop,
+    /// Not during the walk: [`Geodesic::connect`] checks them once the target is reached.
+    AtEnd,
 }
 
 /// Convenience wrapper: the full discrete geodesic from `a` to `b`, `a` and `b` included,

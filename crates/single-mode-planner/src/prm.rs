@@ -164,7 +164,8 @@ impl Grower<'_> {
     }
 
     /// Adds `q` (good: on the leaf, in bounds, valid) and connects it to its k nearest
-    /// neighbours by geodesic walks from `q`.
+    /// neighbours by geodesic walks from `q` ([`Geodesic::connect`]: an edge is all or
+    /// nothing, so the hops are checked once a walk has reached its neighbour).
     fn add_milestone<R: QueryOps>(&mut self, run: &mut R, q: &[f64]) -> usize {
         run.count_nn_query();
         self.roadmap.nn.k_nearest(q, self.config.k, self.neighbours);
@@ -179,7 +180,7 @@ impl Grower<'_> {
             }
             self.walk.clear();
             let ends = [q, self.roadmap.node(j)];
-            let w = run.walk(self.geodesic, ends, f64::INFINITY, self.walk);
+            let w = run.connect(self.geodesic, ends, self.walk);
             if w.end == WalkEnd::Reached && w.states > 0 {
                 self.roadmap.add_edge(m, j, self.walk, w.length);
             }

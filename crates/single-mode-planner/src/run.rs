@@ -49,6 +49,9 @@ pub trait QueryOps {
         max_length: f64,
         out: &mut Vec<f64>,
     ) -> Walk;
+
+    /// [`Geodesic::connect`] from `from` to `to` on the query's leaf (a roadmap edge).
+    fn connect(&mut self, geodesic: &mut Geodesic, ends: [&[f64]; 2], out: &mut Vec<f64>) -> Walk;
 }
 
 /// A query in progress: the leaf's context, the query's bookkeeping, its budget and the
@@ -107,6 +110,11 @@ where
             out,
             &mut self.query.work,
         )
+    }
+
+    #[inline]
+    fn connect(&mut self, geodesic: &mut Geodesic, ends: [&[f64]; 2], out: &mut Vec<f64>) -> Walk {
+        geodesic.connect(self.context, ends, out, &mut self.query.work)
     }
 }
 
