@@ -266,7 +266,7 @@ pub fn render(
         s,
         "Share of the summed planning time of all trials of a row. Lead queries, transition \
          sampling and single-mode planning are disjoint layers of the planner; collision \
-         checks (every validity check, timed around the scene's `is_valid`) happen inside \
+         checks (the scene's `is_valid`, one call in 8 timed and counted 8 times) happen inside \
          the transition and single-mode layers and are also shown on their own. `other` is \
          the rest (nearest-node selection, destination sampling, path assembly, final \
          validation).\n"
