@@ -191,6 +191,7 @@ impl Placed {
         core: None,
     };
 
+    #[inline]
     fn new(shape: &Collidable, frame: &Pose) -> Self {
         let core = match *shape.spec() {
             Shape::Capsule { from, to, radius } => Some((

@@ -40,6 +40,7 @@ impl Pose {
     };
 
     /// Rotation by `angle` followed by translation by `(x, y)`.
+    #[inline]
     pub fn new(x: f64, y: f64, angle: f64) -> Self {
         let (sin, cos) = angle.sin_cos();
         Self {
@@ -57,6 +58,7 @@ impl Pose {
     }
 
     /// `self * other`: first `other`, then `self`.
+    #[inline]
     pub fn compose(&self, other: &Pose) -> Pose {
         let [x, y] = self.transform_point([other.x, other.y]);
         Pose {
@@ -96,6 +98,7 @@ impl Pose {
     }
 
     /// The same transform in parry2d's f32 type.
+    #[inline]
     pub fn to_parry(&self) -> parry2d::math::Pose {
         parry2d::math::Pose::from_parts(
             parry2d::math::Vector::new(self.x as f32, self.y as f32),

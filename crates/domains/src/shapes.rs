@@ -115,6 +115,7 @@ impl Shape {
     }
 
     /// The bounding box in the outer frame when the shape's frame is at `frame` there.
+    #[inline]
     pub fn aabb(&self, frame: &Pose) -> Aabb {
         let around_segment = |from: Vec2, to: Vec2, radius: f64| {
             let a = frame.transform_point(from);
@@ -205,6 +206,7 @@ impl Collidable {
     }
 
     /// The shape as given (always a solid).
+    #[inline]
     pub fn spec(&self) -> &Shape {
         &self.shape
     }
@@ -219,11 +221,13 @@ impl Collidable {
     }
 
     /// The pose of the parry shape's frame when the local frame is at `frame`.
+    #[inline]
     pub fn pose_in(&self, frame: &Pose) -> Pose {
         frame.compose(&self.local)
     }
 
     /// The world-space bounding box when the local frame is at `frame`.
+    #[inline]
     pub fn aabb(&self, frame: &Pose) -> Aabb {
         match self.shape {
             // The centre pose is cached in `local`: no sine and cosine per check.

@@ -40,6 +40,25 @@ impl JointKind {
     }
 }
 
+impl JointKind {
+    /// [`motion`](Self::motion) for the joint whose coordinates start at `offset` in `q`
+    /// (coordinates past the end of `q` taken as 0), without copying them out first: the
+    /// form forward kinematics uses, the same poses bit for bit.
+    #[inline]
+    pub fn motion_at(&self, q: &[f64], offset: usize) -> Pose {
+        let at = |k: usize| q.get(offset + k).copied().unwrap_or(0.0);
+        match self {
+            JointKind::Fixed => Pose::IDENTITY,
+            JointKind::Revolute => Pose::new(0.0, 0.0, at(0)),
+            JointKind::Prismatic { axis } => {
+                let d = at(0);
+                Pose::new(axis[0] * d, axis[1] * d, 0.0)
+            }
+            JointKind::Planar => Pose::new(at(0), at(1), at(2)),
+        }
+    }
+}
+
 /// A joint: its kind, where it sits in the parent frame, and the limits of its coordinates.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Joint {

@@ -211,17 +211,17 @@ impl KinematicTree {
     pub fn forward_into(&self, q: &[f64], bodies: usize, frames: &mut Frames) {
         frames.body.clear();
         frames.joint.clear();
-        let mut v = [0.0; 3];
         // `new` caps the bodies at MAX_BODIES, so the pushes always fit.
         for b in self.bodies.iter().take(bodies.min(MAX_BODIES)) {
-            let parent = b.parent.map_or(Pose::IDENTITY, |p| frames.body(p));
+            let parent = b
+                .parent
+                .and_then(|p| frames.body.get(p).copied())
+                .unwrap_or(Pose::IDENTITY);
             let jf = parent.compose(&b.joint.origin);
-            let d = b.joint.kind.dof();
-            for (k, slot) in v.iter_mut().enumerate().take(d) {
-                *slot = q.get(b.offset + k).copied().unwrap_or(0.0);
-            }
             frames.joint.push(jf);
-            frames.body.push(jf.compose(&b.joint.kind.motion(&v[..d])));
+            frames
+                .body
+                .push(jf.compose(&b.joint.kind.motion_at(q, b.offset)));
         }
     }
 
