@@ -31,16 +31,9 @@ impl JointKind {
     /// The transform from the joint frame to the body frame for joint values `v`
     /// (`v.len() == self.dof()`).
     pub fn motion(&self, v: &[f64]) -> Pose {
-        match (self, v) {
-            (JointKind::Revolute, [a, ..]) => Pose::new(0.0, 0.0, *a),
-            (JointKind::Prismatic { axis }, [d, ..]) => Pose::new(axis[0] * d, axis[1] * d, 0.0),
-            (JointKind::Planar, [x, y, a, ..]) => Pose::new(*x, *y, *a),
-            _ => Pose::IDENTITY,
-        }
+        self.motion_at(v, 0)
     }
-}
 
-impl JointKind {
     /// [`motion`](Self::motion) for the joint whose coordinates start at `offset` in `q`
     /// (coordinates past the end of `q` taken as 0), without copying them out first: the
     /// form forward kinematics uses, the same poses bit for bit.
