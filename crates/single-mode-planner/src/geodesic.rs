@@ -183,18 +183,13 @@ impl Geodesic {
     /// refused at the end. The verdict, and the states appended when it is
     /// [`WalkEnd::Reached`], are exactly those of [`walk`](Self::walk); any other end
     /// appends nothing (`out` is left as it was) and reports no states.
-    pub fn connect<C, V, M>(
+    pub fn connect<C: Constraint + ?Sized, V: StateValidity + ?Sized, M: MotionValidator>(
         &mut self,
         context: &mut LeafContext<'_, C, V, M>,
         [from, to]: [&[f64]; 2],
         out: &mut Vec<f64>,
         work: &mut WorkCounters,
-    ) -> Walk
-    where
-        C: Constraint + ?Sized,
-        V: StateValidity + ?Sized,
-        M: MotionValidator,
-    {
+    ) -> Walk {
         let start = out.len();
         let w = self.walk_with(
             context,
