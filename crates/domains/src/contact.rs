@@ -2,7 +2,8 @@
 //! modes, and by how much they may overlap (the scene's contact tolerance). This module
 //! owns the rule, independent of the dimension; the planar collider
 //! ([`Collider::collides`](crate::collision::Collider::collides)) applies
-//! it, and a 3-D scene can apply the same lists to its links and objects.
+//! it, and a 3-D scene applies the same lists to its links and objects (through
+//! `robot3d::Collider::contact_rule`).
 //!
 //! The rule: a family names the contacts its task needs ([`Touch`]): a `held` family its
 //! holder's body and the object, an `on_surface` family the object and every obstacle
@@ -11,7 +12,8 @@
 //! leave it continuously, so each family's modes allow its own contacts and those of every
 //! family it shares an edge with ([`touches_per_family`]). Allowed pairs may overlap by at
 //! most the tolerance (penetration depth <= tolerance; exact touching always passes);
-//! every other pair, and any deeper overlap, is a collision as before.
+//! every other pair, and any deeper overlap, is a collision as before. In a `held` family's
+//! own modes the holder and its object are exempt from each other ([`TaskContact::exempt`]).
 
 use std::collections::BTreeSet;
 use transition_graph::TransitionGraph;
@@ -59,6 +61,49 @@ impl Touch {
     /// Whether this is the body pair (a, b), in either order.
     pub fn is_bodies(&self, a: usize, b: usize) -> bool {
         *self == Self::bodies(a, b)
+    }
+}
+
+/// The contact a family's task makes, over a surface type `S` (a planar segment, a 3-D
+/// rectangle).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TaskContact<S> {
+    /// A holder's body (planar body or 3-D link) grasps an object.
+    Grasp {
+        /// The holder.
+        holder: usize,
+        /// The object.
+        object: usize,
+    },
+    /// An object rests on a surface.
+    Rest {
+        /// The object.
+        object: usize,
+        /// The surface.
+        surface: S,
+    },
+}
+
+impl<S> TaskContact<S> {
+    /// What the task touches: a grasp its holder and object, a rest its object and every
+    /// obstacle `supports` finds under its surface (those within the tolerance of it).
+    pub fn touches(&self, supports: impl FnOnce(&S) -> Vec<usize>) -> Vec<Touch> {
+        match self {
+            TaskContact::Grasp { holder, object } => vec![Touch::bodies(*holder, *object)],
+            TaskContact::Rest { object, surface } => supports(surface)
+                .into_iter()
+                .map(|o| Touch::obstacle(*object, o))
+                .collect(),
+        }
+    }
+
+    /// The body pair exempt from each other in the family's own modes: a holder and the
+    /// object it holds (their overlap is the grasp's business, fixed by the leaf).
+    pub fn exempt(&self) -> Vec<(usize, usize)> {
+        match self {
+            TaskContact::Grasp { holder, object } => vec![(*holder, *object)],
+            TaskContact::Rest { .. } => Vec::new(),
+        }
     }
 }
 

@@ -344,6 +344,6 @@ fn a_held_leaf_and_a_resting_leaf_meet_where_the_hand_grasps_the_resting_box() {
     assert!(
         scene.collider().is_valid(&q),
         "{:?}",
-        scene.collision_report(&q)
+        scene.collision_report(&q, table)
     );
 }

@@ -7,7 +7,8 @@
 //! [`Frames`] (forward kinematics into a preallocated workspace), point Jacobians
 //! ([`Robot::point_jacobian`], [`PointJacobian`]), the unit-quaternion rows of floating
 //! joints ([`UnitQuaternions`], a `constraint_manifold::Constraint`), the [`Collider`]
-//! (obstacles, self-collision with adjacent and listed exemptions, `is_valid(q)`) and the
+//! (obstacles, self-collision with adjacent and listed exemptions, `is_valid(q)`, and
+//! per-mode [`ContactRule`]s that exempt pairs or let them touch within a tolerance) and the
 //! robots shipped with the project ([`shipped`]), movable objects as links on floating
 //! joints ([`Robot::with_objects`]), and the 3-D mode families
 //! ([`families::PointOnSegment`], [`families::FrameInBox`], [`families::ObjectOnRectangle`],
@@ -25,7 +26,8 @@ pub mod shipped;
 mod urdf;
 
 pub use collision::{
-    Collider, CollisionError, CollisionWorkspace, Contact, Obstacle, segment_distance,
+    Collider, CollisionError, CollisionWorkspace, Contact, ContactRule, ContactSpec, Obstacle,
+    segment_distance,
 };
 pub use kinematics::{Frames, KinematicsError, PointJacobian, UnitQuaternions};
 pub use math::{Mat3, Transform, Vec3};

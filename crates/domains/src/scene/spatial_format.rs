@@ -9,6 +9,7 @@
 //! Every table denies unknown keys and every fixed-length array is exact, as in the planar
 //! format.
 
+use super::constants::opt_num;
 use super::format::{
     EdgesFile, Exact, GoalFile, GraspBarFile, GraspRuleFile, SegmentFile, StartFile, exact,
     exact_pairs,
@@ -29,6 +30,12 @@ pub struct SpatialSceneFile {
     /// Co-parameter cells per dimension for families that do not say (default 10).
     #[serde(default)]
     pub cells: Option<u32>,
+    /// The deepest overlap allowed where a mode allows contact (a gripper link and the
+    /// object it grasps at that grasp's transitions, a resting object and the obstacles
+    /// under its rectangle), in metres; default 1e-3 of the scene's scale, as in a planar
+    /// scene.
+    #[serde(default, deserialize_with = "opt_num")]
+    pub contact_tolerance: Option<f64>,
     /// `[constants]`, as in a planar scene.
     #[serde(default)]
     pub constants: BTreeMap<String, toml::Value>,

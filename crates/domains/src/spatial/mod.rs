@@ -3,8 +3,10 @@
 //! collision checking and family constraints are `robot3d`'s; this module holds them
 //! together as a problem, as [`Scene`](crate::Scene) does for planar robots. Every
 //! family's rows end with the unit-norm rows of the floating joints' quaternions
-//! ([`robot3d::UnitQuaternions`]), so every leaf and transition keeps them unit. Nothing
-//! here samples: the planner's generic projection does.
+//! ([`robot3d::UnitQuaternions`]), so every leaf and transition keeps them unit. Validity
+//! is the collider's check under the mode family's contact rule (see [`crate::contact`]:
+//! what the family's task and its neighbours' may touch, within the scene's contact
+//! tolerance). Nothing here samples: the planner's generic projection does.
 
 mod reach;
 
@@ -15,7 +17,7 @@ use crate::problem::SharedConstraint;
 use constraint_manifold::{Bounds, Constraint};
 use multimodal_planner::{Mode, MultiModalProblem, Task};
 use robot3d::families::Rectangle;
-use robot3d::{Collider, Contact, Robot, Vec3};
+use robot3d::{Collider, Contact, ContactRule, Robot, Vec3};
 use std::sync::Arc;
 use transition_graph::{FamilyId, TransitionGraph};
 
@@ -82,6 +84,9 @@ pub(crate) struct SpatialFamily {
     /// The family's rows stacked over the unit-quaternion rows.
     pub(crate) rows: SharedConstraint,
     pub(crate) map: SharedConstraint,
+    /// The collision rule of this family's modes: what may touch, and which pairs are
+    /// exempt (see [`crate::contact`]).
+    pub(crate) contacts: ContactRule,
 }
 
 /// A named link point of a 3-D scene.
@@ -138,6 +143,8 @@ pub struct SpatialScene {
     pub(crate) graph: TransitionGraph,
     pub(crate) bounds: Bounds,
     pub(crate) task: Task,
+    /// The deepest overlap allowed where a mode allows contact (metres).
+    pub(crate) contact_tolerance: f64,
 }
 
 impl std::fmt::Debug for SpatialScene {
@@ -203,9 +210,32 @@ impl SpatialScene {
         self.families.get(id.index()).map(|f| &f.kind)
     }
 
-    /// Human-readable contacts at `q` (empty when it is collision-free).
-    pub fn collision_report(&self, q: &[f64]) -> Vec<String> {
-        match self.collider.collisions(q) {
+    /// The deepest overlap allowed between a pair that may touch (a gripper link and the
+    /// object at its grasp's transitions, a resting object and the obstacles under its
+    /// rectangle), in metres: the file's `contact_tolerance`, by default 1e-3 of the
+    /// scene's scale.
+    pub fn contact_tolerance(&self) -> f64 {
+        self.contact_tolerance
+    }
+
+    /// The collision rule of `family`'s modes (the strict rule for an id not in the
+    /// graph).
+    pub fn contact_rule(&self, family: FamilyId) -> &ContactRule {
+        self.families
+            .get(family.index())
+            .map_or(self.collider.strict_rule(), |f| &f.contacts)
+    }
+
+    /// Whether `q` is collision-free in the modes of `family` (false for a `q` of the wrong
+    /// length or with a non-finite entry).
+    pub fn is_collision_free(&self, q: &[f64], family: FamilyId) -> bool {
+        self.collider.is_valid_with(q, self.contact_rule(family))
+    }
+
+    /// Human-readable collisions at `q` in the modes of `family` (empty when it is
+    /// collision-free there).
+    pub fn collision_report(&self, q: &[f64], family: FamilyId) -> Vec<String> {
+        match self.collider.collisions_with(q, self.contact_rule(family)) {
             Err(e) => vec![e.to_string()],
             Ok(contacts) => contacts
                 .into_iter()
@@ -245,10 +275,11 @@ impl MultiModalProblem for SpatialScene {
         self.families.get(family.index()).map_or(none, |f| &*f.map)
     }
 
-    /// Collision-free among the obstacles and with itself, objects included (the same in
-    /// every mode: bars are not obstacles, and a held object keeps a gap to its hand). False for a `q` of the wrong length or with a non-finite entry.
-    fn is_valid(&self, q: &[f64], _mode: &Mode) -> bool {
-        self.collider.is_valid(q)
+    /// Collision-free among the obstacles and with itself, objects included, under the
+    /// mode family's contact rule ([`is_collision_free`](SpatialScene::is_collision_free)).
+    /// False for a `q` of the wrong length or with a non-finite entry.
+    fn is_valid(&self, q: &[f64], mode: &Mode) -> bool {
+        self.is_collision_free(q, mode.family)
     }
 
     fn task(&self) -> &Task {

@@ -3,18 +3,23 @@
 //! sphere pre-checks, then the narrow phase (f64 segment distance for sphere and capsule
 //! pairs, parry3d for the rest); self-collision between
 //! bodies (links joined by fixed joints form one body) that are neither joined by one joint
-//! (a floating joint joins nothing) nor listed as disabled, as an SRDF does.
+//! (a floating joint joins nothing) nor listed as disabled, as an SRDF does. A check runs
+//! under a [`ContactRule`]: the strict one (`is_valid`), or a mode's, which exempts some
+//! pairs and lets others touch within a tolerance ([`rule`]).
 
 mod broad;
 mod narrow;
+mod rule;
 mod solid;
 
+use crate::families::Rectangle;
 use crate::kinematics::{Frames, KinematicsError, Offset};
-use crate::math::Transform;
+use crate::math::{Transform, Vec3, add, sub};
 use crate::robot::{Geometry, JointKind, Robot};
 use broad::BroadPhase;
 pub use narrow::segment_distance;
-use narrow::{Solid, intersects};
+use narrow::{Solid, deeper, intersects};
+pub use rule::{ContactRule, ContactSpec};
 use solid::Placed;
 use std::cell::RefCell;
 
@@ -50,6 +55,17 @@ pub enum CollisionError {
         /// What is wrong.
         message: String,
     },
+    /// A contact rule names a link or an obstacle the collider does not have.
+    #[error("contact rule: no {what} with index {index}")]
+    UnknownIndex {
+        /// "link" or "obstacle".
+        what: &'static str,
+        /// The index given.
+        index: usize,
+    },
+    /// A contact rule's tolerance is negative or not finite.
+    #[error("contact rule: the tolerance must be finite and >= 0, got {0}")]
+    BadTolerance(f64),
 }
 
 /// One contact found by [`Collider::collisions`].
@@ -106,8 +122,8 @@ thread_local! {
 pub struct Collider {
     robot: Robot,
     shapes: Vec<RobotShape>,
-    /// Pairs of robot shapes checked against each other.
-    self_pairs: Vec<(u32, u32)>,
+    /// The pairs of robot shapes checked against each other, none of them touching.
+    strict: ContactRule,
     obstacles: Vec<(Obstacle, Solid, Placed)>,
     broad: BroadPhase,
 }
@@ -135,6 +151,7 @@ impl Collider {
             })
             .collect();
         let self_pairs = self_pairs(&robot, &shapes, &disabled);
+        let strict = ContactRule::strict(self_pairs, (shapes.len(), obstacles.len()));
         let obstacles = obstacles
             .into_iter()
             .map(|o| {
@@ -149,7 +166,7 @@ impl Collider {
         Ok(Collider {
             robot,
             shapes,
-            self_pairs,
+            strict,
             obstacles,
             broad,
         })
@@ -167,32 +184,181 @@ impl Collider {
 
     /// How many pairs of robot shapes are checked for self-collision.
     pub fn self_pair_count(&self) -> usize {
-        self.self_pairs.len()
+        self.strict.pairs.len()
+    }
+
+    /// The strict rule: the self pairs checked, nothing may touch (the rule of
+    /// [`is_valid`](Collider::is_valid)).
+    pub fn strict_rule(&self) -> &ContactRule {
+        &self.strict
+    }
+
+    /// The rule of a mode: the strict rule's self pairs minus `spec.exempt`, those of them
+    /// between `spec.touching` links allowed to touch, and the shapes of
+    /// `spec.touching_obstacles` links allowed to touch those obstacles, each pair
+    /// overlapping at most `spec.tolerance`. A link stands for its body (the links joined to
+    /// it by fixed joints).
+    ///
+    /// # Errors
+    /// [`CollisionError::UnknownIndex`] for a link or obstacle index out of range,
+    /// [`CollisionError::BadTolerance`] for a negative or non-finite tolerance.
+    pub fn contact_rule(&self, spec: &ContactSpec<'_>) -> Result<ContactRule, CollisionError> {
+        if !(spec.tolerance >= 0.0 && spec.tolerance.is_finite()) {
+            return Err(CollisionError::BadTolerance(spec.tolerance));
+        }
+        let links = self.robot.links().len();
+        let body = |l: usize| {
+            if l < links {
+                Ok(self.robot.rigid_root(l))
+            } else {
+                Err(CollisionError::UnknownIndex {
+                    what: "link",
+                    index: l,
+                })
+            }
+        };
+        let bodies = |pairs: &[(usize, usize)]| {
+            pairs
+                .iter()
+                .map(|&(a, b)| {
+                    let (x, y) = (body(a)?, body(b)?);
+                    Ok((x.min(y), x.max(y)))
+                })
+                .collect::<Result<Vec<_>, CollisionError>>()
+        };
+        let (exempt, touching) = (bodies(spec.exempt)?, bodies(spec.touching)?);
+        let shape_body = |s: u32| self.robot.rigid_root(self.shapes[s as usize].link);
+        let pair_of = |&(i, j): &(u32, u32)| {
+            let (x, y) = (shape_body(i), shape_body(j));
+            (x.min(y), x.max(y))
+        };
+        let (touching, pairs): (Vec<_>, Vec<_>) = self
+            .strict
+            .pairs
+            .iter()
+            .filter(|p| !exempt.contains(&pair_of(p)))
+            .partition(|p| touching.contains(&pair_of(p)));
+        let mut touching_obstacles = Vec::new();
+        for &(link, obstacle) in spec.touching_obstacles {
+            let b = body(link)?;
+            if obstacle >= self.obstacles.len() {
+                return Err(CollisionError::UnknownIndex {
+                    what: "obstacle",
+                    index: obstacle,
+                });
+            }
+            touching_obstacles.extend(
+                (0..self.shapes.len() as u32)
+                    .filter(|&s| shape_body(s) == b)
+                    .map(|s| (s, obstacle as u32)),
+            );
+        }
+        touching_obstacles.sort_unstable();
+        touching_obstacles.dedup();
+        Ok(ContactRule {
+            pairs,
+            touching,
+            touching_obstacles,
+            tolerance: spec.tolerance,
+            sizes: self.strict.sizes,
+        })
+    }
+
+    /// The obstacles within `tolerance` of `rectangle` (the supports of a surface), by
+    /// index.
+    pub fn obstacles_near_rectangle(&self, rectangle: &Rectangle, tolerance: f64) -> Vec<usize> {
+        let origin = rectangle.corner;
+        let p = |v: Vec3| {
+            let v = sub(v, origin);
+            parry3d::math::Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32)
+        };
+        let (a, b) = (rectangle.corner, add(rectangle.corner, rectangle.edge1));
+        let (c, d) = (
+            add(b, rectangle.edge2),
+            add(rectangle.corner, rectangle.edge2),
+        );
+        let halves = [
+            parry3d::shape::Triangle::new(p(a), p(b), p(c)),
+            parry3d::shape::Triangle::new(p(a), p(c), p(d)),
+        ];
+        let pose = parry3d::math::Pose::IDENTITY;
+        (0..self.obstacles.len())
+            .filter(|&o| {
+                let (_, solid, placed) = &self.obstacles[o];
+                let at = placed.parry_pose(&solid.geometry, origin);
+                halves.iter().any(|t| {
+                    parry3d::query::distance(&pose, t, &at, solid.parry.as_shape())
+                        .is_ok_and(|d| f64::from(d.distance) <= tolerance)
+                })
+            })
+            .collect()
+    }
+
+    /// The box (min, max) holding every obstacle (`None` without obstacles).
+    pub fn obstacle_bounds(&self) -> Option<(Vec3, Vec3)> {
+        self.obstacles
+            .iter()
+            .map(|(_, _, p)| (p.min, p.max))
+            .reduce(|(a0, a1), (b0, b1)| {
+                (
+                    std::array::from_fn(|i| a0[i].min(b0[i])),
+                    std::array::from_fn(|i| a1[i].max(b1[i])),
+                )
+            })
     }
 
     /// Whether `q` is collision free (no link touches an obstacle or a link it is checked
     /// against). A configuration of the wrong length or with a non-finite coordinate is
     /// invalid. Joint limits are the configuration box's business, not checked here.
     pub fn is_valid(&self, q: &[f64]) -> bool {
+        self.is_valid_with(q, &self.strict)
+    }
+
+    /// Whether `q` is collision free under `rule` (a mode's, from
+    /// [`contact_rule`](Collider::contact_rule)): no shape touches an obstacle it may not
+    /// touch or overlaps one it may touch by more than the rule's tolerance, and likewise
+    /// for the rule's pairs of shapes. Invalid under a rule made for another collider
+    /// (other shape or obstacle counts).
+    pub fn is_valid_with(&self, q: &[f64], rule: &ContactRule) -> bool {
         WORKSPACE.with(|w| match w.try_borrow_mut() {
-            Ok(mut w) => self.is_valid_in(q, &mut w),
+            Ok(mut w) => self.check(q, rule, &mut w),
             // Only reachable if a check re-entered itself; use fresh buffers then.
-            Err(_) => self.is_valid_in(q, &mut CollisionWorkspace::default()),
+            Err(_) => self.check(q, rule, &mut CollisionWorkspace::default()),
         })
     }
 
     /// [`is_valid`](Collider::is_valid) with caller-owned buffers.
     pub fn is_valid_in(&self, q: &[f64], w: &mut CollisionWorkspace) -> bool {
-        if q.len() != self.robot.dof() || q.iter().any(|v| !v.is_finite()) {
+        self.check(q, &self.strict, w)
+    }
+
+    fn check(&self, q: &[f64], rule: &ContactRule, w: &mut CollisionWorkspace) -> bool {
+        if q.len() != self.robot.dof()
+            || q.iter().any(|v| !v.is_finite())
+            || rule.sizes != self.strict.sizes
+        {
             return false;
         }
         self.place(q, w);
-        !self.hits_obstacle(&w.placed) && !self.hits_itself(&w.placed)
+        !self.hits_obstacle(&w.placed, rule) && !self.hits_itself(&w.placed, rule)
     }
 
-    /// Every contact at `q`, found by testing all pairs without the broad phase (for
-    /// reports and as the reference of the fast check).
+    /// Every contact at `q` under the strict rule ([`collisions_with`](Self::collisions_with)).
     pub fn collisions(&self, q: &[f64]) -> Result<Vec<Contact>, KinematicsError> {
+        self.collisions_with(q, &self.strict)
+    }
+
+    /// Every contact at `q` that is a collision under `rule`, found by testing all pairs
+    /// without the broad phase (for reports and as the reference of the fast check). A
+    /// rule made for another collider reports nothing.
+    pub fn collisions_with(
+        &self,
+        q: &[f64],
+        rule: &ContactRule,
+    ) -> Result<Vec<Contact>, KinematicsError> {
+        if rule.sizes != self.strict.sizes {
+            return Ok(Vec::new());
+        }
         let mut frames = Frames::new(&self.robot);
         self.robot.forward_kinematics(q, &mut frames)?;
         let placed: Vec<Placed> = self
@@ -202,9 +368,9 @@ impl Collider {
             .collect();
         let name = |s: &RobotShape| self.robot.links()[s.link].name.clone();
         let mut out = Vec::new();
-        for (s, p) in self.shapes.iter().zip(&placed) {
-            for (o, solid, po) in &self.obstacles {
-                if intersects(&s.solid, p, solid, po) {
+        for (i, (s, p)) in self.shapes.iter().zip(&placed).enumerate() {
+            for (k, (o, solid, po)) in self.obstacles.iter().enumerate() {
+                if obstacle_hit(rule, i, &s.solid, p, k, solid, po) {
                     out.push(Contact::Obstacle {
                         link: name(s),
                         obstacle: o.name.clone(),
@@ -212,14 +378,9 @@ impl Collider {
                 }
             }
         }
-        for &(i, j) in &self.self_pairs {
+        for (&(i, j), tolerance) in rule.pairs_with_tolerance() {
             let (i, j) = (i as usize, j as usize);
-            if intersects(
-                &self.shapes[i].solid,
-                &placed[i],
-                &self.shapes[j].solid,
-                &placed[j],
-            ) {
+            if self.pair_hit(&placed, i, j, tolerance) {
                 out.push(Contact::SelfCollision {
                     a: name(&self.shapes[i]),
                     b: name(&self.shapes[j]),
@@ -241,30 +402,50 @@ impl Collider {
         }
     }
 
-    fn hits_obstacle(&self, placed: &[Placed]) -> bool {
+    fn hits_obstacle(&self, placed: &[Placed], rule: &ContactRule) -> bool {
         if self.broad.is_empty() {
             return false;
         }
-        self.shapes.iter().zip(placed).any(|(s, p)| {
+        self.shapes.iter().zip(placed).enumerate().any(|(i, (s, p))| {
             self.broad.any_overlap(p, |o| {
                 let (_, solid, po) = &self.obstacles[o];
-                intersects(&s.solid, p, solid, po)
+                obstacle_hit(rule, i, &s.solid, p, o, solid, po)
             })
         })
     }
 
-    fn hits_itself(&self, placed: &[Placed]) -> bool {
-        self.self_pairs.iter().any(|&(i, j)| {
+    fn hits_itself(&self, placed: &[Placed], rule: &ContactRule) -> bool {
+        rule.pairs_with_tolerance().any(|(&(i, j), tolerance)| {
             let (i, j) = (i as usize, j as usize);
-            placed[i].boxes_overlap(&placed[j])
-                && intersects(
-                    &self.shapes[i].solid,
-                    &placed[i],
-                    &self.shapes[j].solid,
-                    &placed[j],
-                )
+            placed[i].boxes_overlap(&placed[j]) && self.pair_hit(placed, i, j, tolerance)
         })
     }
+
+    /// Whether shapes `i` and `j` at `placed` collide: they intersect, and (for a pair
+    /// that may touch, `tolerance` given) overlap by more than the tolerance.
+    #[inline]
+    fn pair_hit(&self, placed: &[Placed], i: usize, j: usize, tolerance: Option<f64>) -> bool {
+        let (a, b) = (&self.shapes[i].solid, &self.shapes[j].solid);
+        intersects(a, &placed[i], b, &placed[j])
+            && tolerance.is_none_or(|t| deeper(a, &placed[i], b, &placed[j], t))
+    }
+}
+
+/// Whether robot shape `i` (`s` at `p`) collides with obstacle `o` (`solid` at `po`) under
+/// `rule`: they intersect, and the rule does not let them touch or they overlap by more
+/// than its tolerance.
+#[inline]
+fn obstacle_hit(
+    rule: &ContactRule,
+    i: usize,
+    s: &Solid,
+    p: &Placed,
+    o: usize,
+    solid: &Solid,
+    po: &Placed,
+) -> bool {
+    intersects(s, p, solid, po)
+        && (!rule.may_touch(i, o) || deeper(s, p, solid, po, rule.tolerance))
 }
 
 /// The disabled pairs as pairs of bodies (rigid roots), smaller first.

@@ -1,7 +1,8 @@
-//! The narrow phase: whether two placed geometries intersect. Sphere and capsule pairs are
-//! decided in f64 by the distance of their core segments; every other pair by parry3d's
-//! `intersection_test` (an unsupported pair counts as a hit, so errors are conservative),
-//! unless their bounding balls are clearly apart.
+//! The narrow phase: whether two placed geometries intersect, and whether they overlap by
+//! more than a contact tolerance. Sphere and capsule pairs are decided in f64 by the
+//! distance of their core segments; every other pair by parry3d's `intersection_test`
+//! (an unsupported pair counts as a hit, so errors are conservative), unless their bounding
+//! balls are clearly apart, and its penetration depth by parry3d's `contact`.
 
 use super::solid::{ParryShape, Placed};
 use crate::math::{Vec3, add, dot, norm, scale, sub};
@@ -60,6 +61,28 @@ fn parry_intersects(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> bool {
         b.parry.as_shape(),
     )
     .map_or(true, |r| r.intersecting)
+}
+
+/// Whether `a` at `pa` and `b` at `pb` overlap by more than `tolerance` (penetration
+/// depth): sphere and capsule pairs by the f64 distance of their cores, every other pair by
+/// parry3d's contact query (an unsupported pair counts as deeper, so errors are
+/// conservative). Only asked of pairs that [`intersects`] already found touching.
+pub(crate) fn deeper(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed, tolerance: f64) -> bool {
+    if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
+        return segment_distance(a0, a1, b0, b1) < ra + rb - tolerance;
+    }
+    let origin = pa.pose.translation;
+    match parry3d::query::contact(
+        &pa.parry_pose(&a.geometry, origin),
+        a.parry.as_shape(),
+        &pb.parry_pose(&b.geometry, origin),
+        b.parry.as_shape(),
+        0.0,
+    ) {
+        Ok(Some(c)) => -f64::from(c.dist) > tolerance,
+        Ok(None) => false,
+        Err(_) => true,
+    }
 }
 
 /// Distance between segments [p0, p1] and [q0, q1] (either may be a point), by the

@@ -6,7 +6,7 @@ use super::Builder;
 use super::graph::Vertex;
 use super::robot::Robot;
 use crate::collision::Collider;
-use crate::contact::Touch;
+use crate::contact::{TaskContact, Touch};
 use crate::families::{FrameInBox, NoRows, SegmentContact, SegmentContactSpec};
 use crate::geometry::{Aabb, Vec2, length, sub};
 use crate::kinematics::KinematicTree;
@@ -24,19 +24,9 @@ pub(super) struct FamilyBuild {
     pub(super) map: SharedConstraint,
     fused: FusedLeaf,
     pub(super) cells: Option<u32>,
-    /// Body pairs that may overlap freely in this family's modes (a holder and its object).
-    exempt: Vec<(usize, usize)>,
-    /// What the family's task touches (see [`crate::contact`]).
-    contact: Option<TaskContact>,
+    /// What the family's task touches (see [`crate::contact`]); a surface is a segment.
+    contact: Option<TaskContact<(Vec2, Vec2)>>,
     pub(super) rule: RuleInfo,
-}
-
-/// The contact a family's task needs.
-enum TaskContact {
-    /// A holder's body grasps an object.
-    Grasp { holder: usize, object: usize },
-    /// An object rests on a surface (segment `from`-`to`).
-    Rest { object: usize, from: Vec2, to: Vec2 },
 }
 
 impl FamilyBuild {
@@ -53,15 +43,9 @@ impl FamilyBuild {
     /// What this family's task touches: a grasp its holder and object, a rest its object
     /// and every obstacle within `tolerance` of the surface (its supports).
     pub(super) fn own_touches(&self, collider: &Collider, tolerance: f64) -> Vec<Touch> {
-        match self.contact {
-            None => Vec::new(),
-            Some(TaskContact::Grasp { holder, object }) => vec![Touch::bodies(holder, object)],
-            Some(TaskContact::Rest { object, from, to }) => collider
-                .obstacles_near_segment(from, to, tolerance)
-                .into_iter()
-                .map(|o| Touch::obstacle(object, o))
-                .collect(),
-        }
+        self.contact.as_ref().map_or_else(Vec::new, |c| {
+            c.touches(|&(from, to)| collider.obstacles_near_segment(from, to, tolerance))
+        })
     }
 
     /// The scene's family, with the collision rule of its modes: the shape pairs
@@ -73,8 +57,12 @@ impl FamilyBuild {
         touches: &[Touch],
         tolerance: f64,
     ) -> Family {
+        let exempt = self
+            .contact
+            .as_ref()
+            .map_or_else(Vec::new, TaskContact::exempt);
         Family {
-            contacts: collider.mode_contacts(tree, &self.exempt, touches, tolerance),
+            contacts: collider.mode_contacts(tree, &exempt, touches, tolerance),
             name: self.name,
             kind: self.kind,
             rows: self.rows,
@@ -181,11 +169,9 @@ impl Context<'_> {
                     map,
                     fused,
                     cells: *cells,
-                    exempt: vec![],
                     contact: Some(TaskContact::Rest {
                         object: o,
-                        from: s.from,
-                        to: s.to,
+                        surface: (s.from, s.to),
                     }),
                     rule: RuleInfo::Surface { object: o },
                 })
@@ -238,7 +224,6 @@ impl Context<'_> {
                     map,
                     fused,
                     cells: *cells,
-                    exempt: vec![(eff.body, o)],
                     contact: Some(TaskContact::Grasp {
                         holder: eff.body,
                         object: o,
@@ -302,7 +287,6 @@ impl Context<'_> {
             map: Box::new(in_box.clone()),
             fused: FusedLeaf::InBox(in_box),
             cells,
-            exempt: vec![],
             contact: None,
             rule: RuleInfo::Box(Aabb { min, max }),
         })
@@ -349,7 +333,6 @@ impl Context<'_> {
             map,
             fused,
             cells,
-            exempt: vec![],
             contact: None,
             rule: RuleInfo::Bar {
                 ee: e,

@@ -58,6 +58,29 @@ impl Builder<'_> {
         collider: &Collider,
         segments: [&[NamedSegment]; 2],
     ) -> Result<f64, SceneError> {
+        self.checked_tolerance(given, || {
+            let segment_boxes = segments.into_iter().flatten().map(|s| Aabb {
+                min: [s.from[0].min(s.to[0]), s.from[1].min(s.to[1])],
+                max: [s.from[0].max(s.to[0]), s.from[1].max(s.to[1])],
+            });
+            let world = collider
+                .obstacle_box()
+                .into_iter()
+                .chain(segment_boxes)
+                .reduce(|a, b| a.union(&b));
+            world.map(|w| (w.max[0] - w.min[0]).max(w.max[1] - w.min[1]))
+        })
+    }
+
+    /// The file's `contact_tolerance` if given (0, or a finite number > 0 within the scene
+    /// scale: an error located at the key otherwise), else [`default_tolerance`] of the
+    /// scene's `extent` (the larger side of the box holding its static items; both
+    /// dimensions' loaders).
+    pub(super) fn checked_tolerance(
+        &self,
+        given: Option<f64>,
+        extent: impl FnOnce() -> Option<f64>,
+    ) -> Result<f64, SceneError> {
         const ITEM: &str = "contact_tolerance";
         if let Some(t) = given {
             if t != 0.0 {
@@ -65,17 +88,6 @@ impl Builder<'_> {
             }
             return Ok(t);
         }
-        let segment_boxes = segments.into_iter().flatten().map(|s| Aabb {
-            min: [s.from[0].min(s.to[0]), s.from[1].min(s.to[1])],
-            max: [s.from[0].max(s.to[0]), s.from[1].max(s.to[1])],
-        });
-        let world = collider
-            .obstacle_box()
-            .into_iter()
-            .chain(segment_boxes)
-            .reduce(|a, b| a.union(&b));
-        Ok(default_tolerance(
-            world.map(|w| (w.max[0] - w.min[0]).max(w.max[1] - w.min[1])),
-        ))
+        Ok(default_tolerance(extent()))
     }
 }

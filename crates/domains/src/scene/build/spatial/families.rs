@@ -3,6 +3,7 @@
 //! held), then one `grasp_bar` family per chosen bar for each `[[grasp_rule]]`. Every family's rows are stacked over the unit-quaternion
 //! rows of the robot's floating joints, so that every leaf keeps them unit.
 
+use crate::contact::{TaskContact, Toucher, Touch};
 use crate::problem::SharedConstraint;
 use crate::scene::SceneError;
 use crate::scene::build::Builder;
@@ -16,25 +17,82 @@ use robot3d::families::{
     Coparameters, FamilyError, FrameInBox, Grip, ObjectHeld, ObjectOnRectangle, PointOnSegmentOf,
     Rectangle, RestingFrame,
 };
-use robot3d::{Robot, UnitQuaternions, Vec3};
+use robot3d::{Collider, CollisionError, ContactRule, ContactSpec, Robot, UnitQuaternions, Vec3};
 use std::sync::Arc;
 
-/// A family and what the graph step needs to know about it.
+/// A family and what the graph step and the contact rule need to know about it.
 pub(super) struct SpatialFamilyBuild {
-    pub(super) family: SpatialFamily,
+    pub(super) name: String,
+    pub(super) kind: SpatialFamilyKind,
+    rows: SharedConstraint,
+    map: SharedConstraint,
     cells: Option<u32>,
     rule: RuleInfo<Vec3, (Vec3, Vec3)>,
+    /// What the family's task touches (see [`crate::contact`]): a link grasping an object,
+    /// or an object resting on a rectangle.
+    contact: Option<TaskContact<Rectangle>>,
 }
 
 impl SpatialFamilyBuild {
+    /// The family with the contact its task makes.
+    fn with_contact(self, contact: TaskContact<Rectangle>) -> Self {
+        Self {
+            contact: Some(contact),
+            ..self
+        }
+    }
+
     /// The family as the graph step sees it.
     pub(super) fn vertex(&self) -> Vertex<'_, Vec3, (Vec3, Vec3)> {
         Vertex {
-            name: &self.family.name,
-            dim: self.family.map.codim(),
+            name: &self.name,
+            dim: self.map.codim(),
             cells: self.cells,
             rule: &self.rule,
         }
+    }
+
+    /// What this family's task touches: a grasp its end-effector's link and the object, a
+    /// rest its object and every obstacle within `tolerance` of the rectangle.
+    pub(super) fn own_touches(&self, collider: &Collider, tolerance: f64) -> Vec<Touch> {
+        self.contact.as_ref().map_or_else(Vec::new, |c| {
+            c.touches(|r| collider.obstacles_near_rectangle(r, tolerance))
+        })
+    }
+
+    /// The scene's family, with the collision rule of its modes: `touches` (links and
+    /// obstacles, within `tolerance`) may touch, and a grasp's link and object are exempt
+    /// from each other.
+    pub(super) fn into_family(
+        self,
+        collider: &Collider,
+        touches: &[Touch],
+        tolerance: f64,
+    ) -> Result<SpatialFamily, CollisionError> {
+        let exempt = self
+            .contact
+            .as_ref()
+            .map_or_else(Vec::new, TaskContact::exempt);
+        let (mut touching, mut touching_obstacles) = (Vec::new(), Vec::new());
+        for t in touches {
+            match t.other {
+                Toucher::Body(b) => touching.push((t.body, b)),
+                Toucher::Obstacle(o) => touching_obstacles.push((t.body, o)),
+            }
+        }
+        let contacts: ContactRule = collider.contact_rule(&ContactSpec {
+            exempt: &exempt,
+            touching: &touching,
+            touching_obstacles: &touching_obstacles,
+            tolerance,
+        })?;
+        Ok(SpatialFamily {
+            name: self.name,
+            kind: self.kind,
+            rows: self.rows,
+            map: self.map,
+            contacts,
+        })
     }
 }
 
@@ -101,18 +159,17 @@ impl Context<'_> {
                 let map = FrameInBox::new(self.robot.clone(), l, *point, (*min, *max))
                     .map_err(|e| self.family_error(&item, e))?;
                 Ok(SpatialFamilyBuild {
-                    family: SpatialFamily {
-                        name: name.clone(),
-                        kind: SpatialFamilyKind::InBox {
-                            link: link.clone(),
-                            min: *min,
-                            max: *max,
-                        },
-                        rows: Box::new(UnitQuaternions::new(self.robot)),
-                        map: Box::new(map),
+                    name: name.clone(),
+                    kind: SpatialFamilyKind::InBox {
+                        link: link.clone(),
+                        min: *min,
+                        max: *max,
                     },
+                    rows: Box::new(UnitQuaternions::new(self.robot)),
+                    map: Box::new(map),
                     cells: *cells,
                     rule: RuleInfo::Box((*min, *max)),
+                    contact: None,
                 })
             }
             SpatialFamilyFile::OnRectangle {
@@ -153,7 +210,12 @@ impl Context<'_> {
                     rectangle,
                 };
                 let rule = RuleInfo::Surface { object: o.link };
+                let rest = TaskContact::Rest {
+                    object: o.link,
+                    surface: rectangle,
+                };
                 self.coparameter_family(&item, name, kind, rows, *cells, rule)
+                    .map(|f| f.with_contact(rest))
             }
             SpatialFamilyFile::Held {
                 name,
@@ -189,7 +251,12 @@ impl Context<'_> {
                     ee: e,
                     object: o.link,
                 };
+                let grasp = TaskContact::Grasp {
+                    holder: eff.link,
+                    object: o.link,
+                };
                 self.coparameter_family(&item, name, kind, rows, *cells, rule)
+                    .map(|f| f.with_contact(grasp))
             }
         }
     }
@@ -262,14 +329,13 @@ impl Context<'_> {
     {
         let map = family.coparameter_map();
         Ok(SpatialFamilyBuild {
-            family: SpatialFamily {
-                name: name.to_string(),
-                kind,
-                rows: self.with_unit_quaternions(item, family)?,
-                map: Box::new(map),
-            },
+            name: name.to_string(),
+            kind,
+            rows: self.with_unit_quaternions(item, family)?,
+            map: Box::new(map),
             cells,
             rule,
+            contact: None,
         })
     }
 

@@ -23,11 +23,16 @@ mod world;
 pub use robot::RobotFiles;
 
 use super::Builder;
+use crate::contact::touches_per_family;
 use crate::families::NoRows;
 use crate::scene::SceneError;
 use crate::scene::spatial_format::SpatialSceneFile;
-use crate::spatial::{SPATIAL, SpatialFamily, SpatialObject, SpatialScene};
+use crate::spatial::{
+    SPATIAL, Segment3, SpatialFamily, SpatialFamilyKind, SpatialObject, SpatialScene,
+};
 use multimodal_planner::{QueryStart, Task};
+use robot3d::Collider;
+use robot3d::math::add;
 
 impl Builder<'_> {
     /// The steps in order, for a 3-D scene whose URDF is read from `robots`.
@@ -60,7 +65,23 @@ impl Builder<'_> {
         let vertices: Vec<_> = families.iter().map(|f| f.vertex()).collect();
         let ees = &raw.robot.end_effector;
         let graph = self.graph(raw.cells, &raw.edges, &vertices, &SPATIAL, ees)?;
-        let families: Vec<SpatialFamily> = families.into_iter().map(|f| f.family).collect();
+        let tolerance = self.checked_tolerance(raw.contact_tolerance, || {
+            world_extent(&collider, &bars, &families)
+        })?;
+        let own: Vec<_> = families
+            .iter()
+            .map(|f| f.own_touches(&collider, tolerance))
+            .collect();
+        let touches = touches_per_family(&graph, &own);
+        let families = families
+            .into_iter()
+            .zip(touches)
+            .map(|(f, t)| {
+                let item = format!("family '{}'", f.name);
+                f.into_family(&collider, &t, tolerance)
+                    .map_err(|e| self.err(item, e.to_string()))
+            })
+            .collect::<Result<Vec<SpatialFamily>, SceneError>>()?;
         let goal = self.goal(&raw.goal, &graph)?;
         let (start, start_mode) =
             self.spatial_start(&raw.start, &urdf, &with, &graph, &families)?;
@@ -86,11 +107,13 @@ impl Builder<'_> {
                 },
                 goal,
             },
+            contact_tolerance: tolerance,
         };
-        let start = &scene.task.start.configuration;
+        let start = &scene.task.start;
+        let (q, family) = (&start.configuration, start.mode.family);
         self.check_start_and_goal(
-            scene.collider.is_valid(start),
-            || scene.collision_report(start),
+            scene.is_collision_free(q, family),
+            || scene.collision_report(q, family),
             &scene.graph,
             &scene.task,
             (&raw.start.family, &raw.goal.family),
@@ -107,10 +130,10 @@ impl Builder<'_> {
         objects: &[SpatialObject],
     ) -> Result<(), SceneError> {
         for f in families {
-            let fixed = f.family.kind.object();
+            let fixed = f.kind.object();
             if let Some(o) = objects.iter().find(|o| fixed != Some(o.name.as_str())) {
                 return Err(self.err(
-                    format!("family '{}'", f.family.name),
+                    format!("family '{}'", f.name),
                     format!(
                         "leaves object '{}' free: in a scene with objects every family must \
                          rest (on_rectangle) or hold (held) each object, and a family fixes \
@@ -132,4 +155,35 @@ impl Builder<'_> {
         ];
         self.check_list_counts(lists, None, raw.family.len(), raw.cells)
     }
+}
+
+/// The larger side of the box holding the obstacles, bars and resting rectangles (`None`
+/// without any): the scale of the default contact tolerance.
+fn world_extent(
+    collider: &Collider,
+    bars: &[Segment3],
+    families: &[families::SpatialFamilyBuild],
+) -> Option<f64> {
+    let rectangles = families.iter().filter_map(|f| match &f.kind {
+        SpatialFamilyKind::OnRectangle { rectangle: r, .. } => Some([
+            r.corner,
+            add(r.corner, r.edge1),
+            add(r.corner, r.edge2),
+            add(add(r.corner, r.edge1), r.edge2),
+        ]),
+        _ => None,
+    });
+    let points = bars
+        .iter()
+        .flat_map(|b| [b.from, b.to])
+        .chain(rectangles.flatten());
+    let boxes = collider.obstacle_bounds().into_iter().chain(points.map(|p| (p, p)));
+    boxes
+        .reduce(|(a0, a1), (b0, b1)| {
+            (
+                std::array::from_fn(|i| a0[i].min(b0[i])),
+                std::array::from_fn(|i| a1[i].max(b1[i])),
+            )
+        })
+        .map(|(lo, hi)| (0..3).map(|i| hi[i] - lo[i]).fold(0.0, f64::max))
 }

@@ -83,6 +83,10 @@ impl Builder<'_> {
             CollisionError::BadObstacle { name, .. } => {
                 self.err(format!("obstacle '{name}'"), e.to_string())
             }
+            // Errors of contact rules, which a new collider does not make.
+            CollisionError::UnknownIndex { .. } | CollisionError::BadTolerance(_) => {
+                self.err("robot", e.to_string())
+            }
         })
     }
 
