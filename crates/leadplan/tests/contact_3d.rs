@@ -1,0 +1,244 @@
+//! Contact that is not collision in 3-D scenes (issue 17, problem 1), on
+//! `tests/scenes/touching-grasp-3d.toml`: a rod resting exactly on its table and a hand
+//! whose fingers touch it at every grasp. Without the rule the start and every grasp
+//! collide; with it the scene solves with both learning strategies and its plans validate;
+//! pressing a finger into the rod or the rod into a table deeper than the contact tolerance
+//! still fails, in the domain's validity and in the validator; bad `contact_tolerance`
+//! values are located errors (exit 2).
+
+mod common;
+
+use common::{assert_report, code, leadplan, s, temp};
+use domains::SpatialScene;
+use leadplan::{PlannerConfig, Setup, StrategyKind, ValidatorConfig};
+use multimodal_planner::{
+    Mode, MultiModalPath, MultiModalProblem, PathLocation, PathSegment, Violation, coparameter_of,
+    validate,
+};
+use std::path::{Path, PathBuf};
+use transition_graph::FamilyId;
+
+fn scenes_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes")
+}
+
+fn scene_path() -> String {
+    scenes_dir()
+        .join("touching-grasp-3d.toml")
+        .display()
+        .to_string()
+}
+
+fn setup() -> Setup {
+    Setup::new(&scene_path()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn spatial(setup: &Setup) -> &SpatialScene {
+    setup.scene().scene.spatial().expect("a 3-D scene")
+}
+
+fn family(s: &SpatialScene, name: &str) -> FamilyId {
+    s.graph().family_by_name(name).unwrap()
+}
+
+/// The start (the hand above, the rod on table A) with the rod's centre `sunk` below
+/// resting on table A (negative: above it).
+fn rod_sunk(s: &SpatialScene, sunk: f64) -> Vec<f64> {
+    let mut q = s.start_configuration().to_vec();
+    q[7] -= sunk;
+    q
+}
+
+/// The rod resting on table A and the hand at a top grasp of its centre (tool centre point
+/// on its axis, palm up), moved `press` along y: the right finger then presses into the rod
+/// by `press` (negative: a gap).
+fn grasp(s: &SpatialScene, press: f64) -> Vec<f64> {
+    let mut q = s.start_configuration().to_vec();
+    q[..5].copy_from_slice(&[0.5, 0.5 + press, 0.22, 0.0, 0.0]);
+    q
+}
+
+#[test]
+fn without_the_rule_the_start_and_the_grasps_collide() {
+    let setup = setup();
+    let s = spatial(&setup);
+    let strict = s.collider();
+    // The start touches table A, and a grasp touches the rod with both fingers.
+    assert!(!strict.is_valid(s.start_configuration()));
+    assert!(!strict.is_valid(&grasp(s, 0.0)));
+    let (on_a, held) = (family(s, "On_A"), family(s, "Held"));
+    assert!(s.is_collision_free(s.start_configuration(), on_a));
+    assert!(s.is_collision_free(&grasp(s, 0.0), on_a));
+    assert!(s.is_collision_free(&grasp(s, 0.0), held));
+    // (That the grasp lies on both leaves, a transition, the validator's test below shows.)
+}
+
+#[test]
+fn the_touching_3d_scene_solves_and_validates() {
+    for strategy in [StrategyKind::Augmented, StrategyKind::Dijkstra] {
+        let mut setup = setup();
+        setup
+            .set_config(PlannerConfig {
+                time_limit_s: Some(60.0),
+                ..PlannerConfig::default()
+            })
+            .unwrap();
+        setup.set_strategy(strategy);
+        let solution = setup.solve(1).unwrap();
+        let path = solution
+            .path()
+            .unwrap_or_else(|| panic!("{strategy}: not solved"));
+        assert!(path.mode_changes() >= 2);
+        let validator = ValidatorConfig::for_planner(setup.config());
+        match setup.validate(&solution.plan, &validator) {
+            Ok(Ok(_)) => {}
+            other => panic!("{strategy}: {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn penetration_beyond_the_tolerance_fails_in_every_mode() {
+    let setup = setup();
+    let s = spatial(&setup);
+    let (on_a, held, on_b) = (family(s, "On_A"), family(s, "Held"), family(s, "On_B"));
+    let tol = s.contact_tolerance();
+    // A finger pressed into the resting rod: within the tolerance a pick's transition,
+    // beyond it a collision with the reason named.
+    assert!(s.is_collision_free(&grasp(s, 0.5 * tol), on_a));
+    assert!(!s.is_collision_free(&grasp(s, 2.0 * tol), on_a));
+    let why = s.collision_report(&grasp(s, 2.0 * tol), on_a).join("; ");
+    assert!(why.contains("link 'hand' hits link 'rod'"), "{why}");
+    // While held, the hand and its rod are exempt from each other (as in the plane).
+    assert!(s.is_collision_free(&grasp(s, 2.0 * tol), held));
+    // The rod pressed into table A: within the tolerance in A's modes and its neighbour's
+    // (Held), beyond it in none; table A is no support of On_B, which is not A's neighbour.
+    for f in [on_a, held] {
+        assert!(s.is_collision_free(&rod_sunk(s, 0.5 * tol), f));
+        assert!(!s.is_collision_free(&rod_sunk(s, 2.0 * tol), f));
+    }
+    assert!(!s.is_collision_free(&rod_sunk(s, 0.5 * tol), on_b));
+    let why = s.collision_report(&rod_sunk(s, 2.0 * tol), on_a).join("; ");
+    assert!(why.contains("link 'rod' hits obstacle 'table_a'"), "{why}");
+    // An obstacle nothing may touch: the hand's fingers into table A.
+    let mut into_table = s.start_configuration().to_vec();
+    into_table[..3].copy_from_slice(&[0.5, 0.35, 0.205 - 0.5 * tol]);
+    assert!(!s.collider().is_valid(&into_table));
+    assert!(!s.is_collision_free(&into_table, on_a));
+}
+
+/// On_A from the start: the hand straight to above the rod's centre, then down to the
+/// grasp pressed `press` into the rod; then that configuration in Held (the pick).
+fn pick_path(s: &SpatialScene, press: f64) -> MultiModalPath {
+    let start = s.start_configuration().to_vec();
+    let mut configurations = vec![start.clone()];
+    let mut push_towards = |target: &[f64]| {
+        let from = configurations.last().unwrap().clone();
+        let d = from
+            .iter()
+            .zip(target)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>()
+            .sqrt();
+        let steps = (d / 0.02).ceil().max(1.0) as usize;
+        for k in 1..=steps {
+            let t = k as f64 / steps as f64;
+            configurations.push(
+                from.iter()
+                    .zip(target)
+                    .map(|(a, b)| a + t * (b - a))
+                    .collect(),
+            );
+        }
+    };
+    let mut above = grasp(s, press);
+    above[2] = 0.4;
+    push_towards(&above);
+    push_towards(&grasp(s, press));
+    let held = family(s, "Held");
+    let last = configurations.last().unwrap().clone();
+    MultiModalPath {
+        segments: vec![
+            PathSegment {
+                mode: s.start_mode().clone(),
+                configurations,
+            },
+            PathSegment {
+                mode: Mode::new(held, coparameter_of(s, held, &last)),
+                configurations: vec![last],
+            },
+        ],
+    }
+}
+
+#[test]
+fn the_validator_applies_the_same_rule() {
+    let setup = setup();
+    let s = spatial(&setup);
+    let tol = s.contact_tolerance();
+    let config = ValidatorConfig::default();
+    // Touching: every configuration and motion passes; the path only stops short of the
+    // goal.
+    let touching = pick_path(s, 0.0);
+    let verdict = validate(s, &touching, &config);
+    assert!(
+        matches!(verdict, Err(Violation::NotInGoal { .. })),
+        "{verdict:?}"
+    );
+    // Pressed in by twice the tolerance: the approach's last configuration collides.
+    let pressed = pick_path(s, 2.0 * tol);
+    let last = pressed.segments[0].configurations.len() - 1;
+    let verdict = validate(s, &pressed, &config);
+    assert!(
+        matches!(
+            verdict,
+            Err(Violation::Invalid {
+                at: PathLocation { segment: 0, index }
+            }) if index == last
+        ) || matches!(verdict, Err(Violation::MotionInvalid { .. })),
+        "{verdict:?}"
+    );
+}
+
+/// The scene with `contact_tolerance = value` added, in a fresh folder with its URDF.
+fn with_tolerance(name: &str, value: &str) -> PathBuf {
+    let dir = temp("contact3d", name);
+    let text = std::fs::read_to_string(scene_path()).unwrap();
+    let given = text.replacen(
+        "min_transitions = 2",
+        &format!("min_transitions = 2\ncontact_tolerance = {value}"),
+        1,
+    );
+    std::fs::copy(scenes_dir().join("gantry.urdf"), dir.join("gantry.urdf")).unwrap();
+    let path = dir.join("scene.toml");
+    std::fs::write(&path, given).unwrap();
+    path
+}
+
+#[test]
+fn the_tolerance_defaults_to_the_scene_scale_and_the_key_is_checked() {
+    // The tables span y in [-0.7, 0.7]: 1.4, and 1e-3 of it.
+    let tol = spatial(&setup()).contact_tolerance();
+    assert!((tol - 1.4e-3).abs() < 1e-9, "{tol}");
+    let given = with_tolerance("given", "0.01");
+    let setup = Setup::new(s(&given)).unwrap();
+    assert_eq!(spatial(&setup).contact_tolerance(), 0.01);
+    // Zero: exact touching only, f32 rounding aside; the start is then in collision or
+    // not, but the value is accepted.
+    let zero = with_tolerance("zero", "0.0");
+    let o = leadplan(&["info", s(&zero)]);
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("contact_tolerance"));
+    for (name, value, expect) in [
+        ("negative", "-0.01", "must be a finite number > 0, got -0.01"),
+        ("nan", "nan", "must be a finite number > 0, got NaN"),
+        ("too-large", "1e7", "contact tolerance"),
+    ] {
+        let path = with_tolerance(name, value);
+        let o = leadplan(&["info", s(&path)]);
+        assert_eq!(code(&o), 2, "{name}");
+        assert_report(&o, expect);
+        assert_report(&o, &format!("{}: contact_tolerance", s(&path)));
+        let e = Setup::new(s(&path)).unwrap_err();
+        assert!(e.to_string().contains("contact_tolerance"), "{name}: {e}");
+    }
+}
