@@ -415,10 +415,18 @@ impl Collider {
     }
 
     fn hits_itself(&self, placed: &[Placed], rule: &ContactRule) -> bool {
-        rule.pairs_with_tolerance().any(|(&(i, j), tolerance)| {
+        // The strict pairs in a loop of their own, as before rules: the hot path of every
+        // check; the touching pairs (few, often none) after.
+        let touch = |&(i, j): &(u32, u32)| {
             let (i, j) = (i as usize, j as usize);
-            placed[i].boxes_overlap(&placed[j]) && self.pair_hit(placed, i, j, tolerance)
-        })
+            placed[i].boxes_overlap(&placed[j]) && self.pair_hit(placed, i, j, None)
+        };
+        rule.pairs.iter().any(touch)
+            || rule.touching.iter().any(|&(i, j)| {
+                let (i, j) = (i as usize, j as usize);
+                placed[i].boxes_overlap(&placed[j])
+                    && self.pair_hit(placed, i, j, Some(rule.tolerance))
+            })
     }
 
     /// Whether shapes `i` and `j` at `placed` collide: they intersect, and (for a pair

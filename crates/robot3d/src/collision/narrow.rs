@@ -66,7 +66,11 @@ fn parry_intersects(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> bool {
 /// Whether `a` at `pa` and `b` at `pb` overlap by more than `tolerance` (penetration
 /// depth): sphere and capsule pairs by the f64 distance of their cores, every other pair by
 /// parry3d's contact query (an unsupported pair counts as deeper, so errors are
-/// conservative). Only asked of pairs that [`intersects`] already found touching.
+/// conservative). Only asked of pairs that [`intersects`] already found touching, which
+/// ends a check: kept out of line, so that the loops of [`intersects`] stay as tight as
+/// without rules.
+#[cold]
+#[inline(never)]
 pub(crate) fn deeper(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed, tolerance: f64) -> bool {
     if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
         return segment_distance(a0, a1, b0, b1) < ra + rb - tolerance;
