@@ -4,12 +4,11 @@
 //! strategies and its plans validate; a configuration pressing the tip into the box deeper
 //! than the contact tolerance still fails, in the domain's validity and in the validator.
 
+mod common;
+
 use domains::Scene;
-use leadplan::{PlannerConfig, Setup, StrategyKind, ValidatorConfig};
-use multimodal_planner::{
-    Mode, MultiModalPath, MultiModalProblem, PathLocation, PathSegment, Violation, coparameter_of,
-    validate,
-};
+use leadplan::Setup;
+use multimodal_planner::{MultiModalPath, MultiModalProblem};
 use std::path::Path;
 
 const SCENE: &str = "tests/scenes/touching-grasp.toml";
@@ -37,26 +36,7 @@ fn tip_on_box(depth: f64) -> Vec<f64> {
 
 #[test]
 fn the_touching_scene_loads_solves_and_validates() {
-    for strategy in [StrategyKind::Augmented, StrategyKind::Dijkstra] {
-        let mut setup = setup();
-        setup
-            .set_config(PlannerConfig {
-                time_limit_s: Some(60.0),
-                ..PlannerConfig::default()
-            })
-            .unwrap();
-        setup.set_strategy(strategy);
-        let solution = setup.solve(1).unwrap();
-        let path = solution
-            .path()
-            .unwrap_or_else(|| panic!("{strategy}: not solved"));
-        assert!(path.mode_changes() >= 2);
-        let validator = ValidatorConfig::for_planner(setup.config());
-        match setup.validate(&solution.plan, &validator) {
-            Ok(Ok(_)) => {}
-            other => panic!("{strategy}: {other:?}"),
-        }
-    }
+    common::contact::solves_and_validates(setup);
 }
 
 #[test]
@@ -118,43 +98,9 @@ fn touching_passes_and_penetration_fails_in_the_modes_that_allow_contact() {
 /// On_A from the start: the tip over the box at height 1.5, then straight down to `depth`
 /// below touching it; then one configuration in Held (the pick).
 fn pick_path(s: &Scene, depth: f64) -> MultiModalPath {
-    let start = s.start_configuration().to_vec();
-    let mut configurations = vec![start.clone()];
-    let mut push_towards = |target: &[f64]| {
-        let from = configurations.last().unwrap().clone();
-        let d = from
-            .iter()
-            .zip(target)
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum::<f64>()
-            .sqrt();
-        let steps = (d / 0.05).ceil().max(1.0) as usize;
-        for k in 1..=steps {
-            let t = k as f64 / steps as f64;
-            configurations.push(
-                from.iter()
-                    .zip(target)
-                    .map(|(a, b)| a + t * (b - a))
-                    .collect(),
-            );
-        }
-    };
-    push_towards(&[-1.0, 1.5, -1.0, 0.1, 0.0]);
-    push_towards(&tip_on_box(depth));
+    let targets = [vec![-1.0, 1.5, -1.0, 0.1, 0.0], tip_on_box(depth)];
     let held = s.graph().family_by_name("Held").unwrap();
-    let last = configurations.last().unwrap().clone();
-    MultiModalPath {
-        segments: vec![
-            PathSegment {
-                mode: s.start_mode().clone(),
-                configurations,
-            },
-            PathSegment {
-                mode: Mode::new(held, coparameter_of(s, held, &last)),
-                configurations: vec![last],
-            },
-        ],
-    }
+    common::contact::pick_path(s, &targets, 0.05, held)
 }
 
 #[test]
@@ -162,29 +108,10 @@ fn the_validator_applies_the_same_rule() {
     let setup = setup();
     let s = planar(&setup);
     let tol = s.contact_tolerance();
-    let config = ValidatorConfig::default();
-    // Touching: every configuration and motion passes; the path only stops short of the
-    // goal.
-    let touching = pick_path(s, 0.0);
-    assert!(
-        matches!(
-            validate(s, &touching, &config),
-            Err(Violation::NotInGoal { .. })
-        ),
-        "{:?}",
-        validate(s, &touching, &config)
-    );
-    // Pressed in by twice the tolerance: the last configuration of the approach collides.
-    let pressed = pick_path(s, 2.0 * tol);
-    let last = pressed.segments[0].configurations.len() - 1;
-    let verdict = validate(s, &pressed, &config);
-    assert!(
-        matches!(
-            verdict,
-            Err(Violation::Invalid {
-                at: PathLocation { segment: 0, index }
-            }) if index == last
-        ) || matches!(verdict, Err(Violation::MotionInvalid { .. })),
-        "{verdict:?}"
+    // Touching passes; pressed in by twice the tolerance, the approach's end collides.
+    common::contact::touching_passes_and_pressed_fails(
+        s,
+        &pick_path(s, 0.0),
+        &pick_path(s, 2.0 * tol),
     );
 }

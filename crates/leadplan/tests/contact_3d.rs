@@ -10,11 +10,8 @@ mod common;
 
 use common::{assert_report, code, leadplan, s, temp};
 use domains::SpatialScene;
-use leadplan::{PlannerConfig, Setup, StrategyKind, ValidatorConfig};
-use multimodal_planner::{
-    Mode, MultiModalPath, MultiModalProblem, PathLocation, PathSegment, Violation, coparameter_of,
-    validate,
-};
+use leadplan::Setup;
+use multimodal_planner::{MultiModalPath, MultiModalProblem};
 use std::path::{Path, PathBuf};
 use transition_graph::FamilyId;
 
@@ -75,26 +72,7 @@ fn without_the_rule_the_start_and_the_grasps_collide() {
 
 #[test]
 fn the_touching_3d_scene_solves_and_validates() {
-    for strategy in [StrategyKind::Augmented, StrategyKind::Dijkstra] {
-        let mut setup = setup();
-        setup
-            .set_config(PlannerConfig {
-                time_limit_s: Some(60.0),
-                ..PlannerConfig::default()
-            })
-            .unwrap();
-        setup.set_strategy(strategy);
-        let solution = setup.solve(1).unwrap();
-        let path = solution
-            .path()
-            .unwrap_or_else(|| panic!("{strategy}: not solved"));
-        assert!(path.mode_changes() >= 2);
-        let validator = ValidatorConfig::for_planner(setup.config());
-        match setup.validate(&solution.plan, &validator) {
-            Ok(Ok(_)) => {}
-            other => panic!("{strategy}: {other:?}"),
-        }
-    }
+    common::contact::solves_and_validates(setup);
 }
 
 #[test]
@@ -130,45 +108,10 @@ fn penetration_beyond_the_tolerance_fails_in_every_mode() {
 /// On_A from the start: the hand straight to above the rod's centre, then down to the
 /// grasp pressed `press` into the rod; then that configuration in Held (the pick).
 fn pick_path(s: &SpatialScene, press: f64) -> MultiModalPath {
-    let start = s.start_configuration().to_vec();
-    let mut configurations = vec![start.clone()];
-    let mut push_towards = |target: &[f64]| {
-        let from = configurations.last().unwrap().clone();
-        let d = from
-            .iter()
-            .zip(target)
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum::<f64>()
-            .sqrt();
-        let steps = (d / 0.02).ceil().max(1.0) as usize;
-        for k in 1..=steps {
-            let t = k as f64 / steps as f64;
-            configurations.push(
-                from.iter()
-                    .zip(target)
-                    .map(|(a, b)| a + t * (b - a))
-                    .collect(),
-            );
-        }
-    };
     let mut above = grasp(s, press);
     above[2] = 0.4;
-    push_towards(&above);
-    push_towards(&grasp(s, press));
-    let held = family(s, "Held");
-    let last = configurations.last().unwrap().clone();
-    MultiModalPath {
-        segments: vec![
-            PathSegment {
-                mode: s.start_mode().clone(),
-                configurations,
-            },
-            PathSegment {
-                mode: Mode::new(held, coparameter_of(s, held, &last)),
-                configurations: vec![last],
-            },
-        ],
-    }
+    let targets = [above, grasp(s, press)];
+    common::contact::pick_path(s, &targets, 0.02, family(s, "Held"))
 }
 
 #[test]
@@ -176,27 +119,11 @@ fn the_validator_applies_the_same_rule() {
     let setup = setup();
     let s = spatial(&setup);
     let tol = s.contact_tolerance();
-    let config = ValidatorConfig::default();
-    // Touching: every configuration and motion passes; the path only stops short of the
-    // goal.
-    let touching = pick_path(s, 0.0);
-    let verdict = validate(s, &touching, &config);
-    assert!(
-        matches!(verdict, Err(Violation::NotInGoal { .. })),
-        "{verdict:?}"
-    );
-    // Pressed in by twice the tolerance: the approach's last configuration collides.
-    let pressed = pick_path(s, 2.0 * tol);
-    let last = pressed.segments[0].configurations.len() - 1;
-    let verdict = validate(s, &pressed, &config);
-    assert!(
-        matches!(
-            verdict,
-            Err(Violation::Invalid {
-                at: PathLocation { segment: 0, index }
-            }) if index == last
-        ) || matches!(verdict, Err(Violation::MotionInvalid { .. })),
-        "{verdict:?}"
+    // Touching passes; pressed in by twice the tolerance, the approach's end collides.
+    common::contact::touching_passes_and_pressed_fails(
+        s,
+        &pick_path(s, 0.0),
+        &pick_path(s, 2.0 * tol),
     );
 }
 

@@ -2,6 +2,9 @@
 //! colliding configurations; the exemptions (bodies joined by one joint, listed pairs);
 //! every geometry kind against every other.
 
+mod common;
+
+use common::{OBSTACLE_GEOMETRIES, ROBOT_GEOMETRIES};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use robot3d::{Collider, CollisionError, Contact, Geometry, Obstacle, Robot, Transform, shipped};
@@ -212,28 +215,8 @@ fn slider(geometry: &str) -> Robot {
 
 #[test]
 fn every_geometry_pair_touches_where_it_should() {
-    let robots = [
-        "<box size=\"0.2 0.2 0.2\"/>",
-        "<cylinder radius=\"0.1\" length=\"0.2\"/>",
-        "<sphere radius=\"0.1\"/>",
-        "<capsule radius=\"0.1\" length=\"0.1\"/>",
-    ];
-    let obstacles = [
-        Geometry::Box {
-            half_extents: [0.1; 3],
-        },
-        Geometry::Cylinder {
-            radius: 0.1,
-            half_length: 0.1,
-        },
-        Geometry::Sphere { radius: 0.1 },
-        Geometry::Capsule {
-            radius: 0.1,
-            half_length: 0.05,
-        },
-    ];
-    for r in robots {
-        for g in obstacles {
+    for r in ROBOT_GEOMETRIES {
+        for g in OBSTACLE_GEOMETRIES {
             let o = obstacle("o", [1.0, 0.0, 0.0], [0.0, 0.4, 0.0], g);
             let checker = Collider::new(slider(r), vec![o], &[]).unwrap();
             // Overlapping at the same place; apart at 0.6 m (every shape fits in a 0.2 m ball

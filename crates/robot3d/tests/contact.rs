@@ -4,32 +4,11 @@
 //! pairs stay strict; exempt pairs are not checked; the report agrees with the check; bad
 //! rules are typed errors; the supports of a rectangle are found.
 
+mod common;
+
+use common::{OBSTACLE_GEOMETRIES, ROBOT_GEOMETRIES};
 use robot3d::families::Rectangle;
 use robot3d::{Collider, CollisionError, ContactSpec, Contact, Geometry, Obstacle, Robot, Transform};
-
-/// The robot geometries, each 0.1 from its centre along x (axes along z).
-const ROBOT_GEOMETRIES: [&str; 4] = [
-    "<box size=\"0.2 0.2 0.2\"/>",
-    "<cylinder radius=\"0.1\" length=\"0.2\"/>",
-    "<sphere radius=\"0.1\"/>",
-    "<capsule radius=\"0.1\" length=\"0.1\"/>",
-];
-
-/// The obstacle geometries, each 0.1 from its centre along x (axes along z).
-const OBSTACLE_GEOMETRIES: [Geometry; 4] = [
-    Geometry::Box {
-        half_extents: [0.1; 3],
-    },
-    Geometry::Cylinder {
-        radius: 0.1,
-        half_length: 0.1,
-    },
-    Geometry::Sphere { radius: 0.1 },
-    Geometry::Capsule {
-        radius: 0.1,
-        half_length: 0.05,
-    },
-];
 
 /// Two links, `a` and `b`, each carrying `geometry` on its own prismatic joint along x
 /// from the world (so they are checked against each other).
@@ -228,4 +207,75 @@ fn the_supports_of_a_rectangle_are_the_obstacles_within_the_tolerance() {
     let (lo, hi) = c.obstacle_bounds().unwrap();
     assert!((lo[2] - 0.0).abs() < 1e-12 && (hi[2] - 1.0).abs() < 1e-12);
     assert!((hi[0] - 0.305).abs() < 1e-12, "{hi:?}");
+}
+
+#[test]
+fn exempt_pairs_are_left_out_of_the_fast_check_as_of_the_full_report() {
+    // The arm at random among clutter: a rule exempting the first two link pairs seen in
+    // self-collision is valid exactly where the strict report names no contact but
+    // between those pairs' bodies.
+    use rand::{Rng, SeedableRng};
+    let arm = robot3d::shipped::load("arm7").unwrap().unwrap();
+    let body = |n: &str| arm.rigid_root(arm.link_index(n).unwrap());
+    let clutter = (0..6)
+        .map(|i| obstacle(OBSTACLE_GEOMETRIES[i % 4], [0.4, -0.3 + 0.12 * i as f64, 0.5]))
+        .collect();
+    let c = Collider::new(arm.clone(), clutter, &[]).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    let qs: Vec<Vec<f64>> = (0..2000)
+        .map(|_| {
+            arm.coordinates()
+                .iter()
+                .map(|k| rng.random_range(k.lower..=k.upper))
+                .collect()
+        })
+        .collect();
+    let self_contacts = |q: &[f64]| -> Vec<(usize, usize)> {
+        let mut out: Vec<(usize, usize)> = c
+            .collisions(q)
+            .unwrap()
+            .into_iter()
+            .filter_map(|contact| match contact {
+                Contact::SelfCollision { a, b } => {
+                    let (x, y) = (body(&a), body(&b));
+                    Some((x.min(y), x.max(y)))
+                }
+                Contact::Obstacle { .. } => None,
+            })
+            .collect();
+        out.dedup();
+        out
+    };
+    let mut exempt: Vec<(usize, usize)> = Vec::new();
+    for q in &qs {
+        for p in self_contacts(q) {
+            if exempt.len() < 2 && !exempt.contains(&p) {
+                exempt.push(p);
+            }
+        }
+    }
+    assert_eq!(exempt.len(), 2, "too few self-collisions: {exempt:?}");
+    let rule = c
+        .contact_rule(&ContactSpec {
+            exempt: &exempt,
+            ..ContactSpec::default()
+        })
+        .unwrap();
+    assert!(!rule.is_strict());
+    let mut exempted = 0;
+    for q in &qs {
+        let obstacles = c
+            .collisions(q)
+            .unwrap()
+            .iter()
+            .any(|x| matches!(x, Contact::Obstacle { .. }));
+        let others = self_contacts(q).iter().any(|p| !exempt.contains(p));
+        let under = c.is_valid_with(q, &rule);
+        assert_eq!(under, !obstacles && !others, "{q:?}");
+        assert_eq!(c.collisions_with(q, &rule).unwrap().is_empty(), under, "{q:?}");
+        if under && !c.is_valid(q) {
+            exempted += 1;
+        }
+    }
+    assert!(exempted > 0, "no configuration needed the exemption");
 }

@@ -1,7 +1,10 @@
 //! Helpers shared by the command-level tests (`cli.rs`, `hostile.rs`): running the built
-//! binary, reading its output, scratch folders and the shape of an error report.
+//! binary, reading its output, scratch folders and the shape of an error report; and those
+//! of the contact tests ([`contact`]).
 // Each test crate uses its own subset of the helpers.
 #![allow(dead_code)]
+
+pub mod contact;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

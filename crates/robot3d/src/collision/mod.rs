@@ -122,7 +122,13 @@ thread_local! {
 pub struct Collider {
     robot: Robot,
     shapes: Vec<RobotShape>,
-    /// The pairs of robot shapes checked against each other, none of them touching.
+    /// Each shape's body (the root link of its rigid group).
+    bodies: Vec<u32>,
+    /// Pairs of robot shapes checked against each other.
+    self_pairs: Vec<(u32, u32)>,
+    /// The self pairs' indices by their bodies' pair (smaller first): sorted.
+    by_bodies: Vec<((u32, u32), u32)>,
+    /// The rule checking every self pair, nothing touching.
     strict: ContactRule,
     obstacles: Vec<(Obstacle, Solid, Placed)>,
     broad: BroadPhase,
@@ -151,7 +157,20 @@ impl Collider {
             })
             .collect();
         let self_pairs = self_pairs(&robot, &shapes, &disabled);
-        let strict = ContactRule::strict(self_pairs, (shapes.len(), obstacles.len()));
+        let bodies: Vec<u32> = shapes
+            .iter()
+            .map(|s| robot.rigid_root(s.link) as u32)
+            .collect();
+        let mut by_bodies: Vec<((u32, u32), u32)> = self_pairs
+            .iter()
+            .enumerate()
+            .map(|(k, &(i, j))| {
+                let (x, y) = (bodies[i as usize], bodies[j as usize]);
+                ((x.min(y), x.max(y)), k as u32)
+            })
+            .collect();
+        by_bodies.sort_unstable();
+        let strict = ContactRule::strict((shapes.len(), obstacles.len(), self_pairs.len()));
         let obstacles = obstacles
             .into_iter()
             .map(|o| {
@@ -166,6 +185,9 @@ impl Collider {
         Ok(Collider {
             robot,
             shapes,
+            bodies,
+            self_pairs,
+            by_bodies,
             strict,
             obstacles,
             broad,
@@ -184,7 +206,7 @@ impl Collider {
 
     /// How many pairs of robot shapes are checked for self-collision.
     pub fn self_pair_count(&self) -> usize {
-        self.strict.pairs.len()
+        self.self_pairs.len()
     }
 
     /// The strict rule: the self pairs checked, nothing may touch (the rule of
@@ -209,7 +231,7 @@ impl Collider {
         let links = self.robot.links().len();
         let body = |l: usize| {
             if l < links {
-                Ok(self.robot.rigid_root(l))
+                Ok(self.robot.rigid_root(l) as u32)
             } else {
                 Err(CollisionError::UnknownIndex {
                     what: "link",
@@ -217,28 +239,32 @@ impl Collider {
                 })
             }
         };
-        let bodies = |pairs: &[(usize, usize)]| {
-            pairs
-                .iter()
-                .map(|&(a, b)| {
-                    let (x, y) = (body(a)?, body(b)?);
-                    Ok((x.min(y), x.max(y)))
-                })
-                .collect::<Result<Vec<_>, CollisionError>>()
+        // The self pairs between the bodies of each link pair given, by index.
+        let pairs_of = |pairs: &[(usize, usize)]| -> Result<Vec<u32>, CollisionError> {
+            let mut out = Vec::new();
+            for &(a, b) in pairs {
+                let (x, y) = (body(a)?, body(b)?);
+                let key = (x.min(y), x.max(y));
+                let from = self.by_bodies.partition_point(|e| e.0 < key);
+                let run = self.by_bodies[from..].iter().take_while(|e| e.0 == key);
+                out.extend(run.map(|e| e.1));
+            }
+            out.sort_unstable();
+            out.dedup();
+            Ok(out)
         };
-        let (exempt, touching) = (bodies(spec.exempt)?, bodies(spec.touching)?);
-        let shape_body = |s: u32| self.robot.rigid_root(self.shapes[s as usize].link);
-        let pair_of = |&(i, j): &(u32, u32)| {
-            let (x, y) = (shape_body(i), shape_body(j));
-            (x.min(y), x.max(y))
-        };
-        let (touching, pairs): (Vec<_>, Vec<_>) = self
-            .strict
-            .pairs
+        let exempt = pairs_of(spec.exempt)?;
+        let touching: Vec<u32> = pairs_of(spec.touching)?
+            .into_iter()
+            .filter(|k| exempt.binary_search(k).is_err())
+            .collect();
+        let mut skip: Vec<u32> = exempt.iter().chain(&touching).copied().collect();
+        skip.sort_unstable();
+        let touching = touching
             .iter()
-            .filter(|p| !exempt.contains(&pair_of(p)))
-            .partition(|p| touching.contains(&pair_of(p)));
-        let mut touching_obstacles = Vec::new();
+            .map(|&k| self.self_pairs[k as usize])
+            .collect();
+        let mut touching_obstacles = Vec::with_capacity(spec.touching_obstacles.len());
         for &(link, obstacle) in spec.touching_obstacles {
             let b = body(link)?;
             if obstacle >= self.obstacles.len() {
@@ -247,16 +273,12 @@ impl Collider {
                     index: obstacle,
                 });
             }
-            touching_obstacles.extend(
-                (0..self.shapes.len() as u32)
-                    .filter(|&s| shape_body(s) == b)
-                    .map(|s| (s, obstacle as u32)),
-            );
+            touching_obstacles.push((b, obstacle as u32));
         }
         touching_obstacles.sort_unstable();
         touching_obstacles.dedup();
         Ok(ContactRule {
-            pairs,
+            skip,
             touching,
             touching_obstacles,
             tolerance: spec.tolerance,
@@ -368,9 +390,9 @@ impl Collider {
             .collect();
         let name = |s: &RobotShape| self.robot.links()[s.link].name.clone();
         let mut out = Vec::new();
-        for (i, (s, p)) in self.shapes.iter().zip(&placed).enumerate() {
+        for ((s, p), &body) in self.shapes.iter().zip(&placed).zip(&self.bodies) {
             for (k, (o, solid, po)) in self.obstacles.iter().enumerate() {
-                if obstacle_hit(rule, i, &s.solid, p, k, solid, po) {
+                if obstacle_hit(rule, body, &s.solid, p, k, solid, po) {
                     out.push(Contact::Obstacle {
                         link: name(s),
                         obstacle: o.name.clone(),
@@ -378,7 +400,9 @@ impl Collider {
                 }
             }
         }
-        for (&(i, j), tolerance) in rule.pairs_with_tolerance() {
+        let strict = rule.strict_runs(&self.self_pairs).flatten().map(|p| (p, None));
+        let touching = rule.touching.iter().map(|p| (p, Some(rule.tolerance)));
+        for (&(i, j), tolerance) in strict.chain(touching) {
             let (i, j) = (i as usize, j as usize);
             if self.pair_hit(&placed, i, j, tolerance) {
                 out.push(Contact::SelfCollision {
@@ -406,10 +430,11 @@ impl Collider {
         if self.broad.is_empty() {
             return false;
         }
-        self.shapes.iter().zip(placed).enumerate().any(|(i, (s, p))| {
+        let shapes = self.shapes.iter().zip(placed).zip(&self.bodies);
+        shapes.into_iter().any(|((s, p), &body)| {
             self.broad.any_overlap(p, |o| {
                 let (_, solid, po) = &self.obstacles[o];
-                obstacle_hit(rule, i, &s.solid, p, o, solid, po)
+                obstacle_hit(rule, body, &s.solid, p, o, solid, po)
             })
         })
     }
@@ -421,7 +446,8 @@ impl Collider {
             let (i, j) = (i as usize, j as usize);
             placed[i].boxes_overlap(&placed[j]) && self.pair_hit(placed, i, j, None)
         };
-        rule.pairs.iter().any(touch)
+        rule.strict_runs(&self.self_pairs)
+            .any(|run| run.iter().any(touch))
             || rule.touching.iter().any(|&(i, j)| {
                 let (i, j) = (i as usize, j as usize);
                 placed[i].boxes_overlap(&placed[j])
@@ -439,13 +465,13 @@ impl Collider {
     }
 }
 
-/// Whether robot shape `i` (`s` at `p`) collides with obstacle `o` (`solid` at `po`) under
-/// `rule`: they intersect, and the rule does not let them touch or they overlap by more
-/// than its tolerance.
+/// Whether a robot shape of body `body` (`s` at `p`) collides with obstacle `o` (`solid`
+/// at `po`) under `rule`: they intersect, and the rule does not let them touch or they
+/// overlap by more than its tolerance.
 #[inline]
 fn obstacle_hit(
     rule: &ContactRule,
-    i: usize,
+    body: u32,
     s: &Solid,
     p: &Placed,
     o: usize,
@@ -453,7 +479,7 @@ fn obstacle_hit(
     po: &Placed,
 ) -> bool {
     intersects(s, p, solid, po)
-        && (!rule.may_touch(i, o) || deeper(s, p, solid, po, rule.tolerance))
+        && (!rule.may_touch(body, o) || deeper(s, p, solid, po, rule.tolerance))
 }
 
 /// The disabled pairs as pairs of bodies (rigid roots), smaller first.

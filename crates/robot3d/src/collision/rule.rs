@@ -21,29 +21,33 @@ pub struct ContactSpec<'a> {
     pub tolerance: f64,
 }
 
-/// The collision rule of one mode, by robot-shape and obstacle index of the
-/// [`Collider`](super::Collider) that made it. A rule made by another collider is refused
-/// by the checks (every configuration is invalid under it) unless the shape and obstacle
-/// counts agree.
+/// The collision rule of one mode, relative to the [`Collider`](super::Collider) that made
+/// it: which of its self pairs are left out (exempt, or allowed to touch), the shape pairs
+/// that may touch, and the (body, obstacle) pairs that may touch, with the tolerance. Its
+/// size is that of the differences, not of the collider's pair list, so a scene keeps one
+/// per family cheaply. A rule made by another collider is refused by the checks (every
+/// configuration is invalid under it) unless its counts of shapes, obstacles and pairs
+/// agree.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactRule {
-    /// Shape pairs that collide when they touch.
-    pub(super) pairs: Vec<(u32, u32)>,
+    /// Indices into the collider's self pairs of those not checked strictly; sorted.
+    pub(super) skip: Vec<u32>,
     /// Shape pairs that may touch, overlapping at most `tolerance`.
     pub(super) touching: Vec<(u32, u32)>,
-    /// (shape, obstacle) pairs that may touch, overlapping at most `tolerance`; sorted.
+    /// (body, obstacle) pairs that may touch, overlapping at most `tolerance`; sorted. A
+    /// body is the index of its root link (the links joined by fixed joints).
     pub(super) touching_obstacles: Vec<(u32, u32)>,
     /// The deepest overlap allowed to a touching pair.
     pub(super) tolerance: f64,
-    /// The shape and obstacle counts of the collider the rule was made for.
-    pub(super) sizes: (usize, usize),
+    /// The shape, obstacle and self-pair counts of the collider the rule was made for.
+    pub(super) sizes: (usize, usize, usize),
 }
 
 impl ContactRule {
-    /// The strict rule over `pairs` for a collider with `sizes` (shapes, obstacles).
-    pub(super) fn strict(pairs: Vec<(u32, u32)>, sizes: (usize, usize)) -> Self {
+    /// The strict rule of a collider with `sizes` (shapes, obstacles, self pairs).
+    pub(super) fn strict(sizes: (usize, usize, usize)) -> Self {
         Self {
-            pairs,
+            skip: Vec::new(),
             touching: Vec::new(),
             touching_obstacles: Vec::new(),
             tolerance: 0.0,
@@ -51,9 +55,9 @@ impl ContactRule {
         }
     }
 
-    /// Whether nothing may touch (touching is a collision for every checked pair).
+    /// Whether nothing may touch and nothing is exempt (the collider's strict rule).
     pub fn is_strict(&self) -> bool {
-        self.touching.is_empty() && self.touching_obstacles.is_empty()
+        self.skip.is_empty() && self.touching_obstacles.is_empty()
     }
 
     /// The deepest overlap allowed to a touching pair (metres).
@@ -63,35 +67,41 @@ impl ContactRule {
 
     /// How many shape pairs are checked strictly and how many may touch.
     pub fn pair_counts(&self) -> (usize, usize) {
-        (self.pairs.len(), self.touching.len())
+        (self.sizes.2 - self.skip.len(), self.touching.len())
     }
 
-    /// How many (shape, obstacle) pairs may touch.
+    /// How many (body, obstacle) pairs may touch.
     pub fn touching_obstacle_count(&self) -> usize {
         self.touching_obstacles.len()
     }
 
-    /// Whether robot shape `shape` may touch obstacle `obstacle`.
+    /// Whether body `body` (a root link) may touch obstacle `obstacle`.
     #[inline]
-    pub(super) fn may_touch(&self, shape: usize, obstacle: usize) -> bool {
+    pub(super) fn may_touch(&self, body: u32, obstacle: usize) -> bool {
         !self.touching_obstacles.is_empty()
             && self
                 .touching_obstacles
-                .binary_search(&(shape as u32, obstacle as u32))
+                .binary_search(&(body, obstacle as u32))
                 .is_ok()
     }
-}
 
-impl ContactRule {
-    /// The strict pairs (no tolerance), then the touching ones (with the tolerance).
+    /// The runs of `pairs` (the collider's self pairs) checked strictly: the whole list
+    /// for the strict rule, split around the skipped pairs otherwise.
     #[inline]
-    pub(super) fn pairs_with_tolerance(
-        &self,
-    ) -> impl Iterator<Item = (&(u32, u32), Option<f64>)> {
-        let tolerance = Some(self.tolerance);
-        self.pairs
+    pub(super) fn strict_runs<'p>(
+        &'p self,
+        pairs: &'p [(u32, u32)],
+    ) -> impl Iterator<Item = &'p [(u32, u32)]> {
+        let ends = self
+            .skip
             .iter()
-            .map(|p| (p, None))
-            .chain(self.touching.iter().map(move |p| (p, tolerance)))
+            .map(|&k| k as usize)
+            .chain(std::iter::once(pairs.len()));
+        let mut start = 0;
+        ends.map(move |end| {
+            let run = pairs.get(start..end).unwrap_or(&[]);
+            start = end + 1;
+            run
+        })
     }
 }
