@@ -156,7 +156,11 @@ fn the_tolerance_defaults_to_the_scene_scale_and_the_key_is_checked() {
     let o = leadplan(&["info", s(&zero)]);
     assert!(!String::from_utf8_lossy(&o.stderr).contains("contact_tolerance"));
     for (name, value, expect) in [
-        ("negative", "-0.01", "must be a finite number > 0, got -0.01"),
+        (
+            "negative",
+            "-0.01",
+            "must be a finite number > 0, got -0.01",
+        ),
         ("nan", "nan", "must be a finite number > 0, got NaN"),
         ("too-large", "1e7", "contact tolerance"),
     ] {

@@ -8,13 +8,17 @@ mod common;
 
 use common::{OBSTACLE_GEOMETRIES, ROBOT_GEOMETRIES};
 use robot3d::families::Rectangle;
-use robot3d::{Collider, CollisionError, ContactSpec, Contact, Geometry, Obstacle, Robot, Transform};
+use robot3d::{
+    Collider, CollisionError, Contact, ContactSpec, Geometry, Obstacle, Robot, Transform,
+};
 
 /// Two links, `a` and `b`, each carrying `geometry` on its own prismatic joint along x
 /// from the world (so they are checked against each other).
 fn sliders(geometry: &str) -> Robot {
     let link = |name: &str| {
-        format!(r#"<link name="{name}"><collision><geometry>{geometry}</geometry></collision></link>"#)
+        format!(
+            r#"<link name="{name}"><collision><geometry>{geometry}</geometry></collision></link>"#
+        )
     };
     let joint = |name: &str, child: &str| {
         format!(
@@ -90,7 +94,10 @@ fn touching_obstacles_pass_within_the_tolerance_for_every_geometry_pair() {
 fn touching_and_exempt_link_pairs() {
     for r in ROBOT_GEOMETRIES {
         let robot = sliders(r);
-        let (a, b) = (robot.link_index("a").unwrap(), robot.link_index("b").unwrap());
+        let (a, b) = (
+            robot.link_index("a").unwrap(),
+            robot.link_index("b").unwrap(),
+        );
         let c = Collider::new(robot, vec![], &[]).unwrap();
         assert_eq!(c.self_pair_count(), 1);
         let touching = c
@@ -132,8 +139,12 @@ fn touching_and_exempt_link_pairs() {
 fn bad_rules_are_errors_and_foreign_rules_pass_nothing() {
     let robot = sliders(ROBOT_GEOMETRIES[0]);
     let a = robot.link_index("a").unwrap();
-    let c = Collider::new(robot.clone(), vec![obstacle(OBSTACLE_GEOMETRIES[0], [1.0, 0.0, 0.0])], &[])
-        .unwrap();
+    let c = Collider::new(
+        robot.clone(),
+        vec![obstacle(OBSTACLE_GEOMETRIES[0], [1.0, 0.0, 0.0])],
+        &[],
+    )
+    .unwrap();
     for tolerance in [-1e-3, f64::NAN, f64::INFINITY] {
         let e = c
             .contact_rule(&ContactSpec {
@@ -168,7 +179,11 @@ fn bad_rules_are_errors_and_foreign_rules_pass_nothing() {
     let free = [-3.0, 3.0];
     assert!(c.is_valid(&free) && other.is_valid(&free));
     assert!(!c.is_valid_with(&free, other.strict_rule()));
-    assert!(c.collisions_with(&free, other.strict_rule()).unwrap().is_empty());
+    assert!(
+        c.collisions_with(&free, other.strict_rule())
+            .unwrap()
+            .is_empty()
+    );
 }
 
 #[test]
@@ -218,7 +233,12 @@ fn exempt_pairs_are_left_out_of_the_fast_check_as_of_the_full_report() {
     let arm = robot3d::shipped::load("arm7").unwrap().unwrap();
     let body = |n: &str| arm.rigid_root(arm.link_index(n).unwrap());
     let clutter = (0..6)
-        .map(|i| obstacle(OBSTACLE_GEOMETRIES[i % 4], [0.4, -0.3 + 0.12 * i as f64, 0.5]))
+        .map(|i| {
+            obstacle(
+                OBSTACLE_GEOMETRIES[i % 4],
+                [0.4, -0.3 + 0.12 * i as f64, 0.5],
+            )
+        })
         .collect();
     let c = Collider::new(arm.clone(), clutter, &[]).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
@@ -272,7 +292,11 @@ fn exempt_pairs_are_left_out_of_the_fast_check_as_of_the_full_report() {
         let others = self_contacts(q).iter().any(|p| !exempt.contains(p));
         let under = c.is_valid_with(q, &rule);
         assert_eq!(under, !obstacles && !others, "{q:?}");
-        assert_eq!(c.collisions_with(q, &rule).unwrap().is_empty(), under, "{q:?}");
+        assert_eq!(
+            c.collisions_with(q, &rule).unwrap().is_empty(),
+            under,
+            "{q:?}"
+        );
         if under && !c.is_valid(q) {
             exempted += 1;
         }

@@ -3,7 +3,7 @@
 //! held), then one `grasp_bar` family per chosen bar for each `[[grasp_rule]]`. Every family's rows are stacked over the unit-quaternion
 //! rows of the robot's floating joints, so that every leaf keeps them unit.
 
-use crate::contact::{TaskContact, Toucher, Touch};
+use crate::contact::{TaskContact, Touch, Toucher};
 use crate::problem::SharedConstraint;
 use crate::scene::SceneError;
 use crate::scene::build::Builder;

@@ -177,7 +177,10 @@ fn world_extent(
         .iter()
         .flat_map(|b| [b.from, b.to])
         .chain(rectangles.flatten());
-    let boxes = collider.obstacle_bounds().into_iter().chain(points.map(|p| (p, p)));
+    let boxes = collider
+        .obstacle_bounds()
+        .into_iter()
+        .chain(points.map(|p| (p, p)));
     boxes
         .reduce(|(a0, a1), (b0, b1)| {
             (
