@@ -400,7 +400,10 @@ impl Collider {
                 }
             }
         }
-        let strict = rule.strict_runs(&self.self_pairs).flatten().map(|p| (p, None));
+        let strict = rule
+            .strict_runs(&self.self_pairs)
+            .flatten()
+            .map(|p| (p, None));
         let touching = rule.touching.iter().map(|p| (p, Some(rule.tolerance)));
         for (&(i, j), tolerance) in strict.chain(touching) {
             let (i, j) = (i as usize, j as usize);
@@ -446,8 +449,13 @@ impl Collider {
             let (i, j) = (i as usize, j as usize);
             placed[i].boxes_overlap(&placed[j]) && self.pair_hit(placed, i, j, None)
         };
-        rule.strict_runs(&self.self_pairs)
-            .any(|run| run.iter().any(touch))
+        let strict = if rule.skip.is_empty() {
+            self.self_pairs.iter().any(touch)
+        } else {
+            rule.strict_runs(&self.self_pairs)
+                .any(|run| run.iter().any(touch))
+        };
+        strict
             || rule.touching.iter().any(|&(i, j)| {
                 let (i, j) = (i as usize, j as usize);
                 placed[i].boxes_overlap(&placed[j])
