@@ -6,23 +6,13 @@
 
 mod common;
 
+use common::contact::{scene_path, setup_of};
+
 use domains::Scene;
 use leadplan::Setup;
 use multimodal_planner::{MultiModalPath, MultiModalProblem};
-use std::path::Path;
 
-const SCENE: &str = "tests/scenes/touching-grasp.toml";
-
-fn scene_path() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join(SCENE)
-        .display()
-        .to_string()
-}
-
-fn setup() -> Setup {
-    Setup::new(&scene_path()).unwrap_or_else(|e| panic!("{e}"))
-}
+const SCENE: &str = "touching-grasp.toml";
 
 fn planar(setup: &Setup) -> &Scene {
     setup.scene().scene.planar().expect("a planar scene")
@@ -36,17 +26,17 @@ fn tip_on_box(depth: f64) -> Vec<f64> {
 
 #[test]
 fn the_touching_scene_loads_solves_and_validates() {
-    common::contact::solves_and_validates(setup);
+    common::contact::solves_and_validates(|| setup_of(SCENE));
 }
 
 #[test]
 fn the_default_tolerance_is_relative_to_the_scene() {
     // The world spans x in [-1.4, 1.4]: 2.8 wide, 1e-3 of it.
-    let setup = setup();
+    let setup = setup_of(SCENE);
     let tol = planar(&setup).contact_tolerance();
     assert!((tol - 2.8e-3).abs() < 1e-9, "{tol}");
     // The key overrides it (scene length units).
-    let text = std::fs::read_to_string(scene_path()).unwrap();
+    let text = std::fs::read_to_string(scene_path(SCENE)).unwrap();
     let given = text.replacen(
         "min_transitions = 2",
         "min_transitions = 2\ncontact_tolerance = 0.01",
@@ -65,7 +55,7 @@ fn the_default_tolerance_is_relative_to_the_scene() {
 
 #[test]
 fn touching_passes_and_penetration_fails_in_the_modes_that_allow_contact() {
-    let setup = setup();
+    let setup = setup_of(SCENE);
     let s = planar(&setup);
     let g = s.graph();
     let (on_a, held, on_b) = (
@@ -105,13 +95,9 @@ fn pick_path(s: &Scene, depth: f64) -> MultiModalPath {
 
 #[test]
 fn the_validator_applies_the_same_rule() {
-    let setup = setup();
+    let setup = setup_of(SCENE);
     let s = planar(&setup);
-    let tol = s.contact_tolerance();
-    // Touching passes; pressed in by twice the tolerance, the approach's end collides.
-    common::contact::touching_passes_and_pressed_fails(
-        s,
-        &pick_path(s, 0.0),
-        &pick_path(s, 2.0 * tol),
-    );
+    common::contact::touching_passes_and_pressed_fails(s, s.contact_tolerance(), |press| {
+        pick_path(s, press)
+    });
 }

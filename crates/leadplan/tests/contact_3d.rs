@@ -8,27 +8,16 @@
 
 mod common;
 
+use common::contact::{scene_path, setup_of};
+
 use common::{assert_report, code, leadplan, s, temp};
 use domains::SpatialScene;
 use leadplan::Setup;
 use multimodal_planner::{MultiModalPath, MultiModalProblem};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use transition_graph::FamilyId;
 
-fn scenes_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes")
-}
-
-fn scene_path() -> String {
-    scenes_dir()
-        .join("touching-grasp-3d.toml")
-        .display()
-        .to_string()
-}
-
-fn setup() -> Setup {
-    Setup::new(&scene_path()).unwrap_or_else(|e| panic!("{e}"))
-}
+const SCENE: &str = "touching-grasp-3d.toml";
 
 fn spatial(setup: &Setup) -> &SpatialScene {
     setup.scene().scene.spatial().expect("a 3-D scene")
@@ -57,7 +46,7 @@ fn grasp(s: &SpatialScene, press: f64) -> Vec<f64> {
 
 #[test]
 fn without_the_rule_the_start_and_the_grasps_collide() {
-    let setup = setup();
+    let setup = setup_of(SCENE);
     let s = spatial(&setup);
     let strict = s.collider();
     // The start touches table A, and a grasp touches the rod with both fingers.
@@ -67,17 +56,12 @@ fn without_the_rule_the_start_and_the_grasps_collide() {
     assert!(s.is_collision_free(s.start_configuration(), on_a));
     assert!(s.is_collision_free(&grasp(s, 0.0), on_a));
     assert!(s.is_collision_free(&grasp(s, 0.0), held));
-    // (That the grasp lies on both leaves, a transition, the validator's test below shows.)
+    // (That the grasp lies on both leaves, a transition, the validator's check below shows.)
 }
 
 #[test]
-fn the_touching_3d_scene_solves_and_validates() {
-    common::contact::solves_and_validates(setup);
-}
-
-#[test]
-fn penetration_beyond_the_tolerance_fails_in_every_mode() {
-    let setup = setup();
+fn penetration_beyond_the_tolerance_fails_in_every_mode_and_the_validator() {
+    let setup = setup_of(SCENE);
     let s = spatial(&setup);
     let (on_a, held, on_b) = (family(s, "On_A"), family(s, "Held"), family(s, "On_B"));
     let tol = s.contact_tolerance();
@@ -103,6 +87,8 @@ fn penetration_beyond_the_tolerance_fails_in_every_mode() {
     into_table[..3].copy_from_slice(&[0.5, 0.35, 0.205 - 0.5 * tol]);
     assert!(!s.collider().is_valid(&into_table));
     assert!(!s.is_collision_free(&into_table, on_a));
+    // The validator applies the same rule to a pick touching and pressed in.
+    common::contact::touching_passes_and_pressed_fails(s, tol, |press| pick_path(s, press));
 }
 
 /// On_A from the start: the hand straight to above the rod's centre, then down to the
@@ -114,29 +100,20 @@ fn pick_path(s: &SpatialScene, press: f64) -> MultiModalPath {
     common::contact::pick_path(s, &targets, 0.02, family(s, "Held"))
 }
 
-#[test]
-fn the_validator_applies_the_same_rule() {
-    let setup = setup();
-    let s = spatial(&setup);
-    let tol = s.contact_tolerance();
-    // Touching passes; pressed in by twice the tolerance, the approach's end collides.
-    common::contact::touching_passes_and_pressed_fails(
-        s,
-        &pick_path(s, 0.0),
-        &pick_path(s, 2.0 * tol),
-    );
-}
-
 /// The scene with `contact_tolerance = value` added, in a fresh folder with its URDF.
 fn with_tolerance(name: &str, value: &str) -> PathBuf {
     let dir = temp("contact3d", name);
-    let text = std::fs::read_to_string(scene_path()).unwrap();
+    let text = std::fs::read_to_string(scene_path(SCENE)).unwrap();
     let given = text.replacen(
         "min_transitions = 2",
         &format!("min_transitions = 2\ncontact_tolerance = {value}"),
         1,
     );
-    std::fs::copy(scenes_dir().join("gantry.urdf"), dir.join("gantry.urdf")).unwrap();
+    std::fs::copy(
+        common::contact::scenes_dir().join("gantry.urdf"),
+        dir.join("gantry.urdf"),
+    )
+    .unwrap();
     let path = dir.join("scene.toml");
     std::fs::write(&path, given).unwrap();
     path
@@ -145,7 +122,7 @@ fn with_tolerance(name: &str, value: &str) -> PathBuf {
 #[test]
 fn the_tolerance_defaults_to_the_scene_scale_and_the_key_is_checked() {
     // The tables span y in [-0.7, 0.7]: 1.4, and 1e-3 of it.
-    let tol = spatial(&setup()).contact_tolerance();
+    let tol = spatial(&setup_of(SCENE)).contact_tolerance();
     assert!((tol - 1.4e-3).abs() < 1e-9, "{tol}");
     let given = with_tolerance("given", "0.01");
     let setup = Setup::new(s(&given)).unwrap();
@@ -172,4 +149,9 @@ fn the_tolerance_defaults_to_the_scene_scale_and_the_key_is_checked() {
         let e = Setup::new(s(&path)).unwrap_err();
         assert!(e.to_string().contains("contact_tolerance"), "{name}: {e}");
     }
+}
+
+#[test]
+fn the_touching_3d_scene_solves_and_validates() {
+    common::contact::solves_and_validates(|| setup_of(SCENE));
 }

@@ -1,14 +1,30 @@
 //! What the contact tests (`contact.rs`, planar, and `contact_3d.rs`) share: solving a
 //! touching scene with both learning strategies and validating its plans, and a pick path
 //! (straight steps in the start's mode, then the last configuration in the held family)
-//! checked by the validator touching and pressed in.
+//! checked by the validator touching and pressed in; and where their scenes are.
 
 use leadplan::{PlannerConfig, Setup, StrategyKind, ValidatorConfig};
 use multimodal_planner::{
     Mode, MultiModalPath, MultiModalProblem, PathLocation, PathSegment, Violation, coparameter_of,
     validate,
 };
+use std::path::{Path, PathBuf};
 use transition_graph::FamilyId;
+
+/// The directory of the test scenes, `crates/leadplan/tests/scenes`.
+pub fn scenes_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes")
+}
+
+/// The path of the test scene `file` in [`scenes_dir`], as the command takes it.
+pub fn scene_path(file: &str) -> String {
+    scenes_dir().join(file).display().to_string()
+}
+
+/// The front door on the test scene `file`, panicking with its error.
+pub fn setup_of(file: &str) -> Setup {
+    Setup::new(&scene_path(file)).unwrap_or_else(|e| panic!("{e}"))
+}
 
 /// The scene of `setup()` solves with seed 1 with Augmented and Dijkstra (60 s each), with
 /// at least two mode changes, and its plans validate.
@@ -83,9 +99,10 @@ pub fn pick_path<P: MultiModalProblem>(
 /// (or on the motion into it).
 pub fn touching_passes_and_pressed_fails<P: MultiModalProblem>(
     problem: &P,
-    touching: &MultiModalPath,
-    pressed: &MultiModalPath,
+    tolerance: f64,
+    pick_path: impl Fn(f64) -> MultiModalPath,
 ) {
+    let (touching, pressed) = (&pick_path(0.0), &pick_path(2.0 * tolerance));
     let config = ValidatorConfig::default();
     let verdict = validate(problem, touching, &config);
     assert!(
