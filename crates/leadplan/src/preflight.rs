@@ -1,7 +1,8 @@
 //! The preflight warnings of a loaded scene ([`Setup::preflight`](crate::Setup::preflight)):
 //! the planner's seeded probes ([`multimodal_planner::preflight_warnings`]: family edges
 //! with no transition, a goal box with no valid configuration) and the domain's own (a
-//! planar start closer than the contact tolerance to an obstacle it may not touch), as
+//! start, planar or 3-D, closer than the contact tolerance to an obstacle it may not
+//! touch), as
 //! text for `leadplan solve` and `leadplan info`.
 
 use crate::scene::LoadedScene;
@@ -24,26 +25,30 @@ pub fn warnings(
 ) -> Result<Vec<PreflightWarning>, ProblemError> {
     let scene = &loaded.scene;
     let mut out = preflight_warnings(scene, config, probe)?;
-    if let AnyScene::Planar(s) = scene {
-        let start = s.task().start.clone();
-        let family = scene
-            .graph()
-            .family(start.mode.family)
-            .map_or_else(|_| "?".to_owned(), |f| f.name().to_owned());
-        out.extend(
-            s.near_misses(&start.configuration, start.mode.family)
-                .into_iter()
-                .map(
-                    |(body, obstacle, distance)| PreflightWarning::StartTouching {
-                        family: family.clone(),
-                        body,
-                        obstacle,
-                        distance,
-                        tolerance: s.contact_tolerance(),
-                    },
-                ),
-        );
-    }
+    let start = scene.task().start.clone();
+    let (near, tolerance) = match scene {
+        AnyScene::Planar(s) => (
+            s.near_misses(&start.configuration, start.mode.family),
+            s.contact_tolerance(),
+        ),
+        AnyScene::Spatial(s) => (
+            s.near_misses(&start.configuration, start.mode.family),
+            s.contact_tolerance(),
+        ),
+    };
+    let family = scene
+        .graph()
+        .family(start.mode.family)
+        .map_or_else(|_| "?".to_owned(), |f| f.name().to_owned());
+    out.extend(near.into_iter().map(|(body, obstacle, distance)| {
+        PreflightWarning::StartTouching {
+            family: family.clone(),
+            body,
+            obstacle,
+            distance,
+            tolerance,
+        }
+    }));
     Ok(out)
 }
 

@@ -12,7 +12,7 @@ use common::contact::{scene_path, setup_of};
 
 use common::{assert_report, code, leadplan, s, temp};
 use domains::SpatialScene;
-use leadplan::Setup;
+use leadplan::{PreflightWarning, Setup};
 use multimodal_planner::{MultiModalPath, MultiModalProblem};
 use std::path::PathBuf;
 use transition_graph::FamilyId;
@@ -100,23 +100,69 @@ fn pick_path(s: &SpatialScene, press: f64) -> MultiModalPath {
     common::contact::pick_path(s, &targets, 0.02, family(s, "Held"))
 }
 
-/// The scene with `contact_tolerance = value` added, in a fresh folder with its URDF.
-fn with_tolerance(name: &str, value: &str) -> PathBuf {
+/// The scene with its text's first `from` replaced by `to`, in a fresh folder `name`
+/// with its URDF.
+fn variant(name: &str, from: &str, to: &str) -> PathBuf {
     let dir = temp("contact3d", name);
     let text = std::fs::read_to_string(scene_path(SCENE)).unwrap();
-    let given = text.replacen(
-        "min_transitions = 2",
-        &format!("min_transitions = 2\ncontact_tolerance = {value}"),
-        1,
-    );
+    assert!(text.contains(from), "{from}");
     std::fs::copy(
         common::contact::scenes_dir().join("gantry.urdf"),
         dir.join("gantry.urdf"),
     )
     .unwrap();
     let path = dir.join("scene.toml");
-    std::fs::write(&path, given).unwrap();
+    std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
     path
+}
+
+/// The scene with `contact_tolerance = value` added.
+fn with_tolerance(name: &str, value: &str) -> PathBuf {
+    let to = format!("min_transitions = 2\ncontact_tolerance = {value}");
+    variant(name, "min_transitions = 2", &to)
+}
+
+#[test]
+fn a_start_just_clear_of_an_obstacle_is_a_preflight_warning() {
+    let setup = setup_of(SCENE);
+    let s = spatial(&setup);
+    let (on_a, tol) = (family(s, "On_A"), s.contact_tolerance());
+    // The start (the rod resting on its support) is no near miss; the fingers half the
+    // tolerance above table A are, twice the tolerance above it are not.
+    assert!(s.near_misses(s.start_configuration(), on_a).is_empty());
+    let mut hover = s.start_configuration().to_vec();
+    hover[..3].copy_from_slice(&[0.5, 0.35, 0.205 + 0.5 * tol]);
+    let near = s.near_misses(&hover, on_a);
+    assert!(!near.is_empty(), "{near:?}");
+    for (_, obstacle, distance) in &near {
+        assert_eq!(obstacle, "table_a");
+        assert!((distance - 0.5 * tol).abs() < 2e-5, "{near:?}");
+    }
+    hover[2] = 0.205 + 2.0 * tol;
+    assert!(s.near_misses(&hover, on_a).is_empty());
+    // The same start in the file: `leadplan info` and the front door warn.
+    let start = "joints = { x = 0.5, y = 0.0, z = 0.6,";
+    let close = format!("joints = {{ x = 0.5, y = 0.35, z = {},", 0.205 + 0.5 * tol);
+    let path = variant("hover", start, &close);
+    let warnings = Setup::new(common::s(&path)).unwrap().preflight().unwrap();
+    assert!(
+        warnings.iter().any(|w| matches!(
+            w,
+            PreflightWarning::StartTouching { family, obstacle, .. }
+                if family == "On_A" && obstacle == "table_a"
+        )),
+        "{warnings:?}"
+    );
+    let o = leadplan(&["info", common::s(&path)]);
+    let (out, err) = (
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr),
+    );
+    let said = format!("{out}{err}");
+    assert!(
+        said.contains("warning:") && said.contains("table_a"),
+        "{said}"
+    );
 }
 
 #[test]

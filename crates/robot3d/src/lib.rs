@@ -26,8 +26,8 @@ pub mod shipped;
 mod urdf;
 
 pub use collision::{
-    Collider, CollisionError, CollisionWorkspace, Contact, ContactRule, ContactSpec, Obstacle,
-    segment_distance,
+    Collider, CollisionError, CollisionWorkspace, Contact, ContactRule, ContactSpec, NearMiss,
+    Obstacle, segment_distance,
 };
 pub use kinematics::{Frames, KinematicsError, PointJacobian, UnitQuaternions};
 pub use math::{Mat3, Transform, Vec3};

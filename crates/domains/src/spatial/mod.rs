@@ -250,6 +250,23 @@ impl SpatialScene {
     }
 }
 
+impl SpatialScene {
+    /// The links at `q` closer than the contact tolerance to an obstacle they may not touch
+    /// in `family`'s modes, without hitting it: (link, obstacle, distance), by name. Such a
+    /// configuration is valid, but only just (the start's preflight warning, as for planar
+    /// scenes). Nothing for a configuration the robot cannot place.
+    pub fn near_misses(&self, q: &[f64], family: FamilyId) -> Vec<(String, String, f64)> {
+        self.collider
+            .near_misses(q, self.contact_rule(family), self.contact_tolerance)
+            .map(|m| {
+                m.into_iter()
+                    .map(|m| (m.link, m.obstacle, m.distance))
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+}
+
 impl MultiModalProblem for SpatialScene {
     fn name(&self) -> &str {
         &self.name

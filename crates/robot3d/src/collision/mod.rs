@@ -68,6 +68,18 @@ pub enum CollisionError {
     BadTolerance(f64),
 }
 
+/// A link's shape close to an obstacle without touching it, found by
+/// [`Collider::near_misses`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct NearMiss {
+    /// The link's name.
+    pub link: String,
+    /// The obstacle's name.
+    pub obstacle: String,
+    /// Their distance (metres, > 0).
+    pub distance: f64,
+}
+
 /// One contact found by [`Collider::collisions`].
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Contact {
@@ -381,13 +393,7 @@ impl Collider {
         if rule.sizes != self.strict.sizes {
             return Ok(Vec::new());
         }
-        let mut frames = Frames::new(&self.robot);
-        self.robot.forward_kinematics(q, &mut frames)?;
-        let placed: Vec<Placed> = self
-            .shapes
-            .iter()
-            .map(|s| s.place(frames.poses()))
-            .collect();
+        let placed = self.placed_at(q)?;
         let name = |s: &RobotShape| self.robot.links()[s.link].name.clone();
         let mut out = Vec::new();
         for ((s, p), &body) in self.shapes.iter().zip(&placed).zip(&self.bodies) {
@@ -419,6 +425,50 @@ impl Collider {
     }
 
     /// Forward kinematics and every robot shape placed in the world, into `w`.
+    /// Every (link, obstacle, distance) at `q` where a link's shape is closer than `within`
+    /// to an obstacle it may not touch under `rule`, without touching it: a configuration
+    /// that is valid, but only just (the start's preflight warning). All pairs are
+    /// measured, without the broad phase. A rule made for another collider reports nothing.
+    pub fn near_misses(
+        &self,
+        q: &[f64],
+        rule: &ContactRule,
+        within: f64,
+    ) -> Result<Vec<NearMiss>, KinematicsError> {
+        if rule.sizes != self.strict.sizes {
+            return Ok(Vec::new());
+        }
+        let placed = self.placed_at(q)?;
+        let mut out = Vec::new();
+        for ((s, p), &body) in self.shapes.iter().zip(&placed).zip(&self.bodies) {
+            for (k, (o, solid, po)) in self.obstacles.iter().enumerate() {
+                if rule.may_touch(body, k) || intersects(&s.solid, p, solid, po) {
+                    continue;
+                }
+                match narrow::distance(&s.solid, p, solid, po) {
+                    Some(distance) if distance < within => out.push(NearMiss {
+                        link: self.robot.links()[s.link].name.clone(),
+                        obstacle: o.name.clone(),
+                        distance,
+                    }),
+                    _ => {}
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// The robot's shapes placed at `q` (for reports: allocates).
+    fn placed_at(&self, q: &[f64]) -> Result<Vec<Placed>, KinematicsError> {
+        let mut frames = Frames::new(&self.robot);
+        self.robot.forward_kinematics(q, &mut frames)?;
+        Ok(self
+            .shapes
+            .iter()
+            .map(|s| s.place(frames.poses()))
+            .collect())
+    }
+
     fn place(&self, q: &[f64], w: &mut CollisionWorkspace) {
         w.frames
             .resize(self.robot.links().len(), Transform::IDENTITY);

@@ -89,6 +89,24 @@ pub(crate) fn deeper(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed, tolerance: 
     }
 }
 
+/// The distance between `a` at `pa` and `b` at `pb` (0 when they intersect): sphere and
+/// capsule pairs by their cores in f64, every other pair by parry3d's `distance` (`None`
+/// for a pair it does not support). For reports, not for the validity check.
+pub(crate) fn distance(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> Option<f64> {
+    if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
+        return Some((segment_distance(a0, a1, b0, b1) - ra - rb).max(0.0));
+    }
+    let origin = pa.pose.translation;
+    parry3d::query::distance(
+        &pa.parry_pose(&a.geometry, origin),
+        a.parry.as_shape(),
+        &pb.parry_pose(&b.geometry, origin),
+        b.parry.as_shape(),
+    )
+    .ok()
+    .map(|d| f64::from(d.distance))
+}
+
 /// Distance between segments [p0, p1] and [q0, q1] (either may be a point), by the
 /// clamped closest-point parameters (Ericson, Real-Time Collision Detection, 5.1.9).
 pub fn segment_distance(p0: Vec3, p1: Vec3, q0: Vec3, q1: Vec3) -> f64 {
