@@ -274,22 +274,28 @@ impl Bounds {
             match kind {
                 CoordinateKind::Linear => {}
                 CoordinateKind::Continuous => *x = wrap_turn(*x, l, u),
-                CoordinateKind::Revolute if *x < l => {
-                    let y = *x + ((l - *x) / TAU).ceil() * TAU;
-                    if y <= u {
-                        *x = y.max(l);
+                CoordinateKind::Revolute => {
+                    if let Some(y) = turned_into(*x, l, u) {
+                        *x = y;
                     }
                 }
-                CoordinateKind::Revolute if *x > u => {
-                    let y = *x - ((*x - u) / TAU).ceil() * TAU;
-                    if y >= l {
-                        *x = y.min(u);
-                    }
-                }
-                CoordinateKind::Revolute => {}
             }
         }
         self.contains(q)
+    }
+
+    /// Brings each revolute coordinate of `q` into its limits: by the fewest whole turns
+    /// when one fits (as [`wrap_into`](Self::wrap_into)), else clamped to the nearer limit.
+    /// Other coordinates are untouched. What a projection that keeps joint limits applies
+    /// after each step.
+    pub fn hold_revolute(&self, q: &mut [f64]) {
+        for (i, kind) in self.kinds.iter().enumerate() {
+            let Some(x) = q.get_mut(i) else { break };
+            if *kind == CoordinateKind::Revolute {
+                let (l, u) = (self.lower[i], self.upper[i]);
+                *x = turned_into(*x, l, u).unwrap_or_else(|| x.clamp(l, u));
+            }
+        }
     }
 
     /// Wraps each continuous coordinate of `q` into its turn and leaves every other
@@ -367,6 +373,21 @@ impl Bounds {
                 center[i].clamp(self.lower[i], self.upper[i])
             };
         }
+    }
+}
+
+/// A revolute angle `x` moved by the fewest whole turns into `[l, u]`: `x` itself when
+/// inside (or NaN), `None` when no multiple of a turn brings it in.
+#[inline]
+fn turned_into(x: f64, l: f64, u: f64) -> Option<f64> {
+    if x < l {
+        let y = x + ((l - x) / TAU).ceil() * TAU;
+        (y <= u).then(|| y.max(l))
+    } else if x > u {
+        let y = x - ((x - u) / TAU).ceil() * TAU;
+        (y >= l).then(|| y.min(u))
+    } else {
+        Some(x)
     }
 }
 

@@ -29,9 +29,10 @@ pub use check::finite_above;
 pub use constraint::{Constraint, finite_difference_jacobian, norm};
 pub use intersection::{Intersection, StackError, Stacked};
 pub use jacobian_check::{JacobianReport, check_jacobian};
-pub use min_norm::{SMALL_CODIM, StepMethod, minimum_norm_step};
+pub use min_norm::{DAMPED_CODIM, SMALL_CODIM, StepMethod, damped_step, minimum_norm_step};
 pub use projection::{
-    Projected, ProjectionConfig, ProjectionConfigError, ProjectionError, ProjectionStats, Projector,
+    Projected, ProjectionConfig, ProjectionConfigError, ProjectionError, ProjectionOptions,
+    ProjectionStats, Projector,
 };
 pub use sampling::{Neighbourhood, SamplingError, sample_near_on_manifold, sample_on_manifold};
 pub use tangent::{TangentBasis, TangentError, tangent_basis};

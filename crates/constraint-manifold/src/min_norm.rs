@@ -3,12 +3,18 @@
 //! Two paths: for k <= [`SMALL_CODIM`] a damped Cholesky of J J^T on stack buffers
 //! (tens of nanoseconds, no allocation); for larger k, or when J J^T is numerically
 //! singular, a thin SVD from faer that truncates tiny singular values, which gives the true
-//! minimum-norm solution even for rank-deficient J.
+//! minimum-norm solution even for rank-deficient J. [`damped_step`] is the damped
+//! least-squares (Levenberg-Marquardt) step J^T (J J^T + mu I)^-1 F on the same Cholesky
+//! code, for up to [`DAMPED_CODIM`] rows: the damping keeps J J^T + mu I positive definite
+//! where rows are dependent (two leaves that share a row), so it rarely needs the SVD.
 
 use faer::Mat;
 
 /// Largest co-dimension handled by the stack-buffer Cholesky path.
 pub const SMALL_CODIM: usize = 8;
+
+/// Largest co-dimension handled by the stack-buffer Cholesky path of [`damped_step`].
+pub const DAMPED_CODIM: usize = 16;
 
 /// Relative Tikhonov damping added to the diagonal of J J^T on the fast path.
 const DAMPING: f64 = 1e-12;
@@ -56,7 +62,39 @@ pub fn minimum_norm_step(
     if k == 2 && two_row_step(n, jac, f, step) {
         return StepMethod::Cholesky;
     }
-    if k != 2 && k <= SMALL_CODIM && cholesky_step(k, n, jac, f, step) {
+    if k != 2 && k <= SMALL_CODIM && cholesky_step::<SMALL_CODIM>(k, n, jac, f, step, 0.0) {
+        return StepMethod::Cholesky;
+    }
+    svd_step(k, n, jac, f, step)
+}
+
+/// Writes the damped least-squares step J^T (J J^T + mu I)^-1 F into `step` (length n),
+/// with `mu = damping * max_i (J J^T)_ii` (relative to the largest squared row norm, so it
+/// does not depend on the units of the rows). `damping = 0` is [`minimum_norm_step`].
+/// Above [`DAMPED_CODIM`] rows, or when J J^T + mu I is still numerically singular, the
+/// undamped SVD step is taken.
+///
+/// # Panics
+/// As [`minimum_norm_step`], on slice lengths that do not match k and n.
+pub fn damped_step(
+    k: usize,
+    n: usize,
+    jac: &[f64],
+    f: &[f64],
+    step: &mut [f64],
+    damping: f64,
+) -> StepMethod {
+    if !(damping > 0.0) {
+        return minimum_norm_step(k, n, jac, f, step);
+    }
+    assert_eq!(jac.len(), k * n, "jacobian must be k x n");
+    assert_eq!(f.len(), k, "residual must have k entries");
+    assert_eq!(step.len(), n, "step must have n entries");
+    if k == 0 {
+        step.fill(0.0);
+        return StepMethod::Cholesky;
+    }
+    if k <= DAMPED_CODIM && cholesky_step::<DAMPED_CODIM>(k, n, jac, f, step, damping) {
         return StepMethod::Cholesky;
     }
     svd_step(k, n, jac, f, step)
@@ -96,10 +134,19 @@ fn two_row_step(n: usize, jac: &[f64], f: &[f64], step: &mut [f64]) -> bool {
     true
 }
 
-/// Fast path: step = J^T (J J^T + mu I)^-1 F with a hand-written Cholesky. Returns false
-/// (leaving `step` unspecified) when J J^T is numerically singular or not finite.
-fn cholesky_step(k: usize, n: usize, jac: &[f64], f: &[f64], step: &mut [f64]) -> bool {
-    let mut g = [0.0f64; SMALL_CODIM * SMALL_CODIM];
+/// Fast path: step = J^T (J J^T + mu I)^-1 F with a hand-written Cholesky for k <= `MAX`
+/// rows, mu = (1e-12 + `damping`) times the largest diagonal entry of J J^T. Returns false
+/// (leaving `step` unspecified) when J J^T + mu I is numerically singular or not finite.
+fn cholesky_step<const MAX: usize>(
+    k: usize,
+    n: usize,
+    jac: &[f64],
+    f: &[f64],
+    step: &mut [f64],
+    damping: f64,
+) -> bool {
+    let mut g = [[0.0f64; MAX]; MAX];
+    let g = g.as_flattened_mut();
     let mut max_diag = 0.0f64;
     for i in 0..k {
         let ri = &jac[i * n..(i + 1) * n];
@@ -113,7 +160,7 @@ fn cholesky_step(k: usize, n: usize, jac: &[f64], f: &[f64], step: &mut [f64]) -
     if !(max_diag.is_finite() && max_diag > 0.0) {
         return false;
     }
-    let mu = DAMPING * max_diag;
+    let mu = (DAMPING + damping) * max_diag;
     let floor = PIVOT_FLOOR * max_diag;
     // In-place lower Cholesky of the lower triangle of g.
     for j in 0..k {
@@ -135,7 +182,7 @@ fn cholesky_step(k: usize, n: usize, jac: &[f64], f: &[f64], step: &mut [f64]) -
         }
     }
     // Solve L L^T y = f.
-    let mut y = [0.0f64; SMALL_CODIM];
+    let mut y = [0.0f64; MAX];
     for i in 0..k {
         let mut s = f[i];
         for p in 0..i {
@@ -243,7 +290,7 @@ mod tests {
         let f = [0.3, -0.7];
         let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
         assert!(two_row_step(n, &jac, &f, &mut a));
-        assert!(cholesky_step(2, n, &jac, &f, &mut b));
+        assert!(cholesky_step::<SMALL_CODIM>(2, n, &jac, &f, &mut b, 0.0));
         for (x, y) in a.iter().zip(&b) {
             assert!((x - y).abs() < 1e-12, "{x} vs {y}");
         }

@@ -1,9 +1,11 @@
 //! Newton projection onto a constraint manifold: the [`Projector`] with its configuration,
-//! reusable scratch buffers, work counters and typed failures.
+//! reusable scratch buffers, work counters and typed failures, and the per-call
+//! [`ProjectionOptions`] (damping, a step limit, joint limits kept during the iteration).
 
+use crate::bounds::{Bounds, CoordinateKind};
 use crate::check::finite_above;
 use crate::constraint::{Constraint, Mismatch, checked_ambient, norm};
-use crate::min_norm::minimum_norm_step;
+use crate::min_norm::damped_step;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -28,6 +30,28 @@ impl Default for ProjectionConfig {
             divergence_factor: 1e6,
         }
     }
+}
+
+/// How one projection steps, chosen per call ([`Projector::project_with`]); the default is
+/// the plain Newton iteration of [`Projector::project`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ProjectionOptions<'b> {
+    /// Relative damping of the least-squares step (Levenberg-Marquardt):
+    /// J^T (J J^T + mu I)^-1 F with mu = `damping` min(1, ||F||) times the largest squared
+    /// row norm of J (shrinking with the residual, so the last steps are Newton's). 0 is
+    /// the minimum-norm Newton step. Damping shortens steps where J is nearly
+    /// singular (an arm near a stretched or folded pose) instead of letting them jump.
+    pub damping: f64,
+    /// Longest step (Euclidean norm in the ambient space); a longer one is scaled down to
+    /// it. `None`: no limit.
+    pub max_step: Option<f64>,
+    /// Keep every revolute coordinate of these bounds within its limits during the
+    /// iteration: after each step it is brought in by whole turns where one fits and
+    /// clamped to its nearer limit otherwise, and a coordinate held at a limit that the
+    /// next step would push past is left out of that step (its Jacobian column is
+    /// zeroed), so the other coordinates do the work. Linear and continuous coordinates
+    /// are untouched (a box without revolute coordinates projects as without bounds).
+    pub limits: Option<&'b Bounds>,
 }
 
 /// A [`ProjectionConfig`] value that cannot be used.
@@ -203,8 +227,20 @@ impl Projector {
         c: &C,
         q: &mut [f64],
     ) -> Result<Projected, ProjectionError> {
+        self.project_with(c, q, &ProjectionOptions::default())
+    }
+
+    /// [`project`](Self::project) with the step rule of `options` (damping, a step limit,
+    /// revolute limits kept during the iteration). Success means the same as there; with
+    /// `options.limits` every revolute coordinate of q is also within its limits.
+    pub fn project_with<C: Constraint + ?Sized>(
+        &mut self,
+        c: &C,
+        q: &mut [f64],
+        options: &ProjectionOptions<'_>,
+    ) -> Result<Projected, ProjectionError> {
         self.stats.projections += 1;
-        let out = self.project_inner(c, q);
+        let out = self.project_inner(c, q, options);
         if out.is_err() {
             self.stats.failures += 1;
         }
@@ -215,6 +251,7 @@ impl Projector {
         &mut self,
         c: &C,
         q: &mut [f64],
+        options: &ProjectionOptions<'_>,
     ) -> Result<Projected, ProjectionError> {
         let n = checked_ambient(c, q).map_err(|Mismatch { expected, found }| {
             ProjectionError::DimensionMismatch { expected, found }
@@ -227,6 +264,10 @@ impl Projector {
         self.jacobian.resize(k * n, 0.0);
         self.step.resize(n, 0.0);
         let tol = self.config.tolerance;
+        let limits = options.limits.filter(|b| b.dim() == n && has_revolute(b));
+        if let Some(b) = limits {
+            b.hold_revolute(q);
+        }
         // Whether `self.jacobian` already holds J(q) (from a fused evaluation).
         let mut have_jacobian = c.function_and_jacobian(q, &mut self.residual, &mut self.jacobian);
         let mut r = norm(&self.residual);
@@ -253,7 +294,36 @@ impl Projector {
             if self.jacobian.iter().any(|x| !x.is_finite()) {
                 return Err(ProjectionError::NonFinite { iteration });
             }
-            minimum_norm_step(k, n, &self.jacobian, &self.residual, &mut self.step);
+            // Levenberg-Marquardt damping shrinks with the residual (mu ~ ||F||, Fan and
+            // Yuan), so the last steps are Newton steps and convergence stays fast.
+            let damping = options.damping * r.min(1.0);
+            damped_step(
+                k,
+                n,
+                &self.jacobian,
+                &self.residual,
+                &mut self.step,
+                damping,
+            );
+            if let Some(b) = limits
+                && block_limited(b, q, &self.step, k, &mut self.jacobian)
+            {
+                damped_step(
+                    k,
+                    n,
+                    &self.jacobian,
+                    &self.residual,
+                    &mut self.step,
+                    damping,
+                );
+            }
+            if let Some(max) = options.max_step {
+                let len = norm(&self.step);
+                if len > max {
+                    let s = max / len;
+                    self.step.iter_mut().for_each(|x| *x *= s);
+                }
+            }
             let mut moved = 0.0;
             for (qi, si) in q.iter_mut().zip(&self.step) {
                 *qi -= si;
@@ -267,6 +337,9 @@ impl Projector {
                     iteration,
                     residual: r,
                 });
+            }
+            if let Some(b) = limits {
+                b.hold_revolute(q);
             }
             self.stats.newton_steps += 1;
             have_jacobian = c.function_and_jacobian(q, &mut self.residual, &mut self.jacobian);
@@ -289,6 +362,32 @@ impl Projector {
             })
         }
     }
+}
+
+/// Whether `b` has a revolute coordinate.
+fn has_revolute(b: &Bounds) -> bool {
+    b.kinds().contains(&CoordinateKind::Revolute)
+}
+
+/// Zeroes the Jacobian columns (row-major, `k` rows) of the revolute coordinates that sit
+/// at a limit which the step `q - step` would push past; says whether it zeroed any.
+fn block_limited(b: &Bounds, q: &[f64], step: &[f64], k: usize, jac: &mut [f64]) -> bool {
+    let n = q.len();
+    let mut any = false;
+    for (i, (x, s)) in q.iter().zip(step).enumerate() {
+        if b.kind(i) != CoordinateKind::Revolute {
+            continue;
+        }
+        let at_lower = *x <= b.lower()[i] && *s > 0.0;
+        let at_upper = *x >= b.upper()[i] && *s < 0.0;
+        if at_lower || at_upper {
+            any = true;
+            for r in 0..k {
+                jac[r * n + i] = 0.0;
+            }
+        }
+    }
+    any
 }
 
 #[cfg(test)]

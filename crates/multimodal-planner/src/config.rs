@@ -77,6 +77,20 @@ pub struct PlannerConfig {
     /// Half-width (per coordinate) of the box around the node that near seeds come from
     /// (default 1.0).
     pub transition_near_radius: f64,
+    /// Probability that a transition seed is the expanding node's configuration itself,
+    /// checked before `transition_near_probability` (default 0). An arm that is already
+    /// near the next grasp is then projected from where it is, not from a perturbed pose.
+    pub transition_node_probability: f64,
+    /// Relative damping of the transition projection's steps (Levenberg-Marquardt; see
+    /// `constraint_manifold::ProjectionOptions`; default 0, the Newton step).
+    pub transition_damping: f64,
+    /// Longest step of the transition projection (default `None`: no limit).
+    pub transition_max_step: Option<f64>,
+    /// Whether the transition projection keeps revolute joints within their limits during
+    /// the iteration (clamping, and leaving a joint at a limit out of a step that pushes
+    /// past it) rather than only bringing them in by whole turns after it (default false).
+    /// Without revolute coordinates (every planar scene) it changes nothing.
+    pub transition_hold_limits: bool,
     /// The single-mode planner of every leaf (default `"prm"`; `"rrt-connect"` for
     /// constrained RRT-Connect). With the PRM, `roadmap_neighbours` and `roadmap_max_edge`
     /// apply; both planners use `single_mode_samples`, `delta` and `lambda`.
@@ -118,6 +132,10 @@ impl Default for PlannerConfig {
             transition_attempts: 20,
             transition_near_probability: 0.5,
             transition_near_radius: 1.0,
+            transition_node_probability: 0.0,
+            transition_damping: 0.0,
+            transition_max_step: None,
+            transition_hold_limits: false,
             leaf_planner: LeafPlannerKind::Prm,
             single_mode_samples: 100,
             roadmap_neighbours: 10,
@@ -147,6 +165,14 @@ pub enum ConfigError {
     /// A quantity that must be finite and strictly positive.
     #[error("{field} must be finite and > 0, got {value}")]
     NotPositive {
+        /// The field.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A quantity that must be finite and at least 0.
+    #[error("{field} must be finite and >= 0, got {value}")]
+    NotNegative {
         /// The field.
         field: &'static str,
         /// Its value.
@@ -216,6 +242,19 @@ impl PlannerConfig {
         }
         count("transition_attempts", u64::from(self.transition_attempts))?;
         positive("transition_near_radius", self.transition_near_radius)?;
+        probability(
+            "transition_node_probability",
+            self.transition_node_probability,
+        )?;
+        if !(self.transition_damping >= 0.0 && self.transition_damping.is_finite()) {
+            return Err(ConfigError::NotNegative {
+                field: "transition_damping",
+                value: self.transition_damping,
+            });
+        }
+        if let Some(m) = self.transition_max_step {
+            positive("transition_max_step", m)?;
+        }
         count("single_mode_samples", self.single_mode_samples)?;
         count("roadmap_neighbours", self.roadmap_neighbours as u64)?;
         if let Some(e) = self.roadmap_max_edge {
@@ -319,6 +358,13 @@ mod tests {
             (|c| c.cells_per_dim = Some(0), "cells_per_dim"),
             (|c| c.roadmap_neighbours = 0, "roadmap_neighbours"),
             (|c| c.roadmap_max_edge = Some(-1.0), "roadmap_max_edge"),
+            (
+                |c| c.transition_node_probability = 2.0,
+                "transition_node_probability",
+            ),
+            (|c| c.transition_damping = -1.0, "transition_damping"),
+            (|c| c.transition_damping = f64::NAN, "transition_damping"),
+            (|c| c.transition_max_step = Some(0.0), "transition_max_step"),
         ];
         for (mutate, field) in cases {
             let mut c = PlannerConfig::default();

@@ -537,11 +537,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Run<'a, 'p, P> {
         request: &TransitionRequest<'_>,
     ) -> Option<Transition> {
         let cfg = &self.planner.config;
-        let settings = TransitionSettings {
-            attempts: cfg.transition_attempts,
-            near_probability: cfg.transition_near_probability,
-            near_radius: cfg.transition_near_radius,
-        };
+        let settings = TransitionSettings::of(cfg);
         let started = Instant::now();
         self.stats.transitions_attempted += 1;
         let mut work = TransitionWork::default();

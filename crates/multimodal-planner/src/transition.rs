@@ -1,11 +1,13 @@
 //! Transition sampling (DESIGN §3.3): configurations on the intersection of the current
-//! leaf and a leaf of the next family, found by the generic projection from a seed near the
-//! expanding node or uniform in the bounds. No domain-specific sampler is involved.
+//! leaf and a leaf of the next family, found by the generic projection from a seed (the
+//! expanding node's configuration, a point near it, or uniform in the bounds), with the
+//! projection's step rule (damping, step limit, joint limits) from the settings. No
+//! domain-specific sampler is involved.
 
 use crate::leaf::{coparameter_of, leaf_of};
 use crate::mode::Mode;
 use crate::problem::MultiModalProblem;
-use constraint_manifold::{Constraint, Projector, Stacked, sample_interval};
+use constraint_manifold::{Constraint, ProjectionOptions, Projector, Stacked, sample_interval};
 use rand::Rng;
 use transition_graph::{CellIndex, FamilyId, TransitionGraph};
 
@@ -87,8 +89,27 @@ pub(crate) struct TransitionRequest<'a> {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct TransitionSettings {
     pub attempts: u32,
+    pub node_probability: f64,
     pub near_probability: f64,
     pub near_radius: f64,
+    pub damping: f64,
+    pub max_step: Option<f64>,
+    pub hold_limits: bool,
+}
+
+impl TransitionSettings {
+    /// The settings of `config`.
+    pub(crate) fn of(config: &crate::PlannerConfig) -> Self {
+        Self {
+            attempts: config.transition_attempts,
+            node_probability: config.transition_node_probability,
+            near_probability: config.transition_near_probability,
+            near_radius: config.transition_near_radius,
+            damping: config.transition_damping,
+            max_step: config.transition_max_step,
+            hold_limits: config.transition_hold_limits,
+        }
+    }
 }
 
 /// A transition found: the configuration and its mode in the next family (theta = pi(q),
@@ -118,18 +139,26 @@ pub(crate) fn sample_transition<P: MultiModalProblem + ?Sized, R: Rng + ?Sized>(
     let bounds = problem.bounds();
     let n = bounds.dim();
     let mut q = vec![0.0; n];
+    let options = ProjectionOptions {
+        damping: settings.damping,
+        max_step: settings.max_step,
+        limits: settings.hold_limits.then_some(bounds),
+    };
     for _ in 0..settings.attempts {
         work.attempts += 1;
         let theta_b = request.theta.draw(rng);
         let target = Mode::new(request.to_family, theta_b);
         let to_leaf = leaf_of(problem, &target)?;
         let both = Stacked::new(from_leaf, to_leaf.as_ref()).ok()?;
-        if rng.random::<f64>() < settings.near_probability {
+        // Drawn only when asked for, so that probability 0 leaves the random stream as it was.
+        if settings.node_probability > 0.0 && rng.random::<f64>() < settings.node_probability {
+            q.copy_from_slice(request.from_q);
+        } else if rng.random::<f64>() < settings.near_probability {
             bounds.sample_near(rng, request.from_q, settings.near_radius, &mut q);
         } else {
             bounds.sample_uniform(rng, &mut q);
         }
-        if projector.project(&both, &mut q).is_err() || !bounds.wrap_into(&mut q) {
+        if projector.project_with(&both, &mut q, &options).is_err() || !bounds.wrap_into(&mut q) {
             continue;
         }
         // The same pose with each quaternion on the node's side of the sphere: the other

@@ -168,6 +168,8 @@ impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
             attempts: seeds.attempts,
             near_probability: seeds.near_probability,
             near_radius: seeds.radius,
+            // The seed and step rule of the planner's own transitions.
+            ..TransitionSettings::of(self.planner_config)
         };
         let mut work = TransitionWork::default();
         let found = sample_transition(
