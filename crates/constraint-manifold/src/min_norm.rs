@@ -3,10 +3,10 @@
 //! Two paths: for k <= [`SMALL_CODIM`] a damped Cholesky of J J^T on stack buffers
 //! (tens of nanoseconds, no allocation); for larger k, or when J J^T is numerically
 //! singular, a thin SVD from faer that truncates tiny singular values, which gives the true
-//! minimum-norm solution even for rank-deficient J. [`damped_step`] is the damped
+//! minimum-norm solution even for rank-deficient J. [`damped_step`] takes the damped
 //! least-squares (Levenberg-Marquardt) step J^T (J J^T + mu I)^-1 F on the same Cholesky
-//! code, for up to [`DAMPED_CODIM`] rows: the damping keeps J J^T + mu I positive definite
-//! where rows are dependent (two leaves that share a row), so it rarely needs the SVD.
+//! code, for up to [`DAMPED_CODIM`] rows, where the SVD would be needed: the damping keeps
+//! J J^T + mu I positive definite where rows are dependent (two leaves that share a row).
 
 use faer::Mat;
 
@@ -31,6 +31,9 @@ const SVD_RCOND: f64 = 1e-10;
 pub enum StepMethod {
     /// Damped Cholesky of J J^T (full row rank, small k).
     Cholesky,
+    /// Cholesky of J J^T + mu I with the caller's damping ([`damped_step`]), in place of
+    /// the SVD.
+    Damped,
     /// Truncated thin SVD; `rank` singular values were kept (0 means J is numerically zero
     /// and the step is zero).
     Svd {
@@ -52,27 +55,36 @@ pub fn minimum_norm_step(
     f: &[f64],
     step: &mut [f64],
 ) -> StepMethod {
-    assert_eq!(jac.len(), k * n, "jacobian must be k x n");
-    assert_eq!(f.len(), k, "residual must have k entries");
-    assert_eq!(step.len(), n, "step must have n entries");
-    if k == 0 {
-        step.fill(0.0);
-        return StepMethod::Cholesky;
-    }
-    if k == 2 && two_row_step(n, jac, f, step) {
-        return StepMethod::Cholesky;
-    }
-    if k != 2 && k <= SMALL_CODIM && cholesky_step::<SMALL_CODIM>(k, n, jac, f, step, 0.0) {
-        return StepMethod::Cholesky;
-    }
-    svd_step(k, n, jac, f, step)
+    damped_step(k, n, jac, f, step, 0.0)
 }
 
-/// Writes the damped least-squares step J^T (J J^T + mu I)^-1 F into `step` (length n),
-/// with `mu = damping * max_i (J J^T)_ii` (relative to the largest squared row norm, so it
-/// does not depend on the units of the rows). `damping = 0` is [`minimum_norm_step`].
-/// Above [`DAMPED_CODIM`] rows, or when J J^T + mu I is still numerically singular, the
-/// undamped SVD step is taken.
+/// The undamped Cholesky paths of [`minimum_norm_step`]; `None` when they do not apply.
+fn cholesky_paths(
+    k: usize,
+    n: usize,
+    jac: &[f64],
+    f: &[f64],
+    step: &mut [f64],
+) -> Option<StepMethod> {
+    if k == 0 {
+        step.fill(0.0);
+        return Some(StepMethod::Cholesky);
+    }
+    if k == 2 && two_row_step(n, jac, f, step) {
+        return Some(StepMethod::Cholesky);
+    }
+    if k != 2 && k <= SMALL_CODIM && cholesky_step::<SMALL_CODIM>(k, n, jac, f, step, 0.0) {
+        return Some(StepMethod::Cholesky);
+    }
+    None
+}
+
+/// [`minimum_norm_step`] where its Cholesky paths apply (k <= [`SMALL_CODIM`] rows of full
+/// rank), else, when `damping > 0` and k <= [`DAMPED_CODIM`], the damped least-squares
+/// (Levenberg-Marquardt) step J^T (J J^T + mu I)^-1 F with `mu = damping * max_i (J J^T)_ii`
+/// (relative to the largest squared row norm, so it does not depend on the units of the
+/// rows) in place of the SVD: the damping keeps J J^T + mu I positive definite where rows
+/// are dependent, at the cost of a Cholesky. Otherwise the SVD step.
 ///
 /// # Panics
 /// As [`minimum_norm_step`], on slice lengths that do not match k and n.
@@ -84,18 +96,17 @@ pub fn damped_step(
     step: &mut [f64],
     damping: f64,
 ) -> StepMethod {
-    if !(damping > 0.0) {
-        return minimum_norm_step(k, n, jac, f, step);
-    }
     assert_eq!(jac.len(), k * n, "jacobian must be k x n");
     assert_eq!(f.len(), k, "residual must have k entries");
     assert_eq!(step.len(), n, "step must have n entries");
-    if k == 0 {
-        step.fill(0.0);
-        return StepMethod::Cholesky;
+    if let Some(m) = cholesky_paths(k, n, jac, f, step) {
+        return m;
     }
-    if k <= DAMPED_CODIM && cholesky_step::<DAMPED_CODIM>(k, n, jac, f, step, damping) {
-        return StepMethod::Cholesky;
+    if damping > 0.0
+        && k <= DAMPED_CODIM
+        && cholesky_step::<DAMPED_CODIM>(k, n, jac, f, step, damping)
+    {
+        return StepMethod::Damped;
     }
     svd_step(k, n, jac, f, step)
 }
@@ -308,6 +319,36 @@ mod tests {
         let m = minimum_norm_step(2, 3, &jac, &f, &mut x);
         assert_eq!(m, StepMethod::Svd { rank: 1 });
         assert!((x[0] - 0.5).abs() < 1e-12 && (x[1] - 0.5).abs() < 1e-12 && x[2] == 0.0);
+    }
+
+    #[test]
+    fn damped_step_replaces_the_svd_only() {
+        // Full rank, 2 rows: the damping is not used (the undamped Cholesky applies).
+        let jac = [1.0, 2.0, 0.0, 0.0, 1.0, 1.0];
+        let f = [3.0, -1.0];
+        let (mut a, mut b) = ([0.0; 3], [0.0; 3]);
+        minimum_norm_step(2, 3, &jac, &f, &mut a);
+        assert_eq!(
+            damped_step(2, 3, &jac, &f, &mut b, 0.1),
+            StepMethod::Cholesky
+        );
+        assert_eq!(a, b);
+        // A duplicated row (as when two stacked leaves share one): damped, close to the
+        // minimum-norm solution, and undamped without damping.
+        let jac = [1.0, 1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+        let f = [1.0, 1.0, 2.0];
+        let mut x = [0.0; 3];
+        assert_eq!(
+            damped_step(3, 3, &jac, &f, &mut x, 1e-6),
+            StepMethod::Damped
+        );
+        for (v, want) in x.iter().zip([0.5, 0.5, 2.0]) {
+            assert!((v - want).abs() < 1e-5, "{x:?}");
+        }
+        assert!(matches!(
+            damped_step(3, 3, &jac, &f, &mut x, 0.0),
+            StepMethod::Svd { rank: 2 }
+        ));
     }
 
     #[test]

@@ -36,11 +36,17 @@ impl Default for ProjectionConfig {
 /// the plain Newton iteration of [`Projector::project`].
 #[derive(Debug, Clone, Copy, Default)]
 pub struct ProjectionOptions<'b> {
-    /// Relative damping of the least-squares step (Levenberg-Marquardt):
+    /// Relative damping of the least-squares step (Levenberg-Marquardt) where the
+    /// minimum-norm Newton step would need the SVD (more than [`SMALL_CODIM`] rows, or
+    /// dependent rows, as where two stacked leaves share a row):
     /// J^T (J J^T + mu I)^-1 F with mu = `damping` min(1, ||F||) times the largest squared
-    /// row norm of J (shrinking with the residual, so the last steps are Newton's). 0 is
-    /// the minimum-norm Newton step. Damping shortens steps where J is nearly
-    /// singular (an arm near a stretched or folded pose) instead of letting them jump.
+    /// row norm of J (shrinking with the residual, so the last steps are nearly Newton's),
+    /// by a Cholesky of up to [`DAMPED_CODIM`] rows. 0: always the minimum-norm step. The
+    /// damping also shortens steps where J is nearly singular (an arm stretched out)
+    /// instead of letting them jump.
+    ///
+    /// [`SMALL_CODIM`]: crate::SMALL_CODIM
+    /// [`DAMPED_CODIM`]: crate::DAMPED_CODIM
     pub damping: f64,
     /// Longest step (Euclidean norm in the ambient space); a longer one is scaled down to
     /// it. `None`: no limit.
@@ -450,6 +456,90 @@ mod tests {
             p.project(&Sphere::unit(3), &mut q),
             Err(ProjectionError::NotConverged { iterations: 1, .. })
         ));
+    }
+
+    /// Two revolute joints of unit links reaching for the point (x, 0) of the plane: a
+    /// planar two-link arm, the smallest inverse kinematics problem with joint limits.
+    struct Reach(f64);
+
+    impl Constraint for Reach {
+        fn ambient_dim(&self) -> usize {
+            2
+        }
+        fn codim(&self) -> usize {
+            2
+        }
+        fn function(&self, q: &[f64], out: &mut [f64]) {
+            out[0] = q[0].cos() + (q[0] + q[1]).cos() - self.0;
+            out[1] = q[0].sin() + (q[0] + q[1]).sin();
+        }
+        fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+            let (s1, s12) = (q[0].sin(), (q[0] + q[1]).sin());
+            let (c1, c12) = (q[0].cos(), (q[0] + q[1]).cos());
+            out.copy_from_slice(&[-s1 - s12, -s12, c1 + c12, c12]);
+        }
+    }
+
+    fn elbow_limited() -> Bounds {
+        // The elbow may bend only one way (q1 in [0.1, 2.5]).
+        Bounds::new(vec![-3.0, 0.1], vec![3.0, 2.5])
+            .unwrap()
+            .with_kinds(vec![CoordinateKind::Revolute; 2])
+            .unwrap()
+    }
+
+    #[test]
+    fn held_limits_find_the_solution_inside_them() {
+        // From an elbow bent the forbidden way, Newton converges to the mirrored solution
+        // (elbow negative, outside the limits); holding the limits finds the allowed one.
+        let b = elbow_limited();
+        let mut p = Projector::default();
+        let mut free = [0.6, -0.8];
+        p.project(&Reach(1.2), &mut free).unwrap();
+        assert!(!b.contains(&free), "{free:?}");
+        let mut held = [0.6, -0.8];
+        let options = ProjectionOptions {
+            limits: Some(&b),
+            ..ProjectionOptions::default()
+        };
+        let out = p.project_with(&Reach(1.2), &mut held, &options).unwrap();
+        assert!(out.residual <= 1e-4);
+        assert!(b.contains(&held), "{held:?}");
+    }
+
+    #[test]
+    fn damping_and_a_step_limit_still_converge_and_limit_the_first_step() {
+        let options = ProjectionOptions {
+            damping: 1e-2,
+            max_step: Some(0.05),
+            limits: None,
+        };
+        let mut p = Projector::default();
+        let c = Sphere::unit(3);
+        let mut q = [0.3, 2.0, -0.4];
+        let before = q;
+        let mut once = Projector::new(ProjectionConfig {
+            max_iterations: 1,
+            ..ProjectionConfig::default()
+        })
+        .unwrap();
+        let _ = once.project_with(&c, &mut q, &options);
+        let moved: f64 = q.iter().zip(before).map(|(a, b)| (a - b) * (a - b)).sum();
+        assert!(moved.sqrt() <= 0.05 + 1e-12, "{}", moved.sqrt());
+        let mut q = before;
+        let out = p.project_with(&c, &mut q, &options).unwrap();
+        assert!(out.residual <= 1e-4 && out.iterations > 1);
+    }
+
+    #[test]
+    fn default_options_are_plain_projection() {
+        let (mut a, mut b) = ([0.3, 2.0, -0.4], [0.3, 2.0, -0.4]);
+        let mut p = Projector::default();
+        let x = p.project(&Sphere::unit(3), &mut a).unwrap();
+        let y = p
+            .project_with(&Sphere::unit(3), &mut b, &ProjectionOptions::default())
+            .unwrap();
+        assert_eq!((a, x), (b, y));
     }
 
     #[test]

@@ -116,56 +116,125 @@ fn main() {
     let n: u32 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1000);
     let iterations: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(50);
     let rules = [
-        Rule { name: "newton", damping: 0.0, max_step: None, hold: false },
-        Rule { name: "newton+hold", damping: 0.0, max_step: None, hold: true },
-        Rule { name: "lm1e-3+hold", damping: 1e-3, max_step: None, hold: true },
-        Rule { name: "lm1e-2+hold", damping: 1e-2, max_step: None, hold: true },
-        Rule { name: "lm1e-1+hold", damping: 1e-1, max_step: None, hold: true },
-        Rule { name: "lm1e-2", damping: 1e-2, max_step: None, hold: false },
-        Rule { name: "lm1e-2+step0.5+hold", damping: 1e-2, max_step: Some(0.5), hold: true },
+        Rule {
+            name: "newton",
+            damping: 0.0,
+            max_step: None,
+            hold: false,
+        },
+        Rule {
+            name: "newton+hold",
+            damping: 0.0,
+            max_step: None,
+            hold: true,
+        },
+        Rule {
+            name: "lm1e-3+hold",
+            damping: 1e-3,
+            max_step: None,
+            hold: true,
+        },
+        Rule {
+            name: "lm1e-2+hold",
+            damping: 1e-2,
+            max_step: None,
+            hold: true,
+        },
+        Rule {
+            name: "lm1e-1+hold",
+            damping: 1e-1,
+            max_step: None,
+            hold: true,
+        },
+        Rule {
+            name: "lm1e-2",
+            damping: 1e-2,
+            max_step: None,
+            hold: false,
+        },
+        Rule {
+            name: "lm1e-2+step0.5+hold",
+            damping: 1e-2,
+            max_step: Some(0.5),
+            hold: true,
+        },
     ];
     let seeds = [
         ("uniform", Seed::Uniform),
         ("near0.3", Seed::Near(0.3)),
         ("node", Seed::Node),
     ];
-    let start_q = scene.start_configuration().to_vec();
-    let start_mode = scene.start_mode().clone();
-    let mut node: Option<(Vec<f64>, Mode)> = None;
-    println!("edge start -> {}: {n} attempts, {iterations} iterations", args.get(2).map_or("Held_L", String::as_str));
+    let to_name = args.get(2).map_or("Held_L", String::as_str);
+    let (start_q, start_mode) = (scene.start_configuration(), scene.start_mode());
+    let edge = Edge {
+        q: start_q,
+        mode: start_mode,
+        to,
+        n,
+        iterations,
+    };
+    println!("edge start -> {to_name}: {n} attempts, {iterations} iterations");
     println!("seed rule converged in_bounds theta_ok valid us/attempt");
+    let Some(q) = rows(&scene, &edge, &seeds, &rules) else {
+        return;
+    };
+    let mode = Mode::new(to, coparameter_of(&scene, to, &q));
+    for (_, a, b) in scene.graph().edges() {
+        if a != to {
+            continue;
+        }
+        let name = scene.graph().family(b).expect("family").name();
+        println!("edge {to_name} -> {name} from the first transition found");
+        let edge = Edge {
+            q: &q,
+            mode: &mode,
+            to: b,
+            n,
+            iterations,
+        };
+        rows(&scene, &edge, &seeds, &rules);
+    }
+}
+
+/// One edge to probe: from (q, mode) into family `to`, `n` attempts of `iterations` steps.
+struct Edge<'a> {
+    q: &'a [f64],
+    mode: &'a Mode,
+    to: FamilyId,
+    n: u32,
+    iterations: usize,
+}
+
+/// Prints one row per (seed, rule) for `edge`; the first valid transition found.
+fn rows<P: MultiModalProblem>(
+    p: &P,
+    edge: &Edge<'_>,
+    seeds: &[(&str, Seed)],
+    rules: &[Rule],
+) -> Option<Vec<f64>> {
+    let mut first = None;
     for (sname, seed) in seeds {
-        for rule in &rules {
+        for rule in rules {
             let started = Instant::now();
-            let t = probe(&scene, &start_q, &start_mode, to, seed, rule, n, iterations);
-            let us = started.elapsed().as_secs_f64() * 1e6 / f64::from(n);
+            let t = probe(
+                p,
+                edge.q,
+                edge.mode,
+                edge.to,
+                *seed,
+                rule,
+                edge.n,
+                edge.iterations,
+            );
+            let us = started.elapsed().as_secs_f64() * 1e6 / f64::from(edge.n);
             println!(
                 "{sname} {} {} {} {} {} {us:.0}",
                 rule.name, t.converged, t.in_bounds, t.theta_ok, t.valid
             );
-            if node.is_none()
-                && let Some(q) = t.first
-            {
-                let th = coparameter_of(&scene, to, &q);
-                node = Some((q, Mode::new(to, th)));
+            if first.is_none() {
+                first = t.first;
             }
         }
     }
-    let Some((q, mode)) = node else { return };
-    for (_, a, b) in scene.graph().edges() {
-        let next = if a == to { b } else { continue };
-        let name = scene.graph().family(next).expect("family").name().to_string();
-        println!("edge {} -> {name} from the first transition found", args.get(2).map_or("Held_L", String::as_str));
-        for (sname, seed) in seeds {
-            for rule in &rules {
-                let started = Instant::now();
-                let t = probe(&scene, &q, &mode, next, seed, rule, n, iterations);
-                let us = started.elapsed().as_secs_f64() * 1e6 / f64::from(n);
-                println!(
-                    "{sname} {} {} {} {} {} {us:.0}",
-                    rule.name, t.converged, t.in_bounds, t.theta_ok, t.valid
-                );
-            }
-        }
-    }
+    first
 }

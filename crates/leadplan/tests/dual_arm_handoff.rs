@@ -9,6 +9,23 @@ use multimodal_planner::MultiModalPath;
 
 const SCENE: &str = "dual-arm-handoff";
 
+/// The scene's shipped planner settings (`domains/planner/dual-arm-handoff.toml`: damped
+/// transition steps, joint limits held, seeds at the node and near it).
+fn shipped_settings() -> PlannerConfig {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../domains/planner/",
+        "dual-arm-handoff.toml"
+    );
+    let mut setup = Setup::new(SCENE).expect("shipped");
+    setup
+        .read_config(std::path::Path::new(path))
+        .expect("the settings file reads");
+    let config = setup.config().clone();
+    assert!(config.transition_hold_limits && config.transition_damping > 0.0);
+    config
+}
+
 /// The family names of a solved path's segments, in order.
 fn families(setup: &Setup, path: &MultiModalPath) -> Vec<String> {
     let names = setup.families();
@@ -31,7 +48,7 @@ fn solves_and_validates(strategy: StrategyKind, seed: u64) {
             // An outer bound only: the run is deterministic for its seed well inside it.
             time_limit_s: Some(600.0),
             max_iterations: 1_000_000,
-            ..PlannerConfig::default()
+            ..shipped_settings()
         })
         .expect("valid settings");
     setup.set_strategy(strategy);
@@ -69,7 +86,8 @@ fn solves_and_validates(strategy: StrategyKind, seed: u64) {
 }
 
 /// The seed of the figure protocol's trial 2 on this scene (`seed_for`), which both
-/// strategies solve in a short run (82 s and 68 s; seed 1 takes Augmented past 600 s).
+/// strategies solve (in 82 s and 68 s with the default transition settings, which also
+/// take Augmented past 600 s on seed 1).
 const SEED: u64 = 5_517_619_546_782_349_226;
 
 #[test]

@@ -81,8 +81,13 @@ pub struct PlannerConfig {
     /// checked before `transition_near_probability` (default 0). An arm that is already
     /// near the next grasp is then projected from where it is, not from a perturbed pose.
     pub transition_node_probability: f64,
-    /// Relative damping of the transition projection's steps (Levenberg-Marquardt; see
-    /// `constraint_manifold::ProjectionOptions`; default 0, the Newton step).
+    /// Relative damping of the transition projection's steps where the Newton step would
+    /// need the SVD: more than 8 rows or dependent ones, as in a 3-D pick, where two
+    /// leaves fixing the object's pose and the hand's grasp share the unit-quaternion row
+    /// (Levenberg-Marquardt, see `constraint_manifold::ProjectionOptions`; default 0: the
+    /// SVD). 1e-3 makes a 7-DoF grasp's projection about 5x cheaper per attempt and
+    /// converge more often (docs/RESULTS.md, 3-D section); it is off by default because
+    /// it also changes the rank-deficient projections of `tall-handoff` and `monkey-3d`.
     pub transition_damping: f64,
     /// Longest step of the transition projection (default `None`: no limit).
     pub transition_max_step: Option<f64>,
