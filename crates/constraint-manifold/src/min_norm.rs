@@ -73,7 +73,7 @@ fn cholesky_paths(
     if k == 2 && two_row_step(n, jac, f, step) {
         return Some(StepMethod::Cholesky);
     }
-    if k != 2 && k <= SMALL_CODIM && cholesky_step::<SMALL_CODIM>(k, n, jac, f, step, 0.0) {
+    if k != 2 && k <= SMALL_CODIM && cholesky_step::<SMALL_CODIM>([k, n], jac, f, step, 0.0) {
         return Some(StepMethod::Cholesky);
     }
     None
@@ -104,7 +104,7 @@ pub fn damped_step(
     }
     if damping > 0.0
         && k <= DAMPED_CODIM
-        && cholesky_step::<DAMPED_CODIM>(k, n, jac, f, step, damping)
+        && cholesky_step::<DAMPED_CODIM>([k, n], jac, f, step, damping)
     {
         return StepMethod::Damped;
     }
@@ -149,8 +149,7 @@ fn two_row_step(n: usize, jac: &[f64], f: &[f64], step: &mut [f64]) -> bool {
 /// rows, mu = (1e-12 + `damping`) times the largest diagonal entry of J J^T. Returns false
 /// (leaving `step` unspecified) when J J^T + mu I is numerically singular or not finite.
 fn cholesky_step<const MAX: usize>(
-    k: usize,
-    n: usize,
+    [k, n]: [usize; 2],
     jac: &[f64],
     f: &[f64],
     step: &mut [f64],
@@ -301,7 +300,7 @@ mod tests {
         let f = [0.3, -0.7];
         let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
         assert!(two_row_step(n, &jac, &f, &mut a));
-        assert!(cholesky_step::<SMALL_CODIM>(2, n, &jac, &f, &mut b, 0.0));
+        assert!(cholesky_step::<SMALL_CODIM>([2, n], &jac, &f, &mut b, 0.0));
         for (x, y) in a.iter().zip(&b) {
             assert!((x - y).abs() < 1e-12, "{x} vs {y}");
         }

@@ -7,6 +7,8 @@
 use super::solid::{ParryShape, Placed};
 use crate::math::{Vec3, add, dot, norm, scale, sub};
 use crate::robot::Geometry;
+use parry3d::math::Pose;
+use parry3d::shape::Shape;
 
 /// A geometry with its parry shape.
 #[derive(Debug, Clone, Copy)]
@@ -53,14 +55,8 @@ pub(crate) fn intersects(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> bool
 
 /// Whether `a` at `pa` and `b` at `pb` intersect, by parry3d alone.
 fn parry_intersects(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> bool {
-    let origin = pa.pose.translation;
-    parry3d::query::intersection_test(
-        &pa.parry_pose(&a.geometry, origin),
-        a.parry.as_shape(),
-        &pb.parry_pose(&b.geometry, origin),
-        b.parry.as_shape(),
-    )
-    .map_or(true, |r| r.intersecting)
+    let (ta, sa, tb, sb) = in_frame_of_a(a, pa, b, pb);
+    parry3d::query::intersection_test(&ta, sa, &tb, sb).map_or(true, |r| r.intersecting)
 }
 
 /// Whether `a` at `pa` and `b` at `pb` overlap by more than `tolerance` (penetration
@@ -75,14 +71,8 @@ pub(crate) fn deeper(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed, tolerance: 
     if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
         return segment_distance(a0, a1, b0, b1) < ra + rb - tolerance;
     }
-    let origin = pa.pose.translation;
-    match parry3d::query::contact(
-        &pa.parry_pose(&a.geometry, origin),
-        a.parry.as_shape(),
-        &pb.parry_pose(&b.geometry, origin),
-        b.parry.as_shape(),
-        0.0,
-    ) {
+    let (ta, sa, tb, sb) = in_frame_of_a(a, pa, b, pb);
+    match parry3d::query::contact(&ta, sa, &tb, sb, 0.0) {
         Ok(Some(c)) => -f64::from(c.dist) > tolerance,
         Ok(None) => false,
         Err(_) => true,
@@ -96,15 +86,28 @@ pub(crate) fn distance(a: &Solid, pa: &Placed, b: &Solid, pb: &Placed) -> Option
     if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
         return Some((segment_distance(a0, a1, b0, b1) - ra - rb).max(0.0));
     }
+    let (ta, sa, tb, sb) = in_frame_of_a(a, pa, b, pb);
+    parry3d::query::distance(&ta, sa, &tb, sb)
+        .ok()
+        .map(|d| f64::from(d.distance))
+}
+
+/// The pair's parry3d poses and shapes in a frame at `a`'s position, so that parry3d's f32
+/// precision does not depend on how far from the world origin the pair is.
+#[inline]
+fn in_frame_of_a<'s>(
+    a: &'s Solid,
+    pa: &Placed,
+    b: &'s Solid,
+    pb: &Placed,
+) -> (Pose, &'s dyn Shape, Pose, &'s dyn Shape) {
     let origin = pa.pose.translation;
-    parry3d::query::distance(
-        &pa.parry_pose(&a.geometry, origin),
+    (
+        pa.parry_pose(&a.geometry, origin),
         a.parry.as_shape(),
-        &pb.parry_pose(&b.geometry, origin),
+        pb.parry_pose(&b.geometry, origin),
         b.parry.as_shape(),
     )
-    .ok()
-    .map(|d| f64::from(d.distance))
 }
 
 /// Distance between segments [p0, p1] and [q0, q1] (either may be a point), by the
