@@ -6,8 +6,9 @@
 
 use crate::profile::CollisionTimer;
 use multimodal_planner::{
-    LeafPlannerKind, MultiModalPath, MultiModalProblem, PlanOutcome, Planner, PlannerConfig,
-    SearchFailure, SimplifyConfig, StrategyKind, ValidatorConfig, path_length, simplify, validate,
+    Experience, LeafPlannerKind, MultiModalPath, MultiModalProblem, PlanOutcome, Planner,
+    PlannerConfig, SearchFailure, Simplifier, SimplifyConfig, StrategyKind, ValidatorConfig,
+    path_length, validate,
 };
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -162,7 +163,8 @@ pub struct TrialSpec<'a> {
 }
 
 /// Runs one trial on the calling thread: `PlannerConfig { time_limit_s: Some(limit),
-/// ..Default }`, `Planner::new`, `solve(seed)`, then the independent validator and (with
+/// ..Default }`, `Planner::new`, `solve_with_experience(seed)` on a fresh experience (the
+/// run `solve(seed)` makes), then the independent validator and (with
 /// `spec.simplify`) the simplifier, whose plan is validated again. A panic
 /// inside the planner or the scene is caught and recorded as a failure, so one bad trial
 /// never ends a run.
@@ -210,7 +212,22 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
             return;
         }
     };
-    let report = planner.solve(spec.seed);
+    // On a fresh experience (which replays `solve` bit for bit) so that the simplification
+    // plans on the solve's roadmaps, as the front door does.
+    let mut experience = match planner.experience() {
+        Ok(e) => e,
+        Err(e) => {
+            rec.failure = format!("setup: {e}");
+            return;
+        }
+    };
+    let report = match planner.solve_with_experience(spec.seed, &mut experience) {
+        Ok(r) => r,
+        Err(e) => {
+            rec.failure = format!("setup: {e}");
+            return;
+        }
+    };
     let s = &report.stats;
     rec.iterations = s.iterations;
     rec.nodes = s.tree_nodes;
@@ -241,7 +258,12 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
             }
             if rec.valid && spec.simplify {
                 let budget = SimplifyConfig::default().for_solve(s);
-                simplify_and_check(problem, &planner, path, budget, spec.seed, rec);
+                let trial = SimplifyTrial {
+                    planner: &planner,
+                    experience: &mut experience,
+                    seed: spec.seed,
+                };
+                simplify_and_check(problem, trial, path, budget, rec);
             }
         }
         PlanOutcome::Failed(failure) => {
@@ -257,6 +279,14 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
     }
 }
 
+/// The solve a simplification continues: its planner, the experience it solved on (its
+/// roadmaps) and its seed.
+struct SimplifyTrial<'a, 'p, Q: MultiModalProblem + ?Sized> {
+    planner: &'a Planner<'p, Q>,
+    experience: &'a mut Experience,
+    seed: u64,
+}
+
 /// Simplifies the valid `path` with `settings` (the defaults with the budget of the
 /// solve's work) and `seed`, and checks the
 /// result with the validator on the unwrapped problem; fills the simplification columns
@@ -264,14 +294,20 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
 /// the planner: its first solution was valid).
 fn simplify_and_check<P: MultiModalProblem + ?Sized, Q: MultiModalProblem + ?Sized>(
     problem: &P,
-    planner: &Planner<'_, Q>,
+    trial: SimplifyTrial<'_, '_, Q>,
     path: &MultiModalPath,
     settings: SimplifyConfig,
-    seed: u64,
     rec: &mut TrialRecord,
 ) {
+    let SimplifyTrial {
+        planner,
+        experience,
+        seed,
+    } = trial;
     let config = ValidatorConfig::for_planner(planner.config());
-    let out = match simplify(planner, path, settings, seed) {
+    let simplified = Simplifier::new(planner, settings)
+        .and_then(|s| s.simplify_with_experience(path, seed, experience));
+    let out = match simplified {
         Ok(out) => out,
         Err(e) => {
             rec.failure = format!("simplify: {e}");

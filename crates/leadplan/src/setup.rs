@@ -12,8 +12,8 @@ use crate::scene::{self, LoadedScene};
 use domains::DrawItem;
 use multimodal_planner::{
     Experience, MultiModalPath, MultiModalProblem, PlanReport, Planner, PlannerConfig, ProbeConfig,
-    Query, Simplified, SimplifyConfig, StopFlag, StrategyKind, ValidatorConfig, WithQuery,
-    planning_graph, simplify, validate,
+    Query, Simplified, Simplifier, SimplifyConfig, StopFlag, StrategyKind, ValidatorConfig,
+    WithQuery, planning_graph, validate,
 };
 use std::path::Path;
 use transition_graph::{TransitionGraph, TransitionWeights};
@@ -386,45 +386,44 @@ impl Setup {
         let planner = Planner::new(&problem, self.config.clone(), self.strategy)
             .map_err(|e| self.problem_error(e))?
             .with_stop_flag(self.stop.clone());
-        let report = if !self.keep_experience && self.prior.is_none() {
-            planner.solve(seed)
-        } else {
-            let mut experience = match self.experience.take() {
-                Some(kept) => kept,
-                None => match &self.prior {
-                    Some(prior) => planner.experience_from_prior(prior.clone()),
-                    None => planner.experience(),
-                }
-                .map_err(|e| self.problem_error(e))?,
-            };
-            let report = planner
-                .solve_with_experience(seed, &mut experience)
-                .map_err(|e| self.problem_error(e))?;
-            if self.keep_experience {
-                self.experience = Some(experience);
+        // Every solve runs on an experience (a fresh one replays `Planner::solve` bit for
+        // bit), so that the simplification plans on the solve's roadmaps.
+        let mut experience = match self.experience.take() {
+            Some(kept) => kept,
+            None => match &self.prior {
+                Some(prior) => planner.experience_from_prior(prior.clone()),
+                None => planner.experience(),
             }
-            report
+            .map_err(|e| self.problem_error(e))?,
         };
-        let simplified = self.simplified(&planner, &report, seed)?;
+        let report = planner
+            .solve_with_experience(seed, &mut experience)
+            .map_err(|e| self.problem_error(e))?;
+        let simplified = self.simplified(&planner, &report, seed, &mut experience)?;
+        if self.keep_experience {
+            self.experience = Some(experience);
+        }
         Ok((report, simplified))
     }
 
     /// The simplification of `report`'s path with the solve's `seed` (`None` when off or
-    /// unsolved), its budgets in proportion to the solve's work
-    /// ([`SimplifyConfig::for_solve`]), bounded by the solve's time limit unless its
-    /// settings have their own.
+    /// unsolved) on the roadmaps of the solve's `experience`, its budgets in proportion to
+    /// the solve's work ([`SimplifyConfig::for_solve`]), bounded by the solve's time limit
+    /// unless its settings have their own.
     fn simplified<P: MultiModalProblem + ?Sized>(
         &self,
         planner: &Planner<'_, P>,
         report: &PlanReport,
         seed: u64,
+        experience: &mut Experience,
     ) -> Result<Option<Simplified>, Error> {
         let Some(path) = report.path().filter(|_| self.simplify) else {
             return Ok(None);
         };
         let mut config = self.simplify_config.clone().for_solve(&report.stats);
         config.time_limit_s = config.time_limit_s.or(self.config.time_limit_s);
-        simplify(planner, path, config, seed)
+        Simplifier::new(planner, config)
+            .and_then(|s| s.simplify_with_experience(path, seed, experience))
             .map(Some)
             .map_err(|e| Error::Internal {
                 message: format!("simplifying the planner's own path: {e}"),

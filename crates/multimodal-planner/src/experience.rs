@@ -85,6 +85,11 @@ impl Experience {
         Ok(())
     }
 
+    /// The roadmaps, for the simplifier of a path solved on this experience.
+    pub(crate) fn leaves_mut(&mut self) -> &mut LeafPlanners {
+        &mut self.leaves
+    }
+
     /// Runs one query on the strategy and roadmaps and counts it.
     pub(crate) fn run_query(
         &mut self,

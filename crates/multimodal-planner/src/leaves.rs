@@ -16,6 +16,7 @@ use single_mode_planner::{
 use std::collections::HashMap;
 use std::collections::hash_map::Entry;
 use std::time::Instant;
+use transition_graph::FamilyId;
 
 /// A leaf's identity: family and the exact bits of its co-parameter.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
@@ -25,9 +26,10 @@ struct LeafKey {
 }
 
 impl LeafKey {
-    fn of(mode: &Mode) -> Self {
+    /// The key of `mode`'s leaf, its family read through `alias` when one is set.
+    fn of(mode: &Mode, alias: &[FamilyId]) -> Self {
         Self {
-            family: mode.family.0,
+            family: alias.get(mode.family.index()).unwrap_or(&mode.family).0,
             theta: mode.theta.iter().map(|t| t.to_bits()).collect(),
         }
     }
@@ -85,6 +87,8 @@ pub(crate) struct LeafPlanners {
     planners: HashMap<LeafKey, LeafPlanner>,
     settings: LeafPlannerSettings,
     samples: u64,
+    /// The family each family id stands for (empty: itself); see [`Self::set_alias`].
+    alias: Vec<FamilyId>,
 }
 
 impl std::fmt::Debug for LeafPlanners {
@@ -116,7 +120,16 @@ impl LeafPlanners {
                 },
             },
             samples: config.single_mode_samples,
+            alias: Vec::new(),
         }
+    }
+
+    /// Makes family `f` of later queries stand for family `alias[f]` (empty: every family
+    /// for itself), so that a problem whose families are copies of another's (the
+    /// simplifier's graph unrolled by mode changes) plans on the same leaves' roadmaps.
+    /// Valid only when the copies' leaves and validity are the originals'.
+    pub fn set_alias(&mut self, alias: Vec<FamilyId>) {
+        self.alias = alias;
     }
 
     /// Whether `other` plans with the same settings (so its roadmaps may be reused here).
@@ -155,7 +168,7 @@ impl LeafPlanners {
             start,
             goal,
         } = query;
-        let planner = match self.planners.entry(LeafKey::of(mode)) {
+        let planner = match self.planners.entry(LeafKey::of(mode, &self.alias)) {
             Entry::Occupied(e) => e.into_mut(),
             // Settings come from a validated PlannerConfig, so this cannot fail; if it
             // did, the leaf simply cannot be planned on.

@@ -128,10 +128,7 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
     /// Solves from scratch (fresh tree, fresh weights, fresh roadmaps) with a strategy of
     /// the planner's kind, seeded with `seed`: the same seed replays the same run.
     pub fn solve(&self, seed: u64) -> PlanReport {
-        match build_strategy(self.kind, &self.graph, self.config.weights) {
-            Ok(mut s) => self.solve_with(seed, s.as_mut()),
-            Err(e) => PlanReport::failed(SearchFailure::Internal(e.to_string()), seed),
-        }
+        self.solve_on_leaves(seed, &mut LeafPlanners::new(&self.config))
     }
 
     /// Solves with the given strategy (which keeps what it learns: pass one that was used
@@ -139,6 +136,16 @@ impl<'p, P: MultiModalProblem + ?Sized> Planner<'p, P> {
     pub fn solve_with(&self, seed: u64, strategy: &mut dyn LeadStrategy) -> PlanReport {
         let mut leaves = LeafPlanners::new(&self.config);
         self.run(seed, strategy, &mut leaves)
+    }
+
+    /// Solves from scratch but on `leaves` (fresh weights, a fresh tree; the roadmaps
+    /// `leaves` already hold, which this solve extends): the simplifier's re-plan, on the
+    /// solve's roadmaps.
+    pub(crate) fn solve_on_leaves(&self, seed: u64, leaves: &mut LeafPlanners) -> PlanReport {
+        match build_strategy(self.kind, &self.graph, self.config.weights) {
+            Ok(mut s) => self.run(seed, s.as_mut(), leaves),
+            Err(e) => PlanReport::failed(SearchFailure::Internal(e.to_string()), seed),
+        }
     }
 
     /// Solves on top of `experience`: its learnt weights and the roadmaps of every leaf it

@@ -23,4 +23,10 @@ pub enum SimplifyError {
         /// What is wrong with it.
         detail: String,
     },
+    /// The experience given to simplify on holds roadmaps grown with other single-mode
+    /// settings than the planner's.
+    #[error(
+        "the experience's roadmaps were grown with other single-mode settings than the planner's"
+    )]
+    Experience,
 }

@@ -136,6 +136,12 @@ impl<'a, P: MultiModalProblem + ?Sized> Layered<'a, P> {
         self.checks.load(Ordering::Relaxed)
     }
 
+    /// The original family of every unrolled family, by id (for leaf planners that plan
+    /// on the original leaves' roadmaps).
+    pub fn originals(&self) -> &[FamilyId] {
+        &self.original
+    }
+
     /// The original family of unrolled family `f`.
     fn original(&self, f: FamilyId) -> FamilyId {
         self.original.get(f.index()).copied().unwrap_or(f)

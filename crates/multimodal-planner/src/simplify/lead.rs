@@ -5,11 +5,16 @@
 //! - **path leads**: a shorter subsequence of the leaves the path itself visits between i
 //!   and j, each consecutive two joined by an edge of the transition graph (one of the
 //!   shortest, drawn at random by the simplifier's RNG). Each stop is seeded at the path's
-//!   own transition into that leaf and keeps its co-parameter on the first try (a new one
-//!   near it afterwards): where the path went is where the geometry allowed it;
+//!   own transition into that leaf and keeps its co-parameter on the first try, a new one
+//!   near it on the second, and one drawn from the family's whole co-parameter box after
+//!   that (as the planner draws a lead step's, and backward from the next leaf of the path,
+//!   so a shortcut whose intermediate grasp or placement needs a co-parameter no leaf of
+//!   the path has can still be found): where the path went is where the geometry allowed
+//!   it;
 //! - **graph leads**: a shortest family sequence of the transition graph, when it is
 //!   strictly shorter than any path lead (its families may be ones the path never visits
-//!   there; its stops are seeded at the path's transitions at the same share of the way).
+//!   there; its stops are seeded at the path's transitions at the same share of the way,
+//!   their co-parameters near the path's on its first try and anywhere after).
 //!
 //! On a scene whose graph joins most families in two steps (every grasp with every
 //! placement), the graph's shortest sequence goes through whichever family comes first in
@@ -22,6 +27,30 @@ use crate::problem::MultiModalProblem;
 use rand::Rng;
 use transition_graph::FamilyId;
 
+/// Which leaf of its family a stop enters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum StopLeaf {
+    /// Segment `at`'s own leaf.
+    Own,
+    /// A new leaf, its co-parameter within `lead_theta_window` of the family's at the seed.
+    Near,
+    /// A new leaf, its co-parameter anywhere in the family's box; drawn backward from the
+    /// next stop when that is a leaf of the path (a transition out of that leaf into this
+    /// family picks it), so the new leaf is one the path can go on from.
+    Free,
+}
+
+impl StopLeaf {
+    /// The leaf of the intermediate stops of try number `path_try` of a path lead.
+    fn for_try(path_try: u32) -> Self {
+        match path_try {
+            0 => Self::Own,
+            1 => Self::Near,
+            _ => Self::Free,
+        }
+    }
+}
+
 /// A leaf the replacement enters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) struct Stop {
@@ -29,9 +58,8 @@ pub(super) struct Stop {
     pub at: usize,
     /// Its family.
     pub family: FamilyId,
-    /// Whether it is segment `at`'s own leaf (else a new leaf of `family`, its co-parameter
-    /// near the family's at the seed).
-    pub own_leaf: bool,
+    /// Which leaf of `family` (leaf j, the last stop, is always its own).
+    pub leaf: StopLeaf,
 }
 
 /// How leaves i and j may be joined with fewer mode changes (see the
@@ -77,8 +105,10 @@ impl Lead {
     }
 
     /// The stops of try number `attempt` (leaf j last; empty for the same leaf): the graph
-    /// lead first when it is shorter, else (and on later tries) a path lead, its own leaves
-    /// kept on the first path try only.
+    /// lead first when it is shorter (near the path's co-parameters; anywhere on later
+    /// tries when there is no path lead), else (and on later tries) a path lead, its own
+    /// leaves kept on the first path try, new ones near them on the second and anywhere
+    /// after ([`StopLeaf`]).
     pub fn stops<P: MultiModalProblem + ?Sized>(
         &self,
         work: &mut Work<'_, P>,
@@ -91,10 +121,18 @@ impl Lead {
         };
         let by_path = steps[0].is_some();
         match graph {
-            Some(families) if attempt == 0 || !by_path => graph_stops(families, i, j),
+            Some(families) if attempt == 0 || !by_path => {
+                let leaf = if attempt == 0 {
+                    StopLeaf::Near
+                } else {
+                    StopLeaf::Free
+                };
+                graph_stops(families, (i, j), leaf)
+            }
             _ => {
-                let first_path_try = if graph.is_some() { 1 } else { 0 };
-                path_stops(work, segments, steps, (i, j), attempt == first_path_try)
+                let path_try = attempt - u32::from(graph.is_some());
+                let leaf = StopLeaf::for_try(path_try);
+                path_stops(work, segments, steps, (i, j), leaf)
             }
         }
     }
@@ -135,7 +173,7 @@ fn path_stops<P: MultiModalProblem + ?Sized>(
     segments: &[PathSegment],
     steps: &[Option<usize>],
     (i, j): (usize, usize),
-    keep_leaves: bool,
+    leaf: StopLeaf,
 ) -> Vec<Stop> {
     let mut out = Vec::new();
     let mut at = i;
@@ -152,21 +190,22 @@ fn path_stops<P: MultiModalProblem + ?Sized>(
         out.push(Stop {
             at,
             family: segments[at].mode.family,
-            own_leaf: keep_leaves || at == j,
+            leaf: if at == j { StopLeaf::Own } else { leaf },
         });
     }
     out
 }
 
 /// The stops of a graph lead along `families` (leaf i's family first, leaf j's last):
-/// each seeded at the path's transition at the same share of the way from i to j.
-fn graph_stops(families: &[FamilyId], i: usize, j: usize) -> Vec<Stop> {
+/// each seeded at the path's transition at the same share of the way from i to j, the
+/// intermediate ones entering new leaves chosen by `leaf`.
+fn graph_stops(families: &[FamilyId], (i, j): (usize, usize), leaf: StopLeaf) -> Vec<Stop> {
     let steps = families.len() - 1;
     (1..=steps)
         .map(|s| Stop {
             at: (i + (s * (j - i)).div_ceil(steps)).min(j),
             family: families[s],
-            own_leaf: s == steps,
+            leaf: if s == steps { StopLeaf::Own } else { leaf },
         })
         .collect()
 }

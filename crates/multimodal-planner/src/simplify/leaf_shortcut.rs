@@ -2,8 +2,11 @@
 //! replaces the stretch between them when it is shorter (the constrained analogue of
 //! OMPL's `shortcutPath`). Each segment is first tried end to end; then random pairs of
 //! configurations, segments chosen in proportion to their configurations, half of them
-//! anywhere in the segment and half within a short span (OMPL's vertex reduction). The
-//! ends of every segment (the transitions, the start, the goal) never move.
+//! anywhere in the segment and half within a short span (OMPL's vertex reduction), only in
+//! segments that did not just become one geodesic end to end (a stretch of a geodesic is
+//! the geodesic of its ends: nothing to gain there but rounding). A shortcut is taken only
+//! when it saves at least [`MIN_GAIN`] of its stretch. The ends of every segment (the
+//! transitions, the start, the goal) never move.
 
 use super::work::Work;
 use crate::mode::PathSegment;
@@ -13,23 +16,31 @@ use rand::Rng;
 /// Longest span of a vertex-reduction pair, in configurations.
 const REDUCTION_SPAN: usize = 8;
 
+/// Share of a stretch's length a shortcut must save to be taken: less is rounding (a
+/// geodesic walked again between two of its own states), and would only buy another round.
+const MIN_GAIN: f64 = 1e-4;
+
 /// One pass over the path; whether any stretch got shorter.
 pub(super) fn run<P: MultiModalProblem + ?Sized>(
     work: &mut Work<'_, P>,
     segments: &mut [PathSegment],
 ) -> bool {
     let mut changed = false;
-    for seg in segments.iter_mut() {
+    // Whether random shortcuts may still gain in each segment (not one geodesic now).
+    let mut open = vec![true; segments.len()];
+    for (seg, open) in segments.iter_mut().zip(&mut open) {
         let n = seg.configurations.len();
         if n >= 3 && !work.spent() {
-            changed |= try_shortcut(work, seg, 0, n - 1);
+            let taken = try_shortcut(work, seg, 0, n - 1);
+            changed |= taken;
+            *open = !taken;
         }
     }
     for k in 0..work.config.leaf_shortcut_attempts {
         if work.spent() {
             break;
         }
-        let Some((s, a, b)) = pick(work, segments, k % 2 == 1) else {
+        let Some((s, a, b)) = pick(work, segments, &open, k % 2 == 1) else {
             break;
         };
         changed |= try_shortcut(work, &mut segments[s], a, b);
@@ -37,21 +48,28 @@ pub(super) fn run<P: MultiModalProblem + ?Sized>(
     changed
 }
 
-/// A random (segment, a, b) with `b >= a + 2`: the segment in proportion to its
+/// A random (segment, a, b) with `b >= a + 2`: an `open` segment in proportion to its
 /// configurations, the pair anywhere in it or (`short`) at most [`REDUCTION_SPAN`] apart.
-/// `None` when no segment has three configurations.
+/// `None` when no open segment has three configurations.
 fn pick<P: MultiModalProblem + ?Sized>(
     work: &mut Work<'_, P>,
     segments: &[PathSegment],
+    open: &[bool],
     short: bool,
 ) -> Option<(usize, usize, usize)> {
-    let room = |s: &PathSegment| s.configurations.len().saturating_sub(2);
-    let total: usize = segments.iter().map(room).sum();
+    let room = |(s, open): (&PathSegment, &bool)| {
+        if *open {
+            s.configurations.len().saturating_sub(2)
+        } else {
+            0
+        }
+    };
+    let total: usize = segments.iter().zip(open).map(room).sum();
     if total == 0 {
         return None;
     }
     let mut r = work.rng.random_range(0..total);
-    let s = segments.iter().position(|seg| {
+    let s = segments.iter().zip(open).position(|seg| {
         let here = room(seg);
         if r < here {
             true
@@ -88,8 +106,8 @@ fn try_shortcut<P: MultiModalProblem + ?Sized>(
     let Some(states) = work.geodesic(&seg.mode, &from, &to) else {
         return false;
     };
-    // False for NaN too: only a strictly shorter stretch is taken.
-    let shorter = work.length(&states) < old;
+    // False for NaN too: only a stretch shorter by MIN_GAIN is taken.
+    let shorter = work.length(&states) < old * (1.0 - MIN_GAIN);
     if !shorter {
         return false;
     }

@@ -48,6 +48,8 @@ mod tests;
 
 pub use error::SimplifyError;
 
+use crate::experience::Experience;
+use crate::leaves::LeafPlanners;
 use crate::mode::{MultiModalPath, PathSegment};
 use crate::planner::Planner;
 use crate::problem::MultiModalProblem;
@@ -76,8 +78,9 @@ pub struct SimplifyConfig {
     /// Half-width of the box the co-parameter of a new intermediate leaf is drawn from,
     /// around the family's co-parameter at the seed (default 0.2; 1 draws it anywhere).
     pub lead_theta_window: f64,
-    /// Tries per mode-shortcut attempt (default 2); each samples the transitions of the
-    /// family sequence afresh and plans on every leaf.
+    /// Tries per mode-shortcut attempt (default 3); each samples the transitions of the
+    /// family sequence afresh and plans on every leaf, the intermediate leaves the path's
+    /// own first, then new ones near them, then anywhere in their families' boxes.
     pub transitions_per_shortcut: u32,
     /// Whether a path still above the target mode changes after the mode shortcuts is
     /// planned again within that limit (default true; see [`replan_slack`](Self::replan_slack)).
@@ -100,7 +103,9 @@ pub struct SimplifyConfig {
     /// whose limit is out of reach spends its whole budget: this bounds what it wastes.
     pub replan_validity_checks: Option<u64>,
     /// Share of the solve's validity checks that [`SimplifyConfig::for_solve`] allows the
-    /// re-plans (default 1.0).
+    /// re-plans (default 0.6: planning on the solve's roadmaps, the re-plans that reached
+    /// the bound on the lateral monkeys spent 0.52-0.55 of the solve's checks; 0.2 left
+    /// most of them above it; one whose limit is out of reach wastes no more than this).
     pub replan_check_share: f64,
     /// Projection attempts of one transition search (default 20, the planner's default
     /// `transition_attempts`).
@@ -125,7 +130,7 @@ pub struct SimplifyConfig {
     /// simplification (default 0.2).
     pub work_share: f64,
     /// Projections [`SimplifyConfig::for_solve`] allows at least, however cheap the solve
-    /// (default 2000).
+    /// (default 1000).
     pub min_projections: u64,
     /// An outer wall-clock limit in seconds (default `None`). Reaching it makes the result
     /// depend on the machine.
@@ -139,14 +144,14 @@ impl Default for SimplifyConfig {
             mode_shortcut_attempts: 150,
             max_lead_steps: 3,
             lead_theta_window: 0.2,
-            transitions_per_shortcut: 2,
+            transitions_per_shortcut: 3,
             replan: true,
             replan_slack: 0.25,
             replan_iterations: 2000,
             replan_iteration_share: 16.0,
             replan_iterations_min: 1000,
             replan_validity_checks: None,
-            replan_check_share: 1.0,
+            replan_check_share: 0.6,
             transition_samples: 20,
             leaf_shortcut_attempts: 100,
             relocation_samples: 4,
@@ -155,7 +160,7 @@ impl Default for SimplifyConfig {
             plan_on_leaves: true,
             max_projections: None,
             work_share: 0.2,
-            min_projections: 2000,
+            min_projections: 1000,
             time_limit_s: None,
         }
     }
@@ -378,6 +383,40 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
     /// [`SimplifyError::InvalidPath`] when `path` does not pass the validator for this
     /// problem (not valid, or planned for another problem).
     pub fn simplify(&self, path: &MultiModalPath, seed: u64) -> Result<Simplified, SimplifyError> {
+        self.simplify_on(path, seed, &mut LeafPlanners::new(self.planner.config()))
+    }
+
+    /// As [`simplify`](Self::simplify), but planning on the roadmaps of `experience` (the
+    /// one `path` was solved on with
+    /// [`Planner::solve_with_experience`](crate::Planner::solve_with_experience)): a leaf
+    /// the solve planned on is not sampled again from scratch, by the local passes or the
+    /// re-plan, and the roadmaps grown here stay in `experience`. A fresh experience
+    /// replays [`Planner::solve`](crate::Planner::solve) bit for bit, so solving on one and
+    /// simplifying with it is the cheap way to do both; for a seed it still replays.
+    ///
+    /// # Errors
+    /// As [`simplify`](Self::simplify), and [`SimplifyError::Experience`] when the
+    /// experience's roadmaps were grown with other single-mode settings than the planner's.
+    pub fn simplify_with_experience(
+        &self,
+        path: &MultiModalPath,
+        seed: u64,
+        experience: &mut Experience,
+    ) -> Result<Simplified, SimplifyError> {
+        let leaves = experience.leaves_mut();
+        if !leaves.same_settings(&LeafPlanners::new(self.planner.config())) {
+            return Err(SimplifyError::Experience);
+        }
+        self.simplify_on(path, seed, leaves)
+    }
+
+    /// [`simplify`](Self::simplify) on the leaf planners `leaves`.
+    fn simplify_on(
+        &self,
+        path: &MultiModalPath,
+        seed: u64,
+        leaves: &mut LeafPlanners,
+    ) -> Result<Simplified, SimplifyError> {
         let started = Instant::now();
         let problem = self.planner.problem();
         let validator = ValidatorConfig::for_planner(self.planner.config());
@@ -387,6 +426,7 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
         let mut work = Work::new(
             self.planner,
             &self.config,
+            leaves,
             ChaCha8Rng::seed_from_u64(seed),
             crate::config::deadline(started, self.config.time_limit_s),
         );

@@ -10,7 +10,7 @@
 //! as many mode changes as it can; a pair of leaves that failed is not tried again. Why a
 //! shortcut failed (no lead, no transition, no connection on a leaf, budget) is counted.
 
-use super::lead::{Lead, Stop};
+use super::lead::{Lead, Stop, StopLeaf};
 use super::work::{Seeds, Work, same_leaf};
 use crate::leaf::coparameter_of;
 use crate::mode::{Mode, PathSegment};
@@ -198,20 +198,16 @@ fn follow<P: MultiModalProblem + ?Sized>(
     let mut mode = segments[i].mode.clone();
     let mut q = entry.clone();
     let mut out = Vec::with_capacity(stops.len() + 1);
-    for stop in stops {
-        let seg = &segments[stop.at];
-        let near = seg.configurations.first().ok_or(Failure::NoConnection)?;
-        let (next_q, next_mode) = if stop.own_leaf {
-            let t = work
-                .transition_to_leaf(&mode, &seg.mode, near, seeds)
-                .ok_or(Failure::NoTransition)?;
-            (t, seg.mode.clone())
-        } else {
-            let theta = theta_near(work, stop.family, near);
-            let t = work
-                .transition(&mode, stop.family, theta, near, seeds)
-                .ok_or(Failure::NoTransition)?;
-            (t.q, t.mode)
+    // A transition into the next stop's leaf found while choosing this one's (see `enter`).
+    let mut ahead: Option<Vec<f64>> = None;
+    for k in 0..stops.len() {
+        let (next_q, next_mode) = match ahead.take() {
+            Some(t) => (t, segments[stops[k].at].mode.clone()),
+            None => {
+                let (t, next_mode, found_ahead) = enter(work, segments, stops, k, &mode, seeds)?;
+                ahead = found_ahead;
+                (t, next_mode)
+            }
         };
         let states = work
             .connect(&mode, &q, &next_q)
@@ -225,14 +221,64 @@ fn follow<P: MultiModalProblem + ?Sized>(
     Ok(out)
 }
 
-/// Co-parameters of `family` within `lead_theta_window` of its co-parameter at `near`
-/// (clipped to [0, 1]): leaves of the new family close to where the path went.
+/// The transition from the leaf of `mode` into stop `k`'s leaf: its configuration, the
+/// leaf's mode and, for a [`StopLeaf::Free`] stop followed by a path's own leaf, a
+/// transition from the new leaf into that one. Such a stop's co-parameter is drawn
+/// backward: a transition from the next leaf into the stop's family, anywhere in its box,
+/// fixes a leaf that the next step can leave by (a grasp the rod can be placed with where
+/// the path places it), and the forward transition then aims at that leaf.
+fn enter<P: MultiModalProblem + ?Sized>(
+    work: &mut Work<'_, P>,
+    segments: &[PathSegment],
+    stops: &[Stop],
+    k: usize,
+    mode: &Mode,
+    seeds: Seeds,
+) -> Result<(Vec<f64>, Mode, Option<Vec<f64>>), Failure> {
+    let stop = stops[k];
+    let seg = &segments[stop.at];
+    let near = seg.configurations.first().ok_or(Failure::NoConnection)?;
+    let window = match stop.leaf {
+        StopLeaf::Own => {
+            let t = work
+                .transition_to_leaf(mode, &seg.mode, near, seeds)
+                .ok_or(Failure::NoTransition)?;
+            return Ok((t, seg.mode.clone(), None));
+        }
+        StopLeaf::Near => work.config.lead_theta_window,
+        StopLeaf::Free => 1.0,
+    };
+    let next = stops
+        .get(k + 1)
+        .filter(|n| stop.leaf == StopLeaf::Free && n.leaf == StopLeaf::Own)
+        .map(|n| &segments[n.at]);
+    if let Some(next) = next {
+        let back_near = next.configurations.first().ok_or(Failure::NoConnection)?;
+        let theta = theta_near(work, stop.family, back_near, window);
+        let back = work
+            .transition(&next.mode, stop.family, theta, back_near, seeds)
+            .ok_or(Failure::NoTransition)?;
+        let t = work
+            .transition_to_leaf(mode, &back.mode, near, seeds)
+            .ok_or(Failure::NoTransition)?;
+        return Ok((t, back.mode, Some(back.q)));
+    }
+    let theta = theta_near(work, stop.family, near, window);
+    let t = work
+        .transition(mode, stop.family, theta, near, seeds)
+        .ok_or(Failure::NoTransition)?;
+    Ok((t.q, t.mode, None))
+}
+
+/// Co-parameters of `family` within `w` of its co-parameter at `near` (clipped to
+/// [0, 1]; 1 is the family's whole box): leaves of the new family close to where the path
+/// went, or anywhere.
 fn theta_near<P: MultiModalProblem + ?Sized>(
     work: &Work<'_, P>,
     family: FamilyId,
     near: &[f64],
+    w: f64,
 ) -> ThetaSource {
-    let w = work.config.lead_theta_window;
     let centre = coparameter_of(work.problem, family, near);
     let clip = |t: f64| {
         if t.is_finite() {

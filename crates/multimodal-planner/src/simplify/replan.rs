@@ -12,6 +12,9 @@
 //! against [`replan_validity_checks`](super::SimplifyConfig::replan_validity_checks) (the
 //! unrolled problem counts them and stops its planner when they are spent; the target
 //! attempt may spend all of them), seeded from the simplifier's RNG: a seed replays it.
+//! It plans on the simplifier's leaf planners, the solve's roadmaps when the simplifier was
+//! given them (each unrolled family's leaves are its original's), so a leaf the solve
+//! planned on is not sampled again from scratch.
 
 use super::layered::Layered;
 use super::work::Work;
@@ -63,7 +66,7 @@ pub(super) fn run<P: MultiModalProblem + ?Sized>(
             validity_checks: checks_left,
             time_limit_s: work.remaining_s(),
         };
-        let Some(found) = solve_within(planner, limit, budget, seed) else {
+        let Some(found) = solve_within(planner, work, limit, budget, seed) else {
             break;
         };
         work.counts.replan_iterations += found.iterations;
@@ -107,10 +110,11 @@ struct Replanned {
 }
 
 /// Solves `planner`'s problem again with at most `max_changes` mode changes within
-/// `budget`, seeded with `seed`; `None` when the graph has no such path or the unrolled
+/// `budget`, seeded with `seed`, on `work`'s leaf planners; `None` when the graph has no such path or the unrolled
 /// problem cannot be planned on.
 fn solve_within<P: MultiModalProblem + ?Sized>(
     planner: &Planner<'_, P>,
+    work: &mut Work<'_, P>,
     max_changes: usize,
     budget: Budget,
     seed: u64,
@@ -128,7 +132,8 @@ fn solve_within<P: MultiModalProblem + ?Sized>(
     let inner = Planner::new(&layered, config, StrategyKind::Augmented)
         .ok()?
         .with_stop_flag(layered.stop_flag());
-    let report = inner.solve(seed);
+    let alias = layered.originals().to_vec();
+    let report = work.on_aliased_leaves(alias, |leaves| inner.solve_on_leaves(seed, leaves));
     let (iterations, projections) = (report.stats.iterations, report.stats.projections);
     let path = report.into_path().map(|p| layered.original_path(p));
     Some(Replanned {

@@ -361,3 +361,50 @@ fn pairs_on_one_leaf_come_first_then_the_narrowest() {
     let order = mode_shortcut::pair_order(&path);
     assert_eq!(order, vec![(0, 4), (1, 3), (0, 2), (2, 4), (0, 3), (1, 4)]);
 }
+
+#[test]
+fn simplifying_on_the_solve_s_roadmaps_plans_on_them_and_replays() {
+    let p = Lines::new();
+    let planner = Planner::new(&p, config(), kind()).expect("planner");
+    let mut experience = planner.experience().expect("experience");
+    let report = planner
+        .solve_with_experience(3, &mut experience)
+        .expect("fits");
+    let input = report.path().expect("solved").clone();
+    let roadmaps = experience.roadmaps();
+    assert!(roadmaps > 0, "the solve planned on leaves");
+    let simplifier = Simplifier::new(&planner, SimplifyConfig::default()).expect("settings");
+    let out = simplifier
+        .simplify_with_experience(&input, 3, &mut experience)
+        .expect("simplifies");
+    valid(&p, &out.path);
+    assert!(out.path.mode_changes() <= input.mode_changes());
+    // The roadmaps stay in the experience (grown, never dropped), and the same solve and
+    // simplification on a fresh experience give the same path.
+    assert!(experience.roadmaps() >= roadmaps);
+    let mut again = planner.experience().expect("experience");
+    let replayed = planner.solve_with_experience(3, &mut again).expect("fits");
+    assert_eq!(replayed.path(), Some(&input));
+    let out_again = simplifier
+        .simplify_with_experience(&input, 3, &mut again)
+        .expect("simplifies");
+    assert_eq!(out_again.path, out.path);
+}
+
+#[test]
+fn an_experience_of_other_single_mode_settings_is_a_typed_error() {
+    let p = Lines::new();
+    let planner = Planner::new(&p, config(), kind()).expect("planner");
+    let other = PlannerConfig {
+        single_mode_samples: config().single_mode_samples + 1,
+        ..config()
+    };
+    let other = Planner::new(&p, other, kind()).expect("planner");
+    let mut experience = other.experience().expect("experience");
+    let input = detour(&p);
+    let simplifier = Simplifier::new(&planner, SimplifyConfig::default()).expect("settings");
+    assert_eq!(
+        simplifier.simplify_with_experience(&input, 1, &mut experience),
+        Err(SimplifyError::Experience)
+    );
+}

@@ -1,5 +1,6 @@
 //! The simplifier's workbench: the planner's own machinery (the discrete geodesic in a
-//! [`LeafContext`], the per-leaf single-mode planners of [`LeafPlanners`], transition
+//! [`LeafContext`], the per-leaf single-mode planners of [`LeafPlanners`] (the solve's own
+//! roadmaps when it was given them), transition
 //! sampling by the generic projection of [`sample_transition`]) bound to one problem, one
 //! projector and one seeded RNG, with the counts of one simplification. The three passes
 //! (mode shortcuts, leaf shortcuts, relocation) only call these steps.
@@ -29,7 +30,7 @@ pub(super) struct Work<'a, P: MultiModalProblem + ?Sized> {
     pub config: &'a SimplifyConfig,
     pub planner_config: &'a PlannerConfig,
     pub projector: Projector,
-    leaves: LeafPlanners,
+    leaves: &'a mut LeafPlanners,
     pub rng: ChaCha8Rng,
     deadline: Option<Instant>,
     /// Projections at which the work budget is spent (see [`reserve`](Self::reserve)).
@@ -39,10 +40,12 @@ pub(super) struct Work<'a, P: MultiModalProblem + ?Sized> {
 
 impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
     /// A workbench for `planner`'s problem (its space, graph, settings and a fresh
-    /// projector) with fresh leaf planners of the planner's kind.
+    /// projector) planning on `leaves` (leaf planners of the planner's settings: fresh
+    /// ones, or the solve's with the roadmaps it grew).
     pub fn new(
         planner: &'a Planner<'_, P>,
         config: &'a SimplifyConfig,
+        leaves: &'a mut LeafPlanners,
         rng: ChaCha8Rng,
         deadline: Option<Instant>,
     ) -> Self {
@@ -53,12 +56,26 @@ impl<'a, P: MultiModalProblem + ?Sized> Work<'a, P> {
             config,
             planner_config: planner.config(),
             projector: planner.fresh_projector(),
-            leaves: LeafPlanners::new(planner.config()),
+            leaves,
             rng,
             deadline,
             limit: config.max_projections,
             counts: SimplifyCounts::default(),
         }
+    }
+
+    /// Runs `f` on the leaf planners with family `f` standing for `alias[f]` (see
+    /// [`LeafPlanners::set_alias`]): a problem over copies of the families (the re-plan's
+    /// unrolled graph) plans on the same roadmaps.
+    pub fn on_aliased_leaves<R>(
+        &mut self,
+        alias: Vec<FamilyId>,
+        f: impl FnOnce(&mut LeafPlanners) -> R,
+    ) -> R {
+        self.leaves.set_alias(alias);
+        let out = f(self.leaves);
+        self.leaves.set_alias(Vec::new());
+        out
     }
 
     /// Whether the outer wall-clock limit (if any) has passed.
