@@ -130,7 +130,7 @@ pub struct SimplifyConfig {
     /// simplification (default 0.2).
     pub work_share: f64,
     /// Projections [`SimplifyConfig::for_solve`] allows at least, however cheap the solve
-    /// (default 1000).
+    /// (default 2000).
     pub min_projections: u64,
     /// An outer wall-clock limit in seconds (default `None`). Reaching it makes the result
     /// depend on the machine.
@@ -160,7 +160,7 @@ impl Default for SimplifyConfig {
             plan_on_leaves: true,
             max_projections: None,
             work_share: 0.2,
-            min_projections: 1000,
+            min_projections: 2000,
             time_limit_s: None,
         }
     }
