@@ -204,9 +204,9 @@ fn follow<P: MultiModalProblem + ?Sized>(
         let (next_q, next_mode) = match ahead.take() {
             Some(t) => (t, segments[stops[k].at].mode.clone()),
             None => {
-                let (t, next_mode, found_ahead) = enter(work, segments, stops, k, &mode, seeds)?;
-                ahead = found_ahead;
-                (t, next_mode)
+                let entered = enter(work, segments, stops, k, &mode, seeds)?;
+                ahead = entered.ahead;
+                (entered.q, entered.mode)
             }
         };
         let states = work
@@ -219,6 +219,16 @@ fn follow<P: MultiModalProblem + ?Sized>(
     let last = work.connect(&mode, &q, exit).ok_or(Failure::NoConnection)?;
     out.push(segment(&mode, last));
     Ok(out)
+}
+
+/// A transition into a stop's leaf (see [`enter`]).
+struct Entered {
+    /// Its configuration.
+    q: Vec<f64>,
+    /// The stop's leaf.
+    mode: Mode,
+    /// A transition from that leaf into the next stop's, when one was found on the way.
+    ahead: Option<Vec<f64>>,
 }
 
 /// The transition from the leaf of `mode` into stop `k`'s leaf: its configuration, the
@@ -234,7 +244,7 @@ fn enter<P: MultiModalProblem + ?Sized>(
     k: usize,
     mode: &Mode,
     seeds: Seeds,
-) -> Result<(Vec<f64>, Mode, Option<Vec<f64>>), Failure> {
+) -> Result<Entered, Failure> {
     let stop = stops[k];
     let seg = &segments[stop.at];
     let near = seg.configurations.first().ok_or(Failure::NoConnection)?;
@@ -243,7 +253,11 @@ fn enter<P: MultiModalProblem + ?Sized>(
             let t = work
                 .transition_to_leaf(mode, &seg.mode, near, seeds)
                 .ok_or(Failure::NoTransition)?;
-            return Ok((t, seg.mode.clone(), None));
+            return Ok(Entered {
+                q: t,
+                mode: seg.mode.clone(),
+                ahead: None,
+            });
         }
         StopLeaf::Near => work.config.lead_theta_window,
         StopLeaf::Free => 1.0,
@@ -261,13 +275,21 @@ fn enter<P: MultiModalProblem + ?Sized>(
         let t = work
             .transition_to_leaf(mode, &back.mode, near, seeds)
             .ok_or(Failure::NoTransition)?;
-        return Ok((t, back.mode, Some(back.q)));
+        return Ok(Entered {
+            q: t,
+            mode: back.mode,
+            ahead: Some(back.q),
+        });
     }
     let theta = theta_near(work, stop.family, near, window);
     let t = work
         .transition(mode, stop.family, theta, near, seeds)
         .ok_or(Failure::NoTransition)?;
-    Ok((t.q, t.mode, None))
+    Ok(Entered {
+        q: t.q,
+        mode: t.mode,
+        ahead: None,
+    })
 }
 
 /// Co-parameters of `family` within `w` of its co-parameter at `near` (clipped to
