@@ -558,11 +558,12 @@ mod tests {
     }
 
     #[test]
-    fn the_committed_results_read_back_and_are_not_resumed() {
-        // Written before the simplification columns: every row reads, with those empty,
-        // and the old columns rewrite byte for byte.
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/trials.csv");
-        let text = std::fs::read_to_string(&path).expect("benches/results/trials.csv");
+    fn legacy_results_read_back_and_are_not_resumed() {
+        // The first 30 rows of the results committed before the simplification columns
+        // (benches/results/trials.csv at 81a2a3b): every row reads, with those empty, and
+        // the old columns rewrite byte for byte.
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("testdata/legacy-trials.csv");
+        let text = std::fs::read_to_string(&path).expect("benches/testdata/legacy-trials.csv");
         let records = read_records(&path).expect("parses");
         assert_eq!(records.len(), text.lines().count() - 1);
         assert!(records.iter().all(|r| r.simplified_transitions.is_none()));
@@ -579,6 +580,23 @@ mod tests {
             read_existing(&path),
             Err(CsvError::LegacyHeader { .. })
         ));
+    }
+
+    #[test]
+    fn the_committed_results_read_back_byte_for_byte() {
+        // The last full run (docs/RESULTS.md): every row reads, every solved one with its
+        // simplification columns, and the rows rewrite byte for byte.
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/trials.csv");
+        let text = std::fs::read_to_string(&path).expect("benches/results/trials.csv");
+        let records = read_records(&path).expect("parses");
+        assert_eq!(records.len(), text.lines().count() - 1);
+        assert!(
+            records
+                .iter()
+                .filter(|r| r.solved)
+                .all(|r| r.simplified_transitions.is_some())
+        );
+        assert_eq!(format!("{}{}", header_line(), rows(&records)), text);
     }
 
     #[test]

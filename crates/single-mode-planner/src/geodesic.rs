@@ -179,8 +179,8 @@ impl Geodesic {
     /// (PRM connections, DESIGN §3.2). An edge is kept only when the whole walk is good, and
     /// most connection attempts in clutter end at an invalid state: checking their hops
     /// first was about a third of a cluttered solve's validity checks (lateral-monkey-3),
-    /// spent on walks thrown away. A walk whose only fault is a hop goes on past it (more projections) and is
-    /// refused at the end. The verdict, and the states appended when it is
+    /// spent on walks thrown away. A walk whose only fault is a hop goes on past it (more
+    /// projections) and is refused at the end. The verdict, and the states appended when it is
     /// [`WalkEnd::Reached`], are exactly those of [`walk`](Self::walk); any other end
     /// appends nothing (`out` is left as it was) and reports no states.
     pub fn connect<C: Constraint + ?Sized, V: StateValidity + ?Sized, M: MotionValidator>(
