@@ -557,15 +557,22 @@ mod tests {
         assert!(line.ends_with(",\"panic: x y,  z\",,,,\n"), "{line}");
     }
 
+    /// The file `relative` to the bench crate: its path, text and records, one per line
+    /// after the header.
+    fn read_back(relative: &str) -> (std::path::PathBuf, String, Vec<TrialRecord>) {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{relative}: {e}"));
+        let records = read_records(&path).expect("parses");
+        assert_eq!(records.len(), text.lines().count() - 1);
+        (path, text, records)
+    }
+
     #[test]
     fn legacy_results_read_back_and_are_not_resumed() {
         // The first 30 rows of the results committed before the simplification columns
         // (benches/results/trials.csv at 81a2a3b): every row reads, with those empty, and
         // the old columns rewrite byte for byte.
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("testdata/legacy-trials.csv");
-        let text = std::fs::read_to_string(&path).expect("benches/testdata/legacy-trials.csv");
-        let records = read_records(&path).expect("parses");
-        assert_eq!(records.len(), text.lines().count() - 1);
+        let (path, text, records) = read_back("testdata/legacy-trials.csv");
         assert!(records.iter().all(|r| r.simplified_transitions.is_none()));
         let legacy = |line: &str| {
             line.strip_suffix(",,,,")
@@ -586,10 +593,7 @@ mod tests {
     fn the_committed_results_read_back_byte_for_byte() {
         // The last full run (docs/RESULTS.md): every row reads, every solved one with its
         // simplification columns, and the rows rewrite byte for byte.
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/trials.csv");
-        let text = std::fs::read_to_string(&path).expect("benches/results/trials.csv");
-        let records = read_records(&path).expect("parses");
-        assert_eq!(records.len(), text.lines().count() - 1);
+        let (_, text, records) = read_back("results/trials.csv");
         assert!(
             records
                 .iter()
