@@ -4,6 +4,7 @@
 
 use crate::draw::DrawItem;
 use crate::problem::Scene;
+use crate::scene::PlannerSettings;
 use crate::spatial::SpatialScene;
 use constraint_manifold::{Bounds, Constraint};
 use multimodal_planner::{Mode, MultiModalProblem, Task};
@@ -68,6 +69,15 @@ impl AnyScene {
         match self {
             AnyScene::Planar(s) => s.min_transitions(),
             AnyScene::Spatial(s) => s.min_transitions(),
+        }
+    }
+
+    /// The planner settings of the scene's `[planner]` table over the defaults (see
+    /// [`PlannerSettings`]).
+    pub fn planner(&self) -> &PlannerSettings {
+        match self {
+            AnyScene::Planar(s) => s.planner(),
+            AnyScene::Spatial(s) => s.planner(),
         }
     }
 

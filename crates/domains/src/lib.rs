@@ -42,8 +42,8 @@ pub use any_scene::AnyScene;
 pub use draw::{DrawItem, Role};
 pub use problem::{EndEffector, FamilyKind, NamedSegment, Scene};
 pub use scene::{
-    RobotFiles, SceneError, load_any_scene, load_scene, load_scene_file, parse_any_scene,
-    parse_any_scene_with, parse_scene, parse_scene_with, scene_table,
+    PlannerSettings, RobotFiles, SceneError, load_any_scene, load_scene, load_scene_file,
+    parse_any_scene, parse_any_scene_with, parse_scene, parse_scene_with, scene_table,
 };
 pub use shapes::Shape;
 pub use shipped::{

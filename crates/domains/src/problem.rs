@@ -7,6 +7,7 @@ use crate::collision::{Collider, ModeContacts};
 use crate::families::{FrameInBox, SegmentContact};
 use crate::geometry::Vec2;
 use crate::kinematics::{Frames, KinematicTree};
+use crate::scene::PlannerSettings;
 use crate::shapes::Shape;
 use constraint_manifold::{Bounds, Constraint};
 use multimodal_planner::{Mode, MultiModalProblem, Task};
@@ -127,6 +128,8 @@ pub struct Scene {
     pub(crate) fallback: Family,
     /// The deepest overlap allowed where a mode allows contact (scene length units).
     pub(crate) contact_tolerance: f64,
+    /// The `[planner]` settings of the file (none set: the defaults).
+    pub(crate) planner: PlannerSettings,
 }
 
 impl std::fmt::Debug for Scene {
@@ -150,6 +153,12 @@ impl Scene {
     /// The fewest mode transitions a solution needs, as the file states.
     pub fn min_transitions(&self) -> usize {
         self.min_transitions
+    }
+
+    /// The planner settings the file's `[planner]` table sets over the defaults: the base
+    /// configuration of a solve of this scene.
+    pub fn planner(&self) -> &PlannerSettings {
+        &self.planner
     }
 
     /// The kinematic tree (robot and objects).

@@ -104,10 +104,12 @@ pub struct SolveArgs {
     /// Random seed: the same seed replays the same run (unless the time limit cuts it).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Wall-clock limit of the solve in seconds (overrides the config file's).
+    /// Wall-clock limit of the solve in seconds (overrides the config file's and the
+    /// scene's).
     #[arg(long, value_name = "S")]
     pub time_limit: Option<f64>,
-    /// Planner settings as TOML (the fields of `PlannerConfig`; all optional).
+    /// Planner settings as TOML (the fields of `PlannerConfig`; all optional), merged key
+    /// by key onto the scene's `[planner]` settings.
     #[arg(long, value_name = "planner.toml")]
     pub config: Option<PathBuf>,
     /// Write the plan file (JSON) here.
@@ -154,7 +156,8 @@ pub struct ValidateArgs {
     pub scene: String,
     /// The plan file written by `leadplan solve --plan`.
     pub plan: PathBuf,
-    /// Planner settings (TOML) whose tolerances the plan must meet; default: the defaults.
+    /// Planner settings (TOML) whose tolerances the plan must meet, over the scene's
+    /// `[planner]` settings; default: the scene's settings.
     #[arg(long, value_name = "planner.toml")]
     pub config: Option<PathBuf>,
 }

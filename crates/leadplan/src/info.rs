@@ -1,7 +1,8 @@
 //! What a scene is, for its author: the robot (bodies, joints, coordinates, end-effectors),
 //! the families with their co-parameter dimension and cells, the family edges after the
 //! rules expanded, and the graph distance from the start family to the goal family next to
-//! the scene's stated `min_transitions` ([`SceneInfo`], printed by `leadplan info`).
+//! the scene's stated `min_transitions`, and the planner settings its `[planner]` table sets
+//! ([`SceneInfo`], printed by `leadplan info`).
 
 use crate::scene::LoadedScene;
 use domains::kinematics::JointKind;
@@ -68,6 +69,9 @@ pub struct SceneInfo {
     pub graph_distance: Option<usize>,
     /// The scene's stated lower bound on mode changes.
     pub min_transitions: usize,
+    /// The planner settings the scene's `[planner]` table sets to other than the defaults,
+    /// as `(dotted key, TOML value)` ([`domains::PlannerSettings::non_default`]).
+    pub planner: Vec<(String, String)>,
 }
 
 impl SceneInfo {
@@ -118,6 +122,7 @@ impl SceneInfo {
             goal: family_name(goal),
             graph_distance: graph_distance(graph, start, goal),
             min_transitions: scene.min_transitions(),
+            planner: loaded.planner().non_default(),
         }
     }
 
@@ -278,6 +283,21 @@ impl fmt::Display for SceneInfo {
             "start {} -> goal {}: graph distance {distance}; the scene states min_transitions = {}",
             self.start, self.goal, self.min_transitions
         )?;
+        if self.planner.is_empty() {
+            writeln!(
+                f,
+                "planner settings: the defaults (no [planner] table sets any)"
+            )?;
+        } else {
+            writeln!(
+                f,
+                "planner settings the scene sets (other than the defaults): {}",
+                self.planner.len()
+            )?;
+            for (key, value) in &self.planner {
+                writeln!(f, "  {key} = {value}")?;
+            }
+        }
         for w in self.warnings() {
             writeln!(f, "warning: {w}")?;
         }

@@ -137,6 +137,12 @@ impl LoadedScene {
         self.scene.start_mode().clone()
     }
 
+    /// The planner settings of the scene's `[planner]` table over the defaults (not part
+    /// of its digest: plan files stay valid when only they change).
+    pub fn planner(&self) -> &domains::PlannerSettings {
+        self.scene.planner()
+    }
+
     /// Whether the scene is 3-D (its pictures are not drawn yet: issue 13).
     pub fn is_spatial(&self) -> bool {
         self.scene.spatial().is_some()

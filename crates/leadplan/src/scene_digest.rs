@@ -4,7 +4,9 @@
 //! (`1e-3`, `0.001`) do not change it and every value does. A scene whose robot includes a
 //! robot file is digested with the include resolved ([`domains::scene_table`]), so the
 //! digest covers the included robot too and does not tell an included robot from one
-//! written out. A plan file records it to tie the plan to its scene.
+//! written out. The scene's `[planner]` table is left out: planner settings say how to
+//! solve the scene, not what it is, so plan files stay valid when only they change. A plan
+//! file records the digest to tie the plan to its scene.
 //!
 //! It guards against validating a plan against the wrong scene by accident, not against
 //! forgery, so a small stable hash is enough. Plan files written before this digest carry
@@ -23,11 +25,20 @@ pub fn meaning_digest(text: &str) -> Option<String> {
     Some(table_digest(&table))
 }
 
+/// The top-level key of a scene that is not part of its meaning: its planner settings.
+const NOT_MEANING: &str = "planner";
+
 /// The digest of a scene's table (as [`domains::scene_table`] gives it, includes
-/// resolved): [`PREFIX`] and 16 hex digits.
+/// resolved), without its `[planner]` table: [`PREFIX`] and 16 hex digits.
 pub fn table_digest(table: &toml::Table) -> String {
     let mut hash = Fnv1a64::new().write(b"leadplan scene v1");
-    write_table(&mut hash, table);
+    if table.contains_key(NOT_MEANING) {
+        let mut meaning = table.clone();
+        meaning.remove(NOT_MEANING);
+        write_table(&mut hash, &meaning);
+    } else {
+        write_table(&mut hash, table);
+    }
     format!("{PREFIX}{:016x}", hash.finish())
 }
 
@@ -123,6 +134,18 @@ mod tests {
         ] {
             assert_ne!(meaning_digest(&other).unwrap(), d, "{other}");
         }
+    }
+
+    #[test]
+    fn planner_settings_are_not_part_of_the_meaning() {
+        let d = meaning_digest(SCENE).unwrap();
+        let with = format!("{SCENE}[planner]\ngoal_bias = 0.2\n[planner.weights]\nspread = 2.0\n");
+        assert_eq!(meaning_digest(&with).unwrap(), d);
+        let other = with.replace("goal_bias = 0.2", "goal_bias = 0.3");
+        assert_eq!(meaning_digest(&other).unwrap(), d);
+        // Only the top-level table is left out: a key of that name elsewhere counts.
+        let nested = SCENE.replace("links = 3", "links = 3\nplanner = 1");
+        assert_ne!(meaning_digest(&nested).unwrap(), d);
     }
 
     #[test]

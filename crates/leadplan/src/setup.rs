@@ -95,8 +95,8 @@ pub enum Invalid {
 
 impl Setup {
     /// Loads a shipped scene by name (`leadplan::scene::shipped()` lists them) or else the
-    /// scene TOML file at that path, with the default planner settings and the Augmented
-    /// strategy.
+    /// scene TOML file at that path, with the scene's planner settings (its `[planner]`
+    /// table over the defaults) and the Augmented strategy.
     ///
     /// # Errors
     /// [`Error::Scene`] (unknown, unreadable or malformed scene) or [`Error::Read`].
@@ -105,6 +105,7 @@ impl Setup {
     }
 
     /// A scene given as TOML text; `file` names it in errors (e.g. `"my-scene.toml"`).
+    /// The planner settings are the scene's, as with [`new`](Self::new).
     ///
     /// # Errors
     /// [`Error::Scene`] with the file, line and column or the item.
@@ -116,11 +117,11 @@ impl Setup {
         )?))
     }
 
-    /// A setup of an already loaded scene.
+    /// A setup of an already loaded scene, with the scene's planner settings.
     pub fn from_loaded(scene: LoadedScene) -> Self {
         Self {
+            config: scene.planner().config().clone(),
             scene,
-            config: PlannerConfig::default(),
             strategy: StrategyKind::Augmented,
             simplify: true,
             simplify_config: SimplifyConfig::default(),
@@ -170,13 +171,18 @@ impl Setup {
         self.stop = stop;
     }
 
-    /// The planner settings.
+    /// The planner settings: the scene's (its `[planner]` table over
+    /// [`PlannerConfig::default()`]) until [`read_config`](Self::read_config),
+    /// [`set_config`](Self::set_config) or [`set_time_limit`](Self::set_time_limit) change
+    /// them. The layers, lowest first, are documented in one place:
+    /// [`domains::scene::planner`].
     pub fn config(&self) -> &PlannerConfig {
         &self.config
     }
 
-    /// Replaces the planner settings after checking them; drops kept experience (it was
-    /// grown with the old settings).
+    /// Replaces the whole planner configuration (the scene's settings included: start from
+    /// [`config`](Self::config) and change fields to keep them) after checking it; drops
+    /// kept experience (it was grown with the old settings).
     ///
     /// # Errors
     /// [`Error::Usage`] naming the bad field.
@@ -189,14 +195,18 @@ impl Setup {
         Ok(())
     }
 
-    /// Reads the planner settings from a TOML file (the fields of [`PlannerConfig`], all
-    /// optional, unknown keys rejected).
+    /// Reads planner settings from a TOML file (the fields of [`PlannerConfig`], all
+    /// optional, unknown keys rejected) and merges them onto the scene's own settings: a
+    /// key of the file replaces that key only, a nested table such as `[weights]` merges
+    /// key by key, every key neither sets keeps its default. The result replaces the
+    /// settings of earlier calls (`set_config`, `set_time_limit`, another `read_config`);
+    /// drops kept experience.
     ///
     /// # Errors
     /// [`Error::Read`] or [`Error::Malformed`] with the line and column.
     pub fn read_config(&mut self, path: &Path) -> Result<(), Error> {
-        let config = crate::config_file::read(path)?;
-        self.config = config;
+        let settings = crate::config_file::read(path, self.scene.planner())?;
+        self.config = settings.config().clone();
         self.experience = None;
         Ok(())
     }

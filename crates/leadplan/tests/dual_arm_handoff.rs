@@ -9,20 +9,13 @@ use multimodal_planner::MultiModalPath;
 
 const SCENE: &str = "dual-arm-handoff";
 
-/// The scene's shipped planner settings (`domains/planner/dual-arm-handoff.toml`: damped
-/// transition steps, joint limits held, seeds at the node and near it).
+/// The scene's own planner settings (its `[planner]` table: damped transition steps,
+/// joint limits held, seeds at the node and near it), which a setup starts from.
 fn shipped_settings() -> PlannerConfig {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../domains/planner/",
-        "dual-arm-handoff.toml"
-    );
-    let mut setup = Setup::new(SCENE).expect("shipped");
-    setup
-        .read_config(std::path::Path::new(path))
-        .expect("the settings file reads");
+    let setup = Setup::new(SCENE).expect("shipped");
     let config = setup.config().clone();
     assert!(config.transition_hold_limits && config.transition_damping > 0.0);
+    assert_eq!(&config, setup.scene().planner().config());
     config
 }
 

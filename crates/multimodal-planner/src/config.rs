@@ -200,6 +200,23 @@ pub enum ConfigError {
     Weights(#[from] transition_graph::ConfigError),
 }
 
+impl ConfigError {
+    /// The field of [`PlannerConfig`] the error is about, as files name it (`weights` for
+    /// any of the transition-weight constants, `delta` for an unusable geodesic).
+    #[must_use]
+    pub fn field(&self) -> &'static str {
+        match self {
+            ConfigError::Probability { field, .. }
+            | ConfigError::NotPositive { field, .. }
+            | ConfigError::NotNegative { field, .. }
+            | ConfigError::ZeroCount { field } => field,
+            ConfigError::Lambda(_) => "lambda",
+            ConfigError::Geodesic(_) => "delta",
+            ConfigError::Weights(_) => "weights",
+        }
+    }
+}
+
 fn probability(field: &'static str, value: f64) -> Result<(), ConfigError> {
     if (0.0..=1.0).contains(&value) {
         Ok(())
@@ -374,7 +391,11 @@ mod tests {
         for (mutate, field) in cases {
             let mut c = PlannerConfig::default();
             mutate(&mut c);
-            let e = c.validate().unwrap_err().to_string();
+            let e = c.validate().unwrap_err();
+            // An unusable geodesic is reported where its step is set.
+            let named = if field == "geodesic" { "delta" } else { field };
+            assert_eq!(e.field(), named);
+            let e = e.to_string();
             assert!(e.contains(field), "{e} should name {field}");
         }
     }

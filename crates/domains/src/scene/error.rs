@@ -86,7 +86,10 @@ impl SceneError {
 
 /// The fix for a TOML error: an unknown key, a missing key, or the syntax.
 fn parse_fix(message: &str) -> &'static str {
-    if message.contains("unknown constant") {
+    if message.starts_with("[planner]") {
+        "use the fields of PlannerConfig with values it accepts (domains/README.md, \
+         `[planner]`), e.g. `goal_bias = 0.1` or `[planner.weights]` `cells_per_dim = 10`"
+    } else if message.contains("unknown constant") {
         "define the constant under [constants] (or check its spelling); `pi` is built in"
     } else if message.contains("in \"") && message.contains("at character") {
         "fix the expression: numbers, constants and pi with + - * / and parentheses"

@@ -63,6 +63,11 @@ pub struct SceneFile {
     pub start: StartFile,
     /// The goal.
     pub goal: GoalFile,
+    /// `[planner]`: planner settings this scene is solved with by default (the fields of
+    /// `PlannerConfig`, every one optional); read and checked by
+    /// [`planner`](super::planner), not part of the scene's meaning.
+    #[serde(default)]
+    pub planner: Option<toml::Table>,
 }
 
 /// `[robot]`: bodies in parent-before-child order, and named end-effector points; a robot

@@ -2,7 +2,8 @@
 //! ([`constants`], with the expression grammar of `expr`), robot files included by a scene
 //! (`include`, [`scene_table`]), the loader that checks and builds a
 //! [`Scene`](crate::Scene) from one (`build`), the ranges it checks every number and count
-//! against ([`limits`]), the edge rules (`rules`) and the errors ([`SceneError`]).
+//! against ([`limits`]), the edge rules (`rules`), the errors ([`SceneError`]) and the
+//! optional `[planner]` table of planner settings and how settings layer ([`planner`]).
 
 mod build;
 pub mod constants;
@@ -11,6 +12,7 @@ pub(crate) mod expr;
 pub mod format;
 mod include;
 pub mod limits;
+pub mod planner;
 pub(crate) mod rules;
 pub mod spatial_format;
 
@@ -20,4 +22,5 @@ pub use build::{
 };
 pub use error::{SceneError, line_column};
 pub use include::scene_table;
+pub use planner::{Place, PlannerSettings, SettingsError};
 pub use rules::EDGE_RULES;

@@ -64,6 +64,11 @@ pub struct SpatialSceneFile {
     pub start: StartFile,
     /// The goal.
     pub goal: GoalFile,
+    /// `[planner]`: planner settings this scene is solved with by default (the fields of
+    /// `PlannerConfig`, every one optional); read and checked by
+    /// [`planner`](super::planner), not part of the scene's meaning.
+    #[serde(default)]
+    pub planner: Option<toml::Table>,
 }
 
 /// `[robot]` of a 3-D scene.

@@ -14,6 +14,7 @@ pub(crate) use reach::SPATIAL;
 
 use crate::families::NoRows;
 use crate::problem::SharedConstraint;
+use crate::scene::PlannerSettings;
 use constraint_manifold::{Bounds, Constraint};
 use multimodal_planner::{Mode, MultiModalProblem, Task};
 use robot3d::families::Rectangle;
@@ -145,6 +146,8 @@ pub struct SpatialScene {
     pub(crate) task: Task,
     /// The deepest overlap allowed where a mode allows contact (metres).
     pub(crate) contact_tolerance: f64,
+    /// The `[planner]` settings of the file (none set: the defaults).
+    pub(crate) planner: PlannerSettings,
 }
 
 impl std::fmt::Debug for SpatialScene {
@@ -168,6 +171,12 @@ impl SpatialScene {
     /// The fewest mode transitions a solution needs, as the file states.
     pub fn min_transitions(&self) -> usize {
         self.min_transitions
+    }
+
+    /// The planner settings the file's `[planner]` table sets over the defaults: the base
+    /// configuration of a solve of this scene.
+    pub fn planner(&self) -> &PlannerSettings {
+        &self.planner
     }
 
     /// The URDF file as the scene names it (relative to the scene file).

@@ -9,13 +9,13 @@ use multimodal_planner::ValidatorConfig;
 
 /// Runs `leadplan validate`.
 pub fn run(args: &ValidateArgs) -> Result<ExitCode, Error> {
-    let setup = Setup::new(&args.scene)?;
+    let mut setup = Setup::new(&args.scene)?;
     let file = args.plan.display().to_string();
     let plan = setup.read_plan(&args.plan)?;
-    let validator = match &args.config {
-        Some(p) => ValidatorConfig::for_planner(&crate::config_file::read(p)?),
-        None => ValidatorConfig::default(),
-    };
+    if let Some(p) = &args.config {
+        setup.read_config(p)?;
+    }
+    let validator = ValidatorConfig::for_planner(setup.config());
     match setup.validate(&plan, &validator)? {
         Ok(valid) => {
             let path = &valid.path;

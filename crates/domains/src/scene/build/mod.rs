@@ -17,7 +17,9 @@
 //! Every semantic check names the item it is about ([`checks`]); the steps run in the
 //! order above, so the first error of a file is always the same one. A 3-D scene (its
 //! `[robot]` names a URDF) goes through the same builder with a URDF robot instead of
-//! steps 1 and 2 ([`spatial`]); [`parse_any_scene`] tells the two apart.
+//! steps 1 and 2 ([`spatial`]); [`parse_any_scene`] tells the two apart. Both kinds read
+//! their `[planner]` table the same way, right after the file
+//! ([`planner`](super::planner)).
 
 mod checks;
 mod families;
@@ -36,6 +38,7 @@ use super::include::scene_table;
 use super::limits::{
     MAX_BODIES, MAX_END_EFFECTORS, MAX_FAMILIES, MAX_FILE_BYTES, MAX_OBSTACLES, MAX_SEGMENTS,
 };
+use super::planner::{Place, PlannerSettings};
 use super::spatial_format::{SpatialSceneFile, is_spatial};
 use crate::any_scene::AnyScene;
 use crate::collision::{Collider, ModeContacts};
@@ -114,8 +117,9 @@ pub fn parse_any_scene_with(
         check_size(text, file)?;
         let constants = Constants::from_text(text, file)?;
         let raw: SpatialSceneFile = with_constants(&constants, || parse_toml(text, file))?;
+        let planner = scene_planner(text, file)?;
         Builder { file }
-            .build_spatial(raw, robots)
+            .build_spatial(raw, robots, planner)
             .map(AnyScene::from)
     } else {
         parse_scene_with(text, file, robots).map(AnyScene::from)
@@ -140,7 +144,32 @@ pub fn parse_scene_with(text: &str, file: &str, robots: RobotFiles) -> Result<Sc
         });
     }
     let raw = read_scene_file(text, file, robots)?;
-    Builder { file }.build(raw)
+    let planner = scene_planner(text, file)?;
+    Builder { file }.build(raw, planner)
+}
+
+/// The scene's `[planner]` settings over the defaults ([`PlannerSettings::layered`], the
+/// one reader of planner settings), read the same for both kinds of scene; an error is
+/// located in `file`.
+fn scene_planner(text: &str, file: &str) -> Result<PlannerSettings, SceneError> {
+    PlannerSettings::default()
+        .layered(text, Place::SceneTable)
+        .map_err(|e| {
+            let message = format!("[planner] {}", e.message);
+            match e.at {
+                Some((line, column)) => SceneError::Parse {
+                    file: file.to_string(),
+                    line,
+                    column,
+                    message,
+                },
+                None => SceneError::Invalid {
+                    file: file.to_string(),
+                    item: "planner".to_string(),
+                    message,
+                },
+            }
+        })
 }
 
 /// The planar scene file of `text`: its constants, then the file with them in scope (errors
@@ -186,7 +215,7 @@ struct Builder<'a> {
 
 impl Builder<'_> {
     /// The steps in order.
-    fn build(&self, raw: SceneFile) -> Result<Scene, SceneError> {
+    fn build(&self, raw: SceneFile, planner: PlannerSettings) -> Result<Scene, SceneError> {
         self.check_counts(&raw)?;
         let robot = self.robot(&raw.robot.body)?;
         let end_effectors = self.end_effectors(&robot, &raw.robot.end_effector)?;
@@ -252,6 +281,7 @@ impl Builder<'_> {
             surfaces,
             fallback: fallback_family(n),
             contact_tolerance: tolerance,
+            planner,
         };
         let start = &scene.task.start;
         self.check_start_and_goal(

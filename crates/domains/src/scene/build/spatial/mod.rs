@@ -25,8 +25,8 @@ pub use robot::RobotFiles;
 use super::Builder;
 use crate::contact::touches_per_family;
 use crate::families::NoRows;
-use crate::scene::SceneError;
 use crate::scene::spatial_format::SpatialSceneFile;
+use crate::scene::{PlannerSettings, SceneError};
 use crate::spatial::{
     SPATIAL, Segment3, SpatialFamily, SpatialFamilyKind, SpatialObject, SpatialScene,
 };
@@ -40,6 +40,7 @@ impl Builder<'_> {
         &self,
         raw: SpatialSceneFile,
         robots: RobotFiles,
+        planner: PlannerSettings,
     ) -> Result<SpatialScene, SceneError> {
         self.check_spatial_counts(&raw)?;
         let urdf = self.urdf_robot(&raw.robot, robots)?;
@@ -108,6 +109,7 @@ impl Builder<'_> {
                 goal,
             },
             contact_tolerance: tolerance,
+            planner,
         };
         let start = &scene.task.start;
         let (q, family) = (&start.configuration, start.mode.family);
