@@ -3,9 +3,9 @@
 //! to: the paper's Figs. 3-5, and the 3-D figure beyond the paper, whose scenes are
 //! every shipped 3-D scene ([`spatial_scenes`]: a 3-D scene `domains` ships joins it
 //! without an edit here). Everything else in the harness sees a scene only as a shared
-//! [`MultiModalProblem`].
+//! [`MultiModalProblem`] and its planner settings ([`Scene::config`]).
 
-use multimodal_planner::MultiModalProblem;
+use multimodal_planner::{MultiModalProblem, PlannerConfig};
 use std::sync::Arc;
 use thiserror::Error;
 
@@ -126,6 +126,9 @@ pub struct Scene {
     pub name: String,
     /// The problem.
     pub problem: SharedProblem,
+    /// The scene's planner settings (its `[planner]` table over the defaults; the
+    /// defaults for the toy): what its trials start from.
+    pub config: PlannerConfig,
     /// The fewest mode changes a plan of this scene needs, when the scene states it.
     pub min_transitions: Option<usize>,
 }
@@ -148,6 +151,7 @@ pub fn load(name: &str) -> Result<Scene, SceneError> {
         return Ok(Scene {
             name: name.to_owned(),
             problem: Arc::new(ToyLines::new()),
+            config: PlannerConfig::default(),
             min_transitions: Some(3),
         });
     }
@@ -157,11 +161,7 @@ pub fn load(name: &str) -> Result<Scene, SceneError> {
             known: known_scenes().join(", "),
         });
     }
-    load_domain_scene(name).map(|(problem, min_transitions)| Scene {
-        name: name.to_owned(),
-        problem,
-        min_transitions,
-    })
+    load_domain_scene(name)
 }
 
 /// (name, description) of the shipped scenes of the `domains` crate.
@@ -172,13 +172,15 @@ fn domain_scenes() -> Vec<(String, String)> {
         .collect()
 }
 
-/// Loads a shipped scene through the library door.
-fn load_domain_scene(name: &str) -> Result<(SharedProblem, Option<usize>), SceneError> {
+/// Loads a shipped scene through the library door, with its planner settings.
+fn load_domain_scene(name: &str) -> Result<Scene, SceneError> {
     match leadplan::scene::load(name) {
-        Ok(loaded) => {
-            let min = Some(loaded.min_transitions()).filter(|m| *m > 0);
-            Ok((Arc::new(loaded.scene), min))
-        }
+        Ok(loaded) => Ok(Scene {
+            name: name.to_owned(),
+            config: loaded.planner().config().clone(),
+            min_transitions: Some(loaded.min_transitions()).filter(|m| *m > 0),
+            problem: Arc::new(loaded.scene),
+        }),
         Err(e) => Err(SceneError::Load {
             name: name.to_owned(),
             reason: e.to_string(),

@@ -38,8 +38,8 @@ pub struct BreakdownArgs {
     /// Wall-clock limit per trial, seconds (replaces the limit of `--config`).
     #[arg(long, default_value_t = 20.0)]
     pub time_limit: f64,
-    /// A planner configuration (TOML, fields of `PlannerConfig`; missing fields default):
-    /// a variant of the method.
+    /// A planner configuration (TOML, fields of `PlannerConfig`), merged key by key onto
+    /// each scene's `[planner]` settings: a variant of the method.
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// Worker threads (each trial is single-threaded, so the counts do not depend on it).
@@ -64,7 +64,11 @@ pub fn run(args: &BreakdownArgs) -> Result<(), String> {
         .iter()
         .map(|p| p.parse::<StrategyKind>().map_err(|e| e.to_string()))
         .collect::<Result<Vec<_>, _>>()?;
-    let config = read_config(args)?;
+    let configs = args
+        .scenes
+        .iter()
+        .map(|scene| scene_config(scene, args))
+        .collect::<Result<Vec<_>, _>>()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs)
         .build()
@@ -73,7 +77,7 @@ pub fn run(args: &BreakdownArgs) -> Result<(), String> {
     let done = pool.install(|| {
         jobs.par_iter()
             .map(|&(scene, planner, trial)| {
-                run_one(&args.scenes[scene], planner, trial, &config).map(|w| (scene, w))
+                run_one(&args.scenes[scene], planner, trial, &configs[scene]).map(|w| (scene, w))
             })
             .collect::<Result<Vec<_>, String>>()
     })?;
@@ -81,7 +85,7 @@ pub fn run(args: &BreakdownArgs) -> Result<(), String> {
     for (i, scene) in args.scenes.iter().enumerate() {
         let setup = Setup::new(scene).map_err(|e| e.to_string())?;
         let problem = &setup.scene().scene;
-        let graph = planning_graph(problem, &config).map_err(|e| e.to_string())?;
+        let graph = planning_graph(problem, &configs[i]).map_err(|e| e.to_string())?;
         let goal = problem.goal().family;
         for &planner in &planners {
             let trials: Vec<&TrialWork> = done
@@ -93,7 +97,13 @@ pub fn run(args: &BreakdownArgs) -> Result<(), String> {
             pooled.push(Pooled::new((scene, planner), (&graph, goal), name, &trials));
         }
     }
-    print!("{}", tables::markdown(&pooled, args.trials, &config));
+    let named: Vec<(&str, &PlannerConfig)> = args
+        .scenes
+        .iter()
+        .map(String::as_str)
+        .zip(&configs)
+        .collect();
+    print!("{}", tables::markdown(&pooled, args.trials, &named));
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         for (name, text) in [
@@ -107,20 +117,17 @@ pub fn run(args: &BreakdownArgs) -> Result<(), String> {
     Ok(())
 }
 
-/// The configuration of every trial: `--config` (or the default) with `--time-limit`.
-fn read_config(args: &BreakdownArgs) -> Result<PlannerConfig, String> {
-    let mut config = match &args.config {
-        Some(path) => {
-            let text =
-                std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            toml::from_str::<PlannerConfig>(&text)
-                .map_err(|e| format!("{}: {}", path.display(), e.message()))?
-        }
-        None => PlannerConfig::default(),
-    };
-    config.time_limit_s = Some(args.time_limit);
-    config.validate().map_err(|e| e.to_string())?;
-    Ok(config)
+/// The configuration of every trial of `scene`: the scene's settings, `--config` over
+/// them, then `--time-limit` (the front door's layering, [`Setup::read_config`]).
+fn scene_config(scene: &str, args: &BreakdownArgs) -> Result<PlannerConfig, String> {
+    let mut setup = Setup::new(scene).map_err(|e| e.to_string())?;
+    if let Some(path) = &args.config {
+        setup.read_config(path).map_err(|e| e.to_string())?;
+    }
+    setup
+        .set_time_limit(args.time_limit)
+        .map_err(|e| e.to_string())?;
+    Ok(setup.config().clone())
 }
 
 /// Trial `trial` of `scene` with `planner` (no simplification: the counts are the

@@ -377,7 +377,9 @@ mod tests {
             fams,
             vec![("A", 4, Some(2)), ("B", 2, Some(1)), ("G", 0, Some(0))]
         );
-        let text = super::super::tables::markdown(std::slice::from_ref(&p), 2, &Default::default());
+        let default = leadplan::PlannerConfig::default();
+        let configs = [("abg", &default)];
+        let text = super::super::tables::markdown(std::slice::from_ref(&p), 2, &configs);
         // Toward: 6 steps of 7, 3 found (50.0%), 1 planned (33.3%); of the 3 transitions
         // into (A -> B, 1), that pair was planned to once.
         assert!(

@@ -22,23 +22,30 @@ fn med(trials: &[TrialTotals], f: impl Fn(&TrialTotals) -> f64) -> f64 {
     median(&trials.iter().map(f).collect::<Vec<_>>()).unwrap_or(f64::NAN)
 }
 
-/// All tables, with a line naming the configuration when it is not the default.
+/// All tables, with a line naming each scene's configuration (`configs`, by scene) that is
+/// not the default.
 #[must_use]
-pub fn markdown(rows: &[Pooled], trials: u32, config: &PlannerConfig) -> String {
+pub fn markdown(rows: &[Pooled], trials: u32, configs: &[(&str, &PlannerConfig)]) -> String {
     let mut o = String::new();
+    let limit = configs.first().and_then(|(_, c)| c.time_limit_s);
     let default = PlannerConfig {
-        time_limit_s: config.time_limit_s,
+        time_limit_s: limit,
         ..PlannerConfig::default()
     };
+    let others: Vec<String> = configs
+        .iter()
+        .filter(|(_, c)| **c != default)
+        .map(|(scene, c)| format!("{scene}: PlannerConfig {c:?}"))
+        .collect();
     let _ = writeln!(
         o,
         "Trials 0-{} of each scene (the figure protocol's seeds), time limit {} s; {}.\n",
         trials.saturating_sub(1),
-        config.time_limit_s.unwrap_or(f64::INFINITY),
-        if *config == default {
+        limit.unwrap_or(f64::INFINITY),
+        if others.is_empty() {
             "default PlannerConfig".to_owned()
         } else {
-            format!("PlannerConfig {config:?}")
+            others.join("; ")
         }
     );
     summary(&mut o, rows);

@@ -70,7 +70,7 @@ pub fn write_reports(
     let host = machine::hostname();
     let cpu = machine::describe();
     let setup = format!(
-        "leadplan figure protocol: scenes {}; planners {}; PlannerConfig::default() with time_limit_s = {}, leaf_planner = {}; seeds = seed_for(scene, trial)",
+        "leadplan figure protocol: scenes {}; planners {}; each scene's planner settings (PlannerConfig::default() under its [planner] table) with time_limit_s = {}, leaf_planner = {}; seeds = seed_for(scene, trial)",
         names.join(","),
         planners
             .iter()

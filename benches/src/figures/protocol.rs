@@ -12,7 +12,7 @@ use super::shard::Shard;
 use super::trial::{TrialRecord, TrialSpec, run_trial, seed_for};
 use crate::scenes::{Scene, SharedProblem};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use multimodal_planner::StrategyKind;
+use multimodal_planner::{PlannerConfig, StrategyKind};
 use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::path::Path;
@@ -181,12 +181,13 @@ pub fn run_trials(
         .build()
         .map_err(|e| FiguresError::Pool(e.to_string()))?;
     let problems: Vec<SharedProblem> = scenes.iter().map(|s| s.problem.clone()).collect();
+    let configs: Vec<&PlannerConfig> = scenes.iter().map(|s| &s.config).collect();
     let stop = AtomicBool::new(false);
     let (tx, rx) = mpsc::channel::<TrialRecord>();
     let mut progress = Progress::new(todo.len() as u64, show_progress);
     let mut write_error = None;
     std::thread::scope(|scope| {
-        let (problems, names, stop) = (&problems, &names, &stop);
+        let (problems, configs, names, stop) = (&problems, &configs, &names, &stop);
         scope.spawn(move || {
             pool.install(|| {
                 todo.into_par_iter()
@@ -202,6 +203,7 @@ pub fn run_trials(
                             seed: job.seed,
                             time_limit_s: settings.time_limit_s,
                             leaf_planner: settings.leaf_planner,
+                            base: configs[job.scene],
                             simplify: settings.simplify,
                         };
                         let rec = run_trial(problems[job.scene].as_ref(), &spec);

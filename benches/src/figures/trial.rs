@@ -158,12 +158,27 @@ pub struct TrialSpec<'a> {
     pub time_limit_s: f64,
     /// The single-mode planner of every leaf.
     pub leaf_planner: LeafPlannerKind,
+    /// The scene's own planner settings (its `[planner]` table over the defaults), which
+    /// the trial's configuration starts from ([`trial_config`]).
+    pub base: &'a PlannerConfig,
     /// Whether a valid plan is then simplified (default settings, the trial's seed).
     pub simplify: bool,
 }
 
-/// Runs one trial on the calling thread: `PlannerConfig { time_limit_s: Some(limit),
-/// ..Default }`, `Planner::new`, `solve_with_experience(seed)` on a fresh experience (the
+/// The configuration of a trial: the scene's settings (`spec.base`) with the protocol's
+/// time limit and leaf planner. A scene without a `[planner]` table (every planar scene,
+/// `monkey-3d`) runs on `PlannerConfig::default()` with those two, as before scenes
+/// carried settings.
+#[must_use]
+pub fn trial_config(spec: &TrialSpec<'_>) -> PlannerConfig {
+    PlannerConfig {
+        time_limit_s: Some(spec.time_limit_s),
+        leaf_planner: spec.leaf_planner,
+        ..spec.base.clone()
+    }
+}
+
+/// Runs one trial on the calling thread: [`trial_config`], `Planner::new`, `solve_with_experience(seed)` on a fresh experience (the
 /// run `solve(seed)` makes), then the independent validator and (with
 /// `spec.simplify`) the simplifier, whose plan is validated again. A panic
 /// inside the planner or the scene is caught and recorded as a failure, so one bad trial
@@ -199,11 +214,7 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
     spec: &TrialSpec<'_>,
     rec: &mut TrialRecord,
 ) {
-    let config = PlannerConfig {
-        time_limit_s: Some(spec.time_limit_s),
-        leaf_planner: spec.leaf_planner,
-        ..PlannerConfig::default()
-    };
+    let config = trial_config(spec);
     let timed = CollisionTimer::new(problem);
     let planner = match Planner::new(&timed, config.clone(), spec.planner) {
         Ok(p) => p,
@@ -339,6 +350,46 @@ mod tests {
     }
 
     #[test]
+    fn a_trial_starts_from_the_scene_settings() {
+        let handoff = crate::scenes::load("dual-arm-handoff").expect("shipped");
+        let base = &handoff.config;
+        assert!(base.transition_hold_limits && base.transition_damping > 0.0);
+        let spec = TrialSpec {
+            scene: "dual-arm-handoff",
+            planner: StrategyKind::Augmented,
+            trial: 0,
+            seed: seed_for("dual-arm-handoff", 0),
+            time_limit_s: 12.5,
+            leaf_planner: LeafPlannerKind::RrtConnect,
+            base,
+            simplify: false,
+        };
+        let config = trial_config(&spec);
+        assert_eq!(config.time_limit_s, Some(12.5));
+        assert_eq!(config.leaf_planner, LeafPlannerKind::RrtConnect);
+        assert_eq!(
+            PlannerConfig {
+                time_limit_s: base.time_limit_s,
+                leaf_planner: base.leaf_planner,
+                ..config
+            },
+            *base
+        );
+        // A scene without a [planner] table runs on the defaults, as the gate expects.
+        let planar = crate::scenes::load("long-monkey-6").expect("shipped");
+        let spec = TrialSpec {
+            base: &planar.config,
+            ..spec
+        };
+        let expected = PlannerConfig {
+            time_limit_s: Some(12.5),
+            leaf_planner: LeafPlannerKind::RrtConnect,
+            ..PlannerConfig::default()
+        };
+        assert_eq!(trial_config(&spec), expected);
+    }
+
+    #[test]
     fn a_toy_trial_solves_validates_and_replays() {
         let toy = ToyLines::new();
         let spec = TrialSpec {
@@ -348,6 +399,7 @@ mod tests {
             seed: seed_for("toy-lines", 0),
             time_limit_s: 30.0,
             leaf_planner: LeafPlannerKind::Prm,
+            base: &PlannerConfig::default(),
             simplify: true,
         };
         let a = run_trial(&toy, &spec);
