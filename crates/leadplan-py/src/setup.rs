@@ -12,7 +12,8 @@ use std::path::{Path, PathBuf};
 use std::sync::{Mutex, MutexGuard, PoisonError};
 
 /// A scene ready to be solved: a shipped scene by name (`leadplan.scenes()`) or the path
-/// of a scene TOML file, with the default planner settings.
+/// of a scene TOML file, with the scene's planner settings (its `[planner]` table over the
+/// defaults).
 ///
 /// Raises `SceneError` when the scene is unknown or its file is unreadable or malformed
 /// (the message names the file, line and column or the item).
@@ -94,8 +95,9 @@ impl PySetup {
         self.setup().families()
     }
 
-    /// Reads the planner settings from a TOML file (the fields of `PlannerConfig`, all
-    /// optional; `leadplan solve --config` takes the same file).
+    /// Reads planner settings from a TOML file (the fields of `PlannerConfig`, all
+    /// optional; `leadplan solve --config` takes the same file) and merges them key by key
+    /// onto the scene's own settings.
     fn read_config(&mut self, path: PathBuf) -> PyResult<()> {
         guarded(|| self.setup_mut().read_config(&path))
     }

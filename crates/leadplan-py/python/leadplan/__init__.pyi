@@ -70,7 +70,8 @@ class Plan:
 
 class Setup:
     """A scene ready to be solved: a shipped scene by name (``scenes()``) or the path of a
-    scene TOML file, with the default planner settings.
+    scene TOML file, with the scene's planner settings (its ``[planner]`` table over the
+    defaults).
 
     Raises ``SceneError`` when the scene is unknown or its file is unreadable or
     malformed."""
@@ -95,7 +96,8 @@ class Setup:
     def families(self) -> List[str]:
         """The names of the scene's mode families."""
     def read_config(self, path: _Path) -> None:
-        """Reads the planner settings from a TOML file (fields of ``PlannerConfig``)."""
+        """Reads planner settings from a TOML file (fields of ``PlannerConfig``), merged
+        key by key onto the scene's own ``[planner]`` settings."""
     def solve(
         self,
         planner: str = "augmented",
