@@ -148,34 +148,32 @@ fn planner_settings_leave_the_digest_and_plans_valid() {
 #[test]
 fn bad_planner_tables_are_located_and_exit_2() {
     let lines = simple_monkey().lines().count();
-    // An unknown key: at its line, column 1.
-    let scene = write(
-        "unknown",
-        "scene.toml",
-        &planar_with("goal_bias = 0.2\ngoal_bais = 0.3\n"),
-    );
-    let o = leadplan(&["solve", s(&scene)]);
-    assert_eq!(code(&o), 2, "{}", stderr(&o));
-    assert_report(&o, &format!("scene.toml:{}:1", lines + 4));
-    assert_report(&o, "unknown field `goal_bais`");
-    // A wrong type, then a value the validation rejects: at the value.
-    let scene = write(
-        "type",
-        "scene.toml",
-        &planar_with("max_iterations = \"many\"\n"),
-    );
-    let o = leadplan(&["info", s(&scene)]);
-    assert_eq!(code(&o), 2);
-    assert_report(&o, &format!("scene.toml:{}:", lines + 3));
-    let scene = write(
-        "value",
-        "scene.toml",
-        &planar_with("delta = 0.05\ngoal_bias = 1.5\n"),
-    );
-    let o = leadplan(&["solve", s(&scene)]);
-    assert_eq!(code(&o), 2);
-    assert_report(&o, &format!("scene.toml:{}:13", lines + 4));
-    assert_report(&o, "goal_bias must be a probability");
+    // (command, the [planner] table, line after the scene's, column, message): an
+    // unknown key at its line, a wrong type and a rejected value at the value.
+    let cases = [
+        (
+            "solve",
+            "goal_bias = 0.2\ngoal_bais = 0.3\n",
+            4,
+            1,
+            "unknown field `goal_bais`",
+        ),
+        ("info", "max_iterations = \"many\"\n", 3, 18, "invalid type"),
+        (
+            "solve",
+            "delta = 0.05\ngoal_bias = 1.5\n",
+            4,
+            13,
+            "goal_bias must be a probability",
+        ),
+    ];
+    for (i, (command, table, line, column, message)) in cases.into_iter().enumerate() {
+        let scene = write(&format!("bad-{i}"), "scene.toml", &planar_with(table));
+        let o = leadplan(&[command, s(&scene)]);
+        assert_eq!(code(&o), 2, "{table}: {}", stderr(&o));
+        assert_report(&o, &format!("scene.toml:{}:{column}", lines + line));
+        assert_report(&o, message);
+    }
     // The same in a 3-D scene.
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
