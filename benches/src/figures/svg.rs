@@ -62,7 +62,8 @@ fn panel(s: &mut String, x0: f64, scene: &str, recs: &[TrialRecord], planners: &
     } else {
         (0.1, 10.0)
     };
-    // Whole decades around the data; at least one decade, ending at or above the limit.
+    // Whole decades around the data (failures are ranked at the limit, so the axis reaches
+    // it when a trial failed); at least one decade.
     let e_hi = hi.log10().ceil() as i32;
     let e_lo = (lo.log10().floor() as i32).min(e_hi - 1);
     let (plot_l, plot_r) = (x0 + LEFT, x0 + PANEL_W - RIGHT);
@@ -115,8 +116,10 @@ fn panel(s: &mut String, x0: f64, scene: &str, recs: &[TrialRecord], planners: &
         x0 + 14.0,
         (plot_t + plot_b) / 2.0
     );
+    // The limit is drawn where it lies on the axis: above the data's last decade (every
+    // trial solved well within it) it would cross the panel's title.
     let limit = rows.iter().map(|r| r.time_limit_s).fold(0.0f64, f64::max);
-    if limit > 0.0 {
+    if limit > 0.0 && limit <= 10f64.powi(e_hi) {
         let y = y_of(limit);
         let _ = writeln!(
             s,
@@ -309,6 +312,33 @@ mod tests {
         assert_eq!(svg.matches("<circle").count(), 15);
         assert_eq!(svg.matches(r##"fill="#000""##).count(), 3);
         assert!(svg.contains("a&lt;&amp;&gt;"));
+        assert_eq!(svg.matches("stroke-dasharray").count(), 1, "one limit line");
+    }
+
+    #[test]
+    fn the_limit_is_drawn_only_on_the_axis() {
+        let solved: Vec<TrialRecord> = (0..5)
+            .map(|t| {
+                rec(
+                    "fast",
+                    StrategyKind::Augmented,
+                    t,
+                    0.01 * f64::from(t + 1),
+                    true,
+                )
+            })
+            .collect();
+        assert!(solved.iter().all(|r| r.time_limit_s == 10.0));
+        let svg = render("Fig. test", &["fast"], &solved, &[StrategyKind::Augmented]);
+        check_well_formed(&svg).expect("well formed");
+        assert!(
+            !svg.contains("stroke-dasharray"),
+            "10 s is above the 0.1 s axis"
+        );
+        let mut failed = solved.clone();
+        failed.push(rec("fast", StrategyKind::Augmented, 5, 10.0, false));
+        let svg = render("Fig. test", &["fast"], &failed, &[StrategyKind::Augmented]);
+        assert_eq!(svg.matches("stroke-dasharray").count(), 1);
     }
 
     #[test]
