@@ -51,6 +51,10 @@ const SPATIAL_SCENES: &[(&str, &str)] = &[
         "dual-arm-handoff",
         "Two 7-DoF arms on a torso pass a rod over a wall, from a table only the left reaches to one only the right reaches",
     ),
+    (
+        "arm-regrasp",
+        "A 7-DoF arm must put a long box down and regrasp it at its end to slide it into a narrow shelf slot",
+    ),
 ];
 
 /// The shipped planar scenes as (name, one-line description): the ones
@@ -78,6 +82,7 @@ pub fn shipped_scene_text(name: &str) -> Option<&'static str> {
         "tall-handoff" => include_str!("../scenes/tall-handoff.toml"),
         "monkey-3d" => include_str!("../scenes/monkey-3d.toml"),
         "dual-arm-handoff" => include_str!("../scenes/dual-arm-handoff.toml"),
+        "arm-regrasp" => include_str!("../scenes/arm-regrasp.toml"),
         _ => return None,
     })
 }
