@@ -22,15 +22,31 @@ const RUNS: &[(&str, u64, f64)] = &[
     // Seed 1 takes Augmented past 600 s here; this one (the figure protocol's trial 2)
     // solves in about 80 s.
     ("dual-arm-handoff", 5_517_619_546_782_349_226, 300.0),
+    // With its planner settings (below); seed 1 solves in about 40 s.
+    ("arm-regrasp", 1, 120.0),
 ];
+
+/// Scenes solved with their shipped planner settings (`domains/planner/NAME.toml`) rather
+/// than the defaults: with the defaults `arm-regrasp` finds no insertion within minutes
+/// (its header).
+const WITH_SETTINGS: &[&str] = &["arm-regrasp"];
 
 fn solve(name: &str, seed: u64, seconds: f64) {
     let mut setup = Setup::new(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+    if WITH_SETTINGS.contains(&name) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../domains/planner")
+            .join(format!("{name}.toml"));
+        setup
+            .read_config(&path)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+    let settings = setup.config().clone();
     setup
         .set_config(PlannerConfig {
             time_limit_s: Some(seconds),
             max_iterations: 1_000_000,
-            ..PlannerConfig::default()
+            ..settings
         })
         .unwrap_or_else(|e| panic!("{name}: {e}"));
     setup.set_strategy(StrategyKind::Augmented);
@@ -118,4 +134,9 @@ fn monkey_3d() {
 #[test]
 fn dual_arm_handoff() {
     solve_named("dual-arm-handoff");
+}
+
+#[test]
+fn arm_regrasp() {
+    solve_named("arm-regrasp");
 }

@@ -4,67 +4,21 @@
 //! arm holding the rod on the other arm's table (the preflight test checks that those four
 //! edges have no transition at all).
 
-use leadplan::{PlannerConfig, Setup, StrategyKind, ValidatorConfig};
-use multimodal_planner::MultiModalPath;
+mod common;
+
+use common::shipped_3d::{families, solve_validated};
+use leadplan::StrategyKind;
 
 const SCENE: &str = "dual-arm-handoff";
 
-/// The scene's shipped planner settings (`domains/planner/dual-arm-handoff.toml`: damped
-/// transition steps, joint limits held, seeds at the node and near it).
-fn shipped_settings() -> PlannerConfig {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../domains/planner/",
-        "dual-arm-handoff.toml"
-    );
-    let mut setup = Setup::new(SCENE).expect("shipped");
-    setup
-        .read_config(std::path::Path::new(path))
-        .expect("the settings file reads");
-    let config = setup.config().clone();
-    assert!(config.transition_hold_limits && config.transition_damping > 0.0);
-    config
-}
-
-/// The family names of a solved path's segments, in order.
-fn families(setup: &Setup, path: &MultiModalPath) -> Vec<String> {
-    let names = setup.families();
-    path.segments
-        .iter()
-        .map(|s| names[s.mode.family.index()].clone())
-        .collect()
-}
-
 fn solves_and_validates(strategy: StrategyKind, seed: u64) {
-    let mut setup = Setup::new(SCENE).expect("shipped");
-    assert!(setup.scene().is_spatial());
+    let (setup, path) = solve_validated(SCENE, strategy, seed, 600.0);
     assert_eq!(
         setup.dof(),
         21,
         "14 joints and the rod's 7 pose coordinates"
     );
-    setup
-        .set_config(PlannerConfig {
-            // An outer bound only: the run is deterministic for its seed well inside it.
-            time_limit_s: Some(600.0),
-            max_iterations: 1_000_000,
-            ..shipped_settings()
-        })
-        .expect("valid settings");
-    setup.set_strategy(strategy);
-    setup.set_simplify(false);
-    let solution = setup.solve(seed).expect("plannable");
-    let path = solution
-        .path()
-        .unwrap_or_else(|| panic!("{strategy:?} seed {seed}: {:?}", solution.report.outcome));
-    let validator = ValidatorConfig::for_planner(setup.config());
-    match setup.validate(&solution.plan, &validator) {
-        Ok(Ok(valid)) => assert_eq!(Some(&valid.path), solution.path()),
-        other => panic!("{strategy:?} seed {seed}: invalid plan: {other:?}"),
-    }
-    let scene = &setup.scene().scene;
-    assert!(path.mode_changes() >= scene.min_transitions());
-    let seq = families(&setup, path);
+    let seq = families(&setup, &path);
     assert_eq!(seq.first().map(String::as_str), Some("On_A"), "{seq:?}");
     assert_eq!(seq.last().map(String::as_str), Some("On_B"), "{seq:?}");
     // The rod leaves table A in the left hand, reaches table B in the right one, and
@@ -90,12 +44,4 @@ fn solves_and_validates(strategy: StrategyKind, seed: u64) {
 /// take Augmented past 600 s on seed 1).
 const SEED: u64 = 5_517_619_546_782_349_226;
 
-#[test]
-fn augmented_solves_with_a_fixed_seed_and_its_plan_validates() {
-    solves_and_validates(StrategyKind::Augmented, SEED);
-}
-
-#[test]
-fn dijkstra_solves_with_a_fixed_seed_and_its_plan_validates() {
-    solves_and_validates(StrategyKind::Dijkstra, SEED);
-}
+solved_by_both!(solves_and_validates, SEED);

@@ -2,7 +2,8 @@
 //! search, typed from `Setup::preflight`, printed by `leadplan solve` and `leadplan info`,
 //! errors (exit 2) under `--strict`. The impossible scene (`tests/scenes/out-of-reach.toml`,
 //! bar 2 beyond the monkey's span) warns about exactly its impossible edges; the shipped
-//! scenes warn about nothing but tall-handoff's four true impossibilities.
+//! scenes warn about nothing but the true impossibilities of tall-handoff and
+//! dual-arm-handoff, and arm-regrasp's rare transitions at the default 512 tries.
 
 mod common;
 
@@ -107,6 +108,29 @@ fn shipped_scenes_warn_only_about_true_impossibilities() {
                 "{name}"
             );
             assert_eq!(warnings.len(), 4, "{name}: {warnings:?}");
+        } else if name == "arm-regrasp" {
+            // Every edge has transitions (its solves find each), but those of the held box
+            // are rare for uniform probes: only a grasp within 0.1 of the box's outer end
+            // inserts it, at an aligned yaw (64 of 2000 such attempts are valid, the
+            // scene's header). 512 tries miss three edges; 2048 find every one.
+            assert_eq!(
+                edges(&warnings),
+                pairs(&[
+                    ("Box_held", "Box_on_table"),
+                    ("Box_held", "Box_in_slot"),
+                    ("Box_in_slot", "Box_held"),
+                ]),
+                "{name}"
+            );
+            let mut setup = setup;
+            setup
+                .set_probe(leadplan::ProbeConfig {
+                    count: 2048,
+                    ..setup.probe()
+                })
+                .unwrap();
+            let warnings = setup.preflight().unwrap();
+            assert!(warnings.is_empty(), "{name} with 2048 tries: {warnings:?}");
         } else {
             assert!(warnings.is_empty(), "{name}: {warnings:?}");
         }

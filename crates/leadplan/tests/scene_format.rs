@@ -23,6 +23,7 @@ const DIGESTS: &[(&str, &str)] = &[
     ("tall-handoff", "scene-fnv1a64:e0a6e33b6796d4d2"),
     ("monkey-3d", "scene-fnv1a64:1e3113db75a91dbd"),
     ("dual-arm-handoff", "scene-fnv1a64:02d34ab3591d9c96"),
+    ("arm-regrasp", "scene-fnv1a64:499be0b76c084452"),
 ];
 
 fn domains_dir() -> std::path::PathBuf {

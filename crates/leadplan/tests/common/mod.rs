@@ -5,6 +5,7 @@
 #![allow(dead_code)]
 
 pub mod contact;
+pub mod shipped_3d;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
