@@ -55,11 +55,8 @@ impl Constraint for FixPose {
 
 fn family(p: &SpatialScene, name: &str) -> FamilyId {
     p.graph()
-        .families()
-        .iter()
-        .find(|f| f.name() == name)
+        .family_by_name(name)
         .unwrap_or_else(|| panic!("no family {name}"))
-        .id()
 }
 
 fn main() {
@@ -79,7 +76,10 @@ fn main() {
     let goal = scene.goal();
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let mut first: Option<(Vec<f64>, Mode)> = None;
-    println!("1. transitions {} -> {}, {n} attempts per fifth of the grasp", args[1], args[2]);
+    println!(
+        "1. transitions {} -> {}, {n} attempts per fifth of the grasp",
+        args[1], args[2]
+    );
     for fifth in 0..5 {
         let (lo, hi) = (f64::from(fifth) / 5.0, f64::from(fifth + 1) / 5.0);
         let (mut converged, mut valid, started) = (0, 0, Instant::now());
@@ -93,7 +93,10 @@ fn main() {
                 .map(|(l, u)| sample_interval(&mut rng, *l, *u))
                 .collect();
             let sm = Mode::new(rest, ts);
-            let (a, b) = (leaf_of(scene, &hm).expect("leaf"), leaf_of(scene, &sm).expect("leaf"));
+            let (a, b) = (
+                leaf_of(scene, &hm).expect("leaf"),
+                leaf_of(scene, &sm).expect("leaf"),
+            );
             let both = Stacked::new(a.as_ref(), b.as_ref()).expect("stack");
             let mut q = vec![0.0; bounds.dim()];
             bounds.sample_uniform(&mut rng, &mut q);
@@ -137,7 +140,8 @@ fn main() {
         };
         let both = Stacked::new(hleaf.as_ref(), &fix).expect("stack");
         let mut next = q.clone();
-        if projector.project_with(&both, &mut next, &options).is_err() || !bounds.wrap_into(&mut next)
+        if projector.project_with(&both, &mut next, &options).is_err()
+            || !bounds.wrap_into(&mut next)
         {
             println!("  step {k}: the projection failed");
             break;
@@ -155,8 +159,7 @@ fn main() {
     }
     println!(
         "  slid {steps} cm: object x {:.3} -> {:.3}",
-        q_in[obj],
-        q_out[obj]
+        q_in[obj], q_out[obj]
     );
     if steps == 0 {
         return;
@@ -179,11 +182,21 @@ fn main() {
             space.distance(&q_out, &q_in)
         );
     }
-    queries(&mut projector, hleaf.as_ref(), validity, &space, &[(q_out, q_in.clone())], &[100, 1000]);
+    queries(
+        &mut projector,
+        hleaf.as_ref(),
+        validity,
+        &space,
+        &[(q_out, q_in.clone())],
+        &[100, 1000],
+    );
     let Some(table) = args.get(4).map(|n| family(scene, n)) else {
         return;
     };
-    println!("4. held-leaf queries from picks off {} to other insertions, same grasp", args[4]);
+    println!(
+        "4. held-leaf queries from picks off {} to other insertions, same grasp",
+        args[4]
+    );
     let (mut picks, mut inserts) = (Vec::new(), Vec::new());
     for _ in 0..20_000 {
         if picks.len() >= 3 && inserts.len() >= 3 {
@@ -224,8 +237,20 @@ fn main() {
         .iter()
         .flat_map(|p| inserts.iter().map(|i| (p.clone(), i.clone())))
         .collect();
-    println!("  {} picks, {} insertions: {} queries", picks.len(), inserts.len(), pairs.len());
-    queries(&mut projector, hleaf.as_ref(), validity, &space, &pairs, &[1000]);
+    println!(
+        "  {} picks, {} insertions: {} queries",
+        picks.len(),
+        inserts.len(),
+        pairs.len()
+    );
+    queries(
+        &mut projector,
+        hleaf.as_ref(),
+        validity,
+        &space,
+        &pairs,
+        &[1000],
+    );
 }
 
 /// Each planner kind with each budget on every (start, goal) pair, 3 seeds each: how many
