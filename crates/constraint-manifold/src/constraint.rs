@@ -48,6 +48,25 @@ pub trait Constraint {
         self.function(q, f);
         false
     }
+
+    /// As [`function_and_jacobian`](Constraint::function_and_jacobian), but J is not wanted
+    /// when `||F(q)|| <= tolerance` (with [`norm`]'s value): there the projector has
+    /// converged and would throw J away. Returns whether it wrote J.
+    ///
+    /// The default is `function_and_jacobian`. Override it when the Jacobian costs something
+    /// on top of F even from a shared evaluation (rows of point Jacobians, a backward pass
+    /// over a chain): compute F, and the rest only when `!(norm(f) <= tolerance)` (so a NaN
+    /// residual still gets its Jacobian, as from `function_and_jacobian`). F and J must be
+    /// bit for bit those of `function` and `jacobian`.
+    fn function_and_jacobian_unless_within(
+        &self,
+        q: &[f64],
+        f: &mut [f64],
+        jacobian: &mut [f64],
+        _tolerance: f64,
+    ) -> bool {
+        self.function_and_jacobian(q, f, jacobian)
+    }
 }
 
 /// A configuration whose length is not the constraint's ambient dimension (each public
@@ -141,6 +160,15 @@ macro_rules! forward_constraint {
             }
             fn function_and_jacobian(&self, q: &[f64], f: &mut [f64], j: &mut [f64]) -> bool {
                 (**self).function_and_jacobian(q, f, j)
+            }
+            fn function_and_jacobian_unless_within(
+                &self,
+                q: &[f64],
+                f: &mut [f64],
+                j: &mut [f64],
+                tolerance: f64,
+            ) -> bool {
+                (**self).function_and_jacobian_unless_within(q, f, j, tolerance)
             }
         }
     )*};

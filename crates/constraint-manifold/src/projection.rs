@@ -274,8 +274,10 @@ impl Projector {
         if let Some(b) = limits {
             b.hold_revolute(q);
         }
-        // Whether `self.jacobian` already holds J(q) (from a fused evaluation).
-        let mut have_jacobian = c.function_and_jacobian(q, &mut self.residual, &mut self.jacobian);
+        // Whether `self.jacobian` already holds J(q) (from a fused evaluation). J is not asked
+        // for where ||F|| <= tol: the loop returns there before using it.
+        let mut have_jacobian =
+            c.function_and_jacobian_unless_within(q, &mut self.residual, &mut self.jacobian, tol);
         let mut r = norm(&self.residual);
         let bound = self.config.divergence_factor * r.max(1.0);
         for iteration in 0..self.config.max_iterations {
@@ -348,7 +350,12 @@ impl Projector {
                 b.hold_revolute(q);
             }
             self.stats.newton_steps += 1;
-            have_jacobian = c.function_and_jacobian(q, &mut self.residual, &mut self.jacobian);
+            have_jacobian = c.function_and_jacobian_unless_within(
+                q,
+                &mut self.residual,
+                &mut self.jacobian,
+                tol,
+            );
             r = norm(&self.residual);
         }
         let iterations = self.config.max_iterations;
@@ -411,6 +418,62 @@ mod tests {
         assert!(out.iterations >= 1);
         assert_eq!(p.stats().projections, 1);
         assert_eq!(p.stats().newton_steps, out.iterations as u64);
+    }
+
+    /// The unit sphere, counting the Jacobians it was asked for and the evaluations where it
+    /// was told the residual was within tolerance (so J was not wanted).
+    #[derive(Default)]
+    struct CountingSphere {
+        jacobians: std::cell::Cell<usize>,
+        skipped: std::cell::Cell<usize>,
+    }
+
+    impl Constraint for CountingSphere {
+        fn ambient_dim(&self) -> usize {
+            3
+        }
+        fn codim(&self) -> usize {
+            1
+        }
+        fn function(&self, q: &[f64], out: &mut [f64]) {
+            Sphere::unit(3).function(q, out);
+        }
+        fn jacobian(&self, q: &[f64], out: &mut [f64]) {
+            self.jacobians.set(self.jacobians.get() + 1);
+            Sphere::unit(3).jacobian(q, out);
+        }
+        fn function_and_jacobian_unless_within(
+            &self,
+            q: &[f64],
+            f: &mut [f64],
+            jacobian: &mut [f64],
+            tolerance: f64,
+        ) -> bool {
+            self.function(q, f);
+            if norm(f) <= tolerance {
+                self.skipped.set(self.skipped.get() + 1);
+                return false;
+            }
+            self.jacobian(q, jacobian);
+            true
+        }
+    }
+
+    #[test]
+    fn the_converged_evaluation_computes_no_jacobian() {
+        let (mut p, c) = (Projector::default(), CountingSphere::default());
+        let mut q = [0.3, 2.0, -0.4];
+        let out = p.project(&c, &mut q).unwrap();
+        assert!(out.iterations >= 1, "{out:?}");
+        // One Jacobian per Newton step, none at the converged point, and no separate call.
+        assert_eq!(c.jacobians.get(), out.iterations);
+        assert_eq!(c.skipped.get(), 1);
+        // The same point, bit for bit, as the sphere that always computes J.
+        let mut q2 = [0.3, 2.0, -0.4];
+        let out2 = Projector::default()
+            .project(&Sphere::unit(3), &mut q2)
+            .unwrap();
+        assert_eq!((q, out), (q2, out2));
     }
 
     #[test]

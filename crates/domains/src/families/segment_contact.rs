@@ -11,7 +11,7 @@
 
 use crate::geometry::{Vec2, dot, length, sub};
 use crate::kinematics::{Frames, KinematicTree, MAX_DOF};
-use constraint_manifold::Constraint;
+use constraint_manifold::{Constraint, norm};
 use std::sync::Arc;
 
 /// What touches what, in body-local coordinates.
@@ -314,6 +314,28 @@ impl Constraint for SegmentContactLeaf<'_> {
         c.leaf_jacobian(&l, jacobian);
         true
     }
+
+    /// One forward-kinematics pass; the contact point's Jacobian rows only when the leaf's
+    /// residual is above `tolerance` (a converged projection does not use them).
+    fn function_and_jacobian_unless_within(
+        &self,
+        q: &[f64],
+        out: &mut [f64],
+        jacobian: &mut [f64],
+        tolerance: f64,
+    ) -> bool {
+        let c = self.contact;
+        let mut f = Frames::new();
+        c.frames(q, &mut f);
+        self.values(&f, out);
+        if norm(&out[..self.codim()]) <= tolerance {
+            return false;
+        }
+        let mut l = Local::zero();
+        c.local(&f, &mut l);
+        c.leaf_jacobian(&l, jacobian);
+        true
+    }
 }
 
 #[cfg(test)]
@@ -405,6 +427,32 @@ mod tests {
                     let r = check_jacobian(c, &q).unwrap();
                     assert!(r.within(1e-6), "{r}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn the_leaf_skips_its_jacobian_only_within_tolerance() {
+        let t = tree();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(13);
+        let n = t.dof();
+        for spec in specs() {
+            let (rows, _) = SegmentContact::pair(t.clone(), spec);
+            let leaf = rows.leaf(0.4);
+            let k = leaf.codim();
+            for _ in 0..50 {
+                let q: Vec<f64> = (0..n).map(|_| rng.random_range(-2.0..2.0)).collect();
+                let (mut f, mut j) = (vec![0.0; k], vec![0.0; k * n]);
+                assert!(leaf.function_and_jacobian(&q, &mut f, &mut j));
+                let r = norm(&f);
+                // Above the residual: F only, the same F.
+                let mut f2 = vec![0.0; k];
+                assert!(!leaf.function_and_jacobian_unless_within(&q, &mut f2, &mut [], r));
+                assert_eq!(f, f2);
+                // Below it: F and J, bit for bit the fused evaluation's.
+                let (mut f3, mut j3) = (vec![0.0; k], vec![0.0; k * n]);
+                assert!(leaf.function_and_jacobian_unless_within(&q, &mut f3, &mut j3, r / 2.0));
+                assert_eq!((f, j), (f3, j3));
             }
         }
     }
