@@ -303,16 +303,9 @@ impl Constraint for SegmentContactLeaf<'_> {
         self.contact.leaf_jacobian(&l, out);
     }
 
-    /// Both from one forward-kinematics pass.
+    /// Both from one forward-kinematics pass (no residual is within a tolerance of -inf).
     fn function_and_jacobian(&self, q: &[f64], out: &mut [f64], jacobian: &mut [f64]) -> bool {
-        let c = self.contact;
-        let mut f = Frames::new();
-        c.frames(q, &mut f);
-        self.values(&f, out);
-        let mut l = Local::zero();
-        c.local(&f, &mut l);
-        c.leaf_jacobian(&l, jacobian);
-        true
+        self.function_and_jacobian_unless_within(q, out, jacobian, f64::NEG_INFINITY)
     }
 
     /// One forward-kinematics pass; the contact point's Jacobian rows only when the leaf's
@@ -432,33 +425,7 @@ mod tests {
     }
 
     #[test]
-    fn the_leaf_skips_its_jacobian_only_within_tolerance() {
-        let t = tree();
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(13);
-        let n = t.dof();
-        for spec in specs() {
-            let (rows, _) = SegmentContact::pair(t.clone(), spec);
-            let leaf = rows.leaf(0.4);
-            let k = leaf.codim();
-            for _ in 0..50 {
-                let q: Vec<f64> = (0..n).map(|_| rng.random_range(-2.0..2.0)).collect();
-                let (mut f, mut j) = (vec![0.0; k], vec![0.0; k * n]);
-                assert!(leaf.function_and_jacobian(&q, &mut f, &mut j));
-                let r = norm(&f);
-                // Above the residual: F only, the same F.
-                let mut f2 = vec![0.0; k];
-                assert!(!leaf.function_and_jacobian_unless_within(&q, &mut f2, &mut [], r));
-                assert_eq!(f, f2);
-                // Below it: F and J, bit for bit the fused evaluation's.
-                let (mut f3, mut j3) = (vec![0.0; k], vec![0.0; k * n]);
-                assert!(leaf.function_and_jacobian_unless_within(&q, &mut f3, &mut j3, r / 2.0));
-                assert_eq!((f, j), (f3, j3));
-            }
-        }
-    }
-
-    #[test]
-    fn fused_leaf_evaluation_is_bit_identical_to_the_separate_calls() {
+    fn fused_leaf_evaluations_are_bit_identical_to_the_separate_calls() {
         let t = tree();
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
         let n = t.dof();
@@ -475,6 +442,14 @@ mod tests {
                 assert!(leaf.function_and_jacobian(&q, &mut f2, &mut j2));
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!((bits(&f), bits(&j)), (bits(&f2), bits(&j2)));
+                // Within a tolerance of the residual: F only, the same F; below it, F and J.
+                let r = norm(&f);
+                let mut f3 = vec![9.0; k];
+                assert!(!leaf.function_and_jacobian_unless_within(&q, &mut f3, &mut [], r));
+                assert_eq!(bits(&f), bits(&f3));
+                let (mut f4, mut j4) = (vec![9.0; k], vec![9.0; k * n]);
+                assert!(leaf.function_and_jacobian_unless_within(&q, &mut f4, &mut j4, r / 2.0));
+                assert_eq!((bits(&f), bits(&j)), (bits(&f4), bits(&j4)));
             }
         }
     }
