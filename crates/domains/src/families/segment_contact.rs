@@ -11,7 +11,7 @@
 
 use crate::geometry::{Vec2, dot, length, sub};
 use crate::kinematics::{Frames, KinematicTree, MAX_DOF};
-use constraint_manifold::Constraint;
+use constraint_manifold::{Constraint, norm};
 use std::sync::Arc;
 
 /// What touches what, in body-local coordinates.
@@ -303,12 +303,27 @@ impl Constraint for SegmentContactLeaf<'_> {
         self.contact.leaf_jacobian(&l, out);
     }
 
-    /// Both from one forward-kinematics pass.
+    /// Both from one forward-kinematics pass (no residual is within a tolerance of -inf).
     fn function_and_jacobian(&self, q: &[f64], out: &mut [f64], jacobian: &mut [f64]) -> bool {
+        self.function_and_jacobian_unless_within(q, out, jacobian, f64::NEG_INFINITY)
+    }
+
+    /// One forward-kinematics pass; the contact point's Jacobian rows only when the leaf's
+    /// residual is above `tolerance` (a converged projection does not use them).
+    fn function_and_jacobian_unless_within(
+        &self,
+        q: &[f64],
+        out: &mut [f64],
+        jacobian: &mut [f64],
+        tolerance: f64,
+    ) -> bool {
         let c = self.contact;
         let mut f = Frames::new();
         c.frames(q, &mut f);
         self.values(&f, out);
+        if norm(&out[..self.codim()]) <= tolerance {
+            return false;
+        }
         let mut l = Local::zero();
         c.local(&f, &mut l);
         c.leaf_jacobian(&l, jacobian);
@@ -410,7 +425,7 @@ mod tests {
     }
 
     #[test]
-    fn fused_leaf_evaluation_is_bit_identical_to_the_separate_calls() {
+    fn fused_leaf_evaluations_are_bit_identical_to_the_separate_calls() {
         let t = tree();
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
         let n = t.dof();
@@ -427,6 +442,14 @@ mod tests {
                 assert!(leaf.function_and_jacobian(&q, &mut f2, &mut j2));
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!((bits(&f), bits(&j)), (bits(&f2), bits(&j2)));
+                // Within a tolerance of the residual: F only, the same F; below it, F and J.
+                let r = norm(&f);
+                let mut f3 = vec![9.0; k];
+                assert!(!leaf.function_and_jacobian_unless_within(&q, &mut f3, &mut [], r));
+                assert_eq!(bits(&f), bits(&f3));
+                let (mut f4, mut j4) = (vec![9.0; k], vec![9.0; k * n]);
+                assert!(leaf.function_and_jacobian_unless_within(&q, &mut f4, &mut j4, r / 2.0));
+                assert_eq!((bits(&f), bits(&j)), (bits(&f4), bits(&j4)));
             }
         }
     }
