@@ -130,8 +130,14 @@ pub struct SimplifyConfig {
     /// simplification (default 0.2).
     pub work_share: f64,
     /// Projections [`SimplifyConfig::for_solve`] allows at least, however cheap the solve
-    /// (default 2000).
+    /// and however few mode changes its path has (default 250).
     pub min_projections: u64,
+    /// Projections [`SimplifyConfig::for_solve`] allows at least per mode change of the
+    /// solve's path (default 125): the work a path needs grows with its mode changes (each
+    /// a pair of leaves to shortcut, a transition to move, a segment to smooth), so a cheap
+    /// solve of a long path still gets its share (a long-monkey-12 path of 16 mode changes
+    /// the 2000 the floor was before), and a short one does not pay for a long one's.
+    pub min_projections_per_change: u64,
     /// An outer wall-clock limit in seconds (default `None`). Reaching it makes the result
     /// depend on the machine.
     pub time_limit_s: Option<f64>,
@@ -160,7 +166,8 @@ impl Default for SimplifyConfig {
             plan_on_leaves: true,
             max_projections: None,
             work_share: 0.2,
-            min_projections: 2000,
+            min_projections: 250,
+            min_projections_per_change: 125,
             time_limit_s: None,
         }
     }
@@ -169,7 +176,8 @@ impl Default for SimplifyConfig {
 impl SimplifyConfig {
     /// These settings with budgets in proportion to a solve's work:
     /// [`max_projections`](Self::max_projections) `work_share` of its projections, at
-    /// least `min_projections` (and no more than an explicit limit already set), and
+    /// least `min_projections_per_change` per mode change of its path and at least
+    /// `min_projections` (and no more than an explicit limit already set), and
     /// [`replan_iterations`](Self::replan_iterations) `replan_iteration_share` of its
     /// iterations, at least `replan_iterations_min`, and
     /// [`replan_validity_checks`](Self::replan_validity_checks) `replan_check_share` of
@@ -178,7 +186,10 @@ impl SimplifyConfig {
     #[must_use]
     pub fn for_solve(mut self, stats: &SearchStats) -> Self {
         let share = (self.work_share * stats.projections as f64).ceil() as u64;
-        let limit = share.max(self.min_projections);
+        let per_path = self
+            .min_projections_per_change
+            .saturating_mul(stats.mode_changes);
+        let limit = share.max(per_path).max(self.min_projections);
         self.max_projections = Some(self.max_projections.map_or(limit, |m| m.min(limit)));
         let iterations = (self.replan_iteration_share * stats.iterations as f64).ceil() as u64;
         self.replan_iterations = iterations.max(self.replan_iterations_min);

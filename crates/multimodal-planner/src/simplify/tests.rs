@@ -408,3 +408,33 @@ fn an_experience_of_other_single_mode_settings_is_a_typed_error() {
         Err(SimplifyError::Experience)
     );
 }
+
+#[test]
+fn the_projection_floor_grows_with_the_paths_mode_changes() {
+    let stats = |projections, mode_changes| SearchStats {
+        projections,
+        mode_changes,
+        ..SearchStats::default()
+    };
+    let config = SimplifyConfig::default();
+    let (per_change, min) = (config.min_projections_per_change, config.min_projections);
+    // A cheap solve: the floor is per mode change, above the absolute one.
+    let short = config.clone().for_solve(&stats(100, 3));
+    assert_eq!(short.max_projections, Some((per_change * 3).max(min)));
+    let long = config.clone().for_solve(&stats(100, 16));
+    assert_eq!(long.max_projections, Some(per_change * 16));
+    // An expensive solve: its share.
+    let costly = config.clone().for_solve(&stats(1_000_000, 16));
+    let share = (config.work_share * 1_000_000.0).ceil() as u64;
+    assert_eq!(costly.max_projections, Some(share));
+    // No mode changes (nothing solved): the absolute floor; an explicit limit still caps.
+    assert_eq!(
+        config.clone().for_solve(&stats(0, 0)).max_projections,
+        Some(min)
+    );
+    let capped = SimplifyConfig {
+        max_projections: Some(10),
+        ..config
+    };
+    assert_eq!(capped.for_solve(&stats(100, 16)).max_projections, Some(10));
+}
