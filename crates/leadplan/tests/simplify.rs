@@ -123,12 +123,15 @@ fn a_seed_replays_the_simplification() {
 }
 
 #[test]
-#[ignore = "issue 14 target not met on tall-handoff: 9-11 mode changes after simplification \
-            on seeds 1-3 of every planner (bound 7, the shortest known plan). Every local \
-            shortcut left fails (no transition, or no leaf path within the leaf planner's \
-            budget: the rod's next grasp needs a co-parameter no leaf of the path has), and \
-            the re-plan finds nothing (even with its target set to 7, it found nothing within \
-            16 x the solve's iterations)"]
+#[ignore = "issue 14 target not met on tall-handoff: 9-13 mode changes after simplification \
+            on seeds 1-6 of every planner (bound 7, the shortest known plan), most paths \
+            stuck at 9 (On_S0 HR On_S1 HR HB HR HB On_S3 HB On_S4: one handoff back and \
+            forth too many). Every local shortcut left fails (no transition, or no leaf \
+            path: the handoff height and both grasps must change together), and the \
+            layered re-plan finds nothing, neither for the whole path (its first target, \
+            the graph's 3, is out of reach; limits 7 and 8 found nothing within 16 x and \
+            4 x the solve's checks, with the solve's weights carried over too) nor for \
+            stretches of it (limits 2-8, 100k checks each)"]
 fn tall_handoff_meets_the_bound() {
     for seed in 1..=2 {
         meets_the_bound("tall-handoff", StrategyKind::Augmented, seed);
