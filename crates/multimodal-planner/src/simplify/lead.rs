@@ -73,24 +73,13 @@ pub(super) enum Lead {
     SameLeaf,
     /// Through leaves of the path and (when strictly shorter) along the graph.
     Shorter {
-        /// `reach[k][s]`: whether segment `j` can be reached from segment `i + k` in exactly
-        /// `s` mode changes through segments of the path (`s` up to the lead's limit).
-        reach: Vec<Vec<bool>>,
-        /// The lengths of the path leads, fewest first: every `s` with `reach[0][s]`.
-        lengths: Vec<usize>,
+        /// `steps[k]`: the fewest mode changes from segment `i + k` to segment `j` through
+        /// segments of the path (`None` when there is no such subsequence).
+        steps: Vec<Option<usize>>,
         /// A shortest family sequence of the graph, leaf i's family first, when it has
         /// fewer changes than the best path lead.
         graph: Option<Vec<FamilyId>>,
     },
-}
-
-/// One try of a lead: the graph's family sequence, or a path lead of a given length.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Try {
-    /// The graph lead, its intermediate leaves chosen by the [`StopLeaf`].
-    Graph(StopLeaf),
-    /// A path lead of `length` mode changes, its intermediate leaves chosen by `leaf`.
-    Path { length: usize, leaf: StopLeaf },
 }
 
 impl Lead {
@@ -106,9 +95,8 @@ impl Lead {
             return Some(Self::SameLeaf);
         }
         let limit = (j - i - 1).min(work.config.max_lead_steps);
-        let reach = path_reach(work, segments, (i, j), limit);
-        let lengths: Vec<usize> = (1..=limit).filter(|&s| reach[0][s]).collect();
-        let by_path = lengths.first().copied();
+        let steps = path_steps(work, segments, i, j);
+        let by_path = steps[0].filter(|&s| s <= limit);
         let graph = work
             .graph
             .shortest_family_path(segments[i].mode.family, segments[j].mode.family, limit)
@@ -116,67 +104,14 @@ impl Lead {
         if by_path.is_none() && graph.is_none() {
             return None;
         }
-        Some(Self::Shorter {
-            reach,
-            lengths,
-            graph,
-        })
+        Some(Self::Shorter { steps, graph })
     }
 
-    /// How many tries the lead gets with `per_shortcut` tries for its fewest mode changes:
-    /// those, and two more (the path's own leaves, then free ones) for every longer path
-    /// lead that still cuts mode changes. A family edge the geometry never allows (a
-    /// placement out of the holder's reach) makes the shortest lead impossible where one
-    /// step more (a handoff first) is not.
-    pub fn tries(&self, per_shortcut: u32) -> u32 {
-        match self {
-            Self::SameLeaf => 1,
-            Self::Shorter { lengths, .. } => {
-                per_shortcut + 2 * lengths.len().saturating_sub(1) as u32
-            }
-        }
-    }
-
-    /// Try number `attempt` (below [`tries`](Self::tries)): the graph lead first when it is
-    /// shorter (near the path's co-parameters; anywhere on later tries when there is no
-    /// path lead), else (and on later tries) the shortest path lead, its own leaves kept on
-    /// the first path try, new ones near them on the second and anywhere after
-    /// ([`StopLeaf`]); then each longer path lead with its own leaves and with free ones.
-    fn try_of(&self, per_shortcut: u32, attempt: u32) -> Option<Try> {
-        let Self::Shorter { lengths, graph, .. } = self else {
-            return None;
-        };
-        let Some(&shortest) = lengths.first() else {
-            let leaf = if attempt == 0 {
-                StopLeaf::Near
-            } else {
-                StopLeaf::Free
-            };
-            return Some(Try::Graph(leaf));
-        };
-        let graph_tries = u32::from(graph.is_some());
-        if attempt < graph_tries {
-            return Some(Try::Graph(StopLeaf::Near));
-        }
-        if attempt < per_shortcut {
-            let leaf = StopLeaf::for_try(attempt - graph_tries);
-            return Some(Try::Path {
-                length: shortest,
-                leaf,
-            });
-        }
-        let extra = (attempt - per_shortcut) as usize;
-        let length = *lengths.get(1 + extra / 2)?;
-        let leaf = if extra % 2 == 0 {
-            StopLeaf::Own
-        } else {
-            StopLeaf::Free
-        };
-        Some(Try::Path { length, leaf })
-    }
-
-    /// The stops of try number `attempt` (leaf j last; empty for the same leaf or past the
-    /// last try; see [`try_of`](Self::try_of)).
+    /// The stops of try number `attempt` (leaf j last; empty for the same leaf): the graph
+    /// lead first when it is shorter (near the path's co-parameters; anywhere on later
+    /// tries when there is no path lead), else (and on later tries) a path lead, its own
+    /// leaves kept on the first path try, new ones near them on the second and anywhere
+    /// after ([`StopLeaf`]).
     pub fn stops<P: MultiModalProblem + ?Sized>(
         &self,
         work: &mut Work<'_, P>,
@@ -184,18 +119,24 @@ impl Lead {
         (i, j): (usize, usize),
         attempt: u32,
     ) -> Vec<Stop> {
-        let Self::Shorter { reach, graph, .. } = self else {
+        let Self::Shorter { steps, graph } = self else {
             return Vec::new();
         };
-        match self.try_of(work.config.transitions_per_shortcut, attempt) {
-            Some(Try::Graph(leaf)) => graph
-                .as_deref()
-                .map(|families| graph_stops(families, (i, j), leaf))
-                .unwrap_or_default(),
-            Some(Try::Path { length, leaf }) => {
-                path_stops(work, segments, reach, (i, j), length, leaf)
+        let by_path = steps[0].is_some();
+        match graph {
+            Some(families) if attempt == 0 || !by_path => {
+                let leaf = if attempt == 0 {
+                    StopLeaf::Near
+                } else {
+                    StopLeaf::Free
+                };
+                graph_stops(families, (i, j), leaf)
             }
-            None => Vec::new(),
+            _ => {
+                let path_try = attempt - u32::from(graph.is_some());
+                let leaf = StopLeaf::for_try(path_try);
+                path_stops(work, segments, steps, (i, j), leaf)
+            }
         }
     }
 }
@@ -207,49 +148,42 @@ fn has_edge<P: MultiModalProblem + ?Sized>(work: &Work<'_, P>, a: FamilyId, b: F
         .is_ok_and(|out| out.contains(&b))
 }
 
-/// For every segment `i + k` of `i..=j` and every `s <= limit`, whether segment `j` can be
-/// reached from it in exactly `s` mode changes through segments of the path (each
-/// consecutive two joined by a graph edge).
-fn path_reach<P: MultiModalProblem + ?Sized>(
+/// For every segment `i + k` of `i..=j`, the fewest mode changes to segment `j` through
+/// segments of the path (each consecutive two joined by a graph edge).
+fn path_steps<P: MultiModalProblem + ?Sized>(
     work: &Work<'_, P>,
     segments: &[PathSegment],
-    (i, j): (usize, usize),
-    limit: usize,
-) -> Vec<Vec<bool>> {
-    let mut reach = vec![vec![false; limit + 1]; j - i + 1];
-    reach[j - i][0] = true;
+    i: usize,
+    j: usize,
+) -> Vec<Option<usize>> {
+    let mut steps: Vec<Option<usize>> = vec![None; j - i + 1];
+    steps[j - i] = Some(0);
     for m in (i..j).rev() {
         let from = segments[m].mode.family;
-        for n in m + 1..=j {
-            if !has_edge(work, from, segments[n].mode.family) {
-                continue;
-            }
-            for s in 1..=limit {
-                if reach[n - i][s - 1] {
-                    reach[m - i][s] = true;
-                }
-            }
-        }
+        steps[m - i] = (m + 1..=j)
+            .filter(|&n| has_edge(work, from, segments[n].mode.family))
+            .filter_map(|n| steps[n - i])
+            .min()
+            .map(|s| s + 1);
     }
-    reach
+    steps
 }
 
-/// A path lead of exactly `length` mode changes drawn at random: from segment `i`, a next
-/// segment joined by an edge from which `j` is one step closer, until `j`.
+/// A path lead drawn at random among the shortest: from segment `i`, a next segment one
+/// step closer to `j` joined by an edge, until `j`.
 fn path_stops<P: MultiModalProblem + ?Sized>(
     work: &mut Work<'_, P>,
     segments: &[PathSegment],
-    reach: &[Vec<bool>],
+    steps: &[Option<usize>],
     (i, j): (usize, usize),
-    length: usize,
     leaf: StopLeaf,
 ) -> Vec<Stop> {
     let mut out = Vec::new();
     let mut at = i;
-    for left in (0..length).rev() {
+    while let Some(left) = steps[at - i].filter(|&s| s > 0) {
         let from = segments[at].mode.family;
         let next: Vec<usize> = (at + 1..=j)
-            .filter(|&n| reach[n - i].get(left).copied().unwrap_or(false))
+            .filter(|&n| steps[n - i] == Some(left - 1))
             .filter(|&n| has_edge(work, from, segments[n].mode.family))
             .collect();
         if next.is_empty() {

@@ -161,7 +161,7 @@ fn shortcut<P: MultiModalProblem + ?Sized>(
         return Ok(vec![segment(&from.mode, states)]);
     }
     let mut why = Failure::Budget;
-    for attempt in 0..span.lead.tries(work.config.transitions_per_shortcut) {
+    for attempt in 0..work.config.transitions_per_shortcut {
         if work.spent_share(SHARE) {
             return Err(why);
         }
