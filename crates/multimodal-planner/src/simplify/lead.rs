@@ -10,10 +10,7 @@
 //!   that (as the planner draws a lead step's, and backward from the next leaf of the path,
 //!   so a shortcut whose intermediate grasp or placement needs a co-parameter no leaf of
 //!   the path has can still be found): where the path went is where the geometry allowed
-//!   it. When the shortest fail, the longer path leads that still cut mode changes get two
-//!   tries each (own leaves, then free ones): a family edge the geometry never allows (a
-//!   placement out of the holder's reach) makes a shortest lead impossible where one step
-//!   more (a handoff first) is not;
+//!   it;
 //! - **graph leads**: a shortest family sequence of the transition graph, when it is
 //!   strictly shorter than any path lead (its families may be ones the path never visits
 //!   there; its stops are seeded at the path's transitions at the same share of the way,
