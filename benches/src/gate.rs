@@ -212,7 +212,7 @@ fn measure(jobs: usize) -> Result<Measured, GateError> {
                     trial,
                     seed: seed_for(&scene.name, trial),
                     time_limit_s: GATE_TIME_LIMIT_S,
-                    leaf_planner: LeafPlannerKind::Prm,
+                    leaf_planner: scene.leaf_planner(LeafPlannerKind::Prm),
                     base: &scene.config,
                     // The gate compares the planner's own counts: no simplification.
                     simplify: false,

@@ -5,7 +5,7 @@
 //! without an edit here). Everything else in the harness sees a scene only as a shared
 //! [`MultiModalProblem`] and its planner settings ([`Scene::config`]).
 
-use multimodal_planner::{MultiModalProblem, PlannerConfig};
+use multimodal_planner::{LeafPlannerKind, MultiModalProblem, PlannerConfig};
 use std::sync::Arc;
 use thiserror::Error;
 
@@ -129,8 +129,26 @@ pub struct Scene {
     /// The scene's planner settings (its `[planner]` table over the defaults; the
     /// defaults for the toy): what its trials start from.
     pub config: PlannerConfig,
+    /// Whether the scene's `[planner]` table names its leaf planner (`leaf_planner`): then
+    /// its trials keep it over the protocol's `--leaf-planner` ([`Scene::leaf_planner`]).
+    pub chooses_leaf_planner: bool,
     /// The fewest mode changes a plan of this scene needs, when the scene states it.
     pub min_transitions: Option<usize>,
+}
+
+impl Scene {
+    /// The leaf planner of this scene's trials in a protocol whose leaf planner is
+    /// `protocol`: the scene's own when its `[planner]` table names one (a scene author's
+    /// choice, like its other settings: `arm-regrasp` needs RRT-Connect leaves), else
+    /// `protocol`.
+    #[must_use]
+    pub fn leaf_planner(&self, protocol: LeafPlannerKind) -> LeafPlannerKind {
+        if self.chooses_leaf_planner {
+            self.config.leaf_planner
+        } else {
+            protocol
+        }
+    }
 }
 
 /// The names of every scene the harness can load: the shipped scenes of `domains` and
@@ -152,6 +170,7 @@ pub fn load(name: &str) -> Result<Scene, SceneError> {
             name: name.to_owned(),
             problem: Arc::new(ToyLines::new()),
             config: PlannerConfig::default(),
+            chooses_leaf_planner: false,
             min_transitions: Some(3),
         });
     }
@@ -178,6 +197,7 @@ fn load_domain_scene(name: &str) -> Result<Scene, SceneError> {
         Ok(loaded) => Ok(Scene {
             name: name.to_owned(),
             config: loaded.planner().config().clone(),
+            chooses_leaf_planner: loaded.planner().table().contains_key("leaf_planner"),
             min_transitions: Some(loaded.min_transitions()).filter(|m| *m > 0),
             problem: Arc::new(loaded.scene),
         }),
@@ -200,6 +220,23 @@ mod tests {
             text.contains("no-such-scene") && text.contains(TOY_SCENE),
             "{text}"
         );
+    }
+
+    #[test]
+    fn a_scene_that_names_its_leaf_planner_keeps_it_in_a_protocol() {
+        let regrasp = load("arm-regrasp").expect("shipped");
+        assert!(regrasp.chooses_leaf_planner);
+        for protocol in [LeafPlannerKind::Prm, LeafPlannerKind::RrtConnect] {
+            assert_eq!(regrasp.leaf_planner(protocol), LeafPlannerKind::RrtConnect);
+        }
+        let handoff = load("dual-arm-handoff").expect("shipped");
+        assert!(
+            !handoff.chooses_leaf_planner,
+            "its table leaves the leaf planner"
+        );
+        for protocol in [LeafPlannerKind::Prm, LeafPlannerKind::RrtConnect] {
+            assert_eq!(handoff.leaf_planner(protocol), protocol);
+        }
     }
 
     #[test]

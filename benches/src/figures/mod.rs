@@ -107,9 +107,10 @@ pub struct FiguresArgs {
     /// Wall-clock limit per trial, seconds.
     #[arg(long = "time-limit", default_value_t = DEFAULT_TIME_LIMIT_S)]
     pub time_limit: f64,
-    /// The single-mode planner of every leaf: `prm` (the paper's, default) or
-    /// `rrt-connect`. Recorded in the output directory's `settings.toml`; a resumed run
-    /// must use the same.
+    /// The single-mode planner of the leaves: `prm` (the paper's, default) or
+    /// `rrt-connect`, for every scene whose `[planner]` table does not name its own
+    /// (`arm-regrasp` names RRT-Connect and keeps it). Recorded in the output directory's
+    /// `settings.toml`; a resumed run must use the same.
     #[arg(long = "leaf-planner", default_value_t = LeafPlannerKind::Prm)]
     pub leaf_planner: LeafPlannerKind,
     /// Trials run at once (worker threads; default: the number of cores).

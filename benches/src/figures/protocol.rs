@@ -12,7 +12,7 @@ use super::shard::Shard;
 use super::trial::{TrialRecord, TrialSpec, run_trial, seed_for};
 use crate::scenes::{Scene, SharedProblem};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use multimodal_planner::{PlannerConfig, StrategyKind};
+use multimodal_planner::{LeafPlannerKind, PlannerConfig, StrategyKind};
 use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::path::Path;
@@ -182,12 +182,17 @@ pub fn run_trials(
         .map_err(|e| FiguresError::Pool(e.to_string()))?;
     let problems: Vec<SharedProblem> = scenes.iter().map(|s| s.problem.clone()).collect();
     let configs: Vec<&PlannerConfig> = scenes.iter().map(|s| &s.config).collect();
+    let leaf_planners: Vec<LeafPlannerKind> = scenes
+        .iter()
+        .map(|s| s.leaf_planner(settings.leaf_planner))
+        .collect();
     let stop = AtomicBool::new(false);
     let (tx, rx) = mpsc::channel::<TrialRecord>();
     let mut progress = Progress::new(todo.len() as u64, show_progress);
     let mut write_error = None;
     std::thread::scope(|scope| {
-        let (problems, configs, names, stop) = (&problems, &configs, &names, &stop);
+        let (problems, configs, leaf_planners, names, stop) =
+            (&problems, &configs, &leaf_planners, &names, &stop);
         scope.spawn(move || {
             pool.install(|| {
                 todo.into_par_iter()
@@ -202,7 +207,7 @@ pub fn run_trials(
                             trial: job.trial,
                             seed: job.seed,
                             time_limit_s: settings.time_limit_s,
-                            leaf_planner: settings.leaf_planner,
+                            leaf_planner: leaf_planners[job.scene],
                             base: configs[job.scene],
                             simplify: settings.simplify,
                         };

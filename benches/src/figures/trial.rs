@@ -156,7 +156,8 @@ pub struct TrialSpec<'a> {
     pub seed: u64,
     /// Wall-clock limit in seconds.
     pub time_limit_s: f64,
-    /// The single-mode planner of every leaf.
+    /// The single-mode planner of every leaf: the protocol's, or the scene's own when its
+    /// `[planner]` table names one ([`Scene::leaf_planner`](crate::scenes::Scene::leaf_planner)).
     pub leaf_planner: LeafPlannerKind,
     /// The scene's own planner settings (its `[planner]` table over the defaults), which
     /// the trial's configuration starts from ([`trial_config`]).
@@ -166,7 +167,7 @@ pub struct TrialSpec<'a> {
 }
 
 /// The configuration of a trial: the scene's settings (`spec.base`) with the protocol's
-/// time limit and leaf planner. A scene without a `[planner]` table (every planar scene,
+/// time limit and the trial's leaf planner (`spec.leaf_planner`). A scene without a `[planner]` table (every planar scene,
 /// `monkey-3d`) runs on `PlannerConfig::default()` with those two, as before scenes
 /// carried settings.
 #[must_use]
