@@ -213,7 +213,7 @@ fn measure(jobs: usize) -> Result<Measured, GateError> {
                     seed: seed_for(&scene.name, trial),
                     time_limit_s: GATE_TIME_LIMIT_S,
                     leaf_planner: scene.leaf_planner(LeafPlannerKind::Prm),
-                    base: &scene.config,
+                    base: scene.config(),
                     // The gate compares the planner's own counts: no simplification.
                     simplify: false,
                 };

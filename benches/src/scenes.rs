@@ -5,6 +5,7 @@
 //! without an edit here). Everything else in the harness sees a scene only as a shared
 //! [`MultiModalProblem`] and its planner settings ([`Scene::config`]).
 
+use domains::PlannerSettings;
 use multimodal_planner::{LeafPlannerKind, MultiModalProblem, PlannerConfig};
 use std::sync::Arc;
 use thiserror::Error;
@@ -126,25 +127,35 @@ pub struct Scene {
     pub name: String,
     /// The problem.
     pub problem: SharedProblem,
-    /// The scene's planner settings (its `[planner]` table over the defaults; the
-    /// defaults for the toy): what its trials start from.
-    pub config: PlannerConfig,
-    /// Whether the scene's `[planner]` table names its leaf planner (`leaf_planner`): then
-    /// its trials keep it over the protocol's `--leaf-planner` ([`Scene::leaf_planner`]).
-    pub chooses_leaf_planner: bool,
+    /// The scene's planner settings (its `[planner]` table over the defaults; nothing set
+    /// for the toy): what its trials start from ([`Scene::config`]).
+    pub settings: PlannerSettings,
     /// The fewest mode changes a plan of this scene needs, when the scene states it.
     pub min_transitions: Option<usize>,
 }
 
 impl Scene {
+    /// The planner configuration of the scene's settings.
+    #[must_use]
+    pub fn config(&self) -> &PlannerConfig {
+        self.settings.config()
+    }
+
+    /// Whether the scene's `[planner]` table names its leaf planner (`leaf_planner`): then
+    /// its trials keep it over the protocol's `--leaf-planner` ([`Scene::leaf_planner`]).
+    #[must_use]
+    pub fn chooses_leaf_planner(&self) -> bool {
+        self.settings.table().contains_key("leaf_planner")
+    }
+
     /// The leaf planner of this scene's trials in a protocol whose leaf planner is
     /// `protocol`: the scene's own when its `[planner]` table names one (a scene author's
     /// choice, like its other settings: `arm-regrasp` needs RRT-Connect leaves), else
     /// `protocol`.
     #[must_use]
     pub fn leaf_planner(&self, protocol: LeafPlannerKind) -> LeafPlannerKind {
-        if self.chooses_leaf_planner {
-            self.config.leaf_planner
+        if self.chooses_leaf_planner() {
+            self.config().leaf_planner
         } else {
             protocol
         }
@@ -169,8 +180,7 @@ pub fn load(name: &str) -> Result<Scene, SceneError> {
         return Ok(Scene {
             name: name.to_owned(),
             problem: Arc::new(ToyLines::new()),
-            config: PlannerConfig::default(),
-            chooses_leaf_planner: false,
+            settings: PlannerSettings::default(),
             min_transitions: Some(3),
         });
     }
@@ -196,8 +206,7 @@ fn load_domain_scene(name: &str) -> Result<Scene, SceneError> {
     match leadplan::scene::load(name) {
         Ok(loaded) => Ok(Scene {
             name: name.to_owned(),
-            config: loaded.planner().config().clone(),
-            chooses_leaf_planner: loaded.planner().table().contains_key("leaf_planner"),
+            settings: loaded.planner().clone(),
             min_transitions: Some(loaded.min_transitions()).filter(|m| *m > 0),
             problem: Arc::new(loaded.scene),
         }),
@@ -225,13 +234,13 @@ mod tests {
     #[test]
     fn a_scene_that_names_its_leaf_planner_keeps_it_in_a_protocol() {
         let regrasp = load("arm-regrasp").expect("shipped");
-        assert!(regrasp.chooses_leaf_planner);
+        assert!(regrasp.chooses_leaf_planner());
         for protocol in [LeafPlannerKind::Prm, LeafPlannerKind::RrtConnect] {
             assert_eq!(regrasp.leaf_planner(protocol), LeafPlannerKind::RrtConnect);
         }
         let handoff = load("dual-arm-handoff").expect("shipped");
         assert!(
-            !handoff.chooses_leaf_planner,
+            !handoff.chooses_leaf_planner(),
             "its table leaves the leaf planner"
         );
         for protocol in [LeafPlannerKind::Prm, LeafPlannerKind::RrtConnect] {

@@ -181,7 +181,7 @@ pub fn run_trials(
         .build()
         .map_err(|e| FiguresError::Pool(e.to_string()))?;
     let problems: Vec<SharedProblem> = scenes.iter().map(|s| s.problem.clone()).collect();
-    let configs: Vec<&PlannerConfig> = scenes.iter().map(|s| &s.config).collect();
+    let configs: Vec<&PlannerConfig> = scenes.iter().map(Scene::config).collect();
     let leaf_planners: Vec<LeafPlannerKind> = scenes
         .iter()
         .map(|s| s.leaf_planner(settings.leaf_planner))

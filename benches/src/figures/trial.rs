@@ -353,7 +353,7 @@ mod tests {
     #[test]
     fn a_trial_starts_from_the_scene_settings() {
         let handoff = crate::scenes::load("dual-arm-handoff").expect("shipped");
-        let base = &handoff.config;
+        let base = handoff.config();
         assert!(base.transition_hold_limits && base.transition_damping > 0.0);
         let spec = TrialSpec {
             scene: "dual-arm-handoff",
@@ -379,7 +379,7 @@ mod tests {
         // A scene without a [planner] table runs on the defaults, as the gate expects.
         let planar = crate::scenes::load("long-monkey-6").expect("shipped");
         let spec = TrialSpec {
-            base: &planar.config,
+            base: planar.config(),
             ..spec
         };
         let expected = PlannerConfig {
