@@ -175,6 +175,8 @@ pub struct Robot {
     pub(crate) base: Transform,
     /// Per joint, what forward kinematics prepares (origin kind, coordinate axis).
     pub(crate) plans: Vec<crate::kinematics::JointPlan>,
+    /// Which built robot this is (the key of the kinematics memo; no part of its value).
+    pub(crate) instance: crate::kinematics::Instance,
 }
 
 impl Robot {
@@ -209,6 +211,7 @@ impl Robot {
             coordinates,
             chains,
             base: Transform::IDENTITY,
+            instance: crate::kinematics::Instance::fresh(),
         }
     }
 
@@ -282,6 +285,7 @@ impl Robot {
     /// The same robot with its root link placed at `base` in the world.
     pub fn with_base(mut self, base: Transform) -> Robot {
         self.base = base;
+        self.instance = crate::kinematics::Instance::fresh();
         self
     }
 

@@ -20,7 +20,7 @@ pub use held::{GraspPosition, Grip, ObjectHeld};
 pub use on_rectangle::{ObjectOnRectangle, Rectangle, RectanglePlacement, RestingFrame};
 pub use point_on_segment::{FamilyError, PointOnSegment, PointOnSegmentOf, SegmentPosition};
 
-use crate::kinematics::Frames;
+use crate::kinematics::{Frames, KinematicsCache};
 use crate::math::{Vec3, norm, scale};
 use crate::robot::Robot;
 use std::cell::RefCell;
@@ -44,20 +44,14 @@ fn col(m: &[f64], n: usize, j: usize) -> Vec3 {
     [m[j], m[n + j], m[2 * n + j]]
 }
 
-/// Per-thread buffers for a family's evaluation: frames and, per point, two 3 x dof
-/// Jacobian blocks (position, orientation).
-#[derive(Debug, Default)]
-struct Scratch {
-    frames: Option<Frames>,
-    jacobians: Vec<(Vec<f64>, Vec<f64>)>,
-}
-
 thread_local! {
-    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+    /// Per-thread memo of the last kinematics: the families of a leaf share it, so the
+    /// frames and Jacobians of a configuration are computed once for all of its rows.
+    static SCRATCH: RefCell<KinematicsCache> = RefCell::new(KinematicsCache::default());
 }
 
 /// Runs `f` with the forward kinematics of `q` (and, when `jacobian` is set, the point
-/// Jacobian of `point` on `link`) in per-thread buffers, so evaluations allocate only on
+/// Jacobian of `point` on `link`) from the per-thread memo, so evaluations allocate only on
 /// a thread's first call for a robot of a new size.
 fn with_kinematics<R>(
     robot: &Robot,
@@ -73,7 +67,7 @@ fn with_kinematics<R>(
 }
 
 /// [`with_kinematics`] for `K` points at once: `f` gets the frames and, per (link, point),
-/// its (position, orientation) Jacobian blocks (zeros unless `jacobian`).
+/// its (position, orientation) Jacobian blocks (empty unless `jacobian`).
 fn with_points<T, const K: usize>(
     robot: &Robot,
     q: &[f64],
@@ -82,34 +76,17 @@ fn with_points<T, const K: usize>(
     f: impl FnOnce(&Frames, [(&[f64], &[f64]); K]) -> T,
 ) -> T {
     SCRATCH.with(|cell| {
-        let mut fresh = Scratch::default();
+        let mut fresh = KinematicsCache::default();
         let mut guard = cell.try_borrow_mut();
-        let s: &mut Scratch = match guard.as_deref_mut() {
-            Ok(s) => s,
+        let memo: &mut KinematicsCache = match guard.as_deref_mut() {
+            Ok(m) => m,
             Err(_) => &mut fresh,
         };
-        let frames = match &mut s.frames {
-            Some(fr) if fr.poses.len() == robot.links().len() => fr,
-            slot => slot.insert(Frames::new(robot)),
-        };
-        robot.fk_into(q, &mut frames.poses);
-        let n = 3 * robot.dof();
-        if s.jacobians.len() < K {
-            s.jacobians.resize_with(K, Default::default);
-        }
-        for ((position, orientation), &(link, point)) in s.jacobians.iter_mut().zip(&points) {
-            position.resize(n, 0.0);
-            orientation.resize(n, 0.0);
-            if jacobian {
-                // Lengths were set just above, so this fails only for a link out of
-                // range, which the families' constructors refuse.
-                let _ = robot.point_jacobian(q, frames, link, point, position, orientation);
-            }
-        }
-        let blocks = std::array::from_fn(|i| {
-            let (p, o) = &s.jacobians[i];
-            (p.as_slice(), o.as_slice())
-        });
-        f(frames, blocks)
+        memo.frames(robot, q);
+        let index = points
+            .map(|(link, point)| jacobian.then(|| memo.point_jacobian(robot, q, link, point)));
+        let memo = &*memo;
+        let blocks = index.map(|i| i.map_or((&[][..], &[][..]), |i| memo.jacobian(i)));
+        f(memo.last_frames(), blocks)
     })
 }
