@@ -13,7 +13,7 @@ mod rule;
 mod solid;
 
 use crate::families::Rectangle;
-use crate::kinematics::{Frames, KinematicsError, Offset};
+use crate::kinematics::{Frames, KinematicsError, Offset, with_memo};
 use crate::math::{Transform, Vec3, add, sub};
 use crate::robot::{Geometry, JointKind, Robot};
 use broad::BroadPhase;
@@ -115,11 +115,11 @@ impl RobotShape {
     }
 }
 
-/// Per-check buffers (link frames, placed robot shapes); one per thread is kept by
-/// [`Collider::is_valid`], or pass your own to [`Collider::is_valid_in`].
+/// Per-check buffers (placed robot shapes; the link frames come from the per-thread
+/// kinematics memo); one per thread is kept by [`Collider::is_valid`], or pass your own to
+/// [`Collider::is_valid_in`].
 #[derive(Debug, Clone, Default)]
 pub struct CollisionWorkspace {
-    frames: Vec<Transform>,
     placed: Vec<Placed>,
 }
 
@@ -469,14 +469,16 @@ impl Collider {
             .collect())
     }
 
+    /// Places the shapes at `q`, with the frames from the per-thread kinematics memo (the
+    /// projection that produced `q` has usually just computed them).
     fn place(&self, q: &[f64], w: &mut CollisionWorkspace) {
-        w.frames
-            .resize(self.robot.links().len(), Transform::IDENTITY);
         w.placed.resize(self.shapes.len(), Placed::EMPTY);
-        self.robot.fk_into(q, &mut w.frames);
-        for (s, p) in self.shapes.iter().zip(w.placed.iter_mut()) {
-            *p = s.place(&w.frames);
-        }
+        with_memo(|memo| {
+            let frames = memo.frames(&self.robot, q).poses();
+            for (s, p) in self.shapes.iter().zip(w.placed.iter_mut()) {
+                *p = s.place(frames);
+            }
+        });
     }
 
     fn hits_obstacle(&self, placed: &[Placed], rule: &ContactRule) -> bool {

@@ -20,10 +20,9 @@ pub use held::{GraspPosition, Grip, ObjectHeld};
 pub use on_rectangle::{ObjectOnRectangle, Rectangle, RectanglePlacement, RestingFrame};
 pub use point_on_segment::{FamilyError, PointOnSegment, PointOnSegmentOf, SegmentPosition};
 
-use crate::kinematics::{Frames, KinematicsCache};
+use crate::kinematics::{Frames, with_memo};
 use crate::math::{Vec3, norm, scale};
 use crate::robot::Robot;
-use std::cell::RefCell;
 
 /// Refuses the first of `links` out of range of `robot` (a family's constructor check).
 fn check_links<const K: usize>(robot: &Robot, links: [usize; K]) -> Result<(), FamilyError> {
@@ -44,14 +43,8 @@ fn col(m: &[f64], n: usize, j: usize) -> Vec3 {
     [m[j], m[n + j], m[2 * n + j]]
 }
 
-thread_local! {
-    /// Per-thread memo of the last kinematics: the families of a leaf share it, so the
-    /// frames and Jacobians of a configuration are computed once for all of its rows.
-    static SCRATCH: RefCell<KinematicsCache> = RefCell::new(KinematicsCache::default());
-}
-
 /// Runs `f` with the forward kinematics of `q` (and, when `jacobian` is set, the point
-/// Jacobian of `point` on `link`) from the per-thread memo, so evaluations allocate only on
+/// Jacobian of `point` on `link`) from the per-thread memo (shared by a leaf's rows), so evaluations allocate only on
 /// a thread's first call for a robot of a new size.
 fn with_kinematics<R>(
     robot: &Robot,
@@ -75,13 +68,7 @@ fn with_points<T, const K: usize>(
     jacobian: bool,
     f: impl FnOnce(&Frames, [(&[f64], &[f64]); K]) -> T,
 ) -> T {
-    SCRATCH.with(|cell| {
-        let mut fresh = KinematicsCache::default();
-        let mut guard = cell.try_borrow_mut();
-        let memo: &mut KinematicsCache = match guard.as_deref_mut() {
-            Ok(m) => m,
-            Err(_) => &mut fresh,
-        };
+    with_memo(|memo| {
         memo.frames(robot, q);
         let index = points
             .map(|(link, point)| jacobian.then(|| memo.point_jacobian(robot, q, link, point)));

@@ -9,7 +9,22 @@
 use super::fk::Frames;
 use crate::math::Vec3;
 use crate::robot::Robot;
+use std::cell::RefCell;
 use std::sync::atomic::{AtomicU64, Ordering};
+
+thread_local! {
+    /// The per-thread memo: the families of a leaf and the collision checker share it, so
+    /// the frames of a configuration are computed once for all of its rows and its check.
+    static MEMO: RefCell<KinematicsCache> = RefCell::new(KinematicsCache::default());
+}
+
+/// Runs `f` with this thread's memo (a fresh one if `f` re-entered it).
+pub(crate) fn with_memo<T>(f: impl FnOnce(&mut KinematicsCache) -> T) -> T {
+    MEMO.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut memo) => f(&mut memo),
+        Err(_) => f(&mut KinematicsCache::default()),
+    })
+}
 
 /// Which built robot a value is: fresh for every robot built or rebased, shared by its
 /// clones (which are the same robot). It is no part of a robot's value, so any two

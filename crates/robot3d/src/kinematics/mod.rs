@@ -2,7 +2,7 @@
 //! preallocated [`Frames`] workspace (with the joints' fixed origins prepared once as
 //! [`Offset`]s), analytic Jacobians of link points (position and
 //! orientation rows), a memo of the last configuration's frames and Jacobians
-//! ([`KinematicsCache`]), and the unit-quaternion constraint of floating joints.
+//! (`cache`), and the unit-quaternion constraint of floating joints.
 
 mod cache;
 mod fk;
@@ -10,7 +10,7 @@ mod jacobian;
 mod offset;
 mod quaternion;
 
-pub(crate) use cache::{Instance, KinematicsCache};
+pub(crate) use cache::{Instance, with_memo};
 pub(crate) use fk::JointPlan;
 pub use fk::{Frames, KinematicsError};
 pub use jacobian::PointJacobian;
