@@ -44,8 +44,8 @@ fn col(m: &[f64], n: usize, j: usize) -> Vec3 {
 }
 
 /// Runs `f` with the forward kinematics of `q` (and, when `jacobian` is set, the point
-/// Jacobian of `point` on `link`) from the per-thread memo (shared by a leaf's rows), so evaluations allocate only on
-/// a thread's first call for a robot of a new size.
+/// Jacobian of `point` on `link`) from the per-thread memo (shared by a leaf's rows), so
+/// evaluations allocate only on a thread's first call for a robot of a new size.
 fn with_kinematics<R>(
     robot: &Robot,
     q: &[f64],
