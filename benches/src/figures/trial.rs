@@ -6,7 +6,7 @@
 
 use crate::profile::CollisionTimer;
 use multimodal_planner::{
-    Experience, LeafPlannerKind, MultiModalPath, MultiModalProblem, PlanOutcome, Planner,
+    Experience, LeafPlannerKind, MultiModalProblem, PlanOutcome, PlanReport, Planner,
     PlannerConfig, SearchFailure, Simplifier, SimplifyConfig, StrategyKind, ValidatorConfig,
     path_length, validate,
 };
@@ -275,7 +275,7 @@ fn solve_and_check<P: MultiModalProblem + ?Sized>(
                     experience: &mut experience,
                     seed: spec.seed,
                 };
-                simplify_and_check(problem, trial, path, budget, rec);
+                simplify_and_check(problem, trial, &report, budget, rec);
             }
         }
         PlanOutcome::Failed(failure) => {
@@ -299,7 +299,8 @@ struct SimplifyTrial<'a, 'p, Q: MultiModalProblem + ?Sized> {
     seed: u64,
 }
 
-/// Simplifies the valid `path` with `settings` (the defaults with the budget of the
+/// Simplifies the valid path of `report` (the planner validated it; so did the trial,
+/// on the unwrapped problem) with `settings` (the defaults with the budget of the
 /// solve's work) and `seed`, and checks the
 /// result with the validator on the unwrapped problem; fills the simplification columns
 /// (a failure of either step is recorded in `failure`, and the trial stays a success of
@@ -307,7 +308,7 @@ struct SimplifyTrial<'a, 'p, Q: MultiModalProblem + ?Sized> {
 fn simplify_and_check<P: MultiModalProblem + ?Sized, Q: MultiModalProblem + ?Sized>(
     problem: &P,
     trial: SimplifyTrial<'_, '_, Q>,
-    path: &MultiModalPath,
+    report: &PlanReport,
     settings: SimplifyConfig,
     rec: &mut TrialRecord,
 ) {
@@ -318,9 +319,13 @@ fn simplify_and_check<P: MultiModalProblem + ?Sized, Q: MultiModalProblem + ?Siz
     } = trial;
     let config = ValidatorConfig::for_planner(planner.config());
     let simplified = Simplifier::new(planner, settings)
-        .and_then(|s| s.simplify_with_experience(path, seed, experience));
+        .and_then(|s| s.simplify_solution(report, seed, experience));
     let out = match simplified {
-        Ok(out) => out,
+        Ok(Some(out)) => out,
+        Ok(None) => {
+            rec.failure = "simplify: the solved report has no path".into();
+            return;
+        }
         Err(e) => {
             rec.failure = format!("simplify: {e}");
             return;

@@ -427,14 +427,13 @@ impl Setup {
         seed: u64,
         experience: &mut Experience,
     ) -> Result<Option<Simplified>, Error> {
-        let Some(path) = report.path().filter(|_| self.simplify) else {
+        if !self.simplify {
             return Ok(None);
-        };
+        }
         let mut config = self.simplify_config.clone().for_solve(&report.stats);
         config.time_limit_s = config.time_limit_s.or(self.config.time_limit_s);
         Simplifier::new(planner, config)
-            .and_then(|s| s.simplify_with_experience(path, seed, experience))
-            .map(Some)
+            .and_then(|s| s.simplify_solution(report, seed, experience))
             .map_err(|e| Error::Internal {
                 message: format!("simplifying the planner's own path: {e}"),
             })

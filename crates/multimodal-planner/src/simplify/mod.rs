@@ -41,6 +41,7 @@ mod leaf_shortcut;
 mod mode_shortcut;
 mod relocate;
 mod replan;
+mod shape;
 mod work;
 
 #[cfg(test)]
@@ -53,7 +54,7 @@ use crate::leaves::LeafPlanners;
 use crate::mode::{MultiModalPath, PathSegment};
 use crate::planner::Planner;
 use crate::problem::MultiModalProblem;
-use crate::report::SearchStats;
+use crate::report::{PlanReport, SearchStats};
 use crate::validate::{ValidatorConfig, Violation, distance, validate};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -338,6 +339,16 @@ pub struct Simplified {
     pub report: SimplifyReport,
 }
 
+/// What is known of a path to simplify.
+#[derive(Debug, Clone, Copy)]
+enum Input {
+    /// Nothing: it is validated first.
+    Unchecked,
+    /// The planner validated it with its own settings (a [`PlanReport`]'s path): only its
+    /// shape is checked.
+    PlannerValidated,
+}
+
 /// Share of the work budget kept for the length passes after the first mode shortcuts.
 const LENGTH_SHARE: f64 = 0.5;
 
@@ -394,7 +405,12 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
     /// [`SimplifyError::InvalidPath`] when `path` does not pass the validator for this
     /// problem (not valid, or planned for another problem).
     pub fn simplify(&self, path: &MultiModalPath, seed: u64) -> Result<Simplified, SimplifyError> {
-        self.simplify_on(path, seed, &mut LeafPlanners::new(self.planner.config()))
+        self.simplify_on(
+            path,
+            seed,
+            &mut LeafPlanners::new(self.planner.config()),
+            Input::Unchecked,
+        )
     }
 
     /// As [`simplify`](Self::simplify), but planning on the roadmaps of `experience` (the
@@ -414,25 +430,65 @@ impl<'a, 'p, P: MultiModalProblem + ?Sized> Simplifier<'a, 'p, P> {
         seed: u64,
         experience: &mut Experience,
     ) -> Result<Simplified, SimplifyError> {
+        self.simplify_in(path, seed, experience, Input::Unchecked)
+    }
+
+    /// As [`simplify_with_experience`](Self::simplify_with_experience), for the path of
+    /// `report`, a report of this simplifier's planner solved on `experience` (`None` when
+    /// it is not solved). Its path passed the validator with the planner's own settings
+    /// before the planner returned it ([`PlanOutcome::Solved`](crate::PlanOutcome)), the
+    /// check [`simplify`](Self::simplify) makes of its input, so it is not walked again
+    /// (on long monkey that second walk was a quarter of the simplification's time); only
+    /// its shape is checked (start, modes, dimensions), so a report of another problem is
+    /// still a typed error. The result is validated as always. For a seed it returns what
+    /// [`simplify_with_experience`](Self::simplify_with_experience) returns for the path.
+    ///
+    /// # Errors
+    /// As [`simplify_with_experience`](Self::simplify_with_experience), the
+    /// [`SimplifyError::InvalidPath`] only for a path of another shape.
+    pub fn simplify_solution(
+        &self,
+        report: &PlanReport,
+        seed: u64,
+        experience: &mut Experience,
+    ) -> Result<Option<Simplified>, SimplifyError> {
+        report
+            .path()
+            .map(|path| self.simplify_in(path, seed, experience, Input::PlannerValidated))
+            .transpose()
+    }
+
+    /// [`simplify_with_experience`](Self::simplify_with_experience) of an `input` path.
+    fn simplify_in(
+        &self,
+        path: &MultiModalPath,
+        seed: u64,
+        experience: &mut Experience,
+        input: Input,
+    ) -> Result<Simplified, SimplifyError> {
         let leaves = experience.leaves_mut();
         if !leaves.same_settings(&LeafPlanners::new(self.planner.config())) {
             return Err(SimplifyError::Experience);
         }
-        self.simplify_on(path, seed, leaves)
+        self.simplify_on(path, seed, leaves, input)
     }
 
-    /// [`simplify`](Self::simplify) on the leaf planners `leaves`.
+    /// [`simplify`](Self::simplify) of an `input` path on the leaf planners `leaves`.
     fn simplify_on(
         &self,
         path: &MultiModalPath,
         seed: u64,
         leaves: &mut LeafPlanners,
+        input: Input,
     ) -> Result<Simplified, SimplifyError> {
         let started = Instant::now();
         let problem = self.planner.problem();
         let validator = ValidatorConfig::for_planner(self.planner.config());
-        validate(problem, path, &validator)
-            .map_err(|violation| SimplifyError::InvalidPath { violation })?;
+        match input {
+            Input::Unchecked => validate(problem, path, &validator),
+            Input::PlannerValidated => shape::check_shape(problem, path, &validator),
+        }
+        .map_err(|violation| SimplifyError::InvalidPath { violation })?;
         let before = (path.mode_changes(), path_length(problem, path));
         let mut work = Work::new(
             self.planner,

@@ -392,6 +392,53 @@ fn simplifying_on_the_solve_s_roadmaps_plans_on_them_and_replays() {
 }
 
 #[test]
+fn a_planner_s_report_is_simplified_as_its_path_is() {
+    let p = Lines::new();
+    let planner = Planner::new(&p, config(), kind()).expect("planner");
+    let simplifier = Simplifier::new(&planner, SimplifyConfig::default()).expect("settings");
+    let mut experience = planner.experience().expect("experience");
+    let report = planner
+        .solve_with_experience(3, &mut experience)
+        .expect("fits");
+    let mut out = simplifier
+        .simplify_solution(&report, 3, &mut experience)
+        .expect("simplifies")
+        .expect("solved");
+    valid(&p, &out.path);
+    // The same solve and simplification of its path, validated again, give the same.
+    let mut again = planner.experience().expect("experience");
+    let replayed = planner.solve_with_experience(3, &mut again).expect("fits");
+    let input = replayed.path().expect("solved");
+    let mut checked = simplifier
+        .simplify_with_experience(input, 3, &mut again)
+        .expect("simplifies");
+    out.report.time = Duration::ZERO;
+    checked.report.time = Duration::ZERO;
+    assert_eq!(out, checked);
+    // Unsolved: nothing to simplify.
+    let mut unsolved = report.clone();
+    unsolved.outcome = crate::PlanOutcome::Failed(crate::SearchFailure::Stopped);
+    assert_eq!(
+        simplifier.simplify_solution(&unsolved, 3, &mut experience),
+        Ok(None)
+    );
+    // A report of another shape (another start, an unknown family, short configurations,
+    // none at all) is a typed error, not a panic.
+    let mut faults: Vec<MultiModalPath> = vec![MultiModalPath::default(); 4];
+    faults[0] = path(&p, &[(true, 0.1, &[[0.2, 0.1], [0.3, 0.1]])]);
+    faults[1] = input.clone();
+    faults[1].segments[0].mode.family = FamilyId(7);
+    faults[2] = input.clone();
+    faults[2].segments[0].configurations[0] = vec![0.1];
+    for fault in faults {
+        let mut foreign = report.clone();
+        foreign.outcome = crate::PlanOutcome::Solved(fault);
+        let e = simplifier.simplify_solution(&foreign, 3, &mut experience);
+        assert!(matches!(e, Err(SimplifyError::InvalidPath { .. })), "{e:?}");
+    }
+}
+
+#[test]
 fn an_experience_of_other_single_mode_settings_is_a_typed_error() {
     let p = Lines::new();
     let planner = Planner::new(&p, config(), kind()).expect("planner");
