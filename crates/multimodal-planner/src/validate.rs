@@ -245,6 +245,19 @@ pub(crate) fn mode_fault<P: MultiModalProblem + ?Sized>(p: &P, mode: &Mode) -> O
     None
 }
 
+/// What is malformed in configuration `q` (at `at`) of a problem of dimension `n`: a
+/// wrong count of coordinates or a non-finite one.
+pub(crate) fn malformed(q: &[f64], n: usize, at: PathLocation) -> Option<Violation> {
+    let detail = if q.len() != n {
+        format!("{} coordinates, expected {n}", q.len())
+    } else if q.iter().any(|x| !x.is_finite()) {
+        "non-finite coordinate".into()
+    } else {
+        return None;
+    };
+    Some(Violation::Malformed { at, detail })
+}
+
 /// Whether `a` precedes `b` lexicographically: segment checks interpolate from the smaller
 /// endpoint, so a motion and its reverse are checked at bit-identical points.
 fn lexicographically_less(a: &[f64], b: &[f64]) -> bool {
@@ -332,17 +345,8 @@ pub fn validate<P: MultiModalProblem + ?Sized>(
                 segment: s,
                 index: i,
             };
-            if q.len() != n {
-                return Err(Violation::Malformed {
-                    at,
-                    detail: format!("{} coordinates, expected {n}", q.len()),
-                });
-            }
-            if q.iter().any(|x| !x.is_finite()) {
-                return Err(Violation::Malformed {
-                    at,
-                    detail: "non-finite coordinate".into(),
-                });
+            if let Some(fault) = malformed(q, n, at) {
+                return Err(fault);
             }
             let residual = leaf_residual(problem, &seg.mode, q);
             if residual > config.tolerance {

@@ -7,7 +7,7 @@
 
 use crate::mode::MultiModalPath;
 use crate::problem::MultiModalProblem;
-use crate::validate::{PathLocation, ValidatorConfig, Violation, distance, mode_fault};
+use crate::validate::{PathLocation, ValidatorConfig, Violation, distance, malformed, mode_fault};
 
 /// Checks the shape of `path` for `problem`; the first fault as the validator reports it.
 pub(super) fn check_shape<P: MultiModalProblem + ?Sized>(
@@ -38,17 +38,8 @@ pub(super) fn check_shape<P: MultiModalProblem + ?Sized>(
                 segment: s,
                 index: i,
             };
-            if q.len() != n {
-                return Err(Violation::Malformed {
-                    at,
-                    detail: format!("{} coordinates, expected {n}", q.len()),
-                });
-            }
-            if q.iter().any(|x| !x.is_finite()) {
-                return Err(Violation::Malformed {
-                    at,
-                    detail: "non-finite coordinate".into(),
-                });
+            if let Some(fault) = malformed(q, n, at) {
+                return Err(fault);
             }
         }
     }
