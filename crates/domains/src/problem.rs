@@ -6,7 +6,7 @@
 use crate::collision::{Collider, ModeContacts};
 use crate::families::{FrameInBox, SegmentContact};
 use crate::geometry::Vec2;
-use crate::kinematics::{Frames, KinematicTree};
+use crate::kinematics::KinematicTree;
 use crate::scene::PlannerSettings;
 use crate::shapes::Shape;
 use constraint_manifold::{Bounds, Constraint};
@@ -228,12 +228,12 @@ impl Scene {
         if q.len() != self.tree.dof() || q.iter().any(|x| !x.is_finite()) {
             return false;
         }
-        let mut frames = Frames::new();
-        self.tree
-            .forward_into(q, self.tree.body_count(), &mut frames);
-        !self
-            .collider
-            .collides(&frames, &self.family(family).contacts)
+        // The frames of a projection that just converged to `q` (the leaf constraint's
+        // bodies) are reused: only the other bodies are computed.
+        let contacts = &self.family(family).contacts;
+        !self.tree.with_frames(q, self.tree.body_count(), |frames| {
+            self.collider.collides(frames, contacts)
+        })
     }
 
     /// Human-readable reasons why `q` collides in `family` (empty when it does not).

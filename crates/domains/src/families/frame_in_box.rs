@@ -2,7 +2,7 @@
 //! box, normalised to [0, 1]^2 (the `in_box` family kind, e.g. the monkey's `Base_Goal`).
 
 use crate::geometry::Vec2;
-use crate::kinematics::{Frames, KinematicTree, MAX_DOF};
+use crate::kinematics::{KinematicTree, MAX_DOF};
 use constraint_manifold::Constraint;
 use std::sync::Arc;
 
@@ -46,9 +46,9 @@ impl FrameInBox {
 
     /// The map's two values at `q`.
     fn values(&self, q: &[f64]) -> [f64; 2] {
-        let mut f = Frames::new();
-        self.tree.forward_into(q, self.body + 1, &mut f);
-        let p = f.body(self.body).transform_point(self.point);
+        let p = self.tree.with_frames(q, self.body + 1, |f| {
+            f.body(self.body).transform_point(self.point)
+        });
         let s = self.scale();
         [(p[0] - self.min[0]) * s[0], (p[1] - self.min[1]) * s[1]]
     }
@@ -74,11 +74,11 @@ impl Constraint for FrameInBox {
     }
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
         let n = self.tree.dof().min(MAX_DOF);
-        let mut f = Frames::new();
-        self.tree.forward_into(q, self.body + 1, &mut f);
-        let p = f.body(self.body).transform_point(self.point);
         let (rx, ry) = out.split_at_mut(n);
-        self.tree.point_jacobian(&f, self.body, p, rx, &mut ry[..n]);
+        self.tree.with_frames(q, self.body + 1, |f| {
+            let p = f.body(self.body).transform_point(self.point);
+            self.tree.point_jacobian(f, self.body, p, rx, &mut ry[..n]);
+        });
         let s = self.scale();
         rx.iter_mut().for_each(|x| *x *= s[0]);
         ry[..n].iter_mut().for_each(|x| *x *= s[1]);

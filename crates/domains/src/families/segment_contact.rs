@@ -8,6 +8,9 @@
 //! - family rows: `n . (p - from) - offset` and, when an angle is given,
 //!   `phi_point_body - phi_segment_body - angle` (angles unwrapped, as the joints give them);
 //! - co-parameter: `d . (p - from) / L`, in [0, 1] when the point is over the segment.
+//!
+//! Every evaluation takes its forward kinematics from [`KinematicTree::with_frames`], so
+//! the collision check of the configuration a projection converged to reuses them.
 
 use crate::geometry::{Vec2, dot, length, sub};
 use crate::kinematics::{Frames, KinematicTree, MAX_DOF};
@@ -104,14 +107,16 @@ impl SegmentContact {
         1 + usize::from(self.spec.angle.is_some())
     }
 
-    /// Forward kinematics of the bodies the contact depends on (the point's body, the
-    /// segment's body and, bodies being parent first, everything before them) into `f`.
-    fn frames(&self, q: &[f64], f: &mut Frames) {
+    /// Calls `f` with the forward kinematics at `q` of the bodies the contact depends on
+    /// (the point's body, the segment's body and, bodies being parent first, everything
+    /// before them), shared with the next evaluation at the same `q` on this thread (the
+    /// collision check of a converged projection: [`KinematicTree::with_frames`]).
+    fn with_frames<R>(&self, q: &[f64], f: impl FnOnce(&Frames) -> R) -> R {
         let last = self
             .spec
             .point_body
             .max(self.spec.segment_body.unwrap_or(0));
-        self.tree.forward_into(q, last + 1, f);
+        self.tree.with_frames(q, last + 1, f)
     }
 
     /// The contact point in the segment body's frame (the world's when there is none).
@@ -154,10 +159,8 @@ impl SegmentContact {
 
     /// Forward kinematics and [`local`](Self::local) at `q`, for the Jacobians.
     fn local_at(&self, q: &[f64]) -> Local {
-        let mut f = Frames::new();
-        self.frames(q, &mut f);
         let mut l = Local::zero();
-        self.local(&f, &mut l);
+        self.with_frames(q, |f| self.local(f, &mut l));
         l
     }
 
@@ -244,13 +247,13 @@ impl Constraint for SegmentContact {
     }
 
     fn function(&self, q: &[f64], out: &mut [f64]) {
-        let mut f = Frames::new();
-        self.frames(q, &mut f);
-        let w = self.point(&f);
-        match self.part {
-            ContactPart::Rows => self.row_values(&f, w, out),
-            ContactPart::Coparameter => out[0] = self.coparameter_value(w),
-        }
+        self.with_frames(q, |f| {
+            let w = self.point(f);
+            match self.part {
+                ContactPart::Rows => self.row_values(f, w, out),
+                ContactPart::Coparameter => out[0] = self.coparameter_value(w),
+            }
+        });
     }
 
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
@@ -293,9 +296,7 @@ impl Constraint for SegmentContactLeaf<'_> {
     }
 
     fn function(&self, q: &[f64], out: &mut [f64]) {
-        let mut f = Frames::new();
-        self.contact.frames(q, &mut f);
-        self.values(&f, out);
+        self.contact.with_frames(q, |f| self.values(f, out));
     }
 
     fn jacobian(&self, q: &[f64], out: &mut [f64]) {
@@ -318,16 +319,17 @@ impl Constraint for SegmentContactLeaf<'_> {
         tolerance: f64,
     ) -> bool {
         let c = self.contact;
-        let mut f = Frames::new();
-        c.frames(q, &mut f);
-        self.values(&f, out);
-        if norm(&out[..self.codim()]) <= tolerance {
-            return false;
-        }
-        let mut l = Local::zero();
-        c.local(&f, &mut l);
-        c.leaf_jacobian(&l, jacobian);
-        true
+        let k = self.codim();
+        c.with_frames(q, |f| {
+            self.values(f, out);
+            if norm(&out[..k]) <= tolerance {
+                return false;
+            }
+            let mut l = Local::zero();
+            c.local(f, &mut l);
+            c.leaf_jacobian(&l, jacobian);
+            true
+        })
     }
 }
 

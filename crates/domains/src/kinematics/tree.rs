@@ -4,7 +4,12 @@
 use super::joint::{Joint, JointKind};
 use crate::geometry::{Pose, Vec2};
 use arrayvec::ArrayVec;
+use std::sync::atomic::{AtomicU64, Ordering};
 use thiserror::Error;
+
+/// The identity the next [`KinematicTree::new`] hands out (0 is never one: it marks an
+/// empty [`KinematicTree::with_frames`] cache).
+static NEXT_TREE_ID: AtomicU64 = AtomicU64::new(1);
 
 /// Most bodies a tree may have (frames are computed on the stack).
 pub const MAX_BODIES: usize = 32;
@@ -55,6 +60,10 @@ pub struct KinematicTree {
     dof: usize,
     /// For each body, itself and its ancestors (nearest first).
     chains: Vec<Vec<usize>>,
+    /// Unique per [`new`](Self::new) (a clone, being identical, shares it): the key of the
+    /// shared frames of [`with_frames`](Self::with_frames). A tree is never changed after
+    /// `new`, so equal ids mean equal trees.
+    id: u64,
 }
 
 /// World poses of every body, and of every joint frame (the parent's pose composed with the
@@ -80,11 +89,17 @@ impl Default for Frames {
 impl Frames {
     /// No bodies yet: the buffer [`KinematicTree::forward_into`] fills (cheap to make, the
     /// storage is not initialised).
-    pub fn new() -> Self {
+    pub const fn new() -> Self {
         Self {
-            body: ArrayVec::new(),
-            joint: ArrayVec::new(),
+            body: ArrayVec::new_const(),
+            joint: ArrayVec::new_const(),
         }
+    }
+
+    /// Keeps the first `n` bodies only.
+    pub(super) fn truncate(&mut self, n: usize) {
+        self.body.truncate(n);
+        self.joint.truncate(n);
     }
 
     /// The world pose of body `i` (identity for an index out of range).
@@ -150,7 +165,24 @@ impl KinematicTree {
             bodies,
             dof,
             chains,
+            id: NEXT_TREE_ID.fetch_add(1, Ordering::Relaxed),
         })
+    }
+
+    /// This tree's identity (see the field).
+    pub(super) fn id(&self) -> u64 {
+        self.id
+    }
+
+    /// How many leading bodies, at most `at_most`, depend on the first `coordinates`
+    /// configuration coordinates only: bodies come parent first and their coordinates in
+    /// body order, so a body whose own coordinates end there has its ancestors' there too.
+    pub(super) fn bodies_within(&self, coordinates: usize, at_most: usize) -> usize {
+        self.bodies
+            .iter()
+            .take(at_most)
+            .take_while(|b| b.offset + b.joint.kind.dof() <= coordinates)
+            .count()
     }
 
     /// Number of configuration coordinates.
@@ -209,10 +241,21 @@ impl KinematicTree {
     /// returning one saves copying it.
     #[inline]
     pub fn forward_into(&self, q: &[f64], bodies: usize, frames: &mut Frames) {
-        frames.body.clear();
-        frames.joint.clear();
+        frames.truncate(0);
+        self.extend_into(q, bodies, frames);
+    }
+
+    /// Forward kinematics of the bodies from `frames.len()` up to the first `bodies` (none
+    /// when it holds that many already), appended to `frames`, which must hold this tree's
+    /// first bodies at `q` (their coordinates in `q`, at least): each body's pose is
+    /// computed from its parent's alone, so the poses are bit for bit
+    /// [`forward_into`](Self::forward_into)'s.
+    #[inline]
+    pub(super) fn extend_into(&self, q: &[f64], bodies: usize, frames: &mut Frames) {
+        let start = frames.body.len().min(frames.joint.len());
+        frames.truncate(start);
         // `new` caps the bodies at MAX_BODIES, so the pushes always fit.
-        for b in self.bodies.iter().take(bodies.min(MAX_BODIES)) {
+        for b in self.bodies.iter().take(bodies.min(MAX_BODIES)).skip(start) {
             let parent = b
                 .parent
                 .and_then(|p| frames.body.get(p).copied())
