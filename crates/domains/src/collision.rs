@@ -12,7 +12,8 @@
 use crate::contact::{Touch, Toucher};
 use crate::geometry::{Aabb, Pose, Vec2, segment_segment_distance};
 use crate::kinematics::{Frames, KinematicTree};
-use crate::shapes::{Collidable, Shape};
+use crate::shapes::{Collidable, Shape, segment_aabb};
+use arrayvec::ArrayVec;
 use parry2d::query::{contact, distance, intersection_test};
 use parry2d::shape::Segment;
 
@@ -51,6 +52,9 @@ struct Grid {
     starts: Vec<u32>,
     items: Vec<u32>,
     everywhere: Vec<u32>,
+    /// Per obstacle, the cell of its box's lower corner: the first cell of a query that
+    /// lists it is the larger of this and the query's own (see [`Grid::any`]).
+    first_cell: Vec<[u16; 2]>,
 }
 
 impl Grid {
@@ -64,6 +68,7 @@ impl Grid {
                 starts: vec![0],
                 items: vec![],
                 everywhere: vec![],
+                first_cell: vec![],
             };
         };
         let all = boxes.iter().fold(*first, |a, b| a.union(b));
@@ -84,10 +89,13 @@ impl Grid {
             starts: vec![],
             items: vec![],
             everywhere: vec![],
+            first_cell: Vec::with_capacity(boxes.len()),
         };
         let mut cells: Vec<Vec<u32>> = vec![Vec::new(); nx * ny];
         for (i, b) in boxes.iter().enumerate() {
             let (x0, y0, x1, y1) = g.range(b);
+            // Cells are at most 128 per side, so they fit.
+            g.first_cell.push([x0 as u16, y0 as u16]);
             if (x1 - x0 + 1) * (y1 - y0 + 1) > MAX_GRID_CELLS_PER_OBSTACLE {
                 g.everywhere.push(i as u32);
                 continue;
@@ -144,13 +152,16 @@ impl Grid {
                 };
                 for &o in self.items.get(s as usize..e as usize).unwrap_or(&[]) {
                     let o = o as usize;
-                    let Some(b) = boxes.get(o) else { continue };
+                    let (Some(b), Some(&[ox, oy])) = (boxes.get(o), self.first_cell.get(o)) else {
+                        continue;
+                    };
                     if !b.overlaps(q) {
                         continue;
                     }
-                    // Test each pair once: in the cell holding the corner of the overlap.
-                    let corner = [q.min[0].max(b.min[0]), q.min[1].max(b.min[1])];
-                    if self.cell_of(corner) != (x, y) {
+                    // Test each pair once: in the cell holding the lower corner of the
+                    // overlap, max(q.min, b.min). `cell_of` is monotone in each
+                    // coordinate, so that cell is the larger of the two corners' cells.
+                    if (x0.max(usize::from(ox)), y0.max(usize::from(oy))) != (x, y) {
                         continue;
                     }
                     if hit(o) {
@@ -172,44 +183,44 @@ pub struct Collider {
     grid: Grid,
 }
 
-/// A shape placed in the world: its box, its parry pose, and for capsules and balls the
-/// world core segment (a ball's is a point) so that those pairs skip parry.
+/// A shape placed in the world: its box, the frame it is placed at (its parry pose is
+/// derived from it only for a pair parry tests) and for capsules and balls the world core
+/// segment (a ball's is a point) so that those pairs skip parry.
 #[derive(Debug, Clone, Copy)]
 struct Placed {
     aabb: Aabb,
-    pose: parry2d::math::Pose,
+    frame: Pose,
     core: Option<([f64; 2], [f64; 2], f64)>,
 }
 
 impl Placed {
-    const EMPTY: Placed = Placed {
-        aabb: Aabb {
-            min: [0.0; 2],
-            max: [0.0; 2],
-        },
-        pose: parry2d::math::Pose::IDENTITY,
-        core: None,
-    };
-
-    #[inline]
+    /// Inlined so that the placement is written where it is kept (returned through
+    /// memory, its copy stalled on the stores: 3% of a cluttered solve).
+    #[inline(always)]
     fn new(shape: &Collidable, frame: &Pose) -> Self {
-        let core = match *shape.spec() {
-            Shape::Capsule { from, to, radius } => Some((
-                frame.transform_point(from),
-                frame.transform_point(to),
-                radius,
-            )),
+        let (aabb, core) = match *shape.spec() {
+            // The box of a capsule or ball from its core, transformed once: the same
+            // numbers as `Collidable::aabb`.
+            Shape::Capsule { from, to, radius } => {
+                let (a, b) = (frame.transform_point(from), frame.transform_point(to));
+                (segment_aabb(a, b, radius), Some((a, b, radius)))
+            }
             Shape::Ball { center, radius } => {
                 let c = frame.transform_point(center);
-                Some((c, c, radius))
+                (Aabb::around(c, [radius, radius]), Some((c, c, radius)))
             }
-            _ => None,
+            _ => (shape.aabb(frame), None),
         };
         Self {
-            aabb: shape.aabb(frame),
-            pose: shape.pose_in(frame).to_parry(),
+            aabb,
+            frame: *frame,
             core,
         }
+    }
+
+    /// The parry pose of `shape` placed here.
+    fn pose(&self, shape: &Collidable) -> parry2d::math::Pose {
+        shape.pose_in(&self.frame).to_parry()
     }
 }
 
@@ -219,7 +230,8 @@ fn narrow(a: &Collidable, pa: &Placed, b: &Collidable, pb: &Placed) -> bool {
     if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
         return segment_segment_distance(a0, a1, b0, b1) <= ra + rb;
     }
-    intersection_test(&pa.pose, a.shape(), &pb.pose, b.shape()).map_or(true, |r| r.intersecting)
+    intersection_test(&pa.pose(a), a.shape(), &pb.pose(b), b.shape())
+        .map_or(true, |r| r.intersecting)
 }
 
 /// Whether two placed shapes overlap by more than `tolerance` (penetration depth):
@@ -229,7 +241,7 @@ fn deeper(a: &Collidable, pa: &Placed, b: &Collidable, pb: &Placed, tolerance: f
     if let (Some((a0, a1, ra)), Some((b0, b1, rb))) = (pa.core, pb.core) {
         return segment_segment_distance(a0, a1, b0, b1) < ra + rb - tolerance;
     }
-    match contact(&pa.pose, a.shape(), &pb.pose, b.shape(), 0.0) {
+    match contact(&pa.pose(a), a.shape(), &pb.pose(b), b.shape(), 0.0) {
         Ok(Some(c)) => -f64::from(c.dist) > tolerance,
         Ok(None) => false,
         Err(_) => true,
@@ -320,7 +332,7 @@ impl Collider {
             .iter()
             .enumerate()
             .filter(|(_, o)| {
-                distance(&pose, &segment, &o.placed.pose, o.shape.shape())
+                distance(&pose, &segment, &o.placed.pose(&o.shape), o.shape.shape())
                     .is_ok_and(|d| f64::from(d.distance) <= tolerance)
             })
             .map(|(i, _)| i)
@@ -402,19 +414,21 @@ impl Collider {
     }
 
     fn collides_in<const N: usize>(&self, frames: &Frames, contacts: &ModeContacts) -> bool {
-        let n = self.shapes.len().min(N);
-        let mut placed = [Placed::EMPTY; N];
-        for (p, s) in placed.iter_mut().zip(&self.shapes) {
-            *p = Placed::new(&s.shape, &frames.body(s.body));
-        }
-        for (i, (s, pi)) in self.shapes.iter().zip(&placed).enumerate() {
-            let hit = self.grid.any(&pi.aabb, &self.boxes, |o| {
-                self.hits_obstacle(i, s, pi, o, contacts)
+        // Filled as the shapes are placed (no initialised buffer to write first), each
+        // checked against the obstacles as soon as it is placed, so that a hit returns
+        // before the later shapes are placed.
+        let mut placed: ArrayVec<Placed, N> = ArrayVec::new();
+        for (i, s) in self.shapes.iter().take(N).enumerate() {
+            let p = Placed::new(&s.shape, &frames.body(s.body));
+            let hit = self.grid.any(&p.aabb, &self.boxes, |o| {
+                self.hits_obstacle(i, s, &p, o, contacts)
             });
             if hit {
                 return true;
             }
+            placed.push(p);
         }
+        let n = placed.len();
         let pair_hits = |&(i, j): &(u16, u16), tolerance: Option<f64>| {
             let (i, j) = (i as usize, j as usize);
             match (
@@ -512,8 +526,8 @@ impl Collider {
                 if contacts.may_touch(i, o) || narrow(&s.shape, &p, &ob.shape, &ob.placed) {
                     continue;
                 }
-                if let Ok(d) = distance(&p.pose, s.shape.shape(), &ob.placed.pose, ob.shape.shape())
-                {
+                let (ps, po) = (p.pose(&s.shape), ob.placed.pose(&ob.shape));
+                if let Ok(d) = distance(&ps, s.shape.shape(), &po, ob.shape.shape()) {
                     let d = f64::from(d.distance);
                     if d < within {
                         out.push((i, o, d));

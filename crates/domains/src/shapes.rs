@@ -118,12 +118,11 @@ impl Shape {
     #[inline]
     pub fn aabb(&self, frame: &Pose) -> Aabb {
         let around_segment = |from: Vec2, to: Vec2, radius: f64| {
-            let a = frame.transform_point(from);
-            let b = frame.transform_point(to);
-            Aabb {
-                min: [a[0].min(b[0]) - radius, a[1].min(b[1]) - radius],
-                max: [a[0].max(b[0]) + radius, a[1].max(b[1]) + radius],
-            }
+            segment_aabb(
+                frame.transform_point(from),
+                frame.transform_point(to),
+                radius,
+            )
         };
         match *self {
             Shape::Capsule { from, to, radius } => around_segment(from, to, radius),
@@ -150,6 +149,15 @@ impl Shape {
 }
 
 /// The box around a cuboid of `half_extents` whose centre frame is at `p`.
+/// The box around the world segment `a`-`b` thickened by `radius`.
+#[inline]
+pub(crate) fn segment_aabb(a: Vec2, b: Vec2, radius: f64) -> Aabb {
+    Aabb {
+        min: [a[0].min(b[0]) - radius, a[1].min(b[1]) - radius],
+        max: [a[0].max(b[0]) + radius, a[1].max(b[1]) + radius],
+    }
+}
+
 fn cuboid_aabb(p: &Pose, half_extents: Vec2) -> Aabb {
     let (c, s) = (p.cos.abs(), p.sin.abs());
     Aabb::around(
