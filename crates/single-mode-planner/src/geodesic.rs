@@ -85,6 +85,10 @@ pub enum GeodesicStop {
     /// The distance to the target did not shrink.
     #[error("no progress toward the target")]
     NoProgress,
+    /// A connection walk took its allowed number of steps without reaching the target
+    /// (see [`Geodesic::connect_limited`]).
+    #[error("more steps than the step limit allows")]
+    TooManySteps,
     /// Within `delta` of the target, but the target is off the manifold.
     #[error("target off the manifold")]
     TargetOffManifold,
@@ -170,7 +174,14 @@ impl Geodesic {
         V: StateValidity + ?Sized,
         M: MotionValidator,
     {
-        self.walk_with(context, [from, to], max_length, out, work, Motions::EachHop)
+        self.walk_with(
+            context,
+            [from, to],
+            (max_length, usize::MAX),
+            out,
+            work,
+            Motions::EachHop,
+        )
     }
 
     /// The walk from `from` all the way to `to` that a roadmap edge needs: the same states,
@@ -186,15 +197,48 @@ impl Geodesic {
     pub fn connect<C: Constraint + ?Sized, V: StateValidity + ?Sized, M: MotionValidator>(
         &mut self,
         context: &mut LeafContext<'_, C, V, M>,
-        [from, to]: [&[f64]; 2],
+        ends: [&[f64]; 2],
         out: &mut Vec<f64>,
         work: &mut WorkCounters,
     ) -> Walk {
+        self.connect_limited(context, ends, StepLimit::None, out, work)
+    }
+
+    /// [`connect`](Self::connect) under a [`StepLimit`]: with [`StepLimit::Times`]`(f)` the
+    /// walk is refused ([`GeodesicStop::TooManySteps`]) once it has taken
+    /// `ceil(f * lambda * d(a, b) / delta)` steps without coming within `delta` of the
+    /// target, before projecting another. `lambda * d(a, b) / delta` is the number of full
+    /// `delta` steps a walk of the longest allowed length would take; a walk needing many
+    /// more is one whose projections keep undoing most of each step, creeping where the
+    /// manifold turns away from the target, and such a walk usually ends without progress
+    /// after hundreds of projections. Otherwise the verdict and states are those of
+    /// `connect`.
+    pub fn connect_limited<C, V, M>(
+        &mut self,
+        context: &mut LeafContext<'_, C, V, M>,
+        [from, to]: [&[f64]; 2],
+        limit: StepLimit,
+        out: &mut Vec<f64>,
+        work: &mut WorkCounters,
+    ) -> Walk
+    where
+        C: Constraint + ?Sized,
+        V: StateValidity + ?Sized,
+        M: MotionValidator,
+    {
         let start = out.len();
+        let max_steps = match limit {
+            StepLimit::None => usize::MAX,
+            // Saturating (NaN to 0): an infinite or huge bound is no limit.
+            StepLimit::Times(f) => {
+                let c = self.config;
+                (f * c.lambda * context.space.distance(from, to) / c.delta).ceil() as usize
+            }
+        };
         let w = self.walk_with(
             context,
             [from, to],
-            f64::INFINITY,
+            (f64::INFINITY, max_steps),
             out,
             work,
             Motions::AtEnd,
@@ -230,7 +274,7 @@ impl Geodesic {
         &mut self,
         context: &mut LeafContext<'_, C, V, M>,
         [from, to]: [&[f64]; 2],
-        max_length: f64,
+        (max_length, max_steps): (f64, usize),
         out: &mut Vec<f64>,
         work: &mut WorkCounters,
         motions: Motions,
@@ -299,6 +343,9 @@ impl Geodesic {
                     length: total,
                 };
             }
+            if states >= max_steps {
+                return stop(GeodesicStop::TooManySteps, states, total);
+            }
             space.interpolate(&self.prev, to, delta / dist, &mut self.next);
             if context
                 .projector
@@ -336,6 +383,17 @@ impl Geodesic {
             states += 1;
         }
     }
+}
+
+/// Whether a connection walk ([`Geodesic::connect_limited`]) is limited in its number of
+/// steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepLimit {
+    /// Only the limits of [`Geodesic::walk`] (OMPL's).
+    None,
+    /// At most `ceil(f * lambda * d(a, b) / delta)` steps before the final hop (`f` finite
+    /// and > 0).
+    Times(f64),
 }
 
 /// When a walk checks the motion between consecutive states.

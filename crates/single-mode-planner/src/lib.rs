@@ -39,8 +39,8 @@ mod validity;
 pub use budget::{Budget, Endpoint, EndpointFault, PlanFailure};
 pub use context::LeafContext;
 pub use geodesic::{
-    Geodesic, GeodesicConfig, GeodesicConfigError, GeodesicFailure, GeodesicStop, Walk, WalkEnd,
-    discrete_geodesic,
+    Geodesic, GeodesicConfig, GeodesicConfigError, GeodesicFailure, GeodesicStop, StepLimit, Walk,
+    WalkEnd, discrete_geodesic,
 };
 pub use motion::{DiscreteMotionValidator, Motion, MotionCheck, MotionValidator};
 pub use nearest::KdTree;

@@ -5,7 +5,7 @@
 //! [`SingleModePlanner`](crate::SingleModePlanner).
 
 use crate::budget::PlanFailure;
-use crate::geodesic::{Geodesic, GeodesicConfig, WalkEnd};
+use crate::geodesic::{Geodesic, GeodesicConfig, StepLimit, WalkEnd};
 use crate::roadmap::Roadmap;
 use crate::run::{Outcome, PlannerCore, QueryLoop, QueryOps};
 use crate::stats::PlanStats;
@@ -22,6 +22,16 @@ pub struct PrmConfig {
     pub connect_within_component: bool,
     /// Neighbours farther than this are not tried (default: no limit).
     pub max_edge_length: f64,
+    /// How many steps a connection walk may take ([`StepLimit`]). The default,
+    /// [`StepLimit::Times`]`(2.0)`, allows twice the `lambda * d / delta` full steps of the
+    /// longest walk allowed, and refuses walks that creep: on the chain parity problem,
+    /// walks that crept on (steps of 0.0004-0.03 for a `delta` of 0.05) until they made no
+    /// progress were 83% of the states walked, and the cap saves 37% of them. Measured with
+    /// no cap, the connection walks that reached their neighbour took at most 1.73 times
+    /// `lambda * d / delta` steps (chain and sphere problems, long, lateral and 3-D monkey
+    /// scenes); between random chain configurations without collisions, 2 of 137 reached
+    /// walks needed more. [`StepLimit::None`] keeps OMPL's limits only.
+    pub step_limit: StepLimit,
     /// Discrete-geodesic settings.
     pub geodesic: GeodesicConfig,
 }
@@ -32,6 +42,7 @@ impl Default for PrmConfig {
             k: 10,
             connect_within_component: false,
             max_edge_length: f64::INFINITY,
+            step_limit: StepLimit::Times(2.0),
             geodesic: GeodesicConfig::default(),
         }
     }
@@ -60,6 +71,13 @@ impl Prm {
             return Err(PlanFailure::Config(format!(
                 "PRM max_edge_length must be > 0, got {}",
                 config.max_edge_length
+            )));
+        }
+        if let StepLimit::Times(f) = config.step_limit
+            && !(f.is_finite() && f > 0.0)
+        {
+            return Err(PlanFailure::Config(format!(
+                "PRM step limit factor must be finite and > 0, got {f}"
             )));
         }
         let core = PlannerCore::new(config.geodesic)?;
@@ -180,7 +198,7 @@ impl Grower<'_> {
             }
             self.walk.clear();
             let ends = [q, self.roadmap.node(j)];
-            let w = run.connect(self.geodesic, ends, self.walk);
+            let w = run.connect(self.geodesic, ends, self.config.step_limit, self.walk);
             if w.end == WalkEnd::Reached && w.states > 0 {
                 self.roadmap.add_edge(m, j, self.walk, w.length);
             }

@@ -11,7 +11,7 @@
 use crate::budget::{Budget, PlanFailure};
 use crate::context::LeafContext;
 use crate::endpoints::{Query, begin_query, sample_once};
-use crate::geodesic::{Geodesic, GeodesicConfig, Walk};
+use crate::geodesic::{Geodesic, GeodesicConfig, StepLimit, Walk};
 use crate::motion::MotionValidator;
 use crate::single_mode::SingleModePlanner;
 use crate::space::Space;
@@ -50,8 +50,15 @@ pub trait QueryOps {
         out: &mut Vec<f64>,
     ) -> Walk;
 
-    /// [`Geodesic::connect`] from `from` to `to` on the query's leaf (a roadmap edge).
-    fn connect(&mut self, geodesic: &mut Geodesic, ends: [&[f64]; 2], out: &mut Vec<f64>) -> Walk;
+    /// [`Geodesic::connect_limited`] from `from` to `to` on the query's leaf (a roadmap
+    /// edge).
+    fn connect(
+        &mut self,
+        geodesic: &mut Geodesic,
+        ends: [&[f64]; 2],
+        limit: StepLimit,
+        out: &mut Vec<f64>,
+    ) -> Walk;
 }
 
 /// A query in progress: the leaf's context, the query's bookkeeping, its budget and the
@@ -113,8 +120,14 @@ where
     }
 
     #[inline]
-    fn connect(&mut self, geodesic: &mut Geodesic, ends: [&[f64]; 2], out: &mut Vec<f64>) -> Walk {
-        geodesic.connect(self.context, ends, out, &mut self.query.work)
+    fn connect(
+        &mut self,
+        geodesic: &mut Geodesic,
+        ends: [&[f64]; 2],
+        limit: StepLimit,
+        out: &mut Vec<f64>,
+    ) -> Walk {
+        geodesic.connect_limited(self.context, ends, limit, out, &mut self.query.work)
     }
 }
 
