@@ -148,7 +148,6 @@ impl Shape {
     }
 }
 
-/// The box around a cuboid of `half_extents` whose centre frame is at `p`.
 /// The box around the world segment `a`-`b` thickened by `radius`.
 #[inline]
 pub(crate) fn segment_aabb(a: Vec2, b: Vec2, radius: f64) -> Aabb {
@@ -158,6 +157,7 @@ pub(crate) fn segment_aabb(a: Vec2, b: Vec2, radius: f64) -> Aabb {
     }
 }
 
+/// The box around a cuboid of `half_extents` whose centre frame is at `p`.
 fn cuboid_aabb(p: &Pose, half_extents: Vec2) -> Aabb {
     let (c, s) = (p.cos.abs(), p.sin.abs());
     Aabb::around(
